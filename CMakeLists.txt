@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(ngf-tools VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(NGF_BUILD_TESTS "Build the tests" ON)
+option(NGF_BUILD_BENCH "Build the benchmarks in tests/bench" ON)
+
+# Every dependency is a Debian package (scripts/install-deps); nothing is downloaded.
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(CLI11 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(zstd REQUIRED)
+find_package(FastFloat REQUIRED)
+
+configure_file(src/core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.hpp @ONLY)
+
+add_library(ngf
+  src/core/provenance.cpp
+  src/dump/byte_source.cpp
+  src/dump/reader.cpp
+  src/dump/series.cpp
+  src/binning/layers.cpp
+  src/binning/bin_command.cpp
+  src/io/metadata.cpp
+  src/io/atomic_file.cpp
+  src/io/layer_writer.cpp
+)
+target_include_directories(ngf PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(ngf PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(ngf
+  PUBLIC Threads::Threads Eigen3::Eigen GSL::gsl
+  PRIVATE ${HDF5_C_LIBRARIES} ZLIB::ZLIB zstd::libzstd_shared FastFloat::fast_float)
+target_compile_options(ngf PRIVATE -Wall -Wextra)
+
+set(NGF_TOOLS ngf-bin)
+foreach(tool ${NGF_TOOLS})
+  add_executable(${tool} apps/${tool}.cpp)
+  target_link_libraries(${tool} PRIVATE ngf CLI11::CLI11)
+  target_compile_options(${tool} PRIVATE -Wall -Wextra)
+endforeach()
+install(TARGETS ${NGF_TOOLS} RUNTIME DESTINATION bin)
+
+if(NGF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

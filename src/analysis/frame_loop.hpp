@@ -1,0 +1,165 @@
+#pragma once
+// The one frame loop: read, per-frame hook, finish. Tools supply a FrameAnalysis; the loop parses
+// and analyses frames on worker threads (frames are independent) and hands results back in frame
+// order, so the output does not depend on the number of threads.
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "core/error.hpp"
+#include "dump/series.hpp"
+
+namespace ngf::analysis {
+
+template <class Result>
+class FrameAnalysis {
+ public:
+  virtual ~FrameAnalysis() = default;
+  // Called once, on the first frame, before any analyse().
+  virtual void begin(const dump::Frame& first) = 0;
+  // Thread-safe: called concurrently on different frames.
+  virtual Result analyse(const dump::Frame& frame) const = 0;
+  // Called in frame order on the calling thread.
+  virtual void collect(Result&& result) = 0;
+  virtual void finish() = 0;
+};
+
+struct Progress {
+  std::int64_t frames = 0;
+};
+
+struct LoopOptions {
+  int threads = 1;
+  std::function<void(const Progress&)> progress;  // called on the calling thread; may be empty
+};
+
+template <class Result>
+void run_frame_loop(dump::DumpSeries& series, FrameAnalysis<Result>& analysis, const LoopOptions& opt) {
+  const dump::ReaderOptions& ropt = series.options();
+  dump::RawFrame raw;
+  dump::Frame frame;
+  if (!series.next(raw)) throw core::InputError("no frames in the input");
+  dump::parse_frame(raw, ropt, frame);
+  analysis.begin(frame);
+  Progress prog;
+  auto report = [&] {
+    ++prog.frames;
+    if (opt.progress) opt.progress(prog);
+  };
+  analysis.collect(analysis.analyse(frame));
+  report();
+
+  const int workers = opt.threads > 1 ? opt.threads : 0;
+  if (workers == 0) {
+    while (series.next(raw)) {
+      dump::parse_frame(raw, ropt, frame);
+      analysis.collect(analysis.analyse(frame));
+      report();
+    }
+    analysis.finish();
+    return;
+  }
+
+  struct Slot {
+    dump::RawFrame raw;
+    std::optional<Result> result;
+    std::exception_ptr error;
+    bool done = false;
+  };
+  std::mutex mu;
+  std::condition_variable cv_work, cv_done;
+  std::deque<Slot*> todo;
+  std::deque<std::unique_ptr<Slot>> window;  // in frame order
+  std::vector<std::unique_ptr<Slot>> spare;
+  bool closing = false;
+  const std::size_t max_window = static_cast<std::size_t>(2 * workers + 2);
+
+  std::vector<std::thread> pool;
+  for (int w = 0; w < workers; ++w) {
+    pool.emplace_back([&] {
+      dump::Frame local;  // reused: no per-frame reallocation once sizes settle
+      for (;;) {
+        Slot* s;
+        {
+          std::unique_lock lk(mu);
+          cv_work.wait(lk, [&] { return closing || !todo.empty(); });
+          if (todo.empty()) return;
+          s = todo.front();
+          todo.pop_front();
+        }
+        try {
+          dump::parse_frame(s->raw, ropt, local);
+          s->result.emplace(analysis.analyse(local));
+        } catch (...) {
+          s->error = std::current_exception();
+        }
+        {
+          std::lock_guard lk(mu);
+          s->done = true;
+        }
+        cv_done.notify_all();
+      }
+    });
+  }
+  auto stop = [&] {
+    {
+      std::lock_guard lk(mu);
+      closing = true;
+    }
+    cv_work.notify_all();
+    for (auto& t : pool) t.join();
+  };
+  // Collect the oldest frame once it is done; rethrows the first error in frame order.
+  auto pop_oldest = [&] {
+    std::unique_ptr<Slot> s;
+    {
+      std::unique_lock lk(mu);
+      cv_done.wait(lk, [&] { return window.front()->done; });
+      s = std::move(window.front());
+      window.pop_front();
+    }
+    if (s->error) std::rethrow_exception(s->error);
+    analysis.collect(std::move(*s->result));
+    s->result.reset();
+    s->done = false;
+    spare.push_back(std::move(s));
+    report();
+  };
+  try {
+    for (;;) {
+      std::unique_ptr<Slot> s;
+      if (!spare.empty()) {
+        s = std::move(spare.back());
+        spare.pop_back();
+      } else {
+        s = std::make_unique<Slot>();
+      }
+      if (!series.next(s->raw)) break;
+      {
+        std::lock_guard lk(mu);
+        todo.push_back(s.get());
+        window.push_back(std::move(s));
+      }
+      cv_work.notify_one();
+      while (window.size() >= max_window) pop_oldest();
+    }
+    while (!window.empty()) pop_oldest();
+  } catch (...) {
+    {
+      std::lock_guard lk(mu);
+      todo.clear();  // frames after the failing one are not needed
+    }
+    stop();
+    throw;
+  }
+  stop();
+  analysis.finish();
+}
+
+}  // namespace ngf::analysis

@@ -1,0 +1,140 @@
+#include "binning/bin_command.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <optional>
+
+#include "binning/layers.hpp"
+#include "core/error.hpp"
+#include "io/layer_writer.hpp"
+#include "io/metadata.hpp"
+
+namespace ngf::binning {
+
+namespace {
+
+std::string join(const std::vector<int>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? " " : "") + std::to_string(v[i]);
+  return s;
+}
+
+std::string num(double x) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
+ public:
+  BinAnalysis(const BinOptions& opt, const core::Provenance& prov, BinSettings base,
+              std::optional<io::Metadata> meta)
+      : opt_(opt), prov_(prov), base_(std::move(base)), meta_(std::move(meta)) {}
+
+  void begin(const dump::Frame& first) override {
+    BinSettings s = base_;
+    double d = opt_.d;
+    if (d <= 0 && meta_ && meta_->has("d_m")) d = meta_->number("d_m");
+    if (d <= 0) {  // mean diameter of the first frame's grains (walls are of the same material)
+      double sum = 0;
+      for (double di : first.diameter) sum += di;
+      d = first.size() ? sum / first.size() : 0;
+    }
+    if (!(d > 0)) throw core::InputError(first.header.where() + ": cannot determine the mean diameter d");
+    s.layer_width = opt_.layer_width_d * d;
+    s.n_layers = 1;
+    double zb, zt;
+    LayerBinner(s).wall_heights(first, zb, zt);
+    const double z0 = s.origin == Origin::bottom_wall ? zb : first.header.box.lo[2];
+    s.n_layers = opt_.n_layers > 0 ? opt_.n_layers
+                                   : static_cast<int>(std::ceil((first.header.box.hi[2] - z0) / s.layer_width));
+    if (s.n_layers <= 0) throw core::InputError(first.header.where() + ": the bottom wall is at or above the box top");
+    if (s.n_layers > 1'000'000) throw core::UsageError("more than 10^6 layers: check --layer-width");
+    binner_.emplace(s);
+    n_layers_ = s.n_layers;
+
+    io::LayerFileHeader h;
+    h.provenance = prov_;
+    h.layer_width = s.layer_width;
+    h.n_layers = s.n_layers;
+    auto& a = h.attributes;
+    a.emplace_back("layer_width_m", num(s.layer_width));
+    a.emplace_back("layer_width_d", num(opt_.layer_width_d));
+    a.emplace_back("n_layers", std::to_string(s.n_layers));
+    a.emplace_back("weighting", to_string(s.weighting));
+    a.emplace_back("grid_origin", s.origin == Origin::bottom_wall ? "bottom wall surface, mean(z+R)" : "box bottom");
+    a.emplace_back("d_m", num(d));
+    a.emplace_back("rho_s_kg_per_m3", num(s.rho_s));
+    a.emplace_back("box_x_m", num(first.header.box.length(0)));
+    a.emplace_back("box_y_m", num(first.header.box.length(1)));
+    a.emplace_back("box_z_lo_m", num(first.header.box.lo[2]));
+    a.emplace_back("box_z_hi_m", num(first.header.box.hi[2]));
+    a.emplace_back("flow_types", s.classes.flow_types.empty() ? "all non-wall" : join(s.classes.flow_types));
+    a.emplace_back("stress_kinetic", "from velocity fluctuations about the interpolated layer mean");
+    a.emplace_back("stress_contact", s.stress ? "per-atom virial (LAMMPS stress/atom), xy xz yz = dx*fy dx*fz dy*fz"
+                                              : "not computed (--no-stress)");
+    a.emplace_back("stress_sign", "Cauchy (compression negative)");
+    if (meta_)
+      for (const auto& [k, v] : meta_->entries())
+        if (k != "d_m" && k != "rho_s_kg_per_m3") a.emplace_back(k, v);
+    writer_ = io::open_layer_writer(opt_.output, h);
+  }
+
+  LayerFrame analyse(const dump::Frame& f) const override { return binner_->bin(f); }
+  void collect(LayerFrame&& r) override { writer_->write(r); }
+  void finish() override { writer_->close(); }
+  int n_layers() const { return n_layers_; }
+
+ private:
+  const BinOptions& opt_;
+  const core::Provenance& prov_;
+  BinSettings base_;
+  std::optional<io::Metadata> meta_;
+  std::optional<LayerBinner> binner_;
+  std::unique_ptr<io::LayerWriter> writer_;
+  int n_layers_ = 0;
+};
+
+}  // namespace
+
+BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
+                   std::function<void(const analysis::Progress&)> progress) {
+  if (opt.inputs.empty()) throw core::UsageError("no input dump files given");
+  if (!(opt.layer_width_d > 0)) throw core::UsageError("--layer-width must be positive");
+  std::optional<io::Metadata> meta;
+  if (!opt.meta.empty()) meta = io::Metadata::read(opt.meta);
+
+  BinSettings s;
+  s.weighting = parse_weighting(opt.weighting);
+  if (opt.origin == "wall")
+    s.origin = Origin::bottom_wall;
+  else if (opt.origin == "box")
+    s.origin = Origin::box_bottom;
+  else
+    throw core::UsageError("unknown --origin '" + opt.origin + "' (expected wall or box)");
+  s.rho_s = opt.rho_s > 0 ? opt.rho_s : (meta && meta->has("rho_s_kg_per_m3") ? meta->number("rho_s_kg_per_m3") : 2500);
+  s.dt = opt.dt > 0 ? opt.dt : (meta && meta->has("dt_s") ? meta->number("dt_s") : 0);
+  s.stress = !opt.no_stress;
+  s.classes.flow_types = opt.flow_types;
+  s.classes.wall_types = opt.wall_types;
+  if (meta) {
+    if (s.classes.flow_types.empty() && meta->has("flow_types")) s.classes.flow_types = meta->integers("flow_types");
+    if (opt.wall_types.empty()) {
+      if (meta->has("bottom_wall_types")) s.classes.bottom_wall_types = meta->integers("bottom_wall_types");
+      if (meta->has("top_wall_types")) s.classes.top_wall_types = meta->integers("top_wall_types");
+    }
+  }
+  dump::ReaderOptions ro;
+  ro.stress_prefix = opt.stress_prefix;
+  ro.require_stress = !opt.no_stress;
+  ro.binary_columns = opt.binary_columns;
+  dump::DumpSeries series(opt.inputs, ro);
+  BinAnalysis an(opt, prov, s, std::move(meta));
+  analysis::LoopOptions lo;
+  lo.threads = opt.threads;
+  lo.progress = std::move(progress);
+  analysis::run_frame_loop(series, an, lo);
+  return BinSummary{series.frames_read(), series.frames_skipped(), an.n_layers()};
+}
+
+}  // namespace ngf::binning

@@ -1,0 +1,39 @@
+#pragma once
+// ngf-bin's job as a library call: dumps -> per-frame layer data.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "analysis/frame_loop.hpp"
+#include "core/provenance.hpp"
+
+namespace ngf::binning {
+
+struct BinOptions {
+  std::vector<std::string> inputs;
+  std::string output = "-";
+  std::string meta;                 // flow metadata file from lammps-inputs (optional)
+  std::vector<int> wall_types;      // bottom/top told apart by height
+  std::vector<int> flow_types;      // empty: all non-wall types
+  double layer_width_d = 0.5;       // in mean diameters
+  std::string weighting = "cross-section";
+  std::string origin = "wall";      // wall | box
+  double rho_s = 0;                 // 0: from --meta, else 2500
+  double d = 0;                     // 0: from --meta, else the mean grain diameter of the first frame
+  double dt = 0;                    // 0: from --meta (dt_s), else dumps need ITEM: TIME
+  int n_layers = 0;                 // 0: up to the box top in the first frame
+  std::string stress_prefix;
+  bool no_stress = false;
+  std::vector<std::string> binary_columns;
+  int threads = 1;
+};
+
+struct BinSummary {
+  std::int64_t frames = 0, skipped = 0;
+  int n_layers = 0;
+};
+
+BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
+                   std::function<void(const analysis::Progress&)> progress = {});
+
+}  // namespace ngf::binning

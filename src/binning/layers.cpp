@@ -1,0 +1,235 @@
+#include "binning/layers.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "binning/geometry.hpp"
+#include "core/error.hpp"
+
+namespace ngf::binning {
+
+const std::array<FieldInfo, field_count> field_info = {{
+    {"packing_fraction", "1"},
+    {"mean_diameter", "m"},
+    {"grain_count", "1"},
+    {"velocity_x", "m/s"},
+    {"velocity_y", "m/s"},
+    {"velocity_z", "m/s"},
+    {"granular_temperature", "m^2/s^2"},
+    {"stress_contact_xx", "Pa"},
+    {"stress_contact_yy", "Pa"},
+    {"stress_contact_zz", "Pa"},
+    {"stress_contact_xy", "Pa"},
+    {"stress_contact_xz", "Pa"},
+    {"stress_contact_yz", "Pa"},
+    {"stress_kinetic_xx", "Pa"},
+    {"stress_kinetic_yy", "Pa"},
+    {"stress_kinetic_zz", "Pa"},
+    {"stress_kinetic_xy", "Pa"},
+    {"stress_kinetic_xz", "Pa"},
+    {"stress_kinetic_yz", "Pa"},
+}};
+
+Weighting parse_weighting(const std::string& s) {
+  if (s == "cross-section") return Weighting::cross_section;
+  if (s == "slab") return Weighting::slab;
+  throw core::UsageError("unknown weighting '" + s + "' (expected cross-section or slab)");
+}
+const char* to_string(Weighting w) { return w == Weighting::slab ? "slab" : "cross-section"; }
+
+namespace {
+bool contains(const std::vector<int>& v, int t) { return std::find(v.begin(), v.end(), t) != v.end(); }
+constexpr unsigned char kWallByHeight = 254;
+}  // namespace
+
+namespace {
+unsigned char classify_type(const GrainClasses& c, int t, unsigned char flow_role, unsigned char bottom_role,
+                            unsigned char top_role, unsigned char ignore_role) {
+  if (contains(c.bottom_wall_types, t)) return bottom_role;
+  if (contains(c.top_wall_types, t)) return top_role;
+  if (contains(c.wall_types, t)) return kWallByHeight;
+  if (c.flow_types.empty() || contains(c.flow_types, t)) return flow_role;
+  return ignore_role;
+}
+}  // namespace
+
+LayerBinner::LayerBinner(BinSettings s) : s_(std::move(s)) {
+  if (!(s_.layer_width > 0)) throw core::UsageError("layer width must be positive");
+  if (s_.n_layers <= 0) throw core::UsageError("number of layers must be positive");
+  for (int t = 0; t < 256; ++t) type_role_[t] = classify_type(s_.classes, t, flow, bottom, top, ignore);
+}
+
+LayerBinner::Role LayerBinner::role(const dump::Frame& f, std::size_t i, double zmid) const {
+  const int t = f.type[i];
+  const unsigned char r = (t >= 0 && t < 256) ? type_role_[t] : classify_type(s_.classes, t, flow, bottom, top, ignore);
+  if (r == kWallByHeight) return f.z[i] < zmid ? bottom : top;
+  return static_cast<Role>(r);
+}
+
+void LayerBinner::wall_heights(const dump::Frame& f, double& zb, double& zt) const {
+  const double zmid = 0.5 * (f.header.box.lo[2] + f.header.box.hi[2]);
+  double sb = 0, st = 0;
+  std::int64_t nb = 0, nt = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const Role r = role(f, i, zmid);
+    if (r == bottom) {
+      sb += f.z[i] + 0.5 * f.diameter[i];
+      ++nb;
+    } else if (r == top) {
+      st += f.z[i] - 0.5 * f.diameter[i];
+      ++nt;
+    }
+  }
+  zb = nb ? sb / nb : f.header.box.lo[2];
+  zt = nt ? st / nt : f.header.box.hi[2];
+  if (s_.origin == Origin::bottom_wall && nb == 0)
+    throw core::InputError(f.header.where() +
+                           ": no bottom-wall grains in this frame (set the wall types with --wall-types or --meta, "
+                           "or use --origin box)");
+}
+
+LayerFrame LayerBinner::bin(const dump::Frame& f) const {
+  const dump::FrameHeader& h = f.header;
+  const int n = s_.n_layers;
+  const double w = s_.layer_width;
+  const double area = h.box.length(0) * h.box.length(1);
+  LayerFrame out;
+  out.timestep = h.timestep;
+  if (h.has_time) {
+    out.time = h.time;
+  } else if (s_.dt > 0) {
+    out.time = static_cast<double>(h.timestep) * s_.dt;
+  } else {
+    throw core::InputError(h.where() + ": the dump has no ITEM: TIME and no time step is known (give --dt or --meta)");
+  }
+  wall_heights(f, out.wall_bottom_z, out.wall_top_z);
+  const double z0 = s_.origin == Origin::bottom_wall ? out.wall_bottom_z : h.box.lo[2];
+  out.origin_z = z0;
+  for (auto& v : out.field) v.assign(n, 0.0);
+  auto& W = out.field[packing_fraction];  // sum of weights (m^2) until normalised
+  auto& Wd = out.field[mean_diameter];
+  auto& count = out.field[grain_count];
+  auto& Vx = out.field[velocity_x];
+  auto& Vy = out.field[velocity_y];
+  auto& Vz = out.field[velocity_z];
+  const double zmid = 0.5 * (h.box.lo[2] + h.box.hi[2]);
+  const bool cross = s_.weighting == Weighting::cross_section;
+  const bool stress = s_.stress && !f.stress[0].empty();
+  if (s_.stress && !stress) throw core::InputError(h.where() + ": the dump has no per-atom stress columns");
+
+  // Calls fn(k, weight) for each layer k the grain reaches, weight in m^2.
+  auto for_layers = [&](double zc, double R, auto&& fn) {
+    const double rel = zc - z0;
+    int k0 = static_cast<int>(std::floor((rel - R) / w));
+    int k1 = static_cast<int>(std::floor((rel + R) / w));
+    k0 = std::max(k0, 0);
+    k1 = std::min(k1, n - 1);
+    for (int k = k0; k <= k1; ++k) {
+      double wt;
+      if (cross) {
+        wt = cross_section_area(R, z0 + (k + 0.5) * w - zc);
+      } else {
+        wt = sphere_slab_volume(R, zc, z0 + k * w, z0 + (k + 1) * w) / w;
+      }
+      if (wt > 0) fn(k, wt);
+    }
+  };
+
+  std::int64_t nflow = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (role(f, i, zmid) != flow) continue;
+    ++nflow;
+    const double R = 0.5 * f.diameter[i];
+    const double d = f.diameter[i];
+    const double vxi = f.vx[i], vyi = f.vy[i], vzi = f.vz[i];
+    if (stress) {
+      const double inv_vol = 1.0 / sphere_volume(d);
+      for_layers(f.z[i], R, [&](int k, double wt) {
+        W[k] += wt;
+        Wd[k] += wt * d;
+        count[k] += 1;
+        Vx[k] += wt * vxi;
+        Vy[k] += wt * vyi;
+        Vz[k] += wt * vzi;
+        const double c = wt * inv_vol;
+        for (int a = 0; a < 6; ++a) out.field[stress_contact_xx + a][k] += c * f.stress[a][i];
+      });
+    } else {
+      for_layers(f.z[i], R, [&](int k, double wt) {
+        W[k] += wt;
+        Wd[k] += wt * d;
+        count[k] += 1;
+        Vx[k] += wt * vxi;
+        Vy[k] += wt * vyi;
+        Vz[k] += wt * vzi;
+      });
+    }
+  }
+  out.flow_grains = nflow;
+  for (int k = 0; k < n; ++k) {
+    if (W[k] > 0) {
+      Wd[k] /= W[k];
+      Vx[k] /= W[k];
+      Vy[k] /= W[k];
+      Vz[k] /= W[k];
+    }
+  }
+  // Mean velocity interpolated between layer centres; empty layers are bridged linearly between
+  // their occupied neighbours, and heights beyond the outer occupied centres take the end value.
+  std::vector<int> occupied;
+  occupied.reserve(n);
+  for (int k = 0; k < n; ++k)
+    if (W[k] > 0) occupied.push_back(k);
+  std::array<std::vector<double>, 3> vm;
+  for (auto& v : vm) v.assign(n, 0.0);
+  if (!occupied.empty()) {
+    const std::array<const std::vector<double>*, 3> src{&Vx, &Vy, &Vz};
+    for (int c = 0; c < 3; ++c) {
+      const auto& s = *src[c];
+      for (int k = 0; k <= occupied.front(); ++k) vm[c][k] = s[occupied.front()];
+      for (int k = occupied.back(); k < n; ++k) vm[c][k] = s[occupied.back()];
+      for (std::size_t j = 0; j + 1 < occupied.size(); ++j) {
+        const int a = occupied[j], b = occupied[j + 1];
+        for (int k = a; k <= b; ++k) vm[c][k] = s[a] + (s[b] - s[a]) * (k - a) / static_cast<double>(b - a);
+      }
+    }
+  }
+  auto mean_velocity_at = [&](double zc, int c) {
+    const double t = (zc - z0) / w - 0.5;  // in layer-centre units
+    if (t <= 0) return vm[c][0];
+    if (t >= n - 1) return vm[c][n - 1];
+    const int k = static_cast<int>(t);
+    const double a = t - k;
+    return vm[c][k] + a * (vm[c][k + 1] - vm[c][k]);
+  };
+
+  auto& T = out.field[granular_temperature];
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (role(f, i, zmid) != flow) continue;
+    const double zc = f.z[i];
+    const double d = f.diameter[i];
+    const double dvx = f.vx[i] - mean_velocity_at(zc, 0);
+    const double dvy = f.vy[i] - mean_velocity_at(zc, 1);
+    const double dvz = f.vz[i] - mean_velocity_at(zc, 2);
+    const double dv2 = dvx * dvx + dvy * dvy + dvz * dvz;
+    const double mass = f.mass.empty() ? s_.rho_s * sphere_volume(d) : f.mass[i];
+    const double m_over_v = mass / sphere_volume(d);
+    const double kin[6] = {dvx * dvx, dvy * dvy, dvz * dvz, dvx * dvy, dvx * dvz, dvy * dvz};
+    for_layers(zc, 0.5 * d, [&](int k, double wt) {
+      T[k] += wt * dv2;
+      const double c = -wt * m_over_v;  // Cauchy sign: kinetic stress is compressive
+      for (int a = 0; a < 6; ++a) out.field[stress_kinetic_xx + a][k] += c * kin[a];
+    });
+  }
+  for (int k = 0; k < n; ++k) {
+    if (W[k] > 0) T[k] /= W[k];
+    for (int a = 0; a < 6; ++a) {
+      out.field[stress_contact_xx + a][k] /= area;
+      out.field[stress_kinetic_xx + a][k] /= area;
+    }
+    W[k] /= area;  // packing fraction
+  }
+  return out;
+}
+
+}  // namespace ngf::binning

@@ -1,0 +1,99 @@
+#pragma once
+// Per-frame layer sums (Zhang & Kamrin supplement, "The averaging method"): horizontal slabs of width
+// w fixed to the bottom wall; packing fraction, mean diameter, mean velocity, granular temperature and
+// the stress tensor (contact part from LAMMPS's per-atom virial, kinetic part from the velocity
+// fluctuations about the interpolated instantaneous layer mean).
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dump/frame.hpp"
+
+namespace ngf::binning {
+
+enum class Weighting {
+  cross_section,  // the paper: area of the grain's cross-section with the layer's mid-plane
+  slab,           // exact volume of the grain inside the slab, divided by w
+};
+Weighting parse_weighting(const std::string& s);
+const char* to_string(Weighting w);
+
+enum class Origin {
+  bottom_wall,  // grid starts at the bottom wall's surface, mean(z + R) of its grains, in each frame
+  box_bottom,   // grid starts at the box's lower z bound
+};
+
+// Which atom types are flowing grains and which are wall grains.
+struct GrainClasses {
+  std::vector<int> flow_types;         // empty: every type that is not a wall type
+  std::vector<int> bottom_wall_types;  // explicitly bottom
+  std::vector<int> top_wall_types;     // explicitly top
+  std::vector<int> wall_types;         // bottom or top by height (below / above the box's mid-height)
+};
+
+enum Field : int {
+  packing_fraction,
+  mean_diameter,
+  grain_count,  // grains with non-zero weight in the layer
+  velocity_x,
+  velocity_y,
+  velocity_z,
+  granular_temperature,  // weighted mean of |v - v_mean(z_j)|^2 (the paper's T, not divided by 3)
+  stress_contact_xx,
+  stress_contact_yy,
+  stress_contact_zz,
+  stress_contact_xy,
+  stress_contact_xz,
+  stress_contact_yz,
+  stress_kinetic_xx,
+  stress_kinetic_yy,
+  stress_kinetic_zz,
+  stress_kinetic_xy,
+  stress_kinetic_xz,
+  stress_kinetic_yz,
+  field_count
+};
+
+struct FieldInfo {
+  const char* name;
+  const char* unit;
+};
+extern const std::array<FieldInfo, field_count> field_info;
+
+struct BinSettings {
+  double layer_width = 0;  // m
+  int n_layers = 0;
+  Weighting weighting = Weighting::cross_section;
+  Origin origin = Origin::bottom_wall;
+  double rho_s = 2500;  // kg/m^3, for masses when the dump has none
+  double dt = 0;        // s per step, for the time when the dump has no ITEM: TIME
+  GrainClasses classes;
+  bool stress = true;
+};
+
+struct LayerFrame {
+  std::int64_t timestep = 0;
+  double time = 0;
+  double wall_bottom_z = 0, wall_top_z = 0;  // m (top: mean(z - R) of its grains; NaN-free: 0 if none)
+  double origin_z = 0;                       // m, height of the grid's lower edge
+  std::int64_t flow_grains = 0;
+  std::array<std::vector<double>, field_count> field;  // each n_layers long
+};
+
+class LayerBinner {
+ public:
+  explicit LayerBinner(BinSettings s);
+  const BinSettings& settings() const { return s_; }
+  LayerFrame bin(const dump::Frame& frame) const;
+  // Wall heights of a frame (used to set up the grid before binning).
+  void wall_heights(const dump::Frame& frame, double& bottom, double& top) const;
+
+ private:
+  enum Role : unsigned char { ignore, flow, bottom, top };
+  Role role(const dump::Frame& f, std::size_t i, double zmid) const;
+  BinSettings s_;
+  std::array<unsigned char, 256> type_role_{};  // per atom type (types >= 256 are looked up in lists)
+};
+
+}  // namespace ngf::binning

@@ -1,0 +1,61 @@
+#pragma once
+// One LAMMPS dump snapshot, stored column-wise (only the columns the analysis needs).
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ngf::dump {
+
+struct Box {
+  std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};
+  std::string boundary;  // e.g. "pp pp ff"
+  double length(int axis) const { return hi[axis] - lo[axis]; }
+};
+
+struct FrameHeader {
+  std::int64_t timestep = 0;
+  bool has_time = false;  // LAMMPS "ITEM: TIME" (dump_modify time yes)
+  double time = 0.0;
+  std::int64_t natoms = 0;
+  Box box;
+  std::vector<std::string> columns;  // names from "ITEM: ATOMS"
+  std::string source;                // file name for messages
+  std::int64_t line = 0;             // line of the frame's first header item (text), 0 for binary
+  std::int64_t body_line = 0;        // line of the first atom row (text)
+  std::int64_t index = 0;            // frame number within the whole series, from 0
+  std::string where() const;         // "file:line" or "file: frame N"
+};
+
+// Where each needed quantity sits in the row; -1 when absent.
+struct ColumnMap {
+  enum class Height { plain, unwrapped, scaled };
+  int id = -1, type = -1, diameter = -1, radius = -1, mass = -1, z = -1;
+  Height height = Height::plain;
+  int vx = -1, vy = -1, vz = -1;
+  std::array<int, 6> stress{-1, -1, -1, -1, -1, -1};  // xx yy zz xy xz yz
+  bool has_stress() const { return stress[0] >= 0; }
+};
+
+struct Frame {
+  FrameHeader header;
+  std::vector<std::int64_t> id;
+  std::vector<int> type;
+  std::vector<double> diameter;  // always filled (from radius if needed)
+  std::vector<double> mass;      // empty when the dump has no mass column
+  std::vector<double> z;         // box coordinates (scaled heights converted)
+  std::vector<double> vx, vy, vz;
+  std::array<std::vector<double>, 6> stress;  // per-atom stress*volume (LAMMPS stress/atom), empty if absent
+  std::size_t size() const { return id.size(); }
+};
+
+struct ReaderOptions {
+  std::string stress_prefix;               // e.g. "c_stress" for c_stress[1..6]; empty: first c_*[1] set
+  bool require_stress = true;
+  std::vector<std::string> binary_columns;  // column names for binary dumps without a column header
+  std::int64_t max_atoms = 1'000'000'000;   // refuse larger headers before allocating
+};
+
+ColumnMap map_columns(const std::vector<std::string>& columns, const ReaderOptions& opt, const std::string& where);
+
+}  // namespace ngf::dump

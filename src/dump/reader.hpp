@@ -1,0 +1,34 @@
+#pragma once
+// Frame-by-frame LAMMPS dump reading, split in two so that frames can be parsed in parallel:
+// a Scanner cuts the stream into raw frames (header parsed, atom rows as bytes), and parse_frame
+// turns a raw frame into a Frame. Memory is O(one frame) per frame in flight.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dump/byte_source.hpp"
+#include "dump/frame.hpp"
+
+namespace ngf::dump {
+
+struct RawFrame {
+  enum class Kind { text, binary };
+  FrameHeader header;
+  Kind kind = Kind::text;
+  std::vector<char> body;  // text: natoms rows; binary: natoms*ncols doubles
+};
+
+class Scanner {
+ public:
+  virtual ~Scanner() = default;
+  // Fills raw with the next frame; false at a clean end of the stream.
+  virtual bool next(RawFrame& raw) = 0;
+};
+
+// Text (plain, gz, zst, stdin) or binary, from the first bytes / extension of path.
+std::unique_ptr<Scanner> open_scanner(const std::string& path, const ReaderOptions& opt);
+
+// Parses the atom rows. Throws InputError naming file and line.
+void parse_frame(const RawFrame& raw, const ReaderOptions& opt, Frame& frame);
+
+}  // namespace ngf::dump

@@ -1,0 +1,50 @@
+#include "io/atomic_file.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+
+#include "core/error.hpp"
+
+namespace ngf::io {
+
+namespace {
+// One pending temporary file is enough for our tools (each writes one output).
+char g_pending[4096];
+std::atomic<bool> g_has_pending{false};
+
+extern "C" void on_signal(int sig) {
+  if (g_has_pending.load()) ::unlink(g_pending);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+}  // namespace
+
+void install_cleanup_handlers() {
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, on_signal);
+}
+
+AtomicFile::AtomicFile(std::string final_path) : final_(std::move(final_path)) {
+  temp_ = final_ + ".tmp." + std::to_string(::getpid());
+  if (temp_.size() < sizeof g_pending) {
+    std::memcpy(g_pending, temp_.c_str(), temp_.size() + 1);
+    g_has_pending = true;
+  }
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) ::unlink(temp_.c_str());
+  g_has_pending = false;
+}
+
+void AtomicFile::commit() {
+  if (std::rename(temp_.c_str(), final_.c_str()) != 0)
+    throw core::IoError(final_ + ": cannot rename the finished output into place: " + std::strerror(errno));
+  committed_ = true;
+  g_has_pending = false;
+}
+
+}  // namespace ngf::io

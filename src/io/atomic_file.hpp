@@ -1,0 +1,26 @@
+#pragma once
+// Output that appears under its final name only when complete: written to a temporary file in the
+// same directory and renamed on commit(); removed if never committed (error, exception, signal).
+#include <string>
+
+namespace ngf::io {
+
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string final_path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  const std::string& temp_path() const { return temp_; }
+  const std::string& final_path() const { return final_; }
+  void commit();  // rename temp -> final
+
+ private:
+  std::string final_, temp_;
+  bool committed_ = false;
+};
+
+// Removes registered temporary files if the process is killed by SIGINT/SIGTERM/SIGHUP.
+void install_cleanup_handlers();
+
+}  // namespace ngf::io
