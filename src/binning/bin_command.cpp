@@ -1,5 +1,6 @@
 #include "binning/bin_command.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <optional>
@@ -74,9 +75,9 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     a.emplace_back("stress_contact", s.stress ? "per-atom virial (LAMMPS stress/atom), xy xz yz = dx*fy dx*fz dy*fz"
                                               : "not computed (--no-stress)");
     a.emplace_back("stress_sign", "Cauchy (compression negative)");
-    if (meta_)
+    if (meta_)  // the flow's metadata, carried forward for later tools (keys set above win)
       for (const auto& [k, v] : meta_->entries())
-        if (k != "d_m" && k != "rho_s_kg_per_m3") a.emplace_back(k, v);
+        if (std::none_of(a.begin(), a.end(), [&](const auto& kv) { return kv.first == k; })) a.emplace_back(k, v);
     writer_ = io::open_layer_writer(opt_.output, h);
   }
 

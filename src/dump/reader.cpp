@@ -487,6 +487,9 @@ void parse_frame(const RawFrame& raw, const ReaderOptions& opt, Frame& f) {
     const char* e = p + raw.body.size();
     for (std::size_t i = 0; i < n; ++i) {
       const std::int64_t line = h.body_line + static_cast<std::int64_t>(i);
+      if (e - p >= 5 && std::memcmp(p, "ITEM:", 5) == 0)
+        throw InputError(core::at(h.source, line) + ": found 'ITEM:' where atom row " + std::to_string(i + 1) + " of " +
+                         std::to_string(n) + " was expected (the atom count disagrees with the rows)");
       for (std::size_t c = 0; c < ncol; ++c) {
         while (p < e && (*p == ' ' || *p == '\t')) ++p;
         if (p == e || *p == '\n' || *p == '\r')

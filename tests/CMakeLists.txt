@@ -1,0 +1,31 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(ngf_unit_tests
+  unit/test_geometry.cpp
+  unit/test_binning.cpp
+  unit/test_reader.cpp
+)
+target_link_libraries(ngf_unit_tests PRIVATE ngf GTest::gtest_main ZLIB::ZLIB zstd::libzstd_shared)
+target_compile_definitions(ngf_unit_tests PRIVATE NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+gtest_discover_tests(ngf_unit_tests DISCOVERY_TIMEOUT 30)
+
+add_executable(ngf_cli_tests cli/test_cli.cpp)
+target_link_libraries(ngf_cli_tests PRIVATE GTest::gtest_main ZLIB::ZLIB)
+target_compile_definitions(ngf_cli_tests PRIVATE
+  NGF_BIN="$<TARGET_FILE:ngf-bin>"
+  NGF_SAMPLES="${PROJECT_SOURCE_DIR}/data-samples"
+  NGF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+add_dependencies(ngf_cli_tests ngf-bin)
+gtest_discover_tests(ngf_cli_tests DISCOVERY_TIMEOUT 30)
+
+find_program(LMP lmp)
+if(LMP)
+  add_test(NAME lammps.restitution
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/restitution.sh ${PROJECT_SOURCE_DIR}/lammps-inputs)
+endif()
+
+if(NGF_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

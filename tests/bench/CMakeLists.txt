@@ -1,0 +1,6 @@
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(ngf_bench_reader bench_reader.cpp)
+  target_link_libraries(ngf_bench_reader PRIVATE ngf benchmark::benchmark)
+  target_compile_definitions(ngf_bench_reader PRIVATE NGF_SAMPLES="${PROJECT_SOURCE_DIR}/data-samples")
+endif()

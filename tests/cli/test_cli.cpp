@@ -1,0 +1,188 @@
+// ngf-bin's command-line behaviour as a table: arguments, expected exit code, expected text on
+// stdout/stderr; plus end-to-end physics on the bundled samples and atomic output on failure.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+struct RunResult {
+  int code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path tmp() {
+  fs::path p = fs::path(NGF_TEST_TMP) / "cli";
+  fs::create_directories(p);
+  return p;
+}
+
+RunResult run(const std::string& args, const std::string& stdin_file = "/dev/null") {
+  const fs::path o = tmp() / "stdout", e = tmp() / "stderr";
+  const std::string cmd = std::string(NGF_BIN) + " " + args + " < " + stdin_file + " > " + o.string() + " 2> " + e.string();
+  const int st = std::system(cmd.c_str());
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(o), slurp(e)};
+}
+
+const std::string samples = NGF_SAMPLES;
+std::string sample(const std::string& flow) {
+  return "--meta " + samples + "/" + flow + "/meta." + flow + ".txt " + samples + "/" + flow + "/dump." + flow + ".txt.zst";
+}
+
+void write(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
+
+// Parses the TSV stream: per layer, the mean of each column over frames.
+struct Table {
+  std::vector<std::string> names;
+  std::map<int, std::vector<double>> mean;  // layer -> column means
+  std::map<std::string, std::string> attrs;
+};
+Table parse(const std::string& text) {
+  Table t;
+  std::istringstream in(text);
+  std::string line;
+  std::map<int, int> count;
+  while (std::getline(in, line)) {
+    if (line.rfind("# ", 0) == 0) {
+      auto eq = line.find(" = ");
+      if (eq != std::string::npos) t.attrs[line.substr(2, eq - 2)] = line.substr(eq + 3);
+      continue;
+    }
+    std::istringstream ls(line.substr(line[0] == '#' ? 1 : 0));
+    std::vector<std::string> cells;
+    std::string c;
+    while (std::getline(ls, c, '\t')) cells.push_back(c);
+    if (line[0] == '#') {
+      t.names = cells;
+      continue;
+    }
+    const int layer = std::stoi(cells[6]);
+    auto& m = t.mean[layer];
+    m.resize(cells.size(), 0.0);
+    for (std::size_t i = 0; i < cells.size(); ++i) m[i] += std::stod(cells[i]);
+    ++count[layer];
+  }
+  for (auto& [k, m] : t.mean)
+    for (auto& v : m) v /= count[k];
+  return t;
+}
+int col(const Table& t, const std::string& name) {
+  for (std::size_t i = 0; i < t.names.size(); ++i)
+    if (t.names[i].rfind(name + "[", 0) == 0) return static_cast<int>(i);
+  ADD_FAILURE() << "no column " << name;
+  return 0;
+}
+}  // namespace
+
+struct CliCase {
+  std::string name, args;
+  int code;
+  std::string expect;  // substring of stdout (code 0) or stderr (otherwise)
+};
+
+TEST(Cli, Table) {
+  const fs::path d = tmp();
+  const std::string good = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp ff\n0 0.01\n0 0.01\n0 0.01\n"
+                           "ITEM: ATOMS id type diameter z vx vy vz\n1 2 0.001 0.0005 0 0 0\n2 1 0.001 0.003 0.1 0 0\n";
+  write(d / "tiny.txt", good);
+  write(d / "short.txt", good.substr(0, good.size() - 6) + "\n");
+  write(d / "notime.txt", good);
+  const std::vector<CliCase> cases = {
+      {"help", "--help", 0, "Bin LAMMPS dump frames"},
+      {"version", "--version", 0, "ngf-bin 0.1.0"},
+      {"no input", "", 2, "ngf-bin: dumps is required"},
+      {"unknown option", "--frobnicate x", 2, "ngf-bin: The following argument was not expected"},
+      {"missing file", (d / "nope.txt").string(), 1, "ngf-bin: " + (d / "nope.txt").string() + ": cannot open"},
+      {"bad weighting", "--weight disk --no-stress --dt 1 " + (d / "tiny.txt").string(), 1, "unknown weighting 'disk'"},
+      {"no time", "--no-stress --wall-types 2 " + (d / "notime.txt").string(), 1, "no ITEM: TIME"},
+      {"short row", "--no-stress --dt 1 --wall-types 2 " + (d / "short.txt").string(), 1,
+       (d / "short.txt").string() + ":11: expected 7 columns, found 5"},
+      {"no stress columns", "--dt 1 --wall-types 2 " + (d / "tiny.txt").string(), 1, "missing required dump column(s)"},
+      {"no walls", "--no-stress --dt 1 " + (d / "tiny.txt").string(), 1, "no bottom-wall grains"},
+      {"tiny ok", "--no-stress --dt 1 --wall-types 2 " + (d / "tiny.txt").string(), 0, "# ngf-bin 0.1.0\n# command: "},
+      {"bad list", "--wall-types 2,x " + (d / "tiny.txt").string(), 1, "--wall-types: expected a list of integers"},
+  };
+  for (const auto& c : cases) {
+    RunResult r = run(c.args);
+    EXPECT_EQ(r.code, c.code) << c.name << "\nstderr: " << r.err;
+    const std::string& text = c.code == 0 ? r.out : r.err;
+    EXPECT_NE(text.find(c.expect), std::string::npos) << c.name << ": got\n" << text.substr(0, 400);
+    if (c.code != 0) {
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.name << ": error is not one line: " << r.err;
+    }
+  }
+}
+
+TEST(Cli, StdinMatchesFileAndThreadsAgree) {
+  const std::string meta = samples + "/planar-V1/meta.planar-V1.txt";
+  const std::string dump = samples + "/planar-V1/dump.planar-V1.txt.zst";
+  RunResult a = run("--meta " + meta + " -j 1 " + dump + " -o -");
+  RunResult b = run("--meta " + meta + " -j 2 - -o -", dump);
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  auto strip = [](const std::string& s) { return s.substr(s.find('\n', s.find("# command:")) + 1); };
+  EXPECT_EQ(strip(a.out), strip(b.out)) << "output depends on threads or on reading from stdin";
+}
+
+TEST(Cli, FailedRunLeavesNoOutputFile) {
+  const fs::path out = tmp() / "fail.h5";
+  fs::remove(out);
+  const fs::path bad = tmp() / "bad.txt";
+  const std::string dump = slurp(samples + "/planar-V1/dump.planar-V1.txt.zst");
+  write(bad, dump.substr(0, dump.size() / 2));  // a half-copied transfer
+  RunResult r = run("--meta " + samples + "/planar-V1/meta.planar-V1.txt " + bad.string() + " -o " + out.string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("truncated zstd stream"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  for (const auto& e : fs::directory_iterator(tmp()))
+    EXPECT_EQ(e.path().string().find("fail.h5.tmp"), std::string::npos) << "left behind: " << e.path();
+}
+
+TEST(Cli, Hdf5OutputIsWritten) {
+  const fs::path out = tmp() / "planar.h5";
+  fs::remove(out);
+  RunResult r = run(sample("planar-V1") + " -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string bytes = slurp(out);
+  ASSERT_GT(bytes.size(), 8u);
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89HDF\r\n\x1a\n", 8));
+}
+
+// End to end on the bundled ci-scale dumps: physical packing fraction and the stress the wall imposes.
+TEST(Cli, SamplesArePhysical) {
+  for (const std::string flow : {"planar-V1", "gravity-P1-V1", "chute-fv-60"}) {
+    RunResult r = run(sample(flow) + " -o -");
+    ASSERT_EQ(r.code, 0) << flow << ": " << r.err;
+    Table t = parse(r.out);
+    const int z = col(t, "z"), phi = col(t, "packing_fraction"), top = col(t, "wall_top_z"),
+              bot = col(t, "wall_bottom_z");
+    const double d = std::stod(t.attrs.at("d_m"));
+    double sum = 0;
+    int n = 0;
+    for (const auto& [k, m] : t.mean) {
+      const double gap = m[top] - m[bot];
+      if (m[z] > 4 * d && m[z] < gap - 4 * d) {  // the paper's 4 d wall exclusion
+        EXPECT_GT(m[phi], 0.45) << flow << " layer " << k;
+        EXPECT_LT(m[phi], 0.68) << flow << " layer " << k;
+        sum += m[phi];
+        ++n;
+      }
+    }
+    ASSERT_GT(n, 4) << flow;
+    EXPECT_GT(sum / n, 0.5) << flow;
+    EXPECT_LT(sum / n, 0.65) << flow;
+  }
+}
