@@ -8,15 +8,10 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 src=$here/data-samples/planar-V1/dump.planar-V1.txt.zst
 meta=$here/data-samples/planar-V1/meta.planar-V1.txt
-# replicate frames with increasing timesteps
+# 60 copies of the sample with shifted timesteps and no ITEM: TIME (the time then comes from dt_s)
 zstd -dc "$src" > "$tmp/one.txt"
 frames=$(grep -c '^ITEM: TIMESTEP' "$tmp/one.txt")
 atoms=$(sed -n '/^ITEM: NUMBER OF ATOMS/{n;p;q}' "$tmp/one.txt")
-for r in $(seq 0 59); do
-  awk -v off=$((r * 1000000)) 'prev == "ITEM: TIMESTEP" {$0 = $0 + off} {prev = $0; print}' "$tmp/one.txt"
-done | grep -v -A1 '^ITEM: TIME$' | grep -v -- '^--$' | awk 'NR==1 && /^[0-9.]+$/ {next} {print}' > "$tmp/big.txt" || true
-# drop ITEM: TIME blocks (times would repeat); ngf-bin then takes the time from dt in the metadata
-grep -v '^ITEM: TIME$' "$tmp/one.txt" > /dev/null
 python3 - "$tmp/one.txt" "$tmp/big.txt" <<'PY'
 import sys
 src, dst = sys.argv[1], sys.argv[2]
