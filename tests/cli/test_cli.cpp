@@ -2,6 +2,7 @@
 // stdout/stderr; plus end-to-end physics on the bundled samples and atomic output on failure.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -31,7 +32,10 @@ fs::path tmp() {
 }
 
 RunResult run(const std::string& args, const std::string& stdin_file = "/dev/null") {
-  const fs::path o = tmp() / "stdout", e = tmp() / "stderr";
+  // ctest runs the CLI tests in parallel processes: each run gets its own capture files
+  static int serial = 0;
+  const std::string tag = std::to_string(::getpid()) + "." + std::to_string(serial++);
+  const fs::path o = tmp() / ("stdout." + tag), e = tmp() / ("stderr." + tag);
   const std::string cmd = std::string(NGF_BIN) + " " + args + " < " + stdin_file + " > " + o.string() + " 2> " + e.string();
   const int st = std::system(cmd.c_str());
   return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(o), slurp(e)};
@@ -94,7 +98,8 @@ struct CliCase {
 };
 
 TEST(Cli, Table) {
-  const fs::path d = tmp();
+  const fs::path d = tmp() / "table";
+  fs::create_directories(d);
   const std::string good = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp ff\n0 0.01\n0 0.01\n0 0.01\n"
                            "ITEM: ATOMS id type diameter z vx vy vz\n1 2 0.001 0.0005 0 0 0\n2 1 0.001 0.003 0.1 0 0\n";
   write(d / "tiny.txt", good);
