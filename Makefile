@@ -18,13 +18,12 @@ $(BUILD)/CMakeCache.txt: | deps
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The main job on the bundled samples (for now: ngf-bin on each sample dump, HDF5 and TSV).
+# The main job on the bundled samples (for now: ngf-bin on each sample dump).
 demo: build
 	@mkdir -p $(DEMO)
 	@for f in $(SAMPLES); do \
-	  $(BUILD)/ngf-bin --quiet --meta data-samples/$$f/meta.$$f.txt data-samples/$$f/dump.$$f.txt.zst -o $(DEMO)/$$f.bins.h5 && \
-	  $(BUILD)/ngf-bin --quiet --meta data-samples/$$f/meta.$$f.txt data-samples/$$f/dump.$$f.txt.zst -o $(DEMO)/$$f.bins.tsv && \
-	  echo "demo: $(DEMO)/$$f.bins.h5 and .tsv" || exit 1; \
+	  $(BUILD)/ngf-bin --quiet --meta data-samples/$$f/meta.$$f.txt data-samples/$$f/dump.$$f.txt.zst \
+	    -o $(DEMO)/$$f.bins.h5 && echo "demo: $(DEMO)/$$f.bins.h5" || exit 1; \
 	done
 
 test: build

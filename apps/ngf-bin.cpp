@@ -3,7 +3,6 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <iostream>
 #include <thread>
 
 #include "app_common.hpp"
@@ -13,51 +12,42 @@
 int main(int argc, char** argv) {
   CLI::App app;
   ngf::binning::BinOptions o;
-    std::string wall_types, flow_types, binary_columns;
-    bool quiet = false;
-    o.threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
-    app.description(
-        "Bin LAMMPS dump frames into horizontal layers (Zhang & Kamrin supplement): packing fraction, mean "
-        "diameter, mean velocity, granular temperature and stress per layer and frame.");
-    app.add_option("dumps", o.inputs, "dump files (text, .gz, .zst, binary .bin), a LAMMPS '*' pattern, or - for stdin")
-        ->required();
-    app.add_option("-o,--output", o.output, "output: FILE.h5 (HDF5), - (TSV on stdout) or FILE (TSV)")
-        ->capture_default_str();
-    app.add_option("--meta", o.meta, "flow metadata file written by the lammps-inputs decks");
-    app.add_option("--wall-types", wall_types, "atom types of wall grains, e.g. 2,3 (bottom/top by height)");
-    app.add_option("--flow-types", flow_types, "atom types of flowing grains (default: all non-wall types)");
-    app.add_option("--layer-width", o.layer_width_d, "layer width in mean diameters d")->capture_default_str();
-    app.add_option("--weight", o.weighting, "cross-section (the paper) or slab (exact volume in the slab)")
-        ->capture_default_str();
-    app.add_option("--origin", o.origin, "grid origin: wall (bottom wall surface) or box")->capture_default_str();
-    app.add_option("--layers", o.n_layers, "number of layers (default: up to the box top)");
-    app.add_option("--rho-s", o.rho_s, "solid density, kg/m^3 (default: --meta, else 2500)");
-    app.add_option("--d", o.d, "mean diameter d, m (default: --meta, else mean of the first frame)");
-    app.add_option("--dt", o.dt, "time step, s, when dumps lack ITEM: TIME (default: --meta)");
-    app.add_option("--stress-columns", o.stress_prefix, "per-atom stress columns PREFIX[1..6] (default: first c_*[1] set)");
-    app.add_flag("--no-stress", o.no_stress, "dumps have no per-atom stress; skip the stress");
-    app.add_option("--binary-columns", binary_columns, "column names for old binary dumps without a column header");
-    app.add_option("-j,--threads", o.threads, "worker threads")->capture_default_str();
-    app.add_flag("-q,--quiet", quiet, "no progress on stderr");
+  std::string wall_types, flow_types, binary_columns;
+  bool quiet = false;
+  o.threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
+  app.description(
+      "Bin LAMMPS dump frames into horizontal layers (Zhang & Kamrin supplement): packing fraction, mean "
+      "diameter, mean velocity, granular temperature and stress per layer and frame.");
+  app.add_option("dumps", o.inputs, "dump files (text, .gz, .zst, binary .bin), a LAMMPS '*' pattern, or - for stdin")
+      ->required();
+  app.add_option("-o,--output", o.output, "output: FILE.h5 (HDF5), - (TSV on stdout) or FILE (TSV)")
+      ->capture_default_str();
+  app.add_option("--meta", o.meta, "flow metadata file written by the lammps-inputs decks");
+  app.add_option("--wall-types", wall_types, "atom types of wall grains, e.g. 2,3 (bottom/top by height)");
+  app.add_option("--flow-types", flow_types, "atom types of flowing grains (default: all non-wall types)");
+  app.add_option("--layer-width", o.layer_width_d, "layer width in mean diameters d")->capture_default_str();
+  app.add_option("--weight", o.weighting, "cross-section (the paper) or slab (exact volume in the slab)")
+      ->capture_default_str();
+  app.add_option("--origin", o.origin, "grid origin: wall (bottom wall surface) or box")->capture_default_str();
+  app.add_option("--layers", o.n_layers, "number of layers (default: up to the box top)");
+  app.add_option("--rho-s", o.rho_s, "solid density, kg/m^3 (default: --meta, else 2500)");
+  app.add_option("--d", o.d, "mean diameter d, m (default: --meta, else mean of the first frame)");
+  app.add_option("--dt", o.dt, "time step, s, when dumps lack ITEM: TIME (default: --meta)");
+  app.add_option("--stress-columns", o.stress_prefix,
+                 "per-atom stress columns PREFIX[1..6] (default: first c_*[1] set)");
+  app.add_flag("--no-stress", o.no_stress, "dumps have no per-atom stress; skip the stress");
+  app.add_option("--binary-columns", binary_columns, "column names for old binary dumps without a column header");
+  app.add_option("-j,--threads", o.threads, "worker threads")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_flag("-q,--quiet", quiet, "no progress on stderr");
   return ngf::apps::run_tool(app, "ngf-bin", argc, argv, [&](const ngf::core::Provenance& prov) {
-      o.wall_types = ngf::io::parse_int_list(wall_types, "--wall-types");
-      o.flow_types = ngf::io::parse_int_list(flow_types, "--flow-types");
-      if (!binary_columns.empty()) {
-        std::string w;
-        for (char c : binary_columns + " ") {
-          if (c == ' ' || c == ',') {
-            if (!w.empty()) o.binary_columns.push_back(w);
-            w.clear();
-          } else {
-            w += c;
-          }
-        }
-      }
-      auto progress = ngf::apps::progress_printer("ngf-bin", quiet);
-      auto sum = ngf::binning::run_bin(o, prov, progress);
-      ngf::apps::progress_done(quiet);
-      if (!quiet && ::isatty(2))
-        std::fprintf(stderr, "ngf-bin: %lld frames, %d layers%s\n", static_cast<long long>(sum.frames), sum.n_layers,
-                     sum.skipped ? " (repeated frames at file starts skipped)" : "");
+    o.wall_types = ngf::io::parse_int_list(wall_types, "--wall-types");
+    o.flow_types = ngf::io::parse_int_list(flow_types, "--flow-types");
+    o.binary_columns = ngf::io::parse_word_list(binary_columns);
+    auto progress = ngf::apps::progress_printer("ngf-bin", quiet);
+    auto sum = ngf::binning::run_bin(o, prov, progress);
+    ngf::apps::progress_done(quiet);
+    if (!quiet && ::isatty(2))
+      std::fprintf(stderr, "ngf-bin: %lld frames, %d layers%s\n", static_cast<long long>(sum.frames), sum.n_layers,
+                   sum.skipped ? " (repeated frames at file starts skipped)" : "");
   });
 }

@@ -11,7 +11,8 @@ target_compile_definitions(ngf_unit_tests PRIVATE NGF_TEST_TMP="${CMAKE_CURRENT_
 gtest_discover_tests(ngf_unit_tests DISCOVERY_TIMEOUT 30)
 
 add_executable(ngf_cli_tests cli/test_cli.cpp)
-target_link_libraries(ngf_cli_tests PRIVATE GTest::gtest_main ZLIB::ZLIB)
+target_link_libraries(ngf_cli_tests PRIVATE GTest::gtest_main ${HDF5_C_LIBRARIES})
+target_include_directories(ngf_cli_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(ngf_cli_tests PRIVATE
   NGF_BIN="$<TARGET_FILE:ngf-bin>"
   NGF_SAMPLES="${PROJECT_SOURCE_DIR}/data-samples"

@@ -142,28 +142,19 @@ LayerFrame LayerBinner::bin(const dump::Frame& f) const {
     const double R = 0.5 * f.diameter[i];
     const double d = f.diameter[i];
     const double vxi = f.vx[i], vyi = f.vy[i], vzi = f.vz[i];
-    if (stress) {
-      const double inv_vol = 1.0 / sphere_volume(d);
-      for_layers(f.z[i], R, [&](int k, double wt) {
-        W[k] += wt;
-        Wd[k] += wt * d;
-        count[k] += 1;
-        Vx[k] += wt * vxi;
-        Vy[k] += wt * vyi;
-        Vz[k] += wt * vzi;
+    const double inv_vol = 1.0 / sphere_volume(d);
+    for_layers(f.z[i], R, [&](int k, double wt) {
+      W[k] += wt;
+      Wd[k] += wt * d;
+      count[k] += 1;
+      Vx[k] += wt * vxi;
+      Vy[k] += wt * vyi;
+      Vz[k] += wt * vzi;
+      if (stress) {
         const double c = wt * inv_vol;
         for (int a = 0; a < 6; ++a) out.field[stress_contact_xx + a][k] += c * f.stress[a][i];
-      });
-    } else {
-      for_layers(f.z[i], R, [&](int k, double wt) {
-        W[k] += wt;
-        Wd[k] += wt * d;
-        count[k] += 1;
-        Vx[k] += wt * vxi;
-        Vy[k] += wt * vyi;
-        Vz[k] += wt * vzi;
-      });
-    }
+      }
+    });
   }
   out.flow_grains = nflow;
   for (int k = 0; k < n; ++k) {
@@ -194,13 +185,20 @@ LayerFrame LayerBinner::bin(const dump::Frame& f) const {
       }
     }
   }
-  auto mean_velocity_at = [&](double zc, int c) {
+  // Interpolated mean velocity at height zc (all three components at once).
+  auto mean_velocity_at = [&](double zc) -> std::array<double, 3> {
     const double t = (zc - z0) / w - 0.5;  // in layer-centre units
-    if (t <= 0) return vm[c][0];
-    if (t >= n - 1) return vm[c][n - 1];
-    const int k = static_cast<int>(t);
-    const double a = t - k;
-    return vm[c][k] + a * (vm[c][k + 1] - vm[c][k]);
+    int k = 0;
+    double a = 0;
+    if (t >= n - 1) {
+      k = n - 1;
+    } else if (t > 0) {
+      k = static_cast<int>(t);
+      a = t - k;
+    }
+    const int k1 = std::min(k + 1, n - 1);
+    return {vm[0][k] + a * (vm[0][k1] - vm[0][k]), vm[1][k] + a * (vm[1][k1] - vm[1][k]),
+            vm[2][k] + a * (vm[2][k1] - vm[2][k])};
   };
 
   auto& T = out.field[granular_temperature];
@@ -208,12 +206,13 @@ LayerFrame LayerBinner::bin(const dump::Frame& f) const {
     if (role(f, i, zmid) != flow) continue;
     const double zc = f.z[i];
     const double d = f.diameter[i];
-    const double dvx = f.vx[i] - mean_velocity_at(zc, 0);
-    const double dvy = f.vy[i] - mean_velocity_at(zc, 1);
-    const double dvz = f.vz[i] - mean_velocity_at(zc, 2);
+    const auto vmean = mean_velocity_at(zc);
+    const double dvx = f.vx[i] - vmean[0];
+    const double dvy = f.vy[i] - vmean[1];
+    const double dvz = f.vz[i] - vmean[2];
     const double dv2 = dvx * dvx + dvy * dvy + dvz * dvz;
-    const double mass = f.mass.empty() ? s_.rho_s * sphere_volume(d) : f.mass[i];
-    const double m_over_v = mass / sphere_volume(d);
+    // mass per volume: rho_s when the dump has no mass column
+    const double m_over_v = f.mass.empty() ? s_.rho_s : f.mass[i] / sphere_volume(d);
     const double kin[6] = {dvx * dvx, dvy * dvy, dvz * dvz, dvx * dvy, dvx * dvz, dvy * dvz};
     for_layers(zc, 0.5 * d, [&](int k, double wt) {
       T[k] += wt * dv2;

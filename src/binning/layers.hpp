@@ -75,7 +75,7 @@ struct BinSettings {
 struct LayerFrame {
   std::int64_t timestep = 0;
   double time = 0;
-  double wall_bottom_z = 0, wall_top_z = 0;  // m (top: mean(z - R) of its grains; NaN-free: 0 if none)
+  double wall_bottom_z = 0, wall_top_z = 0;  // m: mean(z + R) / mean(z - R) of the wall's grains (box bounds if none)
   double origin_z = 0;                       // m, height of the grid's lower edge
   std::int64_t flow_grains = 0;
   std::array<std::vector<double>, field_count> field;  // each n_layers long
@@ -84,7 +84,6 @@ struct LayerFrame {
 class LayerBinner {
  public:
   explicit LayerBinner(BinSettings s);
-  const BinSettings& settings() const { return s_; }
   LayerFrame bin(const dump::Frame& frame) const;
   // Wall heights of a frame (used to set up the grid before binning).
   void wall_heights(const dump::Frame& frame, double& bottom, double& top) const;

@@ -47,6 +47,16 @@ struct Frame {
   std::vector<double> vx, vy, vz;
   std::array<std::vector<double>, 6> stress;  // per-atom stress*volume (LAMMPS stress/atom), empty if absent
   std::size_t size() const { return id.size(); }
+
+  // parse_frame's working state, kept so that a reused Frame parses without allocating and maps
+  // the columns only when the ATOMS header changes.
+  struct ParseCache {
+    std::vector<std::string> columns;  // the header the map was made for
+    ColumnMap map;
+    bool valid = false;
+    std::vector<double> id, type;  // integers as parsed, checked after the row loop
+    std::vector<double*> dest;     // destination per column, nullptr = check only
+  } cache;
 };
 
 struct ReaderOptions {

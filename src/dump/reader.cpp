@@ -436,11 +436,19 @@ std::unique_ptr<Scanner> open_scanner(const std::string& path, const ReaderOptio
 
 void parse_frame(const RawFrame& raw, const ReaderOptions& opt, Frame& f) {
   const FrameHeader& h = raw.header;
-  const ColumnMap m = map_columns(h.columns, opt, h.where());
+  auto& pc = f.cache;
+  if (!pc.valid || pc.columns != h.columns) {
+    pc.valid = false;
+    pc.map = map_columns(h.columns, opt, h.where());
+    pc.columns = h.columns;
+    pc.valid = true;
+  }
+  const ColumnMap& m = pc.map;
   const std::size_t n = static_cast<std::size_t>(h.natoms);
   const std::size_t ncol = h.columns.size();
   f.header = h;
-  std::vector<double> ids(n), types(n), diam(n);
+  pc.id.resize(n);
+  pc.type.resize(n);
   f.id.resize(n);
   f.type.resize(n);
   f.diameter.resize(n);
@@ -458,11 +466,11 @@ void parse_frame(const RawFrame& raw, const ReaderOptions& opt, Frame& f) {
     else
       f.stress[k].clear();
   }
-  // destination of each column; nullptr = parse and check only
-  std::vector<double*> dest(ncol, nullptr);
-  dest[m.id] = ids.data();
-  dest[m.type] = types.data();
-  dest[m.diameter >= 0 ? m.diameter : m.radius] = diam.data();
+  auto& dest = pc.dest;
+  dest.assign(ncol, nullptr);
+  dest[m.id] = pc.id.data();
+  dest[m.type] = pc.type.data();
+  dest[m.diameter >= 0 ? m.diameter : m.radius] = f.diameter.data();  // radius doubled below
   if (m.mass >= 0) dest[m.mass] = f.mass.data();
   dest[m.z] = f.z.data();
   dest[m.vx] = f.vx.data();
@@ -528,11 +536,13 @@ void parse_frame(const RawFrame& raw, const ReaderOptions& opt, Frame& f) {
   }
   const double zlo = h.box.lo[2], lz = h.box.length(2);
   for (std::size_t i = 0; i < n; ++i) {
-    f.id[i] = static_cast<std::int64_t>(ids[i]);
-    f.type[i] = static_cast<int>(types[i]);
-    if (static_cast<double>(f.type[i]) != types[i] || static_cast<double>(f.id[i]) != ids[i])
-      throw InputError(h.where() + ": atom row " + std::to_string(i + 1) + ": id and type must be integers");
-    f.diameter[i] = m.diameter >= 0 ? diam[i] : 2.0 * diam[i];
+    // range first: casting an out-of-range double to an integer is undefined
+    const bool ok = std::fabs(pc.id[i]) < 9e15 && std::fabs(pc.type[i]) < 2e9 && pc.id[i] == std::trunc(pc.id[i]) &&
+                    pc.type[i] == std::trunc(pc.type[i]);
+    if (!ok) throw InputError(h.where() + ": atom row " + std::to_string(i + 1) + ": id and type must be integers");
+    f.id[i] = static_cast<std::int64_t>(pc.id[i]);
+    f.type[i] = static_cast<int>(pc.type[i]);
+    if (m.diameter < 0) f.diameter[i] *= 2.0;
     if (!(f.diameter[i] > 0))
       throw InputError(h.where() + ": atom " + std::to_string(f.id[i]) + ": diameter must be positive");
     if (m.height == ColumnMap::Height::scaled) f.z[i] = zlo + f.z[i] * lz;

@@ -174,9 +174,13 @@ class Hdf5Writer final : public LayerWriter {
       attr_text(ds, "unit", "m");
       attr_text(ds, "description", "layer centre height above the grid origin (frames/origin_z)");
     }
-    for (const char* name : {"timestep", "flow_grains"}) frame_ds_.push_back(make(gf, name, 1, H5T_NATIVE_INT64, "1"));
-    for (const char* name : {"time", "wall_bottom_z", "wall_top_z", "origin_z"})
-      frame_ds_.push_back(make(gf, name, 1, H5T_NATIVE_DOUBLE, name[0] == 't' && name[1] == 'i' ? "s" : "m"));
+    // order as in flush()
+    frame_ds_.push_back(make(gf, "timestep", 1, H5T_NATIVE_INT64, "1"));
+    frame_ds_.push_back(make(gf, "flow_grains", 1, H5T_NATIVE_INT64, "1"));
+    frame_ds_.push_back(make(gf, "time", 1, H5T_NATIVE_DOUBLE, "s"));
+    frame_ds_.push_back(make(gf, "wall_bottom_z", 1, H5T_NATIVE_DOUBLE, "m"));
+    frame_ds_.push_back(make(gf, "wall_top_z", 1, H5T_NATIVE_DOUBLE, "m"));
+    frame_ds_.push_back(make(gf, "origin_z", 1, H5T_NATIVE_DOUBLE, "m"));
     for (const auto& fi : field_info) field_ds_.push_back(make(gl, fi.name, 2, H5T_NATIVE_DOUBLE, fi.unit));
     buf_fields_.resize(field_count);
   }

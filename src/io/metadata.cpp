@@ -67,6 +67,20 @@ std::vector<int> parse_int_list(const std::string& s, const std::string& what) {
   return out;
 }
 
+std::vector<std::string> parse_word_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::string w;
+  for (char c : s + " ") {
+    if (c == ' ' || c == ',' || c == '\t') {
+      if (!w.empty()) out.push_back(w);
+      w.clear();
+    } else {
+      w += c;
+    }
+  }
+  return out;
+}
+
 std::vector<int> Metadata::integers(const std::string& key) const {
   return parse_int_list(text(key), path_ + ": metadata '" + key + "'");
 }

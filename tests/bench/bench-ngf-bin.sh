@@ -12,22 +12,14 @@ meta=$here/data-samples/planar-V1/meta.planar-V1.txt
 zstd -dc "$src" > "$tmp/one.txt"
 frames=$(grep -c '^ITEM: TIMESTEP' "$tmp/one.txt")
 atoms=$(sed -n '/^ITEM: NUMBER OF ATOMS/{n;p;q}' "$tmp/one.txt")
-python3 - "$tmp/one.txt" "$tmp/big.txt" <<'PY'
-import sys
-src, dst = sys.argv[1], sys.argv[2]
-lines = open(src).read().split('\n')
-out = open(dst, 'w')
-for r in range(60):
-    i = 0
-    while i < len(lines):
-        l = lines[i]
-        if l == 'ITEM: TIME':
-            i += 2; continue
-        if l == 'ITEM: TIMESTEP':
-            out.write(l + '\n' + str(int(lines[i + 1]) + r * 1000000) + '\n'); i += 2; continue
-        if l: out.write(l + '\n')
-        i += 1
-PY
+for r in $(seq 0 59); do
+  awk -v off=$((r * 1000000)) '
+    skip { skip = 0; next }
+    /^ITEM: TIME$/ { skip = 1; next }
+    step { printf "%d\n", $1 + off; step = 0; next }
+    /^ITEM: TIMESTEP$/ { step = 1 }
+    { print }' "$tmp/one.txt"
+done > "$tmp/big.txt"
 zstd -q -3 "$tmp/big.txt" -o "$tmp/big.txt.zst"
 bytes=$(stat -c %s "$tmp/big.txt")
 pf=$((60 * frames * atoms))
@@ -40,7 +32,7 @@ b1=$(run3 "$build/ngf-bin" -q -j 1 --meta "$meta" "$tmp/big.txt" -o "$tmp/o1.h5"
 b2=$(run3 "$build/ngf-bin" -q -j 2 --meta "$meta" "$tmp/big.txt" -o "$tmp/o2.h5")
 bz=$(run3 "$build/ngf-bin" -q -j 2 --meta "$meta" "$tmp/big.txt.zst" -o "$tmp/o3.h5")
 mb() { awk -v b="$bytes" -v s="$1" 'BEGIN {printf "%.0f", b / 1e6 / s}'; }
-printf "input: %.0f MB text, %d particle-frames (median of 3 runs, wall seconds)\n" "$(echo "$bytes / 1000000" | bc -l)" "$pf"
+printf "input: %d MB text, %d particle-frames (median of 3 runs, wall seconds)\n" "$((bytes / 1000000))" "$pf"
 printf "%-28s %8s %8s\n" "reader" "MB/s" "ratio"
 printf "%-28s %8s %8s\n" "cat" "$(mb "$c")" "1"
 printf "%-28s %8s %8s\n" "ngf-bin text, 1 thread" "$(mb "$b1")" "$(awk -v a="$c" -v b="$b1" 'BEGIN {printf "%.2f", a/b}')"

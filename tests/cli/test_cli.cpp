@@ -1,6 +1,7 @@
 // ngf-bin's command-line behaviour as a table: arguments, expected exit code, expected text on
 // stdout/stderr; plus end-to-end physics on the bundled samples and atomic output on failure.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -156,14 +157,44 @@ TEST(Cli, FailedRunLeavesNoOutputFile) {
     EXPECT_EQ(e.path().string().find("fail.h5.tmp"), std::string::npos) << "left behind: " << e.path();
 }
 
-TEST(Cli, Hdf5OutputIsWritten) {
+// The HDF5 file holds the same numbers as the TSV stream, with the documented shapes and attributes.
+TEST(Cli, Hdf5MatchesTsv) {
   const fs::path out = tmp() / "planar.h5";
   fs::remove(out);
   RunResult r = run(sample("planar-V1") + " -o " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string bytes = slurp(out);
-  ASSERT_GT(bytes.size(), 8u);
-  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89HDF\r\n\x1a\n", 8));
+  RunResult t = run(sample("planar-V1") + " -o -");
+  ASSERT_EQ(t.code, 0) << t.err;
+  Table tsv = parse(t.out);
+
+  hid_t f = H5Fopen(out.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  hid_t ds = H5Dopen2(f, "/layers/packing_fraction", H5P_DEFAULT);
+  ASSERT_GE(ds, 0);
+  hid_t sp = H5Dget_space(ds);
+  hsize_t dims[2] = {0, 0};
+  ASSERT_EQ(H5Sget_simple_extent_ndims(sp), 2);
+  H5Sget_simple_extent_dims(sp, dims, nullptr);
+  EXPECT_EQ(dims[1], tsv.mean.size());
+  std::vector<double> phi(dims[0] * dims[1]);
+  H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, phi.data());
+  H5Sclose(sp);
+  H5Dclose(ds);
+  double n_layers = 0;
+  hid_t at = H5Aopen(f, "n_layers", H5P_DEFAULT);
+  ASSERT_GE(at, 0);
+  H5Aread(at, H5T_NATIVE_DOUBLE, &n_layers);
+  H5Aclose(at);
+  H5Fclose(f);
+  EXPECT_EQ(static_cast<hsize_t>(n_layers), dims[1]);
+  EXPECT_EQ(dims[0], 21u);  // frames in the sample
+  const int c = col(tsv, "packing_fraction");
+  for (hsize_t k = 0; k < dims[1]; ++k) {
+    double mean = 0;
+    for (hsize_t i = 0; i < dims[0]; ++i) mean += phi[i * dims[1] + k] / dims[0];
+    // TSV numbers are shortest round-trip text, so the two agree to rounding of the mean
+    EXPECT_NEAR(mean, tsv.mean.at(static_cast<int>(k))[c], 1e-14) << "layer " << k;
+  }
 }
 
 // End to end on the bundled ci-scale dumps: physical packing fraction and the stress the wall imposes.
