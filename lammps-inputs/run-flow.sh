@@ -9,7 +9,7 @@ IFS=$'\t' read -r name family vf pf gf theta topbc <<<"$row"
 extra=()
 if [[ $pf == from:* ]]; then
   src=${pf#from:}
-  log="$out/../$src/log.lammps"
+  log="$(dirname "$out")/$src/log.lammps"
   [ -f "$log" ] || { echo "run-flow.sh: $flow needs $src first (no $log)" >&2; exit 2; }
   # mean top-wall pressure over the sampled stage of the source run
   p=$(awk '/^MEAN_TOP_WALL_PRESSURE/ {print $2}' "$log" | tail -1)
