@@ -25,7 +25,7 @@ configure_file(src/core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cor
 
 add_library(ngf
   src/core/provenance.cpp
-  src/dump/byte_source.cpp
+  src/io/byte_source.cpp
   src/dump/reader.cpp
   src/dump/series.cpp
   src/binning/layers.cpp
@@ -33,6 +33,13 @@ add_library(ngf
   src/io/metadata.cpp
   src/io/atomic_file.cpp
   src/io/layer_writer.cpp
+  src/io/layer_reader.cpp
+  src/io/table.cpp
+  src/averaging/blocking.cpp
+  src/averaging/profile.cpp
+  src/averaging/equilibrium.cpp
+  src/averaging/selection.cpp
+  src/averaging/average_command.cpp
 )
 target_include_directories(ngf PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(ngf PRIVATE ${HDF5_INCLUDE_DIRS})
@@ -41,7 +48,7 @@ target_link_libraries(ngf
   PRIVATE ${HDF5_C_LIBRARIES} ZLIB::ZLIB zstd::libzstd_shared FastFloat::fast_float)
 target_compile_options(ngf PRIVATE -Wall -Wextra)
 
-set(NGF_TOOLS ngf-bin)
+set(NGF_TOOLS ngf-bin ngf-average)
 foreach(tool ${NGF_TOOLS})
   add_executable(${tool} apps/${tool}.cpp)
   target_link_libraries(${tool} PRIVATE ngf CLI11::CLI11)

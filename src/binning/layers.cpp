@@ -15,6 +15,7 @@ const std::array<FieldInfo, field_count> field_info = {{
     {"velocity_x", "m/s"},
     {"velocity_y", "m/s"},
     {"velocity_z", "m/s"},
+    {"velocity_square_mean", "m^2/s^2"},
     {"granular_temperature", "m^2/s^2"},
     {"stress_contact_xx", "Pa"},
     {"stress_contact_yy", "Pa"},
@@ -112,6 +113,7 @@ LayerFrame LayerBinner::bin(const dump::Frame& f) const {
   auto& Vx = out.field[velocity_x];
   auto& Vy = out.field[velocity_y];
   auto& Vz = out.field[velocity_z];
+  auto& V2 = out.field[velocity_square_mean];
   const double zmid = 0.5 * (h.box.lo[2] + h.box.hi[2]);
   const bool cross = s_.weighting == Weighting::cross_section;
   const bool stress = s_.stress && !f.stress[0].empty();
@@ -142,6 +144,7 @@ LayerFrame LayerBinner::bin(const dump::Frame& f) const {
     const double R = 0.5 * f.diameter[i];
     const double d = f.diameter[i];
     const double vxi = f.vx[i], vyi = f.vy[i], vzi = f.vz[i];
+    const double v2i = vxi * vxi + vyi * vyi + vzi * vzi;
     const double inv_vol = 1.0 / sphere_volume(d);
     for_layers(f.z[i], R, [&](int k, double wt) {
       W[k] += wt;
@@ -150,6 +153,7 @@ LayerFrame LayerBinner::bin(const dump::Frame& f) const {
       Vx[k] += wt * vxi;
       Vy[k] += wt * vyi;
       Vz[k] += wt * vzi;
+      V2[k] += wt * v2i;
       if (stress) {
         const double c = wt * inv_vol;
         for (int a = 0; a < 6; ++a) out.field[stress_contact_xx + a][k] += c * f.stress[a][i];
@@ -163,6 +167,7 @@ LayerFrame LayerBinner::bin(const dump::Frame& f) const {
       Vx[k] /= W[k];
       Vy[k] /= W[k];
       Vz[k] /= W[k];
+      V2[k] /= W[k];
     }
   }
   // Mean velocity interpolated between layer centres; empty layers are bridged linearly between

@@ -39,6 +39,7 @@ enum Field : int {
   velocity_x,
   velocity_y,
   velocity_z,
+  velocity_square_mean,  // weighted mean of |v|^2 (for temperatures about other mean velocities)
   granular_temperature,  // weighted mean of |v - v_mean(z_j)|^2 (the paper's T, not divided by 3)
   stress_contact_xx,
   stress_contact_yy,

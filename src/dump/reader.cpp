@@ -56,7 +56,7 @@ constexpr std::size_t kMaxHeaderLine = 1 << 16;
 // ---------------------------------------------------------------- text
 class TextScanner final : public Scanner {
  public:
-  TextScanner(std::unique_ptr<ByteSource> src, const ReaderOptions& opt) : src_(std::move(src)), opt_(opt) {
+  TextScanner(std::unique_ptr<io::ByteSource> src, const ReaderOptions& opt) : src_(std::move(src)), opt_(opt) {
     buf_.resize(kBlock);
   }
 
@@ -228,7 +228,7 @@ class TextScanner final : public Scanner {
     line_ += h.natoms;
   }
 
-  std::unique_ptr<ByteSource> src_;
+  std::unique_ptr<io::ByteSource> src_;
   ReaderOptions opt_;
   std::vector<char> buf_;
   std::size_t pos_ = 0, end_ = 0;
@@ -245,7 +245,7 @@ class TextScanner final : public Scanner {
 // int nchunk, then nchunk x (int n, n doubles).
 class BinaryScanner final : public Scanner {
  public:
-  BinaryScanner(std::unique_ptr<ByteSource> src, const ReaderOptions& opt) : src_(std::move(src)), opt_(opt) {}
+  BinaryScanner(std::unique_ptr<io::ByteSource> src, const ReaderOptions& opt) : src_(std::move(src)), opt_(opt) {}
 
   bool next(RawFrame& raw) override {
     raw.kind = RawFrame::Kind::binary;
@@ -359,7 +359,7 @@ class BinaryScanner final : public Scanner {
     if (read_some(p, n) != n) truncated(h);
   }
 
-  std::unique_ptr<ByteSource> src_;
+  std::unique_ptr<io::ByteSource> src_;
   ReaderOptions opt_;
   int revision_ = 1;
   std::int64_t frame_ = 0;
@@ -428,8 +428,8 @@ ColumnMap map_columns(const std::vector<std::string>& cols, const ReaderOptions&
 }
 
 std::unique_ptr<Scanner> open_scanner(const std::string& path, const ReaderOptions& opt) {
-  auto src = open_source(path);
-  if (src->compression() == Compression::none && ends_with(path, ".bin"))
+  auto src = io::open_source(path);
+  if (src->compression() == io::Compression::none && ends_with(path, ".bin"))
     return std::make_unique<BinaryScanner>(std::move(src), opt);
   return std::make_unique<TextScanner>(std::move(src), opt);
 }

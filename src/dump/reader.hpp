@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "dump/byte_source.hpp"
+#include "io/byte_source.hpp"
 #include "dump/frame.hpp"
 
 namespace ngf::dump {

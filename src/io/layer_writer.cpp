@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/hdf5_util.hpp"
 
 namespace ngf::io {
 
@@ -96,31 +97,8 @@ class TsvWriter final : public LayerWriter {
 };
 
 // ---------------------------------------------------------------- HDF5
-struct H5Handle {
-  hid_t id = -1;
-  herr_t (*close)(hid_t) = nullptr;
-  H5Handle() = default;
-  H5Handle(hid_t i, herr_t (*c)(hid_t)) : id(i), close(c) {}
-  H5Handle(H5Handle&& o) noexcept : id(o.id), close(o.close) { o.id = -1; }
-  H5Handle& operator=(H5Handle&& o) noexcept {
-    reset();
-    id = o.id;
-    close = o.close;
-    o.id = -1;
-    return *this;
-  }
-  ~H5Handle() { reset(); }
-  void reset() {
-    if (id >= 0 && close) close(id);
-    id = -1;
-  }
-  operator hid_t() const { return id; }
-};
-
-hid_t check(hid_t id, const std::string& what) {
-  if (id < 0) throw core::IoError("HDF5: " + what + " failed");
-  return id;
-}
+using H5Handle = h5::Handle;
+using h5::check;
 
 void attr_text(hid_t obj, const std::string& key, const std::string& value) {
   H5Handle type(check(H5Tcopy(H5T_C_S1), "type"), H5Tclose);
@@ -144,7 +122,7 @@ class Hdf5Writer final : public LayerWriter {
   static constexpr hsize_t kChunkFrames = 64;
 
   Hdf5Writer(const std::string& path, const LayerFileHeader& h) : header_(h), file_(path) {
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become exceptions, not prints
+    h5::silence_errors();
     f_ = H5Handle(check(H5Fcreate(file_.temp_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
                         "create " + path),
                   H5Fclose);

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-namespace ngf::dump {
+namespace ngf::io {
 
 enum class Compression { none, gzip, zstd };
 
@@ -25,4 +25,4 @@ class ByteSource {
 // Opens path ("-" for stdin) and detects gzip/zstd by magic bytes.
 std::unique_ptr<ByteSource> open_source(const std::string& path);
 
-}  // namespace ngf::dump
+}  // namespace ngf::io

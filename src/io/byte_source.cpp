@@ -1,4 +1,4 @@
-#include "dump/byte_source.hpp"
+#include "io/byte_source.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -11,7 +11,7 @@
 
 #include "core/error.hpp"
 
-namespace ngf::dump {
+namespace ngf::io {
 namespace {
 
 using core::InputError;
@@ -180,4 +180,4 @@ std::unique_ptr<ByteSource> open_source(const std::string& path) {
   return std::make_unique<PlainSource>(std::move(fd), name);
 }
 
-}  // namespace ngf::dump
+}  // namespace ngf::io

@@ -1,0 +1,54 @@
+// ngf-average: per-frame layer data (ngf-bin) -> steady profile with error bars and equilibrium checks.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "app_common.hpp"
+#include "averaging/average_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app;
+  ngf::averaging::AverageOptions o;
+  bool quiet = false;
+  auto& ps = o.profile;
+  app.description(
+      "Average ngf-bin's per-frame layer data over time into one steady profile (Zhang & Kamrin): Phi, d, v, "
+      "dv, stress, P, tau, mu, shear rate, I, g = shear rate/mu and g d/dv, with block-averaged standard errors, "
+      "layer flags, and the equilibrium checks of the supplement.");
+  app.add_option("inputs", o.inputs, "ngf-bin outputs (.h5 or TSV, - for stdin); several parts of one run are merged")
+      ->required();
+  app.add_option("-o,--output", o.output, "profile TSV (- for stdout)")->capture_default_str();
+  app.add_option("--frames", o.frames, "frames FIRST:LAST (0-based, LAST exclusive; negative from the end)");
+  app.add_option("--time-window", o.time_window, "frames with T0 <= time <= T1 (s), e.g. 0.5:");
+  app.add_option("--steady", o.steady, "all: every selected frame; auto: drop the start transient (MSER-5)")
+      ->capture_default_str();
+  app.add_option("--mean-velocity", o.mean_velocity,
+                 "mean velocity subtracted for dv: interpolated (the paper), time-average, layer")
+      ->capture_default_str();
+  app.add_option("--phi-band", ps.phi_band_d, "smooth Phi over +- this many d")->capture_default_str();
+  app.add_option("--gradient-half-width", ps.gradient_half_width_d,
+                 "shear rate from central differences over +- this many d")
+      ->capture_default_str();
+  app.add_option("--wall-exclusion", ps.wall_exclusion_d, "flag layers within this many d of a wall")
+      ->capture_default_str();
+  app.add_option("--min-strain", ps.min_strain, "flag layers with less accumulated strain over the window")
+      ->capture_default_str();
+  app.add_option("--min-grains", ps.min_grains, "flag layers touched by fewer grains on average")
+      ->capture_default_str();
+  app.add_option("--block-frames", ps.block_frames, "frames per block for the errors (default: from the data)");
+  app.add_option("--d", ps.d, "mean diameter, m (default: the input's d_m)");
+  app.add_option("--rho-s", ps.rho_s, "solid density, kg/m^3 (default: the input's rho_s_kg_per_m3)");
+  app.add_option("--gravity", o.gravity, "body force gx,gy,gz in m/s^2 (default: the input's gravity_m_per_s2)");
+  app.add_option("--wall-pressure", o.wall_pressure, "top-wall pressure, Pa (default: the input's P_wall_Pa)");
+  app.add_flag("--check-equilibrium", o.check_equilibrium,
+               "print the equilibrium report and exit 3 if a check exceeds the tolerance");
+  app.add_option("--tolerance", o.tolerance, "equilibrium tolerance, relative to the largest predicted stress")
+      ->capture_default_str();
+  app.add_flag("-q,--quiet", quiet, "no report on stderr");
+  int status = 0;
+  const int rc = ngf::apps::run_tool(app, "ngf-average", argc, argv, [&](const ngf::core::Provenance& prov) {
+    const auto res = ngf::averaging::run_average(o, prov);
+    if (o.check_equilibrium || (!quiet && ::isatty(2))) std::fputs(("ngf-average: " + res.report).c_str(), stderr);
+    if (o.check_equilibrium && !res.check.pass) status = 3;
+  });
+  return rc ? rc : status;
+}

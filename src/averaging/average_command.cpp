@@ -1,0 +1,169 @@
+#include "averaging/average_command.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+#include "averaging/selection.hpp"
+#include "core/error.hpp"
+#include "io/layer_reader.hpp"
+#include "io/metadata.hpp"
+#include "io/table.hpp"
+
+namespace ngf::averaging {
+
+namespace {
+
+std::string num(double x) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+std::array<double, 3> parse_vector(const std::string& s, const std::string& what) {
+  std::array<double, 3> v{};
+  std::string t = s;
+  for (char& c : t)
+    if (c == ',') c = ' ';
+  int n = 0;
+  const char* p = t.data();
+  const char* end = p + t.size();
+  while (p < end && n < 4) {
+    while (p < end && *p == ' ') ++p;
+    if (p == end) break;
+    double x;
+    auto r = std::from_chars(p, end, x);
+    if (r.ec != std::errc()) throw core::InputError(what + ": '" + s + "' is not three numbers");
+    if (n < 3) v[n] = x;
+    ++n;
+    p = r.ptr;
+  }
+  if (n != 3) throw core::InputError(what + ": '" + s + "' is not three numbers (gx gy gz)");
+  return v;
+}
+
+}  // namespace
+
+AverageResult run_average(const AverageOptions& opt, const core::Provenance& prov) {
+  if (opt.inputs.empty()) throw core::UsageError("no input given");
+  std::vector<io::LayerSeries> parts;
+  for (const auto& in : opt.inputs) parts.push_back(io::read_layer_series(in));
+  const io::LayerSeries s = io::merge_layer_series(std::move(parts));
+  if (s.frames() == 0) throw core::InputError(s.source + ": no frames");
+
+  ProfileSettings ps = opt.profile;
+  ps.mean_velocity = parse_mean_velocity(opt.mean_velocity);
+  if (!(ps.d > 0) && s.attribute("d_m")) ps.d = s.number("d_m");
+  if (!(ps.rho_s > 0) && s.attribute("rho_s_kg_per_m3")) ps.rho_s = s.number("rho_s_kg_per_m3");
+
+  // frame selection
+  FrameRange r{0, s.frames(), "all frames"};
+  if (!opt.frames.empty() && !opt.time_window.empty())
+    throw core::UsageError("--frames and --time-window exclude each other");
+  if (!opt.frames.empty()) r = parse_frame_range(opt.frames, s.frames());
+  if (!opt.time_window.empty()) r = select_time_window(opt.time_window, s.time);
+  if (r.first >= r.last)
+    throw core::InputError(s.source + ": " + r.reason + " selects no frames (" + std::to_string(s.frames()) +
+                           " frames, times " + num(s.time.front()) + " to " + num(s.time.back()) + " s)");
+  if (opt.steady == "auto") {
+    FrameRange st = detect_steady(s, r.first, r.last);
+    st.reason = r.reason + ", then " + st.reason;
+    r = st;
+  } else if (opt.steady != "all") {
+    throw core::UsageError("--steady '" + opt.steady + "': expected all or auto");
+  }
+
+  AverageResult res;
+  res.profile = compute_profile(s, r.first, r.last, ps);
+  const Profile& p = res.profile;
+  res.flow = s.attribute("flow") ? *s.attribute("flow") : "";
+
+  // forcing, for the equilibrium check
+  Forcing f;
+  if (!opt.gravity.empty())
+    f.gravity = parse_vector(opt.gravity, "--gravity");
+  else if (s.attribute("gravity_m_per_s2"))
+    f.gravity = parse_vector(*s.attribute("gravity_m_per_s2"), s.source + ": gravity_m_per_s2");
+  const std::string* top = s.attribute("top_bc");
+  f.top_pressure = top && *top == "pressure";
+  f.wall_pressure = opt.wall_pressure >= 0 ? opt.wall_pressure : (s.attribute("P_wall_Pa") ? s.number("P_wall_Pa") : 0);
+  if (opt.wall_pressure >= 0) f.top_pressure = true;
+  const bool know_forcing = !opt.gravity.empty() || s.attribute("gravity_m_per_s2");
+  if (f.top_pressure && !(f.wall_pressure > 0))
+    throw core::InputError(s.source + ": a pressure-controlled flow without P_wall_Pa (give --wall-pressure)");
+  if (know_forcing) {
+    res.check = check_equilibrium(p, f, opt.tolerance);
+    res.stress_checked = true;
+    res.report = format_report(res.check, res.flow);
+  } else {
+    res.report = "equilibrium check: not done (no gravity in the input's metadata; give --gravity, --wall-pressure)\n";
+    if (opt.check_equilibrium)
+      throw core::UsageError(s.source + ": --check-equilibrium needs the flow's gravity (ngf-bin --meta, or --gravity)");
+  }
+
+  // the table
+  io::Table t;
+  for (const auto& kv : s.attributes)
+    if (kv.first != "n_layers") t.meta.push_back(kv);
+  auto meta = [&](const std::string& k, const std::string& v) { t.meta.emplace_back(k, v); };
+  meta("profile_format", "ngf-profile 1");
+  meta("input", s.source);
+  meta("frame_selection", r.reason);
+  meta("averaged_frames", std::to_string(p.frames_used));
+  meta("averaged_first_frame", std::to_string(p.first_frame));
+  meta("averaged_first_timestep", std::to_string(s.timestep[p.first_frame]));
+  meta("averaged_last_timestep", std::to_string(s.timestep[p.first_frame + p.frames_used - 1]));
+  meta("averaged_window_s", num(p.window_s));
+  meta("block_length_frames", std::to_string(p.block_length));
+  meta("blocks", std::to_string(p.blocks));
+  meta("block_length_choice", p.block_length_reason);
+  meta("standard_errors", "delete-one-block jackknife over the blocks (derived fields from the same blocks)");
+  meta("mean_velocity_for_dv", to_string(ps.mean_velocity));
+  meta("phi_band_d", num(ps.phi_band_d));
+  meta("shear_rate_stencil", "central differences of v over +-" + std::to_string(p.gradient_half_layers) +
+                                 " layers (width " + num(2 * p.gradient_half_layers * p.layer_width / ps.d) +
+                                 " d), one-sided at the ends; rate = sqrt(vx'^2 + vy'^2)");
+  meta("wall_exclusion_d", num(ps.wall_exclusion_d));
+  meta("min_strain", num(ps.min_strain));
+  meta("min_grains", num(ps.min_grains));
+  meta("gap_m", num(p.gap_m));
+  meta("gap_se_m", num(p.gap_se_m));
+  if (res.stress_checked) {
+    const auto& c = res.check;
+    meta("equilibrium_tolerance", num(c.tolerance));
+    meta("equilibrium_pass", c.pass ? "yes" : "no");
+    if (!c.problem.empty()) meta("equilibrium_problem", c.problem);
+    for (const auto& k : c.components) {
+      const std::string pre = "equilibrium_" + k.name + "_";
+      meta(pre + "expectation", k.expectation);
+      meta(pre + "layers", std::to_string(k.layers));
+      meta(pre + "max_rel", num(k.max_rel));
+      meta(pre + "rms_rel", num(k.rms_rel));
+      meta(pre + "noise_rel", num(k.noise_rel));
+      meta(pre + "constant_Pa", num(k.constant));
+      meta(pre + "constant", k.fitted ? "fitted" : "imposed");
+    }
+  }
+  t.comments.push_back("# flags: 1 = within the wall exclusion, 2 = strain below min_strain, 4 = fewer grains than "
+                       "min_grains; columns *_se are standard errors");
+  t.columns = {{"layer", "1"}, {"z", "m"}, {"z_over_d", "1"}, {"flags", "1"}};
+  const std::size_t L = p.layer.size();
+  std::vector<double> col_layer(L), col_z(L), col_zd(L), col_flags(L);
+  for (std::size_t j = 0; j < L; ++j) {
+    col_layer[j] = p.layer[j];
+    col_z[j] = p.height[j];
+    col_zd[j] = p.height[j] / ps.d;
+    col_flags[j] = p.flags[j];
+  }
+  t.data = {col_layer, col_z, col_zd, col_flags};
+  for (int q = 0; q < quantity_count; ++q) {
+    t.columns.push_back({quantity_info[q].name, quantity_info[q].unit});
+    t.data.push_back(p.value[q]);
+    t.columns.push_back({std::string(quantity_info[q].name) + "_se", quantity_info[q].unit});
+    t.data.push_back(p.error[q]);
+  }
+  io::write_table(opt.output, t, prov);
+  return res;
+}
+
+}  // namespace ngf::averaging

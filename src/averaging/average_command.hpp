@@ -1,0 +1,39 @@
+#pragma once
+// ngf-average's job as a library call: per-frame layer data (one or more parts) -> one steady profile
+// (TSV) with error bars, flags and the equilibrium checks.
+#include <string>
+#include <vector>
+
+#include "averaging/equilibrium.hpp"
+#include "averaging/profile.hpp"
+#include "core/provenance.hpp"
+
+namespace ngf::averaging {
+
+struct AverageOptions {
+  std::vector<std::string> inputs;  // ngf-bin outputs (HDF5 or TSV, "-" for stdin): parts of one run
+  std::string output = "-";
+  std::string frames;               // "A:B"
+  std::string time_window;          // "T0:T1" (s)
+  std::string steady = "all";       // all | auto
+  std::string mean_velocity = "interpolated";
+  ProfileSettings profile;          // d, rho_s: 0 = from the input's metadata
+  std::string gravity;              // "gx,gy,gz" m/s^2, overrides the metadata
+  double wall_pressure = -1;        // Pa, overrides the metadata (< 0: from it)
+  bool check_equilibrium = false;   // make a failed check an error
+  double tolerance = 0.02;
+};
+
+struct AverageResult {
+  Profile profile;
+  EquilibriumCheck check;
+  bool stress_checked = false;
+  std::string report;  // the equilibrium report (text for stderr)
+  std::string flow;
+};
+
+// Reads, averages, checks, writes. Throws on bad input; a failed check is reported in the result
+// (the tool decides the exit status).
+AverageResult run_average(const AverageOptions& opt, const core::Provenance& prov);
+
+}  // namespace ngf::averaging

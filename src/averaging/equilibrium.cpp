@@ -1,0 +1,117 @@
+#include "averaging/equilibrium.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace ngf::averaging {
+
+namespace {
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+std::string pct(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f %%", 100 * x);
+  return b;
+}
+}  // namespace
+
+EquilibriumCheck check_equilibrium(const Profile& p, const Forcing& f, double tolerance, unsigned excluded_flags) {
+  EquilibriumCheck out;
+  out.tolerance = tolerance;
+  out.excluded_flags = excluded_flags;
+  const std::size_t L = p.layer.size();
+  const double rho_s = p.settings.rho_s;
+  // cumulative integral of Phi from the first output layer's lower edge (layer-centred midpoint rule)
+  std::vector<double> intphi(L);
+  double acc = 0;
+  for (std::size_t j = 0; j < L; ++j) {
+    intphi[j] = acc + 0.5 * p.value[q_packing_fraction][j] * p.layer_width;
+    acc += p.value[q_packing_fraction][j] * p.layer_width;
+  }
+  std::vector<std::size_t> use;
+  for (std::size_t j = 0; j < L; ++j)
+    if (!(p.flags[j] & excluded_flags)) use.push_back(j);
+  if (use.size() < 3) {
+    out.problem = "only " + std::to_string(use.size()) +
+                  " layers are unflagged (wall exclusion, strain, grain count): nothing to check; lower "
+                  "--min-strain or --wall-exclusion, or sample longer";
+    out.pass = false;
+    return out;
+  }
+  struct Spec {
+    const char* name;
+    Quantity q;
+    double G;
+  };
+  const Spec specs[2] = {{"zz", q_stress_zz, f.gravity[2]}, {"xz", q_stress_xz, f.gravity[0]}};
+  out.pass = true;
+  for (const Spec& sp : specs) {
+    EquilibriumComponent c;
+    c.name = sp.name;
+    c.layers = use.size();
+    const bool has_g = sp.G != 0;
+    // predicted shape without the constant
+    std::vector<double> shape(L);
+    for (std::size_t j = 0; j < L; ++j) shape[j] = -rho_s * sp.G * intphi[j];
+    if (c.name == "zz" && !has_g && f.top_pressure) {
+      c.constant = -f.wall_pressure;
+      c.fitted = false;
+      c.expectation = "sigma_zz = -P_wall";
+    } else {
+      double s = 0;
+      for (std::size_t j : use) s += p.value[sp.q][j] - shape[j];
+      c.constant = s / use.size();  // least squares for the additive constant
+      c.expectation = has_g ? std::string("d sigma_") + sp.name + "/dz = -rho_s Phi G_" + (c.name == "zz" ? "z" : "x") +
+                                  " (constant fitted)"
+                            : std::string("sigma_") + sp.name + " constant in z";
+    }
+    // normalisation: sigma_zz is compressive everywhere, so its deviation is relative to the local
+    // prediction ("sigma_zz = -P_wall within 2 %"); sigma_xz may change sign across a chute, so it is
+    // relative to its largest predicted magnitude
+    const bool local = c.name == "zz";
+    double scale = 0;
+    for (std::size_t j : use) scale = std::max(scale, std::abs(c.constant + shape[j]));
+    if (!(scale > 0))  // zero shear stress everywhere: fall back to the pressure
+      for (std::size_t j : use) scale = std::max(scale, std::abs(p.value[q_pressure][j]));
+    c.scale = scale;
+    c.relative_to = local ? "the local predicted |sigma_zz|" : "the largest predicted |sigma_xz|";
+    double mx = 0, ss = 0;
+    std::vector<double> se;
+    for (std::size_t j : use) {
+      const double pred = c.constant + shape[j];
+      const double sc = local && std::abs(pred) > 0 ? std::abs(pred) : scale;
+      const double r = (p.value[sp.q][j] - pred) / sc;
+      mx = std::max(mx, std::abs(r));
+      ss += r * r;
+      se.push_back(p.error[sp.q][j] / sc);
+    }
+    c.max_rel = mx;
+    c.rms_rel = std::sqrt(ss / use.size());
+    c.noise_rel = median(se);
+    out.pass = out.pass && c.max_rel <= tolerance;
+    out.components.push_back(c);
+  }
+  return out;
+}
+
+std::string format_report(const EquilibriumCheck& c, const std::string& flow) {
+  std::string s = "equilibrium check" + (flow.empty() ? std::string() : " of " + flow) + ":";
+  if (!c.problem.empty()) return s + " FAILED: " + c.problem + "\n";
+  s += c.pass ? " passed" : " FAILED";
+  s += " (tolerance " + pct(c.tolerance) + ")\n";
+  for (const auto& k : c.components) {
+    char b[400];
+    std::snprintf(b, sizeof b, "  %s: %s; %zu layers; deviation of %s: max %s, rms %s (noise %s)%s; C = %.6g Pa%s\n",
+                  k.name.c_str(), k.expectation.c_str(), k.layers, k.relative_to.c_str(), pct(k.max_rel).c_str(),
+                  pct(k.rms_rel).c_str(), pct(k.noise_rel).c_str(), k.max_rel <= c.tolerance ? "" : " > tolerance",
+                  k.constant, k.fitted ? " (fitted)" : " (imposed)");
+    s += b;
+  }
+  return s;
+}
+
+}  // namespace ngf::averaging

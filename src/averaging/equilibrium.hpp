@@ -1,0 +1,46 @@
+#pragma once
+// The equilibrium checks of the supplement ("Verification of the averaging method"): in steady state
+// d sigma_iz/dz + rho_s Phi G_i = 0, so sigma_iz(z) = C_i - rho_s G_i int_0^z Phi dz'. C_zz is
+// -P_wall for a pressure-controlled flow without vertical gravity; otherwise the constants are not
+// fixed by the flow and are fitted by least squares.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "averaging/profile.hpp"
+
+namespace ngf::averaging {
+
+struct Forcing {
+  std::array<double, 3> gravity{0, 0, 0};  // m/s^2
+  bool top_pressure = false;               // the top wall is load-controlled
+  double wall_pressure = 0;                // Pa (used when top_pressure)
+};
+
+struct EquilibriumComponent {
+  std::string name;         // "zz", "xz"
+  std::string expectation;  // what equilibrium demands, in words
+  std::size_t layers = 0;   // checked layers
+  double constant = 0;      // Pa, C_i (imposed or fitted)
+  bool fitted = true;
+  double scale = 0;         // Pa, max |predicted sigma| over the checked layers
+  std::string relative_to;  // zz: the local predicted |sigma_zz|; xz: scale
+  double max_rel = 0, rms_rel = 0;  // relative deviation |sigma - predicted| / (local or largest) prediction
+  double noise_rel = 0;     // median standard error of sigma / scale (what noise alone gives)
+};
+
+struct EquilibriumCheck {
+  std::vector<EquilibriumComponent> components;
+  double tolerance = 0.02;
+  unsigned excluded_flags = flag_wall | flag_strain | flag_grains;
+  bool pass = false;
+  std::string problem;  // why the check could not run (no layers), empty otherwise
+};
+
+EquilibriumCheck check_equilibrium(const Profile& p, const Forcing& f, double tolerance,
+                                   unsigned excluded_flags = flag_wall | flag_strain | flag_grains);
+
+// A few lines for stderr: per component, layers, max and RMS deviation, noise level, verdict.
+std::string format_report(const EquilibriumCheck& c, const std::string& flow);
+
+}  // namespace ngf::averaging

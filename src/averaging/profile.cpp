@@ -1,0 +1,356 @@
+#include "averaging/profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "averaging/blocking.hpp"
+#include "core/error.hpp"
+
+namespace ngf::averaging {
+
+using namespace binning;  // Field names of the input
+
+const std::array<QuantityInfo, quantity_count> quantity_info = {{
+    {"packing_fraction", "1"},
+    {"packing_fraction_smoothed", "1"},
+    {"mean_diameter", "m"},
+    {"grain_count", "1"},
+    {"velocity_x", "m/s"},
+    {"velocity_y", "m/s"},
+    {"velocity_z", "m/s"},
+    {"granular_temperature", "m^2/s^2"},
+    {"velocity_fluctuation", "m/s"},
+    {"stress_xx", "Pa"},
+    {"stress_yy", "Pa"},
+    {"stress_zz", "Pa"},
+    {"stress_xy", "Pa"},
+    {"stress_xz", "Pa"},
+    {"stress_yz", "Pa"},
+    {"pressure", "Pa"},
+    {"shear_stress", "Pa"},
+    {"friction_coefficient", "1"},
+    {"shear_rate", "1/s"},
+    {"inertial_number", "1"},
+    {"fluidity", "1/s"},
+    {"normalized_fluidity", "1"},
+    {"strain", "1"},
+}};
+
+MeanVelocity parse_mean_velocity(const std::string& s) {
+  if (s == "interpolated") return MeanVelocity::interpolated;
+  if (s == "time-average") return MeanVelocity::time_average;
+  if (s == "layer") return MeanVelocity::layer;
+  throw core::UsageError("unknown mean velocity '" + s + "' (expected interpolated, time-average or layer)");
+}
+const char* to_string(MeanVelocity m) {
+  switch (m) {
+    case MeanVelocity::interpolated: return "interpolated";
+    case MeanVelocity::time_average: return "time-average";
+    case MeanVelocity::layer: return "layer";
+  }
+  return "?";
+}
+
+namespace {
+
+// Per-frame layer quantities that are averaged directly (everything else derives from their means).
+enum Primary : int {
+  p_phi,
+  p_diameter,
+  p_count,
+  p_vx,
+  p_vy,
+  p_vz,
+  p_vsq,
+  p_temperature,  // per-frame T (interpolated or own-layer mean); unused for time-average
+  p_sxx,
+  p_syy,
+  p_szz,
+  p_sxy,
+  p_sxz,
+  p_syz,
+  primary_count
+};
+
+using Means = std::array<std::vector<double>, primary_count>;  // [primary][output layer]
+
+struct Grid {
+  std::vector<int> layer;
+  std::vector<double> height;
+  double width = 0;
+};
+
+// Everything derived from one set of means (the estimate itself, or a leave-one-block-out copy).
+class Deriver {
+ public:
+  Deriver(const Grid& g, const ProfileSettings& ps, double window_s, int half_layers)
+      : g_(g), ps_(ps), window_(window_s), m_(half_layers) {}
+
+  void operator()(const Means& M, std::array<std::vector<double>, quantity_count>& q) const {
+    const std::size_t L = g_.layer.size();
+    for (auto& v : q) v.assign(L, 0.0);
+    const double band = ps_.phi_band_d * ps_.d;
+    for (std::size_t k = 0; k < L; ++k) {
+      q[q_packing_fraction][k] = M[p_phi][k];
+      q[q_mean_diameter][k] = M[p_diameter][k];
+      q[q_grain_count][k] = M[p_count][k];
+      q[q_velocity_x][k] = M[p_vx][k];
+      q[q_velocity_y][k] = M[p_vy][k];
+      q[q_velocity_z][k] = M[p_vz][k];
+      double T = ps_.mean_velocity == MeanVelocity::time_average
+                     ? M[p_vsq][k] - (M[p_vx][k] * M[p_vx][k] + M[p_vy][k] * M[p_vy][k] + M[p_vz][k] * M[p_vz][k])
+                     : M[p_temperature][k];
+      T = std::max(T, 0.0);  // round-off of vsq - v^2 in an empty layer
+      q[q_granular_temperature][k] = T;
+      q[q_velocity_fluctuation][k] = std::sqrt(T);
+      // Phi smoothed: plain mean over the layers within the band (truncated at the ends)
+      double s = 0;
+      int n = 0;
+      for (std::size_t j = 0; j < L; ++j)
+        if (std::abs(g_.height[j] - g_.height[k]) <= band + 1e-9 * g_.width) {
+          s += M[p_phi][j];
+          ++n;
+        }
+      q[q_packing_fraction_smoothed][k] = s / n;
+      const double sxx = M[p_sxx][k], syy = M[p_syy][k], szz = M[p_szz][k];
+      const double sxy = M[p_sxy][k], sxz = M[p_sxz][k], syz = M[p_syz][k];
+      q[q_stress_xx][k] = sxx;
+      q[q_stress_yy][k] = syy;
+      q[q_stress_zz][k] = szz;
+      q[q_stress_xy][k] = sxy;
+      q[q_stress_xz][k] = sxz;
+      q[q_stress_yz][k] = syz;
+      const double P = -(sxx + syy + szz) / 3;
+      const double dxx = sxx + P, dyy = syy + P, dzz = szz + P;
+      const double tau = std::sqrt(0.5 * (dxx * dxx + dyy * dyy + dzz * dzz) + sxy * sxy + sxz * sxz + syz * syz);
+      q[q_pressure][k] = P;
+      q[q_shear_stress][k] = tau;
+      // shear rate: the equivalent rate sqrt(2 D':D') of v(z) = (vx, vy, 0), central differences over
+      // +-m layers, one-sided within m layers of the ends
+      const std::size_t a = k >= static_cast<std::size_t>(m_) ? k - m_ : 0;
+      const std::size_t b = std::min(L - 1, k + m_);
+      double gdot = 0;
+      if (b > a) {
+        const double dz = g_.height[b] - g_.height[a];
+        const double dvx = (M[p_vx][b] - M[p_vx][a]) / dz;
+        const double dvy = (M[p_vy][b] - M[p_vy][a]) / dz;
+        gdot = std::sqrt(dvx * dvx + dvy * dvy);
+      }
+      q[q_shear_rate][k] = gdot;
+      q[q_strain][k] = gdot * window_;
+      const double d = M[p_diameter][k] > 0 ? M[p_diameter][k] : ps_.d;  // the layer's own mean size (paper)
+      if (P > 0) {
+        const double mu = tau / P;
+        q[q_friction_coefficient][k] = mu;
+        q[q_inertial_number][k] = gdot * d / std::sqrt(P / ps_.rho_s);
+        q[q_fluidity][k] = mu > 0 ? gdot / mu : 0.0;
+        const double dv = std::sqrt(T);
+        q[q_normalized_fluidity][k] = dv > 0 ? q[q_fluidity][k] * d / dv : 0.0;
+      }
+    }
+  }
+
+ private:
+  const Grid& g_;
+  const ProfileSettings& ps_;
+  double window_;
+  int m_;
+};
+
+}  // namespace
+
+Profile compute_profile(const io::LayerSeries& s, std::size_t first, std::size_t last, const ProfileSettings& ps) {
+  if (!(ps.d > 0)) throw core::UsageError("the mean diameter d is unknown (no d_m in the input; give --d)");
+  if (!(ps.rho_s > 0)) throw core::UsageError("the solid density is unknown (no rho_s_kg_per_m3; give --rho-s)");
+  if (last > s.frames()) last = s.frames();
+  if (first >= last) throw core::InputError(s.source + ": the frame selection is empty (" + std::to_string(s.frames()) +
+                                            " frames in the input)");
+  const std::size_t N0 = last - first;
+  if (N0 < 2) throw core::InputError(s.source + ": one frame selected; error bars need at least 2");
+  for (Field f : {packing_fraction, mean_diameter, grain_count, velocity_x, velocity_y, velocity_z,
+                  granular_temperature, stress_contact_xx, stress_kinetic_xx})
+    if (!s.has(f)) throw core::InputError(s.source + ": no field " + field_info[f].name + " in the layer data");
+  if (ps.mean_velocity != MeanVelocity::interpolated && !s.has(velocity_square_mean))
+    throw core::InputError(s.source + ": --mean-velocity " + to_string(ps.mean_velocity) +
+                           " needs the field velocity_square_mean (rerun ngf-bin)");
+
+  Profile pr;
+  pr.settings = ps;
+  pr.layer_width = s.layer_width;
+  const int n = s.n_layers;
+  const double w = s.layer_width;
+
+  // the gap and each layer centre's height above the bottom wall surface, averaged over the frames
+  std::vector<double> gaps(N0);
+  for (std::size_t i = 0; i < N0; ++i) gaps[i] = s.wall_top_z[first + i] - s.wall_bottom_z[first + i];
+  double offset = 0;
+  for (std::size_t i = first; i < last; ++i) offset += s.origin_z[i] - s.wall_bottom_z[i];
+  offset /= N0;
+  {
+    const auto me = block_mean_error(gaps, 1);
+    pr.gap_m = me.mean;
+  }
+  Grid g;
+  g.width = w;
+  for (int k = 0; k < n; ++k) {
+    const double h = offset + (k + 0.5) * w;
+    if (h > 0 && h < pr.gap_m) {
+      g.layer.push_back(k);
+      g.height.push_back(h);
+    }
+  }
+  const std::size_t L = g.layer.size();
+  if (L < 3) throw core::InputError(s.source + ": fewer than 3 layers between the walls (gap " +
+                                    std::to_string(pr.gap_m) + " m, layer width " + std::to_string(w) + " m)");
+
+  // per-frame primary series, [primary][layer][frame]
+  std::vector<std::vector<std::vector<double>>> series(primary_count,
+                                                       std::vector<std::vector<double>>(L, std::vector<double>(N0)));
+  for (std::size_t i = 0; i < N0; ++i) {
+    const std::size_t fr = first + i;
+    for (std::size_t j = 0; j < L; ++j) {
+      const int k = g.layer[j];
+      auto put = [&](Primary p, double v) { series[p][j][i] = v; };
+      put(p_phi, s.at(packing_fraction, fr, k));
+      put(p_diameter, s.at(mean_diameter, fr, k));
+      put(p_count, s.at(grain_count, fr, k));
+      const double vx = s.at(velocity_x, fr, k), vy = s.at(velocity_y, fr, k), vz = s.at(velocity_z, fr, k);
+      put(p_vx, vx);
+      put(p_vy, vy);
+      put(p_vz, vz);
+      const double vsq = s.has(velocity_square_mean) ? s.at(velocity_square_mean, fr, k) : 0.0;
+      put(p_vsq, vsq);
+      put(p_temperature, ps.mean_velocity == MeanVelocity::layer ? vsq - (vx * vx + vy * vy + vz * vz)
+                                                                 : s.at(granular_temperature, fr, k));
+      for (int a = 0; a < 6; ++a)
+        put(static_cast<Primary>(p_sxx + a), s.at(static_cast<Field>(stress_contact_xx + a), fr, k) +
+                                                 s.at(static_cast<Field>(stress_kinetic_xx + a), fr, k));
+    }
+  }
+
+  // mean grain counts and the wall flag decide which layers choose the block length
+  pr.flags.assign(L, 0);
+  std::vector<double> count_mean(L, 0);
+  for (std::size_t j = 0; j < L; ++j) {
+    for (double c : series[p_count][j]) count_mean[j] += c;
+    count_mean[j] /= N0;
+    const double excl = ps.wall_exclusion_d * ps.d;
+    if (g.height[j] < excl || g.height[j] > pr.gap_m - excl) pr.flags[j] |= flag_wall;
+    if (count_mean[j] < ps.min_grains) pr.flags[j] |= flag_grains;
+  }
+
+  // block length: per field, the median over the layers of the automated blocking length; the largest
+  // of these fields' medians; at least 8 blocks
+  std::size_t B = 1;
+  if (ps.block_frames > 0) {
+    B = ps.block_frames;
+    if (N0 / B < 2)
+      throw core::UsageError("--block-frames " + std::to_string(B) + " leaves fewer than 2 blocks in " +
+                             std::to_string(N0) + " frames");
+    pr.block_length_reason = "--block-frames";
+    pr.block_length_settled = true;
+  } else {
+    bool all_settled = true;
+    std::string detail;
+    for (Primary p : {p_phi, p_vx, p_temperature, p_sxz, p_szz}) {
+      std::vector<std::span<const double>> xs;
+      for (std::size_t j = 0; j < L; ++j)
+        if (!(pr.flags[j] & (flag_wall | flag_grains))) xs.emplace_back(series[p][j]);
+      if (xs.empty())
+        for (std::size_t j = 0; j < L; ++j) xs.emplace_back(series[p][j]);
+      bool settled = false;
+      const std::size_t m = optimal_block_length_pooled(xs, &settled);
+      all_settled = all_settled && settled;
+      static const char* names[] = {"phi", "", "", "vx", "", "", "", "T", "", "", "szz", "", "sxz", ""};
+      detail += std::string(detail.empty() ? "" : ", ") + names[p] + " " + std::to_string(m);
+      B = std::max(B, m);
+    }
+    // twice the shortest length the test accepts: block means at the acceptance edge still carry
+    // ~15 % of residual correlation (measured on AR(1) data, tests/unit/test_averaging.cpp)
+    B *= 2;
+    const std::size_t cap = std::max<std::size_t>(1, N0 / 8);
+    const bool capped = B > cap;
+    B = std::min(B, cap);
+    pr.block_length_settled = all_settled && !capped;
+    pr.block_length_reason = "automated blocking (Jonsson 2018) pooled over the bulk layers, frames per block: " + detail +
+                             "; twice the largest" + (capped ? "; capped to leave 8 blocks" : "") +
+                             (all_settled ? "" : "; not settled in every layer: too few frames for independent blocks");
+  }
+  const std::size_t nb = N0 / B;
+  const std::size_t N = nb * B;
+  const std::size_t skip = N0 - N;  // the partial block at the start is dropped
+  pr.block_length = B;
+  pr.blocks = nb;
+  pr.frames_used = N;
+  pr.first_frame = first + skip;
+  {
+    std::vector<double> tail(gaps.begin() + skip, gaps.end());
+    const auto me = block_mean_error(tail, B);
+    pr.gap_m = me.mean;
+    pr.gap_se_m = me.standard_error;
+  }
+  // sampled duration: N frames of the mean interval
+  const std::size_t f0 = pr.first_frame, f1 = last - 1;
+  const double interval = N > 1 ? (s.time[f1] - s.time[f0]) / (N - 1) : 0.0;
+  pr.window_s = interval * N;
+  pr.gradient_half_layers = std::max(1, static_cast<int>(std::lround(ps.gradient_half_width_d * ps.d / w)));
+
+  // block means and the total
+  std::vector<Means> block(nb);
+  Means total;
+  for (int p = 0; p < primary_count; ++p) total[p].assign(L, 0.0);
+  for (std::size_t b = 0; b < nb; ++b) {
+    for (int p = 0; p < primary_count; ++p) {
+      block[b][p].assign(L, 0.0);
+      for (std::size_t j = 0; j < L; ++j) {
+        double sum = 0;
+        for (std::size_t t = 0; t < B; ++t) sum += series[p][j][skip + b * B + t];
+        block[b][p][j] = sum / B;
+        total[p][j] += sum / B / nb;
+      }
+    }
+  }
+  Deriver derive(g, ps, pr.window_s, pr.gradient_half_layers);
+  derive(total, pr.value);
+  // delete-one-block jackknife: var = (nb - 1)/nb * sum_b (q_b - mean)^2, accumulated with Welford's
+  // update (no cancellation for fields whose error is tiny next to their value)
+  std::array<std::vector<double>, quantity_count> mean, m2, q;
+  for (int k = 0; k < quantity_count; ++k) {
+    mean[k].assign(L, 0.0);
+    m2[k].assign(L, 0.0);
+  }
+  Means loo;
+  for (std::size_t b = 0; b < nb; ++b) {
+    for (int p = 0; p < primary_count; ++p) {
+      loo[p].resize(L);
+      for (std::size_t j = 0; j < L; ++j)
+        loo[p][j] = (static_cast<double>(nb) * total[p][j] - block[b][p][j]) / static_cast<double>(nb - 1);
+    }
+    derive(loo, q);
+    for (int k = 0; k < quantity_count; ++k)
+      for (std::size_t j = 0; j < L; ++j) {
+        const double delta = q[k][j] - mean[k][j];
+        mean[k][j] += delta / static_cast<double>(b + 1);
+        m2[k][j] += delta * (q[k][j] - mean[k][j]);
+      }
+  }
+  for (int k = 0; k < quantity_count; ++k) {
+    pr.error[k].assign(L, 0.0);
+    for (std::size_t j = 0; j < L; ++j)
+      pr.error[k][j] = std::sqrt(static_cast<double>(nb - 1) / static_cast<double>(nb) * m2[k][j]);
+  }
+  for (std::size_t j = 0; j < L; ++j) {
+    if (pr.value[q_strain][j] < ps.min_strain) pr.flags[j] |= flag_strain;
+    if (!(pr.value[q_pressure][j] > 0) && !(pr.flags[j] & flag_grains))
+      throw core::InputError(s.source + ": layer " + std::to_string(g.layer[j]) + " (z = " +
+                             std::to_string(g.height[j] / ps.d) + " d above the bottom wall, " +
+                             std::to_string(count_mean[j]) + " grains): mean pressure P = " +
+                             std::to_string(pr.value[q_pressure][j]) +
+                             " Pa <= 0; mu undefined (dumps without stress, or a stress sign error?)");
+  }
+  pr.layer = g.layer;
+  pr.height = g.height;
+  return pr;
+}
+
+}  // namespace ngf::averaging

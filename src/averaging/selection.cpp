@@ -1,0 +1,122 @@
+#include "averaging/selection.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace ngf::averaging {
+
+namespace {
+bool parse_double(const std::string& s, double& x) {
+  auto r = std::from_chars(s.data(), s.data() + s.size(), x);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(x);
+}
+bool parse_long(const std::string& s, long long& x) {
+  auto r = std::from_chars(s.data(), s.data() + s.size(), x);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+}  // namespace
+
+FrameRange parse_frame_range(const std::string& spec, std::size_t frames) {
+  const auto colon = spec.find(':');
+  if (colon == std::string::npos)
+    throw core::UsageError("--frames '" + spec + "': expected FIRST:LAST (0-based, LAST exclusive, e.g. 100: or :-10)");
+  const std::string a = spec.substr(0, colon), b = spec.substr(colon + 1);
+  const long long n = static_cast<long long>(frames);
+  auto index = [&](const std::string& t, long long dflt) {
+    if (t.empty()) return dflt;
+    long long v;
+    if (!parse_long(t, v)) throw core::UsageError("--frames '" + spec + "': '" + t + "' is not an integer");
+    if (v < 0) v += n;
+    return std::min(std::max(v, 0LL), n);
+  };
+  FrameRange r;
+  r.first = static_cast<std::size_t>(index(a, 0));
+  r.last = static_cast<std::size_t>(index(b, n));
+  r.reason = "--frames " + spec;
+  return r;
+}
+
+FrameRange select_time_window(const std::string& spec, const std::vector<double>& time) {
+  const auto colon = spec.find(':');
+  if (colon == std::string::npos) throw core::UsageError("--time-window '" + spec + "': expected T0:T1 in seconds");
+  double t0 = -std::numeric_limits<double>::infinity(), t1 = std::numeric_limits<double>::infinity();
+  const std::string a = spec.substr(0, colon), b = spec.substr(colon + 1);
+  if (!a.empty() && !parse_double(a, t0)) throw core::UsageError("--time-window: '" + a + "' is not a time in s");
+  if (!b.empty() && !parse_double(b, t1)) throw core::UsageError("--time-window: '" + b + "' is not a time in s");
+  FrameRange r;
+  r.first = time.size();
+  r.last = 0;
+  for (std::size_t i = 0; i < time.size(); ++i)
+    if (time[i] >= t0 && time[i] <= t1) {
+      r.first = std::min(r.first, i);
+      r.last = i + 1;
+    }
+  if (r.last == 0) r.first = 0;
+  r.reason = "--time-window " + spec + " s";
+  return r;
+}
+
+std::size_t mser_truncation(std::span<const double> x) {
+  constexpr std::size_t batch = 5;
+  const std::size_t nb = x.size() / batch;
+  if (nb < 4) return 0;
+  const std::size_t start = x.size() - nb * batch;  // batches aligned to the end
+  std::vector<double> y(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    double s = 0;
+    for (std::size_t j = 0; j < batch; ++j) s += x[start + b * batch + j];
+    y[b] = s / batch;
+  }
+  // suffix sums give each candidate's statistic in O(1)
+  std::vector<double> s1(nb + 1, 0.0), s2(nb + 1, 0.0);
+  for (std::size_t b = nb; b-- > 0;) {
+    s1[b] = s1[b + 1] + y[b];
+    s2[b] = s2[b + 1] + y[b] * y[b];
+  }
+  std::size_t best = 0;
+  double best_z = std::numeric_limits<double>::infinity();
+  for (std::size_t d = 0; d <= nb / 2; ++d) {
+    const double m = static_cast<double>(nb - d);
+    const double var = std::max(0.0, s2[d] - s1[d] * s1[d] / m);
+    const double z = var / (m * m);
+    if (z < best_z) {
+      best_z = z;
+      best = d;
+    }
+  }
+  return best == 0 ? 0 : start + best * batch;
+}
+
+FrameRange detect_steady(const io::LayerSeries& s, std::size_t first, std::size_t last) {
+  const std::size_t N = last > first ? last - first : 0;
+  std::vector<double> gap(N), szz(N), vx(N);
+  for (std::size_t i = 0; i < N; ++i) {
+    const std::size_t f = first + i;
+    gap[i] = s.wall_top_z[f] - s.wall_bottom_z[f];
+    double a = 0, b = 0, wsum = 0;
+    for (int k = 0; k < s.n_layers; ++k) {
+      const double h = s.origin_z[f] + (k + 0.5) * s.layer_width - s.wall_bottom_z[f];
+      if (h <= 0 || h >= gap[i]) continue;
+      const double phi = s.at(binning::packing_fraction, f, k);
+      a += s.at(binning::stress_contact_zz, f, k) + s.at(binning::stress_kinetic_zz, f, k);
+      b += phi * s.at(binning::velocity_x, f, k);
+      wsum += phi;
+    }
+    szz[i] = a;
+    vx[i] = wsum > 0 ? b / wsum : 0;
+  }
+  const std::size_t tg = mser_truncation(gap), ts = mser_truncation(szz), tv = mser_truncation(vx);
+  const std::size_t t = std::max(tg, std::max(ts, tv));
+  FrameRange r;
+  r.first = first + t;
+  r.last = last;
+  r.reason = "steady state by MSER-5 (wall gap from frame " + std::to_string(first + tg) + ", wall load from " +
+             std::to_string(first + ts) + ", mean velocity from " + std::to_string(first + tv) + ")";
+  return r;
+}
+
+}  // namespace ngf::averaging

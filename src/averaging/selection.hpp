@@ -1,0 +1,29 @@
+#pragma once
+// Which frames to average: an index range, a time window, or the steady part found from the data.
+#include <cstddef>
+#include <span>
+#include <string>
+
+#include "io/layer_reader.hpp"
+
+namespace ngf::averaging {
+
+struct FrameRange {
+  std::size_t first = 0, last = 0;  // [first, last)
+  std::string reason;               // for the header: what was asked and what it gave
+};
+
+// "A:B" (0-based, B exclusive, either may be empty, negative counts from the end) -> [first, last).
+FrameRange parse_frame_range(const std::string& spec, std::size_t frames);
+// "t0:t1" in seconds of the dump's time (either may be empty) -> the frames inside.
+FrameRange select_time_window(const std::string& spec, const std::vector<double>& time);
+
+// MSER-5 truncation point (White 1997): the start that minimises the squared standard error of the
+// remaining mean, searched over the first half, on batches of 5 values. Returns an index into x.
+std::size_t mser_truncation(std::span<const double> x);
+
+// Steady part of frames [first, last): the largest MSER-5 truncation of the wall gap, the mean
+// sigma_zz between the walls (the wall load) and the mean flow velocity.
+FrameRange detect_steady(const io::LayerSeries& s, std::size_t first, std::size_t last);
+
+}  // namespace ngf::averaging

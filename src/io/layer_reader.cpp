@@ -1,0 +1,265 @@
+#include "io/layer_reader.hpp"
+
+#include <fast_float/fast_float.h>
+#include <hdf5.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cstring>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+
+#include "core/error.hpp"
+#include "io/hdf5_util.hpp"
+#include "io/table.hpp"
+
+namespace ngf::io {
+
+using binning::field_count;
+using binning::field_info;
+
+const std::string* LayerSeries::attribute(const std::string& key) const {
+  for (const auto& [k, v] : attributes)
+    if (k == key) return &v;
+  return nullptr;
+}
+
+double LayerSeries::number(const std::string& key) const {
+  const std::string* v = attribute(key);
+  if (!v) throw core::InputError(source + ": no attribute '" + key + "' (not written by ngf-bin?)");
+  double x = 0;
+  auto r = fast_float::from_chars(v->data(), v->data() + v->size(), x);
+  if (r.ec != std::errc() || r.ptr != v->data() + v->size())
+    throw core::InputError(source + ": attribute " + key + " = '" + *v + "' is not a number");
+  return x;
+}
+
+namespace {
+
+bool is_hdf5(const std::string& path) {
+  if (path == "-") return false;
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return false;  // the TSV path reports the error
+  unsigned char m[8] = {};
+  const std::size_t n = std::fread(m, 1, 8, f);
+  std::fclose(f);
+  static const unsigned char sig[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+  return n == 8 && std::equal(m, m + 8, sig);
+}
+
+void fill_origin(LayerSeries& s) {
+  const std::string* o = s.attribute("grid_origin");
+  const bool box = o && o->rfind("box", 0) == 0;
+  s.origin_z = box ? std::vector<double>(s.frames(), s.number("box_z_lo_m")) : s.wall_bottom_z;
+}
+
+LayerSeries from_table(const Table& t) {
+  LayerSeries s;
+  s.source = t.source;
+  s.attributes = t.meta;
+  const std::string* fmt = t.find_meta("format");
+  if (!fmt || fmt->rfind("ngf-layers-tsv", 0) != 0)
+    throw core::InputError(t.source + ": not ngf-bin layer data (no '# format = ngf-layers-tsv' line)");
+  s.layer_width = t.meta_number("layer_width_m");
+  const double nl = t.meta_number("n_layers");
+  if (!(nl >= 1 && nl <= 1e6 && nl == std::floor(nl)))
+    throw core::InputError(t.source + ": n_layers = " + t.meta_text("n_layers") + " is not a layer count");
+  s.n_layers = static_cast<int>(nl);
+  if (!(s.layer_width > 0)) throw core::InputError(t.source + ": layer_width_m must be positive");
+  const auto& frame = t.column("frame");
+  const auto& layer = t.column("layer");
+  const auto& ts = t.column("timestep");
+  const auto& tm = t.column("time");
+  const auto& zb = t.column("wall_bottom_z");
+  const auto& zt = t.column("wall_top_z");
+  const auto& ng = t.column("flow_grains");
+  const std::size_t n = static_cast<std::size_t>(s.n_layers);
+  if (t.rows() % n != 0)
+    throw core::InputError(t.source + ": " + std::to_string(t.rows()) + " rows is not a whole number of frames of " +
+                           std::to_string(n) + " layers (truncated?)");
+  const std::size_t nf = t.rows() / n;
+  std::array<int, field_count> col;
+  for (int f = 0; f < field_count; ++f) col[f] = t.find_column(field_info[f].name);
+  for (int f = 0; f < field_count; ++f)
+    if (col[f] >= 0) s.field[f].resize(nf * n);
+  for (std::size_t i = 0; i < nf; ++i) {
+    const std::size_t r0 = i * n;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t r = r0 + k;
+      if (layer[r] != static_cast<double>(k) || frame[r] != frame[r0] || ts[r] != ts[r0])
+        throw core::InputError(t.where(r) + ": expected layer " + std::to_string(k) + " of the frame starting at line " +
+                               std::to_string(t.row_line[r0]));
+      for (int f = 0; f < field_count; ++f)
+        if (col[f] >= 0) s.field[f][r] = t.data[col[f]][r];
+    }
+    s.timestep.push_back(static_cast<std::int64_t>(ts[r0]));
+    s.flow_grains.push_back(static_cast<std::int64_t>(ng[r0]));
+    s.time.push_back(tm[r0]);
+    s.wall_bottom_z.push_back(zb[r0]);
+    s.wall_top_z.push_back(zt[r0]);
+  }
+  fill_origin(s);
+  return s;
+}
+
+// ---------------------------------------------------------------- HDF5
+std::string read_attr_string(hid_t obj, const char* name, hid_t a) {
+  h5::Handle type(h5::check(H5Aget_type(a), std::string("type of ") + name), H5Tclose);
+  if (H5Tget_class(type) == H5T_STRING) {
+    if (H5Tis_variable_str(type) > 0) {
+      char* p = nullptr;
+      h5::Handle mt(H5Tget_native_type(type, H5T_DIR_ASCEND), H5Tclose);
+      h5::check(H5Aread(a, mt, &p), std::string("read ") + name);
+      std::string s = p ? p : "";
+      H5free_memory(p);
+      return s;
+    }
+    const std::size_t n = H5Tget_size(type);
+    std::string s(n, '\0');
+    h5::check(H5Aread(a, type, s.data()), std::string("read ") + name);
+    s.resize(std::strlen(s.c_str()));
+    return s;
+  }
+  double x = 0;
+  h5::check(H5Aread(a, H5T_NATIVE_DOUBLE, &x), std::string("read ") + name);
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, x);
+  (void)obj;
+  return std::string(buf, r.ptr);
+}
+
+herr_t collect_attr(hid_t obj, const char* name, const H5A_info_t*, void* op) {
+  auto* out = static_cast<std::vector<std::pair<std::string, std::string>>*>(op);
+  h5::Handle a(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+  if (a.id < 0) return -1;
+  out->emplace_back(name, read_attr_string(obj, name, a));
+  return 0;
+}
+
+template <class T>
+std::vector<T> read_dataset(hid_t file, const std::string& name, hid_t type, std::size_t expect, const std::string& src,
+                            bool optional = false) {
+  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0) {
+    if (optional) return {};
+    throw core::InputError(src + ": no dataset /" + name + " (not written by ngf-bin?)");
+  }
+  h5::Handle ds(h5::check(H5Dopen2(file, name.c_str(), H5P_DEFAULT), "open " + name), H5Dclose);
+  h5::Handle sp(h5::check(H5Dget_space(ds), "space of " + name), H5Sclose);
+  const hssize_t n = H5Sget_simple_extent_npoints(sp);
+  if (n < 0 || static_cast<std::size_t>(n) != expect)
+    throw core::InputError(src + ": /" + name + " has " + std::to_string(n) + " values, expected " +
+                           std::to_string(expect));
+  std::vector<T> v(expect);
+  if (expect) h5::check(H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "read " + name);
+  return v;
+}
+
+LayerSeries from_hdf5(const std::string& path) {
+  h5::silence_errors();
+  h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (f.id < 0) throw core::InputError(path + ": cannot open as HDF5 (damaged or truncated?)");
+  LayerSeries s;
+  s.source = path;
+  hsize_t idx = 0;
+  if (H5Aiterate2(f, H5_INDEX_NAME, H5_ITER_INC, &idx, collect_attr, &s.attributes) < 0)
+    throw core::InputError(path + ": cannot read the file's attributes");
+  const std::string* fmt = s.attribute("format");
+  if (!fmt || *fmt != "ngf-layers") throw core::InputError(path + ": not ngf-bin layer data (format attribute)");
+  // provenance attributes are the writer's own, not the flow's
+  std::erase_if(s.attributes, [](const auto& kv) {
+    return kv.first == "provenance" || kv.first == "command" || kv.first == "tool" || kv.first == "format" ||
+           kv.first == "format_version";
+  });
+  s.layer_width = s.number("layer_width_m");
+  const double nl = s.number("n_layers");
+  if (!(nl >= 1 && nl <= 1e6 && nl == std::floor(nl))) throw core::InputError(path + ": n_layers is not a layer count");
+  if (!(s.layer_width > 0)) throw core::InputError(path + ": layer_width_m must be positive");
+  s.n_layers = static_cast<int>(nl);
+  h5::Handle ds(H5Dopen2(f, "frames/timestep", H5P_DEFAULT), H5Dclose);
+  if (ds.id < 0) throw core::InputError(path + ": no dataset /frames/timestep");
+  h5::Handle sp(h5::check(H5Dget_space(ds), "space"), H5Sclose);
+  const std::size_t nf = static_cast<std::size_t>(H5Sget_simple_extent_npoints(sp));
+  s.timestep = read_dataset<std::int64_t>(f, "frames/timestep", H5T_NATIVE_INT64, nf, path);
+  s.flow_grains = read_dataset<std::int64_t>(f, "frames/flow_grains", H5T_NATIVE_INT64, nf, path);
+  s.time = read_dataset<double>(f, "frames/time", H5T_NATIVE_DOUBLE, nf, path);
+  s.wall_bottom_z = read_dataset<double>(f, "frames/wall_bottom_z", H5T_NATIVE_DOUBLE, nf, path);
+  s.wall_top_z = read_dataset<double>(f, "frames/wall_top_z", H5T_NATIVE_DOUBLE, nf, path);
+  s.origin_z = read_dataset<double>(f, "frames/origin_z", H5T_NATIVE_DOUBLE, nf, path);
+  for (int k = 0; k < field_count; ++k)
+    s.field[k] = read_dataset<double>(f, std::string("layers/") + field_info[k].name, H5T_NATIVE_DOUBLE,
+                                      nf * s.n_layers, path, /*optional=*/true);
+  return s;
+}
+
+}  // namespace
+
+LayerSeries read_layer_series(const std::string& path) {
+  LayerSeries s = is_hdf5(path) ? from_hdf5(path) : from_table(read_table(path));
+  for (std::size_t i = 0; i < s.frames(); ++i)
+    if (!std::isfinite(s.time[i]) || !std::isfinite(s.wall_bottom_z[i]) || !std::isfinite(s.wall_top_z[i]))
+      throw core::InputError(s.source + ": frame " + std::to_string(i) + " (timestep " + std::to_string(s.timestep[i]) +
+                             "): non-finite time or wall height");
+  for (int f = 0; f < field_count; ++f)
+    for (std::size_t j = 0; j < s.field[f].size(); ++j)
+      if (!std::isfinite(s.field[f][j]))
+        throw core::InputError(s.source + ": frame " + std::to_string(j / s.n_layers) + " layer " +
+                               std::to_string(j % s.n_layers) + ": " + field_info[f].name + " is not finite");
+  return s;
+}
+
+LayerSeries merge_layer_series(std::vector<LayerSeries> parts) {
+  if (parts.empty()) throw core::UsageError("no layer data given");
+  if (parts.size() == 1) return std::move(parts.front());
+  const LayerSeries& a = parts.front();
+  auto same = [&](const LayerSeries& b, const char* key) {
+    const std::string *x = a.attribute(key), *y = b.attribute(key);
+    return (!x && !y) || (x && y && *x == *y);
+  };
+  for (std::size_t p = 1; p < parts.size(); ++p) {
+    const LayerSeries& b = parts[p];
+    if (!same(b, "flow"))
+      throw core::InputError(b.source + ": flow '" + (b.attribute("flow") ? *b.attribute("flow") : "?") +
+                             "' differs from " + a.source + " ('" + (a.attribute("flow") ? *a.attribute("flow") : "?") +
+                             "'): parts of different flows");
+    if (b.n_layers != a.n_layers || std::abs(b.layer_width - a.layer_width) > 1e-12 * a.layer_width ||
+        !same(b, "grid_origin") || !same(b, "weighting"))
+      throw core::InputError(b.source + ": layer grid (" + std::to_string(b.n_layers) + " layers of " +
+                             std::to_string(b.layer_width) + " m, origin and weighting) differs from " + a.source);
+    for (int f = 0; f < field_count; ++f)
+      if (b.has(static_cast<binning::Field>(f)) != a.has(static_cast<binning::Field>(f)))
+        throw core::InputError(b.source + ": field " + field_info[f].name + " present in one part only");
+  }
+  std::sort(parts.begin(), parts.end(), [](const LayerSeries& x, const LayerSeries& y) {
+    return (x.frames() ? x.timestep.front() : 0) < (y.frames() ? y.timestep.front() : 0);
+  });
+  LayerSeries out;
+  out.source = parts.front().source;
+  for (std::size_t p = 1; p < parts.size(); ++p) out.source += "+" + parts[p].source;
+  out.attributes = parts.front().attributes;
+  out.layer_width = parts.front().layer_width;
+  out.n_layers = parts.front().n_layers;
+  const std::size_t n = out.n_layers;
+  for (const LayerSeries& s : parts) {
+    for (std::size_t i = 0; i < s.frames(); ++i) {
+      if (!out.timestep.empty() && s.timestep[i] <= out.timestep.back()) {
+        if (s.timestep[i] == out.timestep.back() && i == 0) continue;  // repeated boundary frame
+        throw core::InputError(s.source + ": frame " + std::to_string(i) + " (timestep " +
+                               std::to_string(s.timestep[i]) + ") overlaps the previous part (last timestep " +
+                               std::to_string(out.timestep.back()) + ")");
+      }
+      out.timestep.push_back(s.timestep[i]);
+      out.flow_grains.push_back(s.flow_grains[i]);
+      out.time.push_back(s.time[i]);
+      out.wall_bottom_z.push_back(s.wall_bottom_z[i]);
+      out.wall_top_z.push_back(s.wall_top_z[i]);
+      out.origin_z.push_back(s.origin_z[i]);
+      for (int f = 0; f < field_count; ++f)
+        if (s.has(static_cast<binning::Field>(f)))
+          out.field[f].insert(out.field[f].end(), s.field[f].begin() + i * n, s.field[f].begin() + (i + 1) * n);
+    }
+  }
+  return out;
+}
+
+}  // namespace ngf::io

@@ -1,0 +1,38 @@
+#pragma once
+// Reads ngf-bin's per-frame layer data back (HDF5, or the TSV stream from a file or stdin) and merges
+// parts of one run.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "binning/layers.hpp"
+
+namespace ngf::io {
+
+struct LayerSeries {
+  std::string source;                                            // file name(s), for messages
+  std::vector<std::pair<std::string, std::string>> attributes;   // ngf-bin's header (flow metadata included)
+  double layer_width = 0;                                        // m
+  int n_layers = 0;
+  std::vector<std::int64_t> timestep, flow_grains;
+  std::vector<double> time, wall_bottom_z, wall_top_z, origin_z;  // per frame
+  // frame-major: field[f][frame * n_layers + k]; a field absent from the input (older files) is empty
+  std::array<std::vector<double>, binning::field_count> field;
+
+  std::size_t frames() const { return timestep.size(); }
+  bool has(binning::Field f) const { return !field[f].empty(); }
+  double at(binning::Field f, std::size_t frame, int k) const { return field[f][frame * n_layers + k]; }
+  const std::string* attribute(const std::string& key) const;
+  double number(const std::string& key) const;  // throws InputError naming the source
+};
+
+// path: *.h5 / HDF5 by content, anything else (or "-") as the TSV stream.
+LayerSeries read_layer_series(const std::string& path);
+
+// Concatenates parts of one run in timestep order. Parts must share the flow and the layer grid;
+// frames repeated at a part boundary (same timestep) are kept once; overlapping parts are an error.
+LayerSeries merge_layer_series(std::vector<LayerSeries> parts);
+
+}  // namespace ngf::io

@@ -1,0 +1,213 @@
+#include "io/table.hpp"
+
+#include <fast_float/fast_float.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/byte_source.hpp"
+
+namespace ngf::io {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  std::size_t a = 0, b = s.size();
+  while (a < b && (s[a] == ' ' || s[a] == '\t' || s[a] == '\r')) ++a;
+  while (b > a && (s[b - 1] == ' ' || s[b - 1] == '\t' || s[b - 1] == '\r')) --b;
+  return s.substr(a, b - a);
+}
+
+// Line reader over a ByteSource.
+class Lines {
+ public:
+  explicit Lines(ByteSource& src) : src_(src) {}
+  bool next(std::string& line) {
+    line.clear();
+    for (;;) {
+      if (pos_ == len_) {
+        len_ = src_.read(buf_, sizeof buf_);
+        pos_ = 0;
+        if (len_ == 0) return !line.empty();
+      }
+      const char* start = buf_ + pos_;
+      const void* nl = std::memchr(start, '\n', len_ - pos_);
+      if (nl) {
+        const std::size_t n = static_cast<const char*>(nl) - start;
+        line.append(start, n);
+        pos_ += n + 1;
+        return true;
+      }
+      line.append(start, len_ - pos_);
+      pos_ = len_;
+      if (line.size() > (std::size_t(64) << 20))
+        throw core::InputError(src_.name() + ": a line longer than 64 MiB: not a table");
+    }
+  }
+
+ private:
+  ByteSource& src_;
+  char buf_[1 << 16];
+  std::size_t pos_ = 0, len_ = 0;
+};
+
+}  // namespace
+
+Column parse_column_label(const std::string& label) {
+  const auto open = label.find('[');
+  if (open == std::string::npos || label.back() != ']') return {label, ""};
+  return {label.substr(0, open), label.substr(open + 1, label.size() - open - 2)};
+}
+
+int Table::find_column(const std::string& name) const {
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    if (columns[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+const std::vector<double>& Table::column(const std::string& name) const {
+  const int i = find_column(name);
+  if (i < 0) throw core::InputError(source + ": no column '" + name + "' in the table header");
+  return data[i];
+}
+
+const std::string* Table::find_meta(const std::string& key) const {
+  for (const auto& [k, v] : meta)
+    if (k == key) return &v;
+  return nullptr;
+}
+
+const std::string& Table::meta_text(const std::string& key) const {
+  const std::string* v = find_meta(key);
+  if (!v) throw core::InputError(source + ": no '# " + key + " = …' line in the header");
+  return *v;
+}
+
+double Table::meta_number(const std::string& key) const {
+  const std::string& v = meta_text(key);
+  double x = 0;
+  auto r = fast_float::from_chars(v.data(), v.data() + v.size(), x);
+  if (r.ec != std::errc() || r.ptr != v.data() + v.size())
+    throw core::InputError(source + ": header '" + key + " = " + v + "': expected a number");
+  return x;
+}
+
+std::string Table::where(std::size_t row) const {
+  return core::at(source, row < row_line.size() ? row_line[row] : 0);
+}
+
+Table read_table(const std::string& path) {
+  auto src = open_source(path);
+  Table t;
+  t.source = path == "-" ? "<stdin>" : path;
+  Lines lines(*src);
+  std::string line;
+  std::int64_t lineno = 0;
+  bool have_header = false;
+  std::vector<std::string> pending_comments;
+  while (lines.next(line)) {
+    ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      if (have_header && !t.row_line.empty()) continue;  // trailing comments
+      const std::string body = line.substr(1);
+      if (body.find('\t') != std::string::npos && !body.empty() && body[0] != ' ') {
+        // the column header: the last tab-separated '#' line before the data
+        t.columns.clear();
+        std::size_t a = 0;
+        for (;;) {
+          const auto b = body.find('\t', a);
+          t.columns.push_back(parse_column_label(trim(body.substr(a, b == std::string::npos ? b : b - a))));
+          if (b == std::string::npos) break;
+          a = b + 1;
+        }
+        have_header = true;
+        continue;
+      }
+      const auto eq = body.find(" = ");
+      const std::string key = eq == std::string::npos ? "" : trim(body.substr(0, eq));
+      if (!key.empty() && key.find(' ') == std::string::npos && key.find(':') == std::string::npos)
+        t.meta.emplace_back(key, trim(body.substr(eq + 3)));
+      else
+        t.comments.push_back(line);
+      continue;
+    }
+    if (!have_header)
+      throw core::InputError(core::at(t.source, lineno) +
+                             ": data before the column header (expected a '#name[unit]<TAB>…' line)");
+    if (t.data.empty()) t.data.assign(t.columns.size(), {});
+    const char* p = line.data();
+    const char* end = p + line.size();
+    std::size_t c = 0;
+    for (;;) {
+      const char* tab = static_cast<const char*>(std::memchr(p, '\t', end - p));
+      const char* fe = tab ? tab : end;
+      if (c >= t.columns.size())
+        throw core::InputError(core::at(t.source, lineno) + ": more than the header's " +
+                               std::to_string(t.columns.size()) + " columns");
+      double x = 0;
+      auto r = fast_float::from_chars(p, fe, x);
+      if (r.ec != std::errc() || r.ptr != fe)
+        throw core::InputError(core::at(t.source, lineno) + ": column " + std::to_string(c + 1) + " (" +
+                               t.columns[c].name + "): '" + std::string(p, fe) + "' is not a number");
+      t.data[c].push_back(x);
+      ++c;
+      if (!tab) break;
+      p = tab + 1;
+    }
+    if (c != t.columns.size())
+      throw core::InputError(core::at(t.source, lineno) + ": " + std::to_string(c) + " columns, the header has " +
+                             std::to_string(t.columns.size()));
+    t.row_line.push_back(lineno);
+  }
+  if (!have_header) throw core::InputError(t.source + ": empty or not a table (no '#name[unit]<TAB>…' header line)");
+  if (t.data.empty()) t.data.assign(t.columns.size(), {});
+  return t;
+}
+
+void write_table(const std::string& path, const Table& t, const core::Provenance& provenance) {
+  for (std::size_t c = 0; c < t.data.size(); ++c)
+    for (std::size_t r = 0; r < t.data[c].size(); ++r)
+      if (!std::isfinite(t.data[c][r]))  // a bug upstream: never write a silent NaN
+        throw core::Error("internal: non-finite value in output column " + t.columns[c].name + ", row " +
+                          std::to_string(r));
+  std::string s = provenance.header();
+  for (const auto& c : t.comments) s += (c.rfind("#", 0) == 0 ? c : "# " + c) + "\n";
+  for (const auto& [k, v] : t.meta) s += "# " + k + " = " + v + "\n";
+  s += "#";
+  for (std::size_t c = 0; c < t.columns.size(); ++c) {
+    s += (c ? "\t" : "") + t.columns[c].name;
+    if (!t.columns[c].unit.empty()) s += "[" + t.columns[c].unit + "]";
+  }
+  s += "\n";
+  const std::size_t rows = t.data.empty() ? 0 : t.data[0].size();
+  char buf[32];
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t c = 0; c < t.data.size(); ++c) {
+      auto res = std::to_chars(buf, buf + sizeof buf, t.data[c][r]);
+      if (c) s += '\t';
+      s.append(buf, res.ptr);
+    }
+    s += '\n';
+  }
+  if (path == "-") {
+    if (std::fwrite(s.data(), 1, s.size(), stdout) != s.size() || std::fflush(stdout) != 0)
+      throw core::IoError("cannot write to stdout: " + std::string(std::strerror(errno)));
+    return;
+  }
+  AtomicFile out(path);
+  std::FILE* fp = std::fopen(out.temp_path().c_str(), "w");
+  if (!fp) throw core::IoError(path + ": cannot create output: " + std::strerror(errno));
+  const bool ok = std::fwrite(s.data(), 1, s.size(), fp) == s.size();
+  if (std::fclose(fp) != 0 || !ok) throw core::IoError(path + ": write failed: " + std::strerror(errno));
+  out.commit();
+}
+
+}  // namespace ngf::io

@@ -1,0 +1,46 @@
+#pragma once
+// The project's text tables: TSV with '#' lines on top — provenance, "# key = value" metadata, and a
+// column header "#name[unit]\tname[unit]...". Read from a file or "-" (stdin), plain, .gz or .zst.
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/provenance.hpp"
+
+namespace ngf::io {
+
+struct Column {
+  std::string name, unit;
+};
+
+class Table {
+ public:
+  std::string source;                                      // file name for messages ("<stdin>" for -)
+  std::vector<std::string> comments;                       // '#' lines that are neither metadata nor header
+  std::vector<std::pair<std::string, std::string>> meta;   // in file order
+  std::vector<Column> columns;
+  std::vector<std::vector<double>> data;                   // column-major
+  std::vector<std::int64_t> row_line;                      // input line of each row
+
+  std::size_t rows() const { return row_line.size(); }
+  int find_column(const std::string& name) const;          // -1 if absent
+  // Throws InputError "file: no column 'name' (…)".
+  const std::vector<double>& column(const std::string& name) const;
+  const std::string* find_meta(const std::string& key) const;
+  const std::string& meta_text(const std::string& key) const;  // throws InputError naming the file
+  double meta_number(const std::string& key) const;            // throws InputError naming the file
+  std::string where(std::size_t row) const;                    // "file:line"
+};
+
+// Parses a table. Throws InputError naming file and line on malformed rows.
+Table read_table(const std::string& path);
+
+// Writes a table: provenance, comments, metadata, the column header, rows (shortest round-trip
+// numbers). path "-": stdout; a file appears only when complete (temporary file + rename).
+void write_table(const std::string& path, const Table& t, const core::Provenance& provenance);
+
+// "name[unit]" -> {name, unit}; no brackets: unit "".
+Column parse_column_label(const std::string& label);
+
+}  // namespace ngf::io

@@ -1,0 +1,414 @@
+// Block averaging, steady-state detection, profiles and the equilibrium checks against data with
+// known answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <random>
+
+#include "averaging/blocking.hpp"
+#include "averaging/equilibrium.hpp"
+#include "averaging/profile.hpp"
+#include "averaging/selection.hpp"
+#include "core/error.hpp"
+#include "io/layer_reader.hpp"
+#include "io/table.hpp"
+
+using namespace ngf::averaging;
+using ngf::io::LayerSeries;
+namespace B = ngf::binning;
+
+namespace {
+
+std::vector<double> ar1(std::size_t n, double phi, double sigma_e, double mean, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> e(0.0, sigma_e);
+  std::vector<double> x(n);
+  double v = e(rng) / std::sqrt(1 - phi * phi);  // start in the stationary distribution
+  for (auto& xi : x) {
+    xi = mean + v;
+    v = phi * v + e(rng);
+  }
+  return x;
+}
+
+// Exact standard error of the mean of n values of a stationary AR(1) process.
+double ar1_standard_error(std::size_t n, double phi, double sigma_e) {
+  const double var = sigma_e * sigma_e / (1 - phi * phi);
+  double s = 1;
+  double pk = 1;
+  for (std::size_t k = 1; k < n; ++k) {
+    pk *= phi;
+    s += 2 * (1 - static_cast<double>(k) / n) * pk;
+  }
+  return std::sqrt(var / n * s);
+}
+
+}  // namespace
+
+TEST(Blocking, Ar1ErrorMatchesExactWithin20Percent) {
+  for (double phi : {0.0, 0.5, 0.9, 0.97}) {
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+      const std::size_t n = 1 << 16;
+      auto x = ar1(n, phi, 1.0, 3.0, seed);
+      const std::size_t b = optimal_block_length(x);
+      const auto me = block_mean_error(x, b);
+      const double exact = ar1_standard_error(me.blocks * b, phi, 1.0);
+      EXPECT_NEAR(me.standard_error / exact, 1.0, 0.2) << "phi " << phi << " seed " << seed << " block " << b;
+      EXPECT_NEAR(me.mean, 3.0, 5 * exact);
+    }
+  }
+}
+
+TEST(Blocking, BlockLengthGrowsWithCorrelationTime) {
+  const std::size_t n = 1 << 15;
+  const auto b0 = optimal_block_length(ar1(n, 0.0, 1, 0, 7));
+  const auto b9 = optimal_block_length(ar1(n, 0.9, 1, 0, 7));
+  const auto b99 = optimal_block_length(ar1(n, 0.99, 1, 0, 7));
+  EXPECT_LE(b0, 2u);
+  EXPECT_GT(b9, b0);
+  EXPECT_GT(b99, b9);
+}
+
+TEST(Blocking, ShortSeriesAndBadBlocks) {
+  bool settled = true;
+  EXPECT_EQ(optimal_block_length(std::vector<double>{1, 2, 3}, &settled), 1u);
+  EXPECT_FALSE(settled);
+  EXPECT_THROW(block_mean_error(std::vector<double>{1, 2, 3}, 2), ngf::core::UsageError);
+  EXPECT_THROW(block_mean_error(std::vector<double>{1, 2, 3}, 0), ngf::core::UsageError);
+  // the partial block is dropped at the start
+  const auto me = block_mean_error(std::vector<double>{100, 1, 2, 3, 4}, 2);
+  EXPECT_EQ(me.blocks, 2u);
+  EXPECT_DOUBLE_EQ(me.mean, 2.5);
+}
+
+TEST(Selection, MserFindsTheEndOfATransient) {
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> e(0, 0.05);
+  std::vector<double> x;
+  for (int i = 0; i < 1000; ++i) x.push_back((i < 200 ? 3.0 * std::exp(-i / 40.0) : 0.0) + e(rng));
+  const std::size_t t = mser_truncation(x);
+  EXPECT_GT(t, 120u);
+  EXPECT_LT(t, 320u);
+  std::vector<double> flat;
+  for (int i = 0; i < 1000; ++i) flat.push_back(e(rng));
+  EXPECT_LT(mser_truncation(flat), 300u);  // stationary: little or nothing dropped
+}
+
+TEST(Selection, FrameRangesAndTimeWindows) {
+  auto r = parse_frame_range("10:", 100);
+  EXPECT_EQ(r.first, 10u);
+  EXPECT_EQ(r.last, 100u);
+  r = parse_frame_range(":-10", 100);
+  EXPECT_EQ(r.last, 90u);
+  r = parse_frame_range("5:500", 100);
+  EXPECT_EQ(r.last, 100u);
+  EXPECT_THROW(parse_frame_range("5", 100), ngf::core::UsageError);
+  EXPECT_THROW(parse_frame_range("a:b", 100), ngf::core::UsageError);
+  const std::vector<double> t{0, 0.1, 0.2, 0.3, 0.4};
+  r = select_time_window("0.15:0.35", t);
+  EXPECT_EQ(r.first, 2u);
+  EXPECT_EQ(r.last, 4u);
+  r = select_time_window("9:", t);
+  EXPECT_EQ(r.first, r.last);
+  EXPECT_THROW(select_time_window("x:", t), ngf::core::UsageError);
+}
+
+namespace {
+
+constexpr double kD = 1e-3, kRho = 2500, kW = 0.5e-3;
+
+// A synthetic steady column between walls at z = 0 and z = H: given Phi(z), gravity G (x, z) and a
+// top pressure P_top, the stress that equilibrium demands, the velocity vx = shear * z, and AR(1)
+// noise on every field.
+struct Column {
+  int layers = 60;
+  std::size_t frames = 512;
+  double Gx = 0, Gz = 0, P_top = 100, tau_top = 30, shear = 10, noise = 0.01, phi_ar = 0.8;
+  double phi(double z) const { return 0.58 + 0.03 * std::sin(z / (7 * kD)); }
+};
+
+LayerSeries make_series(const Column& c, unsigned seed) {
+  LayerSeries s;
+  s.source = "synthetic";
+  s.layer_width = kW;
+  s.n_layers = c.layers;
+  s.attributes = {{"d_m", "0.001"}, {"rho_s_kg_per_m3", "2500"}, {"flow", "synthetic"}};
+  const double H = c.layers * kW;
+  const std::size_t n = c.layers;
+  for (auto& f : s.field) f.assign(c.frames * n, 0.0);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> e(0.0, 1.0);
+  std::vector<double> state(n * 4, 0.0);
+  // the integral of Phi from the top down, per layer centre (midpoint rule, as the checker)
+  std::vector<double> below(n), above(n);
+  double acc = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double p = c.phi((k + 0.5) * kW);
+    below[k] = acc + 0.5 * p * kW;
+    acc += p * kW;
+  }
+  for (std::size_t k = 0; k < n; ++k) above[k] = acc - below[k];
+  const double a = c.phi_ar, sa = std::sqrt(1 - a * a);
+  for (std::size_t i = 0; i < c.frames; ++i) {
+    s.timestep.push_back(1000 * static_cast<std::int64_t>(i));
+    s.time.push_back(1e-3 * i);
+    s.wall_bottom_z.push_back(0.0);
+    s.wall_top_z.push_back(H);
+    s.origin_z.push_back(0.0);
+    s.flow_grains.push_back(1000);
+    for (std::size_t k = 0; k < n; ++k) {
+      for (int q = 0; q < 4; ++q) state[4 * k + q] = a * state[4 * k + q] + sa * e(rng);
+      const double z = (k + 0.5) * kW;
+      const std::size_t j = i * n + k;
+      const double noise = c.noise;
+      s.field[B::packing_fraction][j] = c.phi(z) * (1 + 0.1 * noise * state[4 * k]);
+      s.field[B::mean_diameter][j] = kD;
+      s.field[B::grain_count][j] = 50;
+      const double vx = c.shear * z * (1 + noise * state[4 * k + 1]);
+      s.field[B::velocity_x][j] = vx;
+      s.field[B::granular_temperature][j] = 1e-4;
+      s.field[B::velocity_square_mean][j] = vx * vx + 1e-4;
+      // sigma_iz(z) = sigma_iz(H) + rho_s G_i int_z^H Phi: compression negative
+      const double szz = -c.P_top + kRho * c.Gz * above[k];
+      const double sxz = c.tau_top + kRho * c.Gx * above[k];
+      s.field[B::stress_contact_zz][j] = szz * (1 + noise * state[4 * k + 2]);
+      s.field[B::stress_contact_xz][j] = sxz * (1 + noise * state[4 * k + 3]);
+      s.field[B::stress_contact_xx][j] = szz;
+      s.field[B::stress_contact_yy][j] = szz;
+    }
+  }
+  return s;
+}
+
+ProfileSettings settings() {
+  ProfileSettings p;
+  p.d = kD;
+  p.rho_s = kRho;
+  p.min_strain = 0;
+  return p;
+}
+
+}  // namespace
+
+TEST(Profile, RecoversMeansAndHonestErrors) {
+  Column c;
+  c.noise = 0.02;
+  const auto s = make_series(c, 11);
+  const Profile p = compute_profile(s, 0, s.frames(), settings());
+  ASSERT_EQ(p.layer.size(), 60u);
+  EXPECT_GT(p.block_length, 1u) << p.block_length_reason;  // AR(1) with 0.8: blocks longer than a frame
+  int inside = 0;
+  for (std::size_t j = 0; j < p.layer.size(); ++j) {
+    const double z = p.height[j];
+    EXPECT_NEAR(p.height[j], (j + 0.5) * kW, 1e-15);
+    const double phi = c.phi(z);
+    const double se = p.error[q_packing_fraction][j];
+    EXPECT_GT(se, 0);
+    if (std::abs(p.value[q_packing_fraction][j] - phi) < 2 * se) ++inside;
+    // stress and derived fields
+    EXPECT_NEAR(p.value[q_pressure][j], c.P_top, 0.05 * c.P_top);
+    EXPECT_NEAR(p.value[q_friction_coefficient][j], c.tau_top / c.P_top, 0.05);
+    EXPECT_NEAR(p.value[q_velocity_fluctuation][j], 0.01, 1e-12);
+    if (j >= 2 && j + 2 < p.layer.size()) {
+      EXPECT_GT(p.error[q_shear_rate][j], 0);
+      EXPECT_NEAR(p.value[q_shear_rate][j], c.shear, 4.5 * p.error[q_shear_rate][j]);
+    }
+  }
+  // the error bar of Phi against the exact AR(1) standard error of the noise put on it
+  double ratio = 0;
+  const double a = c.phi_ar;
+  for (std::size_t j = 0; j < p.layer.size(); ++j)
+    ratio += p.error[q_packing_fraction][j] /
+             (0.1 * c.noise * c.phi(p.height[j]) * ar1_standard_error(p.frames_used, a, std::sqrt(1 - a * a)));
+  ratio /= p.layer.size();
+  EXPECT_NEAR(ratio, 1.0, 0.2) << p.block_length_reason;
+  // ~95 % of the layers within 2 standard errors: the errors are neither too small nor too large
+  EXPECT_GE(inside, 50);
+  EXPECT_LE(inside, 60);
+  // flags: 4 d = 8 layers at each wall
+  int wall = 0;
+  for (unsigned f : p.flags) wall += (f & flag_wall) ? 1 : 0;
+  EXPECT_EQ(wall, 16);
+}
+
+TEST(Profile, DerivedFieldsOfAHomogeneousShear) {
+  Column c;
+  c.noise = 0;
+  const auto s = make_series(c, 1);
+  auto ps = settings();
+  const Profile p = compute_profile(s, 0, s.frames(), ps);
+  const std::size_t j = 30;
+  // sigma = diag(-P) plus sxz: tau = |sxz|, mu = sxz/P
+  EXPECT_NEAR(p.value[q_shear_stress][j], c.tau_top, 1e-9);
+  EXPECT_NEAR(p.value[q_friction_coefficient][j], c.tau_top / c.P_top, 1e-12);
+  EXPECT_NEAR(p.value[q_shear_rate][j], c.shear, 1e-9);
+  const double I = c.shear * kD / std::sqrt(c.P_top / kRho);
+  EXPECT_NEAR(p.value[q_inertial_number][j], I, 1e-12);
+  EXPECT_NEAR(p.value[q_fluidity][j], c.shear / (c.tau_top / c.P_top), 1e-9);
+  EXPECT_NEAR(p.value[q_normalized_fluidity][j], c.shear / (c.tau_top / c.P_top) * kD / 0.01, 1e-6);
+  EXPECT_NEAR(p.value[q_strain][j], c.shear * 0.512, 1e-9);
+  EXPECT_NEAR(p.error[q_pressure][j], 0, 1e-12);
+  // Phi smoothed over +-2 d = +-4 layers: the mean of 9 layer values
+  double m = 0;
+  for (int k = -4; k <= 4; ++k) m += c.phi((j + k + 0.5) * kW);
+  EXPECT_NEAR(p.value[q_packing_fraction_smoothed][j], m / 9, 1e-12);
+  // the other mean velocities: with vsq = v^2 + T exactly, all three agree here
+  for (auto mv : {MeanVelocity::time_average, MeanVelocity::layer}) {
+    ps.mean_velocity = mv;
+    const Profile q = compute_profile(s, 0, s.frames(), ps);
+    EXPECT_NEAR(q.value[q_velocity_fluctuation][j], 0.01, 1e-6) << to_string(mv);
+  }
+}
+
+TEST(Profile, BadInput) {
+  Column c;
+  auto s = make_series(c, 1);
+  EXPECT_THROW(compute_profile(s, 5, 5, settings()), ngf::core::InputError);   // empty selection
+  EXPECT_THROW(compute_profile(s, 5, 6, settings()), ngf::core::InputError);   // one frame
+  auto bad = s;
+  for (std::size_t i = 0; i < bad.frames(); ++i)
+    for (int a : {B::stress_contact_xx, B::stress_contact_yy, B::stress_contact_zz})
+      bad.field[a][i * bad.n_layers + 20] = +50;  // tension: P < 0 in layer 20
+  try {
+    compute_profile(bad, 0, bad.frames(), settings());
+    FAIL() << "P <= 0 accepted";
+  } catch (const ngf::core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("layer 20"), std::string::npos) << e.what();
+  }
+  auto ps = settings();
+  ps.d = 0;
+  EXPECT_THROW(compute_profile(s, 0, s.frames(), ps), ngf::core::UsageError);
+}
+
+TEST(Equilibrium, PlanarShearPassesAndAFivePercentErrorFails) {
+  Column c;  // no gravity
+  c.noise = 0.002;
+  const auto s = make_series(c, 2);
+  const Profile p = compute_profile(s, 0, s.frames(), settings());
+  Forcing f;
+  f.top_pressure = true;
+  f.wall_pressure = c.P_top;
+  auto chk = check_equilibrium(p, f, 0.02);
+  ASSERT_TRUE(chk.pass) << format_report(chk, "");
+  EXPECT_FALSE(chk.components[0].fitted);
+  f.wall_pressure = 1.05 * c.P_top;  // the wall's pressure 5 % off
+  EXPECT_FALSE(check_equilibrium(p, f, 0.02).pass);
+}
+
+TEST(Equilibrium, HydrostaticColumnPassesAndAFivePercentErrorFails) {
+  Column c;
+  c.Gz = -30;
+  c.Gx = 15;
+  c.P_top = 50;
+  c.tau_top = 5;
+  c.noise = 0.002;
+  const auto s = make_series(c, 3);
+  const Profile p = compute_profile(s, 0, s.frames(), settings());
+  Forcing f;
+  f.gravity = {c.Gx, 0, c.Gz};
+  f.top_pressure = true;
+  f.wall_pressure = c.P_top;
+  auto chk = check_equilibrium(p, f, 0.02);
+  ASSERT_TRUE(chk.pass) << format_report(chk, "");
+  EXPECT_LT(chk.components[0].max_rel, 0.01);
+  EXPECT_LT(chk.components[1].max_rel, 0.01);
+  // the same column with the stress 5 % too large in the upper half
+  auto bad = s;
+  for (std::size_t i = 0; i < bad.frames(); ++i)
+    for (int k = bad.n_layers / 2; k < bad.n_layers; ++k)
+      for (int a : {B::stress_contact_zz, B::stress_contact_xz}) bad.field[a][i * bad.n_layers + k] *= 1.05;
+  const Profile pb = compute_profile(bad, 0, bad.frames(), settings());
+  auto cb = check_equilibrium(pb, f, 0.02);
+  EXPECT_FALSE(cb.pass) << format_report(cb, "");
+  // a wrong gravity (the sign of G_z) fails too
+  f.gravity = {c.Gx, 0, -c.Gz};
+  EXPECT_FALSE(check_equilibrium(p, f, 0.02).pass);
+}
+
+TEST(Equilibrium, NothingToCheckIsAFailureWithAReason) {
+  Column c;
+  const auto s = make_series(c, 4);
+  auto ps = settings();
+  ps.min_strain = 1e9;  // every layer flagged
+  const Profile p = compute_profile(s, 0, s.frames(), ps);
+  auto chk = check_equilibrium(p, Forcing{}, 0.02);
+  EXPECT_FALSE(chk.pass);
+  EXPECT_NE(chk.problem.find("unflagged"), std::string::npos);
+}
+
+namespace {
+std::filesystem::path tmpdir() {
+  auto p = std::filesystem::path(NGF_TEST_TMP) / "averaging";
+  std::filesystem::create_directories(p);
+  return p;
+}
+}  // namespace
+
+TEST(Table, WriteReadRoundTrip) {
+  ngf::io::Table t;
+  t.meta = {{"flow", "x"}, {"d_m", "0.0008"}};
+  t.columns = {{"z", "m"}, {"phi", "1"}};
+  t.data = {{0.1, 0.2, 1.0 / 3}, {0.5, 0.6, 1e-300}};
+  ngf::core::Provenance prov{"ngf-test", "ngf-test a b"};
+  const auto path = (tmpdir() / "t.tsv").string();
+  ngf::io::write_table(path, t, prov);
+  const auto r = ngf::io::read_table(path);
+  EXPECT_EQ(r.meta_text("flow"), "x");
+  EXPECT_DOUBLE_EQ(r.meta_number("d_m"), 0.0008);
+  ASSERT_EQ(r.columns.size(), 2u);
+  EXPECT_EQ(r.columns[0].unit, "m");
+  EXPECT_EQ(r.column("phi")[2], 1e-300);
+  EXPECT_EQ(r.column("z")[2], 1.0 / 3);  // shortest round-trip formatting is exact
+  t.data[1][1] = std::nan("");
+  EXPECT_THROW(ngf::io::write_table(path + ".nan", t, prov), ngf::core::Error);
+  EXPECT_FALSE(std::filesystem::exists(path + ".nan"));
+}
+
+TEST(Table, BadTablesNameFileAndLine) {
+  struct Row {
+    const char* text;
+    const char* expect;
+  };
+  const Row rows[] = {
+      {"", "no '#name[unit]"},
+      {"1\t2\n", ":1: data before the column header"},
+      {"#a[m]\tb[1]\n1\t2\n3\n", ":3: 1 columns, the header has 2"},
+      {"#a[m]\tb[1]\n1\t2\t4\n", ":2: more than the header's 2 columns"},
+      {"#a[m]\tb[1]\n1\tx\n", ":2: column 2 (b): 'x' is not a number"},
+  };
+  int i = 0;
+  for (const auto& r : rows) {
+    const auto path = (tmpdir() / ("bad" + std::to_string(i++) + ".tsv")).string();
+    std::ofstream(path) << r.text;
+    try {
+      ngf::io::read_table(path);
+      ADD_FAILURE() << "accepted: " << r.text;
+    } catch (const ngf::core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(r.expect), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(LayerSeries, MergeChecksPartsAndDropsRepeatedFrames) {
+  Column c;
+  c.frames = 8;
+  auto a = make_series(c, 1), b = make_series(c, 2);
+  for (auto& t : b.timestep) t += 7000;  // b starts at a's last timestep
+  b.source = "b";
+  auto m = ngf::io::merge_layer_series({b, a});
+  EXPECT_EQ(m.frames(), 15u);
+  EXPECT_TRUE(std::is_sorted(m.timestep.begin(), m.timestep.end()));
+  auto overlap = b;
+  for (auto& t : overlap.timestep) t -= 3000;
+  EXPECT_THROW(ngf::io::merge_layer_series({a, overlap}), ngf::core::InputError);
+  auto other_flow = b;
+  other_flow.attributes[2].second = "another";
+  EXPECT_THROW(ngf::io::merge_layer_series({a, other_flow}), ngf::core::InputError);
+  auto other_grid = b;
+  other_grid.layer_width *= 2;
+  EXPECT_THROW(ngf::io::merge_layer_series({a, other_grid}), ngf::core::InputError);
+}
