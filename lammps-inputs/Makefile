@@ -7,7 +7,7 @@ NP    ?= 1
 OUT   ?= ../results/$(SCALE)
 FLOWS := $(shell awk -F'\t' '!/^\#/ && $$1 != "name" {print $$1}' flows.tsv)
 FLOW  ?= $(FLOWS)
-DECK  := in.flow material.lmp scale-$(SCALE).lmp run-flow.sh
+DECK  := in.flow material.lmp fixed-volume.lmp scale-$(SCALE).lmp run-flow.sh
 
 .PHONY: all list
 all: $(foreach f,$(FLOW),$(OUT)/$(f)/.done)

@@ -140,6 +140,7 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
       meta(pre + "max_rel", num(k.max_rel));
       meta(pre + "rms_rel", num(k.rms_rel));
       meta(pre + "noise_rel", num(k.noise_rel));
+      meta(pre + "max_excess_rel", num(k.max_excess));
       meta(pre + "constant_Pa", num(k.constant));
       meta(pre + "constant", k.fitted ? "fitted" : "imposed");
     }

@@ -79,7 +79,7 @@ EquilibriumCheck check_equilibrium(const Profile& p, const Forcing& f, double to
       for (std::size_t j : use) scale = std::max(scale, std::abs(p.value[q_pressure][j]));
     c.scale = scale;
     c.relative_to = local ? "the local predicted |sigma_zz|" : "the largest predicted |sigma_xz|";
-    double mx = 0, ss = 0;
+    double mx = 0, ss = 0, excess = 0;
     std::vector<double> se;
     for (std::size_t j : use) {
       const double pred = c.constant + shape[j];
@@ -88,11 +88,13 @@ EquilibriumCheck check_equilibrium(const Profile& p, const Forcing& f, double to
       mx = std::max(mx, std::abs(r));
       ss += r * r;
       se.push_back(p.error[sp.q][j] / sc);
+      excess = std::max(excess, std::abs(r) - 3 * p.error[sp.q][j] / sc);
     }
+    c.max_excess = std::max(0.0, excess);
     c.max_rel = mx;
     c.rms_rel = std::sqrt(ss / use.size());
     c.noise_rel = median(se);
-    out.pass = out.pass && c.max_rel <= tolerance;
+    out.pass = out.pass && c.max_excess <= tolerance;
     out.components.push_back(c);
   }
   return out;
@@ -104,10 +106,14 @@ std::string format_report(const EquilibriumCheck& c, const std::string& flow) {
   s += c.pass ? " passed" : " FAILED";
   s += " (tolerance " + pct(c.tolerance) + ")\n";
   for (const auto& k : c.components) {
-    char b[400];
-    std::snprintf(b, sizeof b, "  %s: %s; %zu layers; deviation of %s: max %s, rms %s (noise %s)%s; C = %.6g Pa%s\n",
+    char b[600];
+    std::snprintf(b, sizeof b,
+                  "  %s: %s; %zu layers; deviation of %s: max %s, rms %s; noise (median standard error) %s; "
+                  "beyond 3 standard errors %s%s%s; C = %.6g Pa%s\n",
                   k.name.c_str(), k.expectation.c_str(), k.layers, k.relative_to.c_str(), pct(k.max_rel).c_str(),
-                  pct(k.rms_rel).c_str(), pct(k.noise_rel).c_str(), k.max_rel <= c.tolerance ? "" : " > tolerance",
+                  pct(k.rms_rel).c_str(), pct(k.noise_rel).c_str(), pct(k.max_excess).c_str(),
+                  k.max_excess <= c.tolerance ? "" : " > tolerance",
+                  k.noise_rel > 0.5 * c.tolerance ? " (weak check: noise above half the tolerance; sample longer)" : "",
                   k.constant, k.fitted ? " (fitted)" : " (imposed)");
     s += b;
   }

@@ -2,7 +2,10 @@
 // The equilibrium checks of the supplement ("Verification of the averaging method"): in steady state
 // d sigma_iz/dz + rho_s Phi G_i = 0, so sigma_iz(z) = C_i - rho_s G_i int_0^z Phi dz'. C_zz is
 // -P_wall for a pressure-controlled flow without vertical gravity; otherwise the constants are not
-// fixed by the flow and are fitted by least squares.
+// fixed by the flow and are fitted by least squares. A component passes when no layer deviates from
+// the prediction by more than the tolerance plus three of its standard errors: a deviation that the
+// sampling noise explains is not evidence of a bias, and the report says when the noise is so large
+// that the check is weak.
 #include <array>
 #include <string>
 #include <vector>
@@ -27,6 +30,7 @@ struct EquilibriumComponent {
   std::string relative_to;  // zz: the local predicted |sigma_zz|; xz: scale
   double max_rel = 0, rms_rel = 0;  // relative deviation |sigma - predicted| / (local or largest) prediction
   double noise_rel = 0;     // median standard error of sigma / scale (what noise alone gives)
+  double max_excess = 0;    // max over layers of (|deviation| - 3 standard errors), relative; >= 0
 };
 
 struct EquilibriumCheck {

@@ -11,35 +11,12 @@
 #include <map>
 #include <sstream>
 
-namespace fs = std::filesystem;
+#include "cli_util.hpp"
+
 
 namespace {
-struct RunResult {
-  int code;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path tmp() {
-  fs::path p = fs::path(NGF_TEST_TMP) / "cli";
-  fs::create_directories(p);
-  return p;
-}
-
 RunResult run(const std::string& args, const std::string& stdin_file = "/dev/null") {
-  // ctest runs the CLI tests in parallel processes: each run gets its own capture files
-  static int serial = 0;
-  const std::string tag = std::to_string(::getpid()) + "." + std::to_string(serial++);
-  const fs::path o = tmp() / ("stdout." + tag), e = tmp() / ("stderr." + tag);
-  const std::string cmd = std::string(NGF_BIN) + " " + args + " < " + stdin_file + " > " + o.string() + " 2> " + e.string();
-  const int st = std::system(cmd.c_str());
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(o), slurp(e)};
+  return sh(std::string(NGF_BIN) + " " + args, stdin_file);
 }
 
 const std::string samples = NGF_SAMPLES;
