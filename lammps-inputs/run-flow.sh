@@ -20,7 +20,11 @@ fi
 mkdir -p "$out"
 lmp_cmd=(lmp)
 [ "$np" -gt 1 ] && lmp_cmd=(mpirun --allow-run-as-root -np "$np" lmp)
+# the run reads its own copy of the deck: LAMMPS reads input files as it goes, so editing the decks
+# during a run would change it midway; the copy also records what made the data
+mkdir -p "$out/deck"
+cp "$here/in.flow" "$here/material.lmp" "$here/fixed-volume.lmp" "$here/scale-$scale.lmp" "$out/deck/"
 cd "$out"
-"${lmp_cmd[@]}" -in "$here/in.flow" -log log.lammps -screen none -var deckdir "$here" -var outdir . \
+"${lmp_cmd[@]}" -in deck/in.flow -log log.lammps -screen none -var deckdir deck -var outdir . \
   -var flow "$name" -var family "$family" -var Vf "$vf" -var Pf "$pf" -var Gf "$gf" -var theta "$theta" \
   -var topbc "$topbc" -var scale "$scale" "${extra[@]}"

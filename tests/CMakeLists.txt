@@ -22,10 +22,26 @@ target_compile_definitions(ngf_cli_tests PRIVATE
 add_dependencies(ngf_cli_tests ngf-bin)
 gtest_discover_tests(ngf_cli_tests DISCOVERY_TIMEOUT 30)
 
+add_executable(ngf_cli_average_tests cli/test_cli_average.cpp)
+target_link_libraries(ngf_cli_average_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(ngf_cli_average_tests PRIVATE
+  NGF_BIN="$<TARGET_FILE:ngf-bin>"
+  NGF_AVERAGE="$<TARGET_FILE:ngf-average>"
+  NGF_SAMPLES="${PROJECT_SOURCE_DIR}/data-samples"
+  NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+add_dependencies(ngf_cli_average_tests ngf-bin ngf-average)
+gtest_discover_tests(ngf_cli_average_tests DISCOVERY_TIMEOUT 30)
+
 find_program(LMP lmp)
 if(LMP)
   add_test(NAME lammps.restitution
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/restitution.sh ${PROJECT_SOURCE_DIR}/lammps-inputs)
+  # one ci flow per family: starts, wall pressure within 5 % of P_wall, complete metadata
+  foreach(flow planar-V1 gravity-P1-V1 chute-fv-90)
+    add_test(NAME lammps.ci-flow.${flow}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/ci-flow.sh ${PROJECT_SOURCE_DIR}/lammps-inputs ${flow}
+                     ${CMAKE_CURRENT_BINARY_DIR}/tmp/lammps)
+  endforeach()
 endif()
 
 if(NGF_BUILD_BENCH)

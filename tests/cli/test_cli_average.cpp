@@ -1,0 +1,181 @@
+// ngf-average's command-line behaviour as a table (arguments, input, exit code, expected text), and
+// end to end on the bundled samples: ngf-bin | ngf-average passes the equilibrium checks its family
+// calls for, HDF5 and TSV inputs agree, parts merge.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <vector>
+
+#include "cli_util.hpp"
+
+namespace {
+
+const std::string bin = NGF_BIN, avg = NGF_AVERAGE, samples = NGF_SAMPLES;
+
+std::string sample_meta(const std::string& f) { return samples + "/" + f + "/meta." + f + ".txt"; }
+std::string sample_dump(const std::string& f) { return samples + "/" + f + "/dump." + f + ".txt.zst"; }
+
+// ngf-bin output of a sample, made once per test binary run
+std::string bins(const std::string& flow, const std::string& ext) {
+  static std::map<std::string, std::string> made;
+  const std::string key = flow + ext;
+  if (!made.count(key)) {
+    const std::string out = (tmp() / ("avg-" + flow + "." + std::to_string(::getpid()) + ext)).string();
+    const auto r = sh(bin + " -q --meta " + sample_meta(flow) + " " + sample_dump(flow) + " -o " + out);
+    EXPECT_EQ(r.code, 0) << r.err;
+    made[key] = out;
+  }
+  return made[key];
+}
+
+struct Profile {
+  std::map<std::string, std::string> meta;
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  int col(const std::string& n) const {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == n) return static_cast<int>(i);
+    ADD_FAILURE() << "no column " << n;
+    return 0;
+  }
+};
+Profile parse(const std::string& text) {
+  Profile p;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("# ", 0) == 0) {
+      const auto eq = line.find(" = ");
+      if (eq != std::string::npos) p.meta[line.substr(2, eq - 2)] = line.substr(eq + 3);
+      continue;
+    }
+    std::istringstream ls(line.substr(line[0] == '#' ? 1 : 0));
+    std::string c;
+    std::vector<std::string> cells;
+    while (std::getline(ls, c, '\t')) cells.push_back(c);
+    if (line[0] == '#') {
+      p.names.clear();
+      for (auto& n : cells) p.names.push_back(n.substr(0, n.find('[')));
+      continue;
+    }
+    std::vector<double> row;
+    for (auto& x : cells) row.push_back(std::stod(x));
+    p.rows.push_back(row);
+  }
+  return p;
+}
+
+struct Case {
+  const char* name;
+  std::string cmd;
+  int code;
+  std::string expect;  // in stderr for failures, in stdout otherwise
+};
+
+}  // namespace
+
+TEST(CliAverage, Table) {
+  const std::string planar_tsv = bins("planar-V1", ".tsv"), gravity_h5 = bins("gravity-P1-V1", ".h5");
+  const std::string truncated = (tmp() / "avg-truncated.tsv").string();
+  sh("head -n 200 " + planar_tsv + " > " + truncated);
+  // tension everywhere: flip the sign of the contact stress columns (9..14 after the 8 leading ones)
+  const std::string tension = (tmp() / "avg-tension.tsv").string();
+  sh("awk -F'\\t' 'BEGIN{OFS=\"\\t\"} /^#/ {print; next} {for (i = 17; i <= 22; i++) $i = -3 * $i; print}' " +
+     planar_tsv + " > " + tension);
+  const std::vector<Case> cases = {
+      {"help", avg + " --help", 0, "Average ngf-bin's per-frame layer data"},
+      {"version", avg + " --version", 0, "ngf-average 0.1.0"},
+      {"no input", avg, 2, "ngf-average: inputs is required"},
+      {"missing file", avg + " /nonexistent.h5", 1, "ngf-average: /nonexistent.h5: cannot open"},
+      {"empty stdin", avg + " -", 1, "ngf-average: <stdin>: empty or not a table"},
+      {"not layer data", avg + " " + samples + "/planar-V1/meta.planar-V1.txt", 1, "data before the column header"},
+      {"truncated", avg + " " + truncated, 1, "is not a whole number of frames"},
+      {"empty selection", avg + " --frames 50:60 " + planar_tsv, 1, "--frames 50:60 selects no frames"},
+      {"bad range", avg + " --frames 5 " + planar_tsv, 1, "--frames '5': expected FIRST:LAST"},
+      {"both selections", avg + " --frames 1: --time-window 0: " + planar_tsv, 1, "exclude each other"},
+      {"bad mean velocity", avg + " --mean-velocity median " + planar_tsv, 1, "unknown mean velocity 'median'"},
+      {"mismatched parts", avg + " " + planar_tsv + " " + gravity_h5, 1, "parts of different flows"},
+      {"P <= 0", avg + " " + tension + " -o /dev/null", 1, "Pa <= 0; mu undefined"},
+      {"bad gravity", avg + " --gravity 1,2 " + planar_tsv, 1, "--gravity: '1,2' is not three numbers"},
+      {"profile to stdout", avg + " -q " + planar_tsv, 0, "# ngf-average 0.1.0\n# command: "},
+      {"stdin", avg + " -q - < " + planar_tsv, 0, "\n#layer[1]\tz[m]\tz_over_d[1]\tflags[1]\tpacking_fraction[1]"},
+      {"check fails on nothing to check", avg + " --check-equilibrium " + planar_tsv + " -o /dev/null", 3,
+       "nothing to check"},
+  };
+  for (const auto& c : cases) {
+    const auto r = sh(c.cmd);
+    EXPECT_EQ(r.code, c.code) << c.name << "\n" << r.err;
+    const std::string& where = c.code == 0 ? r.out : r.err;
+    EXPECT_NE(where.find(c.expect), std::string::npos) << c.name << ": expected '" << c.expect << "' in\n" << where;
+    if (c.code != 0 && c.code != 2) {
+      EXPECT_EQ(r.err.rfind("ngf-average: ", 0), 0u) << c.name << ": " << r.err;
+    }
+  }
+}
+
+TEST(CliAverage, Hdf5AndTsvInputsGiveTheSameProfile) {
+  const auto a = sh(avg + " -q " + bins("planar-V1", ".h5"));
+  const auto b = sh(avg + " -q " + bins("planar-V1", ".tsv"));
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  const Profile pa = parse(a.out), pb = parse(b.out);
+  ASSERT_EQ(pa.rows.size(), pb.rows.size());
+  ASSERT_GT(pa.rows.size(), 20u);
+  for (std::size_t i = 0; i < pa.rows.size(); ++i)
+    for (std::size_t j = 0; j < pa.rows[i].size(); ++j)
+      EXPECT_NEAR(pa.rows[i][j], pb.rows[i][j], 1e-12 * (1 + std::abs(pa.rows[i][j]))) << pa.names[j];
+}
+
+TEST(CliAverage, PartsMergeToTheWhole) {
+  // the TSV stream split at frame 15 into two files: the merged profile equals the whole one
+  const std::string whole = bins("planar-V1", ".tsv");
+  const std::string p1 = (tmp() / "avg-part1.tsv").string(), p2 = (tmp() / "avg-part2.tsv").string();
+  sh("awk -F'\\t' '/^#/ || $1 < 15' " + whole + " > " + p1);
+  sh("awk -F'\\t' '/^#/ || $1 >= 15' " + whole + " > " + p2);
+  const auto a = sh(avg + " -q --block-frames 3 " + whole);
+  const auto b = sh(avg + " -q --block-frames 3 " + p2 + " " + p1);
+  ASSERT_EQ(b.code, 0) << b.err;
+  const Profile pa = parse(a.out), pb = parse(b.out);
+  ASSERT_EQ(pa.rows.size(), pb.rows.size());
+  for (std::size_t i = 0; i < pa.rows.size(); ++i)
+    for (std::size_t j = 0; j < pa.rows[i].size(); ++j) EXPECT_DOUBLE_EQ(pa.rows[i][j], pb.rows[i][j]) << pa.names[j];
+  EXPECT_EQ(pb.meta.at("averaged_frames"), pa.meta.at("averaged_frames"));
+}
+
+TEST(CliAverage, SamplesPassTheirFamiliesEquilibriumChecks) {
+  // ci samples are short (strain ~4 over the window): --min-strain 1 instead of the default 25
+  for (const std::string flow : {"planar-V1", "gravity-P1-V1", "chute-fv-60"}) {
+    const auto r = sh(bin + " -q --meta " + sample_meta(flow) + " " + sample_dump(flow) + " -o - | " + avg +
+                      " --check-equilibrium --min-strain 1 -");
+    EXPECT_EQ(r.code, 0) << flow << "\n" << r.err;
+    EXPECT_NE(r.err.find("equilibrium check of " + flow + ": passed"), std::string::npos) << r.err;
+    const Profile p = parse(r.out);
+    EXPECT_EQ(p.meta.at("flow"), flow);
+    EXPECT_EQ(p.meta.at("equilibrium_pass"), "yes");
+    const bool planar = flow == "planar-V1";
+    EXPECT_EQ(p.meta.at("equilibrium_zz_constant"), planar ? "imposed" : "fitted") << flow;
+    // physics of the unflagged layers: dense flow, friction between mu_s-ish and mu_2, g > 0
+    const int fl = p.col("flags"), phi = p.col("packing_fraction"), mu = p.col("friction_coefficient"),
+              g = p.col("fluidity"), I = p.col("inertial_number"), dv = p.col("velocity_fluctuation");
+    int n = 0;
+    for (const auto& row : p.rows) {
+      if (row[fl] != 0) continue;
+      ++n;
+      EXPECT_GT(row[phi], 0.45);
+      EXPECT_LT(row[phi], 0.66);
+      EXPECT_GT(row[mu], 0.0);
+      EXPECT_LT(row[mu], 1.2);
+      EXPECT_GE(row[g], 0.0);
+      EXPECT_GT(row[dv], 0.0);
+      EXPECT_LT(row[I], 1.0);
+    }
+    EXPECT_GT(n, 5) << flow;
+    if (planar) {  // homogeneous shear at V_f = 1: I of order 0.01-0.1, mu near 0.4
+      double mus = 0;
+      for (const auto& row : p.rows)
+        if (row[fl] == 0) mus += row[mu];
+      EXPECT_NEAR(mus / n, 0.42, 0.08);
+    }
+  }
+}

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Runs one flow at ci scale with the stock decks and checks what the run must deliver: lmp succeeds,
+# the dump has every frame, the metadata file is complete (no unexpanded variables), the log has the
+# steady-state thermo columns, and in a pressure-controlled run the top wall's mean pressure over the
+# sampled stage matches P_wall within 5 %. Usage: ci-flow.sh LAMMPS_INPUTS_DIR FLOW WORKDIR
+set -euo pipefail
+inputs=$1 flow=$2 work=$3
+rm -rf "$work/$flow"
+"$inputs/run-flow.sh" "$flow" ci "$work/$flow" || { tail -5 "$work/$flow/log.lammps"; exit 1; }
+cd "$work/$flow"
+meta=meta.$flow.txt
+fail() { echo "ci-flow $flow: $*"; exit 1; }
+[ -f "$meta" ] || fail "no $meta"
+for key in flow family top_bc scale V_f P_f G_f theta_deg P_wall_Pa V_wall_m_per_s gravity_m_per_s2 \
+           rho_s_kg_per_m3 d_m polydispersity kn_N_per_m kappa gamman_per_s restitution_target mu_c dt_s \
+           dump_interval_steps frames steps_preshear steps_sample flow_types bottom_wall_types top_wall_types \
+           n_grains_flow lammps_version; do
+  grep -q "^$key = ." "$meta" || fail "metadata key '$key' missing or empty"
+done
+! grep -q '\${\|\$(' "$meta" || fail "unexpanded LAMMPS variable in $meta"
+grep -q "^flow = $flow$" "$meta" || fail "flow name in $meta"
+frames=$(awk '$1 == "frames" {print $3}' "$meta")
+got=$(zstd -dc "dump.$flow.txt.zst" | grep -c "ITEM: TIMESTEP")
+[ "$got" -eq $((frames + 1)) ] || fail "dump has $got frames, expected $((frames + 1))"
+grep -q "v_wall_top_z v_wall_pressure v_gap v_strain v_flow_vx" log.lammps || fail "thermo columns missing"
+topbc=$(awk '$1 == "top_bc" {print $3}' "$meta")
+pwall=$(awk '$1 == "P_wall_Pa" {print $3}' "$meta")
+pmean=$(awk '/^MEAN_TOP_WALL_PRESSURE/ {print $2}' log.lammps | tail -1)
+[ -n "$pmean" ] || fail "no MEAN_TOP_WALL_PRESSURE in log.lammps"
+if [ "$topbc" = pressure ]; then
+  awk -v p="$pmean" -v w="$pwall" 'BEGIN {r = p / w - 1; exit !(r < 0.05 && r > -0.05)}' ||
+    fail "mean top-wall pressure $pmean Pa vs P_wall $pwall Pa: more than 5 % apart"
+  echo "ci-flow $flow: mean top-wall pressure $pmean Pa, P_wall $pwall Pa"
+else
+  awk -v p="$pmean" 'BEGIN {exit !(p > 0)}' || fail "fixed wall carries no load ($pmean Pa)"
+  echo "ci-flow $flow: fixed volume, mean top-wall pressure $pmean Pa"
+fi
+echo "ci-flow $flow: $got frames, metadata complete"
