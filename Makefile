@@ -18,12 +18,15 @@ $(BUILD)/CMakeCache.txt: | deps
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The main job on the bundled samples (for now: ngf-bin on each sample dump).
+# The main job on the bundled samples: dumps -> layer data -> steady profiles with equilibrium checks.
+# (The ci samples are short: strain ~4 over the window, hence --min-strain 1.)
 demo: build
 	@mkdir -p $(DEMO)
 	@for f in $(SAMPLES); do \
 	  $(BUILD)/ngf-bin --quiet --meta data-samples/$$f/meta.$$f.txt data-samples/$$f/dump.$$f.txt.zst \
-	    -o $(DEMO)/$$f.bins.h5 && echo "demo: $(DEMO)/$$f.bins.h5" || exit 1; \
+	    -o $(DEMO)/$$f.bins.h5 && \
+	  $(BUILD)/ngf-average --check-equilibrium --min-strain 1 $(DEMO)/$$f.bins.h5 -o $(DEMO)/$$f.profile.tsv \
+	    && echo "demo: $(DEMO)/$$f.profile.tsv" || exit 1; \
 	done
 
 test: build
