@@ -40,6 +40,10 @@ add_library(ngf
   src/averaging/equilibrium.cpp
   src/averaging/selection.cpp
   src/averaging/average_command.cpp
+  src/io/parameters.cpp
+  src/rheology/nlfit.cpp
+  src/rheology/laws.cpp
+  src/rheology/fit_command.cpp
 )
 target_include_directories(ngf PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(ngf PRIVATE ${HDF5_INCLUDE_DIRS})
@@ -48,7 +52,7 @@ target_link_libraries(ngf
   PRIVATE ${HDF5_C_LIBRARIES} ZLIB::ZLIB zstd::libzstd_shared FastFloat::fast_float)
 target_compile_options(ngf PRIVATE -Wall -Wextra)
 
-set(NGF_TOOLS ngf-bin ngf-average)
+set(NGF_TOOLS ngf-bin ngf-average ngf-fit)
 foreach(tool ${NGF_TOOLS})
   add_executable(${tool} apps/${tool}.cpp)
   target_link_libraries(${tool} PRIVATE ngf CLI11::CLI11)

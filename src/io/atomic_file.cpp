@@ -5,6 +5,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cerrno>
 #include <cstring>
 
 #include "core/error.hpp"
@@ -45,6 +46,20 @@ void AtomicFile::commit() {
     throw core::IoError(final_ + ": cannot rename the finished output into place: " + std::strerror(errno));
   committed_ = true;
   g_has_pending = false;
+}
+
+void write_text_output(const std::string& path, const std::string& text) {
+  if (path == "-") {
+    if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
+      throw core::IoError("cannot write to stdout: " + std::string(std::strerror(errno)));
+    return;
+  }
+  AtomicFile out(path);
+  std::FILE* fp = std::fopen(out.temp_path().c_str(), "w");
+  if (!fp) throw core::IoError(path + ": cannot create output: " + std::strerror(errno));
+  const bool ok = std::fwrite(text.data(), 1, text.size(), fp) == text.size();
+  if (std::fclose(fp) != 0 || !ok) throw core::IoError(path + ": write failed: " + std::strerror(errno));
+  out.commit();
 }
 
 }  // namespace ngf::io

@@ -20,6 +20,9 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+// Writes text to path ("-": stdout) atomically: the file appears complete or not at all.
+void write_text_output(const std::string& path, const std::string& text);
+
 // Removes registered temporary files if the process is killed by SIGINT/SIGTERM/SIGHUP.
 void install_cleanup_handlers();
 

@@ -197,17 +197,7 @@ void write_table(const std::string& path, const Table& t, const core::Provenance
     }
     s += '\n';
   }
-  if (path == "-") {
-    if (std::fwrite(s.data(), 1, s.size(), stdout) != s.size() || std::fflush(stdout) != 0)
-      throw core::IoError("cannot write to stdout: " + std::string(std::strerror(errno)));
-    return;
-  }
-  AtomicFile out(path);
-  std::FILE* fp = std::fopen(out.temp_path().c_str(), "w");
-  if (!fp) throw core::IoError(path + ": cannot create output: " + std::strerror(errno));
-  const bool ok = std::fwrite(s.data(), 1, s.size(), fp) == s.size();
-  if (std::fclose(fp) != 0 || !ok) throw core::IoError(path + ": write failed: " + std::strerror(errno));
-  out.commit();
+  write_text_output(path, s);
 }
 
 }  // namespace ngf::io

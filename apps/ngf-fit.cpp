@@ -1,0 +1,34 @@
+// ngf-fit: steady profiles -> mu(I) and F(Phi) with errors, and the supplement's collapse comparison.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "app_common.hpp"
+#include "rheology/fit_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app;
+  ngf::rheology::FitOptions o;
+  bool quiet = false, no_mu = false, no_f = false;
+  app.description(
+      "Fit the mu(I) law to the planar-shear profiles and the hyperbola F(Phi) = g d/dv to every flow (GSL "
+      "trust region, analytic Jacobian), with errors, and compare the supplement's alternative collapses.");
+  app.add_option("profiles", o.profiles, "ngf-average profiles (one per flow)")->required();
+  app.add_option("-o,--output", o.output, "parameter file (TSV; - for stdout)")->capture_default_str();
+  app.add_option("--report", o.report, "also write the Markdown report to this file");
+  app.add_option("--collapse-data", o.collapse_data, "write every point with the collapse variables (TSV)");
+  app.add_option("--mu-points", o.mu_points, "flow: one bulk point per flow; layers: every unflagged layer")
+      ->capture_default_str();
+  app.add_option("--mu-families", o.mu_families, "families used for mu(I), comma-separated")->capture_default_str();
+  app.add_option("--mu-start", o.mu_start, "start mu_s,delta_mu,I0 (default: the paper's)");
+  app.add_option("--f-start", o.f_start, "start F0,phi_star,w,c (default: the paper's)");
+  app.add_option("--branch", o.branch, "hyperbola branch: auto (the data choose), minus, plus")->capture_default_str();
+  app.add_flag("--no-mu", no_mu, "skip the mu(I) fit");
+  app.add_flag("--no-f", no_f, "skip the F(Phi) fit");
+  app.add_flag("-q,--quiet", quiet, "no report on stderr");
+  return ngf::apps::run_tool(app, "ngf-fit", argc, argv, [&](const ngf::core::Provenance& prov) {
+    o.fit_mu = !no_mu;
+    o.fit_f = !no_f;
+    const auto s = ngf::rheology::run_fit(o, prov);
+    if (!quiet) std::fputs(s.report.c_str(), stderr);
+  });
+}

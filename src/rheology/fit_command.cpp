@@ -1,0 +1,518 @@
+#include "rheology/fit_command.hpp"
+
+#include <gsl/gsl_multifit.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/parameters.hpp"
+#include "io/table.hpp"
+#include "rheology/laws.hpp"
+
+namespace ngf::rheology {
+
+namespace {
+
+std::string num(double x) {
+  char b[32];
+  return std::string(b, std::to_chars(b, b + sizeof b, x).ptr);
+}
+std::string fmt(const char* f, double x) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, x);
+  return b;
+}
+
+// One data point: a layer, or the bulk of a homogeneous planar flow.
+struct Point {
+  double phi, phi_se, gn, gn_se, mu, mu_se, I, I_se;
+  double dv, P, tau, gdot, g, d, rho_s;
+  int family;  // 0 planar, 1 gravity, 2 chute, 3 other
+  int flow;
+};
+
+const char* family_names[] = {"planar", "gravity", "chute", "other"};
+int family_code(const std::string& f) {
+  if (f == "planar") return 0;
+  if (f == "gravity") return 1;
+  if (f == "chute") return 2;
+  return 3;
+}
+
+struct Flow {
+  std::string name, source;
+  int family;
+  std::vector<Point> layers;  // unflagged
+  Point bulk{};               // mean over the unflagged layers (homogeneous planar flows)
+};
+
+Flow read_flow(const std::string& path, int index) {
+  const io::Table t = io::read_table(path);
+  Flow f;
+  f.source = t.source;
+  const std::string* fmt_line = t.find_meta("profile_format");
+  if (!fmt_line) throw core::InputError(t.source + ": not an ngf-average profile (no profile_format line)");
+  f.name = t.find_meta("flow") ? *t.find_meta("flow") : path;
+  f.family = family_code(t.find_meta("family") ? *t.find_meta("family") : "");
+  const double rho_s = t.meta_number("rho_s_kg_per_m3");
+  const double d_flow = t.meta_number("d_m");
+  const double w = t.meta_number("layer_width_m");
+  auto col = [&](const char* n) -> const std::vector<double>& { return t.column(n); };
+  const auto &flags = col("flags"), &phi = col("packing_fraction_smoothed"), &phi_se = col("packing_fraction_smoothed_se"),
+             &gn = col("normalized_fluidity"), &gn_se = col("normalized_fluidity_se"), &mu = col("friction_coefficient"),
+             &mu_se = col("friction_coefficient_se"), &I = col("inertial_number"), &I_se = col("inertial_number_se"),
+             &dv = col("velocity_fluctuation"), &P = col("pressure"), &tau = col("shear_stress"),
+             &gdot = col("shear_rate"), &g = col("fluidity"), &d = col("mean_diameter");
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    if (flags[r] != 0) continue;
+    for (const auto* c : {&phi, &gn, &mu, &I, &dv, &P, &g, &gn_se, &mu_se, &I_se, &phi_se})
+      if (!std::isfinite((*c)[r])) throw core::InputError(t.where(r) + ": a non-finite value in an unflagged layer");
+    if (!(dv[r] > 0))
+      throw core::InputError(t.where(r) + ": velocity fluctuation " + num(dv[r]) +
+                             " in an unflagged layer: g d/dv undefined (no motion in the layer?)");
+    if (!(P[r] > 0)) throw core::InputError(t.where(r) + ": pressure " + num(P[r]) + " <= 0 in an unflagged layer");
+    f.layers.push_back({phi[r], phi_se[r], gn[r], gn_se[r], mu[r], mu_se[r], I[r], I_se[r], dv[r], P[r], tau[r],
+                        gdot[r], g[r], d[r] > 0 ? d[r] : d_flow, rho_s, f.family, index});
+  }
+  if (!f.layers.empty()) {
+    // bulk mean; neighbouring layers are correlated (Phi is smoothed over +-2 d), so the error of
+    // the mean counts one independent value per 2 d, and never less than the layers' scatter allows
+    const double n = static_cast<double>(f.layers.size());
+    const double n_indep = std::max(1.0, n * w / (2 * d_flow));
+    Point b{};
+    auto mean_se = [&](double Point::*v, double Point::*se, double& mean, double& err) {
+      double s = 0, s2 = 0, e2 = 0;
+      for (const auto& p : f.layers) {
+        s += p.*v;
+        s2 += (p.*v) * (p.*v);
+        e2 += (p.*se) * (p.*se);
+      }
+      mean = s / n;
+      const double spread = n > 1 ? std::sqrt(std::max(0.0, (s2 / n - mean * mean) * n / (n - 1))) : 0.0;
+      err = std::max(std::sqrt(e2 / n / n_indep), spread / std::sqrt(n_indep));
+    };
+    mean_se(&Point::phi, &Point::phi_se, b.phi, b.phi_se);
+    mean_se(&Point::gn, &Point::gn_se, b.gn, b.gn_se);
+    mean_se(&Point::mu, &Point::mu_se, b.mu, b.mu_se);
+    mean_se(&Point::I, &Point::I_se, b.I, b.I_se);
+    for (const auto& p : f.layers) {
+      b.dv += p.dv / n;
+      b.P += p.P / n;
+      b.tau += p.tau / n;
+      b.gdot += p.gdot / n;
+      b.g += p.g / n;
+      b.d += p.d / n;
+    }
+    b.rho_s = rho_s;
+    b.family = f.family;
+    b.flow = index;
+    f.bulk = b;
+  }
+  return f;
+}
+
+std::vector<double> parse_start(const std::string& s, std::size_t n, const std::vector<double>& dflt,
+                                const char* what) {
+  if (s.empty()) return dflt;
+  std::vector<double> v;
+  std::size_t a = 0;
+  while (a <= s.size()) {
+    const auto b = s.find(',', a);
+    const std::string t = s.substr(a, b == std::string::npos ? std::string::npos : b - a);
+    double x;
+    auto r = std::from_chars(t.data(), t.data() + t.size(), x);
+    if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
+      throw core::UsageError(std::string(what) + ": '" + s + "': expected " + std::to_string(n) + " numbers");
+    v.push_back(x);
+    if (b == std::string::npos) break;
+    a = b + 1;
+  }
+  if (v.size() != n) throw core::UsageError(std::string(what) + ": '" + s + "': expected " + std::to_string(n) + " numbers");
+  return v;
+}
+
+// The fit with an intrinsic relative scatter eps added to every point's error, eps chosen so that
+// chi^2/dof = 1 (0 if the standard errors alone already explain the residuals).
+struct ScatterFit {
+  FitResult r;
+  double eps = 0;
+};
+ScatterFit fit_with_scatter(const Model& m, const Dataset& data, const std::vector<double>& start) {
+  auto with = [&](double eps, const std::vector<double>& p0) {
+    Dataset d = data;
+    for (std::size_t i = 0; i < d.size(); ++i)
+      d.sigma_y[i] = std::sqrt(d.sigma_y[i] * d.sigma_y[i] + eps * eps * d.y[i] * d.y[i]);
+    return fit(m, d, p0);
+  };
+  ScatterFit out;
+  out.r = with(0, start);
+  if (out.r.chi2_per_dof() <= 1) return out;
+  double lo = 0, hi = 1e-3;
+  FitResult rh = with(hi, out.r.p);
+  while (rh.chi2_per_dof() > 1 && hi < 100) {
+    lo = hi;
+    hi *= 4;
+    rh = with(hi, rh.p);
+  }
+  for (int it = 0; it < 40 && hi - lo > 1e-4 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    FitResult rm = with(mid, rh.p);
+    if (rm.chi2_per_dof() > 1)
+      lo = mid;
+    else {
+      hi = mid;
+      rh = rm;
+    }
+  }
+  out.r = rh;
+  out.eps = hi;
+  return out;
+}
+
+double scaled_cov(const FitResult& r, std::size_t a, std::size_t b) {
+  return r.covariance[a][b] * std::max(1.0, r.chi2_per_dof());
+}
+
+// sqrt(grad^T C grad) for a derived quantity, with a numerical gradient
+template <class F>
+double propagate(const FitResult& r, F&& f) {
+  const std::size_t n = r.p.size();
+  std::vector<double> g(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double h = 1e-6 * std::max(std::abs(r.p[j]), 1e-8);
+    auto p1 = r.p, p2 = r.p;
+    p1[j] += h;
+    p2[j] -= h;
+    g[j] = (f(p1) - f(p2)) / (2 * h);
+  }
+  double v = 0;
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = 0; b < n; ++b) v += g[a] * g[b] * scaled_cov(r, a, b);
+  return std::sqrt(std::max(0.0, v));
+}
+
+// RMS of log residuals of y about the values m (points with y > 0 and m > 0), per family and overall.
+struct LogRms {
+  std::array<double, 5> rms{};     // families 0..3, then all
+  std::array<std::size_t, 5> n{};  // points used
+  std::size_t skipped = 0;         // y <= 0 or model <= 0
+};
+LogRms log_rms(const std::vector<Point>& pts, const std::vector<double>& y, const std::vector<double>& model) {
+  LogRms o;
+  std::array<double, 5> s{};
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (!(y[i] > 0) || !(model[i] > 0)) {
+      ++o.skipped;
+      continue;
+    }
+    const double r = std::log(y[i] / model[i]);
+    for (int k : {pts[i].family, 4}) {
+      s[k] += r * r;
+      ++o.n[k];
+    }
+  }
+  for (int k = 0; k < 5; ++k) o.rms[k] = o.n[k] ? std::sqrt(s[k] / o.n[k]) : std::nan("");
+  return o;
+}
+
+// A smooth single-valued curve through (x, log y): a cubic polynomial fitted by least squares; the
+// collapse quality of the supplement's alternatives is the RMS of the log residuals about it.
+std::vector<double> cubic_smoother(const std::vector<double>& x, const std::vector<double>& y) {
+  std::vector<std::size_t> use;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (y[i] > 0 && std::isfinite(x[i])) use.push_back(i);
+  std::vector<double> out(x.size(), std::nan(""));
+  if (use.size() < 6) return out;
+  double xm = 0, xs = 0;
+  for (auto i : use) xm += x[i];
+  xm /= use.size();
+  for (auto i : use) xs += (x[i] - xm) * (x[i] - xm);
+  xs = std::sqrt(xs / use.size());
+  if (!(xs > 0)) return out;
+  const std::size_t n = use.size(), p = 4;
+  gsl_matrix* X = gsl_matrix_alloc(n, p);
+  gsl_vector* Y = gsl_vector_alloc(n);
+  gsl_vector* c = gsl_vector_alloc(p);
+  gsl_matrix* cov = gsl_matrix_alloc(p, p);
+  gsl_multifit_linear_workspace* w = gsl_multifit_linear_alloc(n, p);
+  for (std::size_t r = 0; r < n; ++r) {
+    const double t = (x[use[r]] - xm) / xs;
+    for (std::size_t k = 0; k < p; ++k) gsl_matrix_set(X, r, k, std::pow(t, static_cast<double>(k)));
+    gsl_vector_set(Y, r, std::log(y[use[r]]));
+  }
+  double chi2;
+  if (gsl_multifit_linear(X, Y, c, cov, &chi2, w) == 0)
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double t = (x[i] - xm) / xs;
+      double v = 0;
+      for (std::size_t k = 0; k < p; ++k) v += gsl_vector_get(c, k) * std::pow(t, static_cast<double>(k));
+      out[i] = std::exp(v);
+    }
+  gsl_multifit_linear_free(w);
+  gsl_matrix_free(X);
+  gsl_matrix_free(cov);
+  gsl_vector_free(Y);
+  gsl_vector_free(c);
+  return out;
+}
+
+std::string rms_row(const std::string& name, const LogRms& r) {
+  std::string s = "| " + name;
+  for (int k : {4, 0, 1, 2}) s += " | " + (r.n[k] ? fmt("%.3f", r.rms[k]) + " (" + std::to_string(r.n[k]) + ")" : "—");
+  return s + " |\n";
+}
+
+}  // namespace
+
+FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
+  if (opt.profiles.empty()) throw core::UsageError("no profiles given");
+  if (opt.mu_points != "flow" && opt.mu_points != "layers")
+    throw core::UsageError("--mu-points '" + opt.mu_points + "': expected flow or layers");
+  if (opt.branch != "auto" && opt.branch != "minus" && opt.branch != "plus")
+    throw core::UsageError("--branch '" + opt.branch + "': expected auto, minus or plus");
+  std::vector<Flow> flows;
+  for (std::size_t i = 0; i < opt.profiles.size(); ++i) flows.push_back(read_flow(opt.profiles[i], static_cast<int>(i)));
+  FitSummary sum;
+  sum.flows = flows.size();
+  io::ParameterFile pf;
+  std::string rep = "# ngf-fit report\n\n" + std::to_string(flows.size()) + " profiles.\n\n";
+  pf.meta.emplace_back("profiles", std::to_string(flows.size()));
+  for (const auto& f : flows)
+    pf.meta.emplace_back("flow_" + std::to_string(f.layers.empty() ? -1 : f.layers.front().flow),
+                         f.name + " (" + family_names[f.family] + ", " + std::to_string(f.layers.size()) +
+                             " unflagged layers)");
+
+  // ------------------------------------------------------------ mu(I)
+  std::vector<std::string> fams;
+  for (std::size_t a = 0; a <= opt.mu_families.size();) {
+    const auto b = opt.mu_families.find(',', a);
+    fams.push_back(opt.mu_families.substr(a, b == std::string::npos ? std::string::npos : b - a));
+    if (b == std::string::npos) break;
+    a = b + 1;
+  }
+  if (opt.fit_mu) {
+    Dataset mu;
+    for (const auto& f : flows) {
+      if (std::find(fams.begin(), fams.end(), family_names[f.family]) == fams.end() || f.layers.empty()) continue;
+      auto add = [&](const Point& p) {
+        mu.x.push_back(p.I);
+        mu.y.push_back(p.mu);
+        mu.sigma_x.push_back(p.I_se);
+        mu.sigma_y.push_back(p.mu_se);
+      };
+      if (opt.mu_points == "flow")
+        add(f.bulk);
+      else
+        for (const auto& p : f.layers) add(p);
+    }
+    for (double I : mu.x)
+      if (!(I > 0)) throw FitError("mu(I): a point with I <= 0 (a layer without shear): check the profile flags");
+    const MuI pm = paper_mu_i;
+    const auto start = parse_start(opt.mu_start, 3, {pm.mu_s, pm.delta_mu, pm.I0}, "--mu-start");
+    if (mu.size() < 4)
+      throw FitError("mu(I): " + std::to_string(mu.size()) + " points (families " + opt.mu_families +
+                     "): at least 4 needed for 3 parameters; give more flows or --mu-points layers");
+    const ScatterFit sf = fit_with_scatter(mu_i_model(), mu, start);
+    const FitResult& r = sf.r;
+    if (!(r.p[1] > 0) || !(r.p[2] > 0))
+      throw FitError("mu(I): the fit ended at delta_mu = " + num(r.p[1]) + ", I0 = " + num(r.p[2]) +
+                     " (must be > 0): the data do not span enough I, or a poor start (--mu-start)");
+    const double mu2_se = std::sqrt(scaled_cov(r, 0, 0) + scaled_cov(r, 1, 1) + 2 * scaled_cov(r, 0, 1));
+    const double b_se = propagate(r, [](const std::vector<double>& p) { return p[1] / p[2]; });
+    auto add = [&](const std::string& n, double v, double e) { pf.parameters.push_back({n, v, e, "1"}); };
+    add("mu_s", r.p[0], r.se[0]);
+    add("delta_mu", r.p[1], r.se[1]);
+    add("I0", r.p[2], r.se[2]);
+    add("mu_2", r.p[0] + r.p[1], mu2_se);
+    add("b", r.p[1] / r.p[2], b_se);
+    const char* names[] = {"mu_s", "delta_mu", "I0"};
+    for (int a = 0; a < 3; ++a)
+      for (int b = a + 1; b < 3; ++b)
+        add(std::string("cov_") + names[a] + "_" + names[b], scaled_cov(r, a, b), 0);
+    pf.meta.emplace_back("mu_points", std::to_string(r.points) + " (" + opt.mu_points + ", families " + opt.mu_families + ")");
+    pf.meta.emplace_back("mu_chi2_per_dof", num(r.chi2_per_dof()));
+    pf.meta.emplace_back("mu_scatter_rel", num(sf.eps));
+    pf.meta.emplace_back("mu_paper", "mu_s = 0.3704, mu_2 = 0.95, b = 1.041, I0 = 0.557");
+    rep += "## μ(I) = μs + Δμ/(I0/I + 1)\n\n" + std::to_string(r.points) + " points (" + opt.mu_points +
+           ", families " + opt.mu_families + "), " + std::to_string(r.iterations) +
+           " iterations, χ²/dof = " + fmt("%.3g", r.chi2_per_dof()) + " with an intrinsic scatter of " +
+           fmt("%.3g", 100 * sf.eps) + " % of μ added to the standard errors.\n\n| parameter | fit | paper |\n|---|---|---|\n";
+    rep += "| μs | " + fmt("%.4f", r.p[0]) + " ± " + fmt("%.4f", r.se[0]) + " | 0.3704 |\n";
+    rep += "| μ2 | " + fmt("%.4f", r.p[0] + r.p[1]) + " ± " + fmt("%.4f", mu2_se) + " | 0.95 |\n";
+    rep += "| I0 | " + fmt("%.4f", r.p[2]) + " ± " + fmt("%.4f", r.se[2]) + " | 0.557 |\n";
+    rep += "| b = Δμ/I0 | " + fmt("%.4f", r.p[1] / r.p[2]) + " ± " + fmt("%.4f", b_se) + " | 1.041 |\n\n";
+  }
+
+  // ------------------------------------------------------------ F(Phi) and the alternatives
+  std::vector<Point> pts;  // planar: one point per flow (homogeneous); others: every unflagged layer
+  for (const auto& f : flows) {
+    if (f.layers.empty()) continue;
+    if (f.family == 0)
+      pts.push_back(f.bulk);
+    else
+      pts.insert(pts.end(), f.layers.begin(), f.layers.end());
+  }
+  if (opt.fit_f) {
+    Dataset F;
+    for (const auto& p : pts) {
+      F.x.push_back(p.phi);
+      F.y.push_back(p.gn);
+      F.sigma_x.push_back(p.phi_se);
+      F.sigma_y.push_back(std::max(p.gn_se, 1e-12));
+    }
+    const Hyperbola ph = paper_hyperbola;
+    const auto start = parse_start(opt.f_start, 4, {ph.F0, ph.phi_star, ph.w, ph.c}, "--f-start");
+    struct Branch {
+      int sign;
+      std::unique_ptr<ScatterFit> fit;
+      std::string error;
+    };
+    std::vector<Branch> br;
+    if (opt.branch != "plus") br.push_back({-1, nullptr, ""});
+    if (opt.branch != "minus") br.push_back({+1, nullptr, ""});
+    for (auto& b : br) {
+      try {
+        b.fit = std::make_unique<ScatterFit>(fit_with_scatter(hyperbola_model(b.sign), F, start));
+      } catch (const FitError& e) {
+        b.error = e.what();
+      }
+    }
+    const Branch* best = nullptr;
+    for (const auto& b : br)
+      if (b.fit && (!best || b.fit->eps < best->fit->eps ||
+                    (b.fit->eps == best->fit->eps && b.fit->r.chi2 < best->fit->r.chi2)))
+        best = &b;
+    if (!best) {
+      std::string why;
+      for (const auto& b : br) why += (why.empty() ? "" : "; ") + b.error;
+      throw FitError("F(Phi): no branch could be fitted: " + why);
+    }
+    const FitResult& r = best->fit->r;
+    const Hyperbola h{r.p[0], r.p[1], std::abs(r.p[2]), r.p[3], best->sign};
+    const double zero = h.zero();
+    const double zero_se = std::isfinite(zero) ? propagate(r, [&](const std::vector<double>& p) {
+      return Hyperbola{p[0], p[1], std::abs(p[2]), p[3], best->sign}.zero();
+    })
+                                               : 0.0;
+    auto add = [&](const std::string& n, double v, double e) { pf.parameters.push_back({n, v, e, "1"}); };
+    add("F0", h.F0, r.se[0]);
+    add("F_phi_star", h.phi_star, r.se[1]);
+    add("F_w", h.w, r.se[2]);
+    add("F_c", h.c, r.se[3]);
+    add("F_branch", best->sign, 0);
+    if (std::isfinite(zero)) add("F_zero_phi", zero, zero_se);
+    const char* names[] = {"F0", "F_phi_star", "F_w", "F_c"};
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b) add(std::string("cov_") + names[a] + "_" + names[b], scaled_cov(r, a, b), 0);
+    pf.meta.emplace_back("F_form", "F0 + [-(phi - phi_star) + F_branch sqrt((phi - phi_star)^2 + F_w^2)] / F_c");
+    pf.meta.emplace_back("F_branch_chosen", best->sign < 0 ? "minus (-sqrt)" : "plus (+sqrt)");
+    pf.meta.emplace_back("F_points", std::to_string(r.points));
+    pf.meta.emplace_back("F_chi2_per_dof", num(r.chi2_per_dof()));
+    pf.meta.emplace_back("F_scatter_rel", num(best->fit->eps));
+    pf.meta.emplace_back("F_paper", "F0 = 2.0, phi_star = 0.58, w^2 = 1.54e-4, c = 0.048, branch minus");
+    rep += "## F(Φ) = F0 + [−(Φ−Φ*) ± sqrt((Φ−Φ*)² + w²)]/c\n\n" + std::to_string(r.points) +
+           " points (planar flows: one bulk point each; other flows: every unflagged layer). ";
+    for (const auto& b : br) {
+      rep += std::string(b.sign < 0 ? "−sqrt" : "+sqrt") + " branch: ";
+      if (b.fit)
+        rep += "χ²/dof " + fmt("%.3g", b.fit->r.chi2_per_dof()) + " with intrinsic scatter " +
+               fmt("%.3g", 100 * b.fit->eps) + " %. ";
+      else
+        rep += "failed (" + b.error + "). ";
+    }
+    rep += "The data choose the **" + std::string(best->sign < 0 ? "−sqrt" : "+sqrt") +
+           "** branch (smaller intrinsic scatter).\n\n| parameter | fit | paper (−sqrt) |\n|---|---|---|\n";
+    rep += "| F0 | " + fmt("%.3f", h.F0) + " ± " + fmt("%.3f", r.se[0]) + " | 2.0 |\n";
+    rep += "| Φ* | " + fmt("%.4f", h.phi_star) + " ± " + fmt("%.4f", r.se[1]) + " | 0.58 |\n";
+    rep += "| w | " + fmt("%.4f", h.w) + " ± " + fmt("%.4f", r.se[2]) + " | 0.0124 |\n";
+    rep += "| c | " + fmt("%.4f", h.c) + " ± " + fmt("%.4f", r.se[3]) + " | 0.048 |\n";
+    rep += "| Φ where F = 0 | " + (std::isfinite(zero) ? fmt("%.4f", zero) + " ± " + fmt("%.4f", zero_se) : "none") +
+           " | " + fmt("%.4f", ph.zero()) + " |\n\n";
+
+    // the comparison of the supplement, as RMS of log residuals
+    std::vector<double> y(pts.size()), m_fit(pts.size()), m_paper(pts.size()), m_pow(pts.size());
+    double logA = 0;
+    std::size_t nA = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      y[i] = pts[i].gn;
+      m_fit[i] = h(pts[i].phi);
+      m_paper[i] = ph(pts[i].phi);
+      const double base = 1 - pts[i].phi / power_law_phi_c;
+      if (base > 0 && y[i] > 0) {
+        logA += std::log(y[i]) - power_law_exponent * std::log(base);
+        ++nA;
+      }
+    }
+    const double A = nA ? std::exp(logA / nA) : std::nan("");
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const double base = 1 - pts[i].phi / power_law_phi_c;
+      m_pow[i] = base > 0 ? A * std::pow(base, power_law_exponent) : 0.0;
+    }
+    std::vector<double> x_phi(pts.size()), x_dvn(pts.size()), y_gP(pts.size()), y_eos(pts.size()), y_kin(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const auto& p = pts[i];
+      x_phi[i] = p.phi;
+      x_dvn[i] = std::log(p.dv / std::sqrt(p.P / p.rho_s));
+      y_gP[i] = p.g * p.d * std::sqrt(p.rho_s / p.P);
+      y_eos[i] = p.P / (p.rho_s * p.dv * p.dv);
+      y_kin[i] = p.gdot > 0 ? p.d * p.rho_s * p.dv * p.gdot / p.tau : 0.0;  // d rho_s dv / eta, eta = tau / gdot
+    }
+    rep += "## Collapses compared (RMS of ln residuals; points in brackets)\n\n";
+    rep += "| model or collapse | all | planar | gravity | chute |\n|---|---|---|---|---|\n";
+    rep += rms_row("g d/δv = F(Φ), fitted hyperbola", log_rms(pts, y, m_fit));
+    rep += rms_row("g d/δv = F(Φ), paper's hyperbola (−sqrt)", log_rms(pts, y, m_paper));
+    rep += rms_row("g d/δv = A (1 − Φ/0.63)^0.75 (A = " + fmt("%.3g", A) + ")", log_rms(pts, y, m_pow));
+    rep += rms_row("g d/δv vs Φ, cubic smoother", log_rms(pts, y, cubic_smoother(x_phi, y)));
+    rep += rms_row("g d/δv vs δv/sqrt(P/ρs): g(δv, P)", log_rms(pts, y, cubic_smoother(x_dvn, y)));
+    rep += rms_row("g d sqrt(ρs/P) vs Φ: g(Φ, P)", log_rms(pts, y_gP, cubic_smoother(x_phi, y_gP)));
+    rep += rms_row("P/(ρs δv²) vs Φ: equation of state", log_rms(pts, y_eos, cubic_smoother(x_phi, y_eos)));
+    rep += rms_row("d ρs δv/η vs Φ: locally Newtonian", log_rms(pts, y_kin, cubic_smoother(x_phi, y_kin)));
+    rep += "\nThe smoother rows measure how well one single-valued curve collapses the data (a cubic in the "
+           "abscissa for ln of the ordinate), so they compare the candidate variables on equal terms.\n";
+    pf.parameters.push_back({"power_law_A", A, 0, "1"});
+
+    if (!opt.collapse_data.empty()) {
+      io::Table t;
+      t.meta.emplace_back("collapse_of", std::to_string(flows.size()) + " profiles");
+      for (const auto& f : flows)
+        if (!f.layers.empty())
+          t.meta.emplace_back("flow_" + std::to_string(f.layers.front().flow), f.name + " " + family_names[f.family]);
+      t.comments.push_back("# family: 0 planar (one bulk point per flow), 1 gravity, 2 chute, 3 other");
+      t.columns = {{"flow", "1"},
+                   {"family", "1"},
+                   {"packing_fraction_smoothed", "1"},
+                   {"packing_fraction_smoothed_se", "1"},
+                   {"normalized_fluidity", "1"},
+                   {"normalized_fluidity_se", "1"},
+                   {"F_fit", "1"},
+                   {"F_paper", "1"},
+                   {"friction_coefficient", "1"},
+                   {"inertial_number", "1"},
+                   {"normalized_velocity_fluctuation", "1"},
+                   {"fluidity_pressure_scaled", "1"},
+                   {"pressure_over_rho_dv2", "1"},
+                   {"kinetic_viscosity_ratio", "1"}};
+      t.data.assign(t.columns.size(), {});
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        const auto& p = pts[i];
+        const double row[] = {static_cast<double>(p.flow), static_cast<double>(p.family), p.phi, p.phi_se, p.gn,
+                              p.gn_se, m_fit[i], m_paper[i], p.mu, p.I, std::exp(x_dvn[i]), y_gP[i], y_eos[i],
+                              y_kin[i]};
+        for (std::size_t c = 0; c < t.columns.size(); ++c) t.data[c].push_back(row[c]);
+      }
+      io::write_table(opt.collapse_data, t, prov);
+    }
+  }
+  io::write_parameters(opt.output, pf, prov);
+  if (!opt.report.empty()) io::write_text_output(opt.report, rep);
+  sum.report = rep;
+  return sum;
+}
+
+}  // namespace ngf::rheology

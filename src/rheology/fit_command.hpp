@@ -1,0 +1,31 @@
+#pragma once
+// ngf-fit's job as a library call: steady profiles (ngf-average) of many flows -> the mu(I) law and
+// F(Phi) with errors, the supplement's alternative collapses, a parameter file and a report.
+#include <string>
+#include <vector>
+
+#include "core/provenance.hpp"
+
+namespace ngf::rheology {
+
+struct FitOptions {
+  std::vector<std::string> profiles;
+  std::string output = "-";          // parameter file
+  std::string report;                // Markdown report file (always returned as text too)
+  std::string collapse_data;         // TSV of every point used, with the collapse variables
+  std::string mu_points = "flow";    // flow: one point per flow (bulk mean); layers: every unflagged layer
+  std::string mu_families = "planar";
+  std::string mu_start;              // "mu_s,delta_mu,I0" (default: the paper's)
+  std::string f_start;               // "F0,phi_star,w,c" (default: the paper's)
+  std::string branch = "auto";       // auto | minus | plus
+  bool fit_mu = true, fit_f = true;
+};
+
+struct FitSummary {
+  std::string report;  // Markdown
+  std::size_t flows = 0;
+};
+
+FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov);
+
+}  // namespace ngf::rheology

@@ -1,0 +1,39 @@
+#pragma once
+// The constitutive laws fitted by ngf-fit: mu(I) (Jop et al.) and the hyperbola F(Phi) of Zhang &
+// Kamrin, plus the supplement's alternatives.
+#include <array>
+#include <string>
+
+#include "rheology/nlfit.hpp"
+
+namespace ngf::rheology {
+
+// mu(I) = mu_s + delta_mu / (I0 / I + 1); parameters {mu_s, delta_mu, I0}.
+Model mu_i_model();
+struct MuI {
+  double mu_s, delta_mu, I0;
+  double mu_2() const { return mu_s + delta_mu; }
+  double b() const { return delta_mu / I0; }
+  double operator()(double I) const { return mu_s + delta_mu * I / (I0 + I); }
+};
+// The paper's values: b = 1.041, mu_s = 0.3704, mu_2 = 0.95 (so I0 = delta_mu / b ~ 0.557).
+constexpr MuI paper_mu_i{0.3704, 0.95 - 0.3704, (0.95 - 0.3704) / 1.041};
+
+// F(Phi) = F0 + [-(Phi - Phi*) + branch sqrt((Phi - Phi*)^2 + w^2)] / c; parameters {F0, Phi*, w, c}.
+// branch -1: nearly constant at low Phi, linear decrease above Phi*, zero near random close packing
+// (the curve the paper's text describes); +1: the printed formula (never vanishes, flat at high Phi).
+Model hyperbola_model(int branch);
+struct Hyperbola {
+  double F0, phi_star, w, c;
+  int branch;
+  double operator()(double phi) const;
+  // Phi where F = 0; NaN when this branch has no zero.
+  double zero() const;
+};
+// The paper's numbers, on the branch its text describes.
+constexpr Hyperbola paper_hyperbola{2.0, 0.58, 0.012409673645990857 /* sqrt(1.54e-4) */, 0.048, -1};
+
+// The locally Newtonian power law of the supplement, g d/dv = A (1 - Phi/Phi_c)^0.75, Phi_c = 0.63.
+constexpr double power_law_phi_c = 0.63, power_law_exponent = 0.75;
+
+}  // namespace ngf::rheology

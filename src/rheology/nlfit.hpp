@@ -1,0 +1,44 @@
+#pragma once
+// Weighted nonlinear least squares with an analytic Jacobian: GSL's gsl_multifit_nlinear trust
+// region (Levenberg-Marquardt with geodesic acceleration off, scaled by More's method).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace ngf::rheology {
+
+// A fit that cannot give a trustworthy answer: too few points, a singular Jacobian, no convergence,
+// a non-finite parameter. The message says which, and what to try.
+class FitError : public core::Error {
+ public:
+  using core::Error::Error;
+};
+
+struct Dataset {
+  std::vector<double> x, y, sigma_x, sigma_y;  // sigma_x may be empty (no x errors)
+  std::size_t size() const { return x.size(); }
+};
+
+// model(x, p, dmodel/dp) -> value; dmodel/dp has p.size() entries. dmodel_dx for x errors (optional).
+struct Model {
+  std::string name;
+  std::vector<std::string> parameters;
+  std::function<double(double x, const std::vector<double>& p, double* grad)> f;
+  std::function<double(double x, const std::vector<double>& p)> dfdx;  // may be empty
+};
+
+struct FitResult {
+  std::vector<double> p, se;                   // se: sqrt(diag(cov)) scaled by max(1, sqrt(chi2/dof))
+  std::vector<std::vector<double>> covariance;  // unscaled (from the standard errors of the data)
+  double chi2 = 0;
+  std::size_t points = 0, dof = 0, iterations = 0;
+  double chi2_per_dof() const { return dof ? chi2 / dof : 0.0; }
+};
+
+// Fits model to data from start. With x errors, the weights use the effective variance
+// sigma_y^2 + (df/dx sigma_x)^2 at the fitted parameters (two passes). Throws FitError.
+FitResult fit(const Model& model, const Dataset& data, const std::vector<double>& start);
+
+}  // namespace ngf::rheology

@@ -1,0 +1,140 @@
+// The fits of ngf-fit on synthetic data drawn from known parameters: recovery within the reported
+// errors (coverage over many seeds), branch choice, and the failures that must be clear errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "rheology/laws.hpp"
+#include "rheology/nlfit.hpp"
+
+using namespace ngf::rheology;
+
+namespace {
+
+Dataset mu_data(const MuI& t, unsigned seed, int n = 12, double sigma = 0.005) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> e(0, 1);
+  Dataset d;
+  for (int i = 0; i < n; ++i) {
+    const double I = 1e-3 * std::pow(600.0, i / double(n - 1));  // 1e-3 .. 0.6
+    d.x.push_back(I);
+    d.y.push_back(t(I) + sigma * e(rng));
+    d.sigma_y.push_back(sigma);
+  }
+  return d;
+}
+
+Dataset f_data(const Hyperbola& t, unsigned seed, int n = 150, double rel = 0.05, double lo = 0.45, double hi = 0.625) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> e(0, 1);
+  std::uniform_real_distribution<double> u(lo, hi);
+  Dataset d;
+  for (int i = 0; i < n; ++i) {
+    const double phi = u(rng);
+    const double F = t(phi);
+    const double s = rel * std::max(F, 0.05);
+    d.x.push_back(phi);
+    d.y.push_back(F + s * e(rng));
+    d.sigma_y.push_back(s);
+  }
+  return d;
+}
+
+}  // namespace
+
+TEST(MuIFit, ExactDataGivesExactParameters) {
+  const MuI t = paper_mu_i;
+  auto d = mu_data(t, 1, 12, 1e-9);
+  const auto r = fit(mu_i_model(), d, {0.3, 0.5, 0.3});
+  EXPECT_NEAR(r.p[0], t.mu_s, 1e-6);
+  EXPECT_NEAR(r.p[1], t.delta_mu, 1e-5);
+  EXPECT_NEAR(r.p[2], t.I0, 1e-5);
+}
+
+TEST(MuIFit, CoverageOfTheReportedErrors) {
+  // over many noisy realisations, each parameter lies within 2 standard errors ~95 % of the time
+  const MuI t{0.38, 0.52, 0.3};
+  const int seeds = 200;
+  int inside[3] = {0, 0, 0};
+  for (int s = 0; s < seeds; ++s) {
+    const auto r = fit(mu_i_model(), mu_data(t, 100 + s), {paper_mu_i.mu_s, paper_mu_i.delta_mu, paper_mu_i.I0});
+    const double truth[3] = {t.mu_s, t.delta_mu, t.I0};
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(r.p[k] - truth[k]) < 2 * r.se[k]) ++inside[k];
+  }
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_GT(inside[k], 0.88 * seeds) << "parameter " << k;
+    EXPECT_LT(inside[k], 0.995 * seeds) << "parameter " << k << " (errors too large)";
+  }
+}
+
+TEST(HyperbolaFit, PaperCurveOnTheMinusBranchVanishesNearRcp) {
+  const Hyperbola h = paper_hyperbola;
+  EXPECT_NEAR(h(0.45), 2.0, 0.02);  // nearly constant at low Phi
+  EXPECT_LT(h(0.60), h(0.57));      // decreasing above 0.57
+  EXPECT_NEAR(h.zero(), 0.6278, 2e-3);
+  EXPECT_NEAR(h(h.zero()), 0, 1e-12);
+  const Hyperbola printed{2.0, 0.58, h.w, 0.048, +1};  // the formula as printed
+  EXPECT_TRUE(std::isnan(printed.zero()));
+  EXPECT_GT(printed(0.63), 1.9);  // flat near 2 at high Phi, never zero
+  for (double phi = 0.3; phi < 0.7; phi += 0.01) EXPECT_GT(printed(phi), 0);
+}
+
+TEST(HyperbolaFit, CoverageOfTheReportedErrors) {
+  const Hyperbola t{1.8, 0.575, 0.015, 0.05, -1};
+  const int seeds = 120;
+  int inside[4] = {0, 0, 0, 0};
+  const Hyperbola p = paper_hyperbola;
+  for (int s = 0; s < seeds; ++s) {
+    const auto r = fit(hyperbola_model(-1), f_data(t, 500 + s), {p.F0, p.phi_star, p.w, p.c});
+    const double truth[4] = {t.F0, t.phi_star, t.w, t.c};
+    for (int k = 0; k < 4; ++k)
+      if (std::abs(std::abs(r.p[k]) - truth[k]) < 2 * r.se[k]) ++inside[k];
+  }
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_GT(inside[k], 0.86 * seeds) << "parameter " << k;
+    EXPECT_LT(inside[k], 0.995 * seeds) << "parameter " << k << " (errors too large)";
+  }
+}
+
+TEST(HyperbolaFit, TheDataChooseTheirBranch) {
+  const Hyperbola p = paper_hyperbola;
+  const auto d = f_data(p, 7);
+  const auto minus = fit(hyperbola_model(-1), d, {p.F0, p.phi_star, p.w, p.c});
+  double chi2_plus = std::numeric_limits<double>::infinity();
+  try {
+    chi2_plus = fit(hyperbola_model(+1), d, {p.F0, p.phi_star, p.w, p.c}).chi2;
+  } catch (const FitError&) {
+  }
+  EXPECT_LT(minus.chi2, chi2_plus);
+  EXPECT_NEAR(minus.chi2_per_dof(), 1.0, 0.3);
+}
+
+TEST(Fits, FailuresAreClearErrors) {
+  const Hyperbola p = paper_hyperbola;
+  const std::vector<double> ps{p.F0, p.phi_star, p.w, p.c};
+  // too few points
+  auto few = mu_data(paper_mu_i, 1, 3);
+  EXPECT_THROW(fit(mu_i_model(), few, {0.37, 0.58, 0.56}), FitError);
+  // a NaN in the data
+  auto nan = mu_data(paper_mu_i, 1);
+  nan.y[3] = std::nan("");
+  EXPECT_THROW(fit(mu_i_model(), nan, {0.37, 0.58, 0.56}), FitError);
+  // a zero standard error
+  auto zero = mu_data(paper_mu_i, 1);
+  zero.sigma_y[2] = 0;
+  EXPECT_THROW(fit(mu_i_model(), zero, {0.37, 0.58, 0.56}), FitError);
+  // all points on the flat part of one branch: Phi*, w, c undetermined
+  auto flat = f_data(p, 3, 80, 0.05, 0.40, 0.50);
+  try {
+    const auto r = fit(hyperbola_model(-1), flat, ps);
+    ADD_FAILURE() << "flat data accepted: F0 " << r.p[0] << " phi* " << r.p[1] << " +- " << r.se[1];
+  } catch (const FitError& e) {
+    EXPECT_NE(std::string(e.what()).find("F(Phi)"), std::string::npos) << e.what();
+  }
+  // a start where the model is not finite: I0 = -I of a data point
+  auto d = mu_data(paper_mu_i, 2);
+  EXPECT_THROW(fit(mu_i_model(), d, {0.37, 0.58, -d.x[4]}), FitError);
+}
