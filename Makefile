@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO    := results/demo
 SAMPLES := planar-V1 gravity-P1-V1 chute-fv-60
 
-.PHONY: all deps build demo test bench install clean samples
+.PHONY: all deps build demo test bench bench-lammps install clean samples reproduce profiles
 
 all: build
 
@@ -36,6 +36,10 @@ bench: build
 	$(BUILD)/tests/bench/ngf_bench_reader
 	tests/bench/bench-ngf-bin.sh $(BUILD)
 
+# LAMMPS cost per atom-step of the decks, each unneeded effect on, and an in.chute stand-in (~3 min)
+bench-lammps:
+	tests/bench/bench-lammps.sh
+
 install: build
 	cmake --install $(BUILD)
 
@@ -46,6 +50,39 @@ samples: build
 	  mkdir -p data-samples/$$f && cp results/samples/$$f/dump.$$f.txt.zst results/samples/$$f/meta.$$f.txt \
 	     results/samples/$$f/log.lammps data-samples/$$f/ || exit 1; \
 	done
+
+# ---- reproduction: LAMMPS runs of the 20 flows, then the chain, one directory per flow.
+#   make reproduce SCALE=ci|small|paper [NP=2]; incremental (finished steps are not redone), -j safe.
+SCALE ?= small
+NP    ?= 1
+RUN   := results/$(SCALE)
+FLOWS := $(shell awk -F'\t' '!/^\#/ && $$1 != "name" {print $$1}' lammps-inputs/flows.tsv)
+# the ci runs are short (strain ~4 over the window): their layers are not held to the paper's 25
+MIN_STRAIN_ci    := 1
+MIN_STRAIN_small := 25
+MIN_STRAIN_paper := 25
+MIN_STRAIN ?= $(MIN_STRAIN_$(SCALE))
+
+$(RUN)/%/.done:
+	$(MAKE) -C lammps-inputs SCALE=$(SCALE) NP=$(NP) FLOW=$* OUT=../$(RUN)
+
+$(RUN)/%/bins.h5: $(RUN)/%/.done | build
+	$(BUILD)/ngf-bin --quiet --meta $(RUN)/$*/meta.$*.txt $(RUN)/$*/dump.$*.txt.zst -o $@
+
+# the equilibrium report goes next to the profile; a failed check (exit 3) does not stop the chain
+$(RUN)/%/profile.tsv: $(RUN)/%/bins.h5
+	@{ $(BUILD)/ngf-average --check-equilibrium --min-strain $(MIN_STRAIN) $< -o $@ 2> $(RUN)/$*/equilibrium.txt \
+	   || [ $$? -eq 3 ]; } || { cat $(RUN)/$*/equilibrium.txt; exit 1; }
+	@head -1 $(RUN)/$*/equilibrium.txt
+
+profiles: $(foreach f,$(FLOWS),$(RUN)/$(f)/profile.tsv)
+
+$(RUN)/fit/parameters.tsv: $(foreach f,$(FLOWS),$(RUN)/$(f)/profile.tsv) | build
+	@mkdir -p $(RUN)/fit
+	$(BUILD)/ngf-fit -q $(foreach f,$(FLOWS),$(RUN)/$(f)/profile.tsv) --report $(RUN)/fit/report.md \
+	  --collapse-data $(RUN)/fit/collapse.tsv -o $@
+
+reproduce: $(RUN)/fit/parameters.tsv
 
 clean:
 	rm -rf $(BUILD) results

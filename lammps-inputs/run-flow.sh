@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Runs one flow of flows.tsv: run-flow.sh FLOW SCALE OUTDIR [NP]
+# Runs one flow of flows.tsv: run-flow.sh FLOW SCALE OUTDIR [NP [extra lmp arguments, e.g. -var bench_stress 1]]
 set -euo pipefail
 flow=$1 scale=$2 out=$3 np=${4:-1}
+shift $(( $# < 4 ? $# : 4 ))
 here=$(cd "$(dirname "$0")" && pwd)
 row=$(awk -F'\t' -v f="$flow" '!/^#/ && $1 == f' "$here/flows.tsv")
 [ -n "$row" ] || { echo "run-flow.sh: no flow '$flow' in flows.tsv" >&2; exit 2; }
@@ -27,4 +28,4 @@ cp "$here/in.flow" "$here/material.lmp" "$here/fixed-volume.lmp" "$here/scale-$s
 cd "$out"
 "${lmp_cmd[@]}" -in deck/in.flow -log log.lammps -screen none -var deckdir deck -var outdir . \
   -var flow "$name" -var family "$family" -var Vf "$vf" -var Pf "$pf" -var Gf "$gf" -var theta "$theta" \
-  -var topbc "$topbc" -var scale "$scale" "${extra[@]}"
+  -var topbc "$topbc" -var scale "$scale" "${extra[@]}" "$@"
