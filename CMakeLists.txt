@@ -44,6 +44,8 @@ add_library(ngf
   src/rheology/nlfit.cpp
   src/rheology/laws.cpp
   src/rheology/fit_command.cpp
+  src/pde/fluidity_pde.cpp
+  src/pde/pde_command.cpp
 )
 target_include_directories(ngf PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(ngf PRIVATE ${HDF5_INCLUDE_DIRS})
@@ -52,7 +54,7 @@ target_link_libraries(ngf
   PRIVATE ${HDF5_C_LIBRARIES} ZLIB::ZLIB zstd::libzstd_shared FastFloat::fast_float)
 target_compile_options(ngf PRIVATE -Wall -Wextra)
 
-set(NGF_TOOLS ngf-bin ngf-average ngf-fit)
+set(NGF_TOOLS ngf-bin ngf-average ngf-fit ngf-pde-solve)
 foreach(tool ${NGF_TOOLS})
   add_executable(${tool} apps/${tool}.cpp)
   target_link_libraries(${tool} PRIVATE ngf CLI11::CLI11)

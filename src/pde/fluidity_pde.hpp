@@ -1,0 +1,60 @@
+#pragma once
+// The steady nonlocal granular fluidity equation (Zhang & Kamrin Eq. 2 with dg/dt = 0) across the
+// layers of a flow:
+//   0 = A^2 d^2 g'' - delta_mu (mu_s - mu)/(mu_2 - mu) g - b sqrt(rho_s d^2 / P) mu g^2,
+// with mu(z), P(z), d(z) given at the nodes. Second-order finite differences on the nodes (uniform or
+// not). Newton's method works on u = ln g, so g > 0 by construction and creeping zones where g falls
+// by many orders of magnitude stay resolved; the discrete equations are those of g (divided by g_i),
+// so Newton and the time-stepping route converge to the same discrete solution.
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace ngf::pde {
+
+struct Material {
+  double mu_s = 0.3704, mu_2 = 0.95, b = 1.041, A = 0.44, rho_s = 2500;
+};
+
+struct Boundary {
+  enum Kind { dirichlet, neumann } kind = dirichlet;
+  double g = 0;  // 1/s, for dirichlet
+};
+
+struct Problem {
+  std::vector<double> z, mu, P, d;  // nodes, increasing z; SI units
+  Boundary bottom, top;
+  std::vector<std::string> label;   // optional, per node, for messages (e.g. "layer 12 (z = 6.25 d)")
+  std::vector<double> source;       // tests only: + s(z) on the right-hand side (manufactured solutions)
+};
+
+enum class Method { newton, transient };
+Method parse_method(const std::string& s);
+const char* to_string(Method m);
+
+struct SolveOptions {
+  Method method = Method::newton;
+  double tolerance = 1e-10;  // max scaled residual |F_i| / (|c1_i| + c2_i g_i + 2 a_i / h^2)
+  int max_iterations = 200;  // Newton; the transient route allows 10^6 steps
+  bool flat_start = false;   // start from a constant g instead of the local solution
+  double dt_growth = 1.3;    // transient: factor per converging step; 1 = fixed time step (the plain route)
+};
+
+struct Solution {
+  std::vector<double> g, log_g, g_local, residual;  // residual of the g equation at the nodes, 1/s
+  int iterations = 0;
+  double residual_norm = 0;  // final max scaled residual
+  bool continuation = false;  // pseudo-transient continuation was needed
+  std::string log;            // one line per phase, for the header
+};
+
+// The homogeneous mu(I) solution: sqrt(P/(rho_s d^2)) delta_mu (mu - mu_s)/(b mu (mu_2 - mu)) where
+// mu > mu_s, else 0. Throws InputError at a node with mu >= mu_2 (no steady local solution there).
+std::vector<double> local_solution(const Problem& p, const Material& m);
+
+// Throws InputError (bad coefficients: mu >= mu_2, P <= 0, d <= 0, non-increasing z) or
+// core::Error (no convergence; the message says what was tried).
+Solution solve(const Problem& p, const Material& m, const SolveOptions& opt);
+
+}  // namespace ngf::pde

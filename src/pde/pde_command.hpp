@@ -1,0 +1,33 @@
+#pragma once
+// ngf-pde-solve's job as a library call: an ngf-average profile (+ ngf-fit parameters) -> the steady
+// NGF fluidity across the flow, the local solution, and the velocity the model predicts.
+#include <string>
+
+#include "core/provenance.hpp"
+#include "pde/fluidity_pde.hpp"
+
+namespace ngf::pde {
+
+struct PdeOptions {
+  std::string profile = "-";
+  std::string output = "-";
+  std::string parameters;          // ngf-fit output (mu_s, mu_2, b); flags below override
+  double A = 0.44;
+  double mu_s = -1, mu_2 = -1, b = -1, I0 = -1;  // < 0: from the parameter file, else the paper's
+  int refine = 1;                  // nodes per layer interval
+  std::string method = "newton";
+  std::string bottom = "dirichlet", top = "dirichlet";
+  std::string z_range;             // "Z0:Z1" in d above the bottom wall (default: the unflagged span)
+  unsigned exclude_flags = 7;      // layer flags that end the default interval
+  bool flat_start = false;
+  double tolerance = 1e-10;
+};
+
+struct PdeSummary {
+  Solution solution;
+  std::string report;  // convergence, for stderr
+};
+
+PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov);
+
+}  // namespace ngf::pde
