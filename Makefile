@@ -34,6 +34,7 @@ test: build
 
 bench: build
 	$(BUILD)/tests/bench/ngf_bench_reader
+	$(BUILD)/tests/bench/ngf_bench_pde --benchmark_counters_tabular=true
 	tests/bench/bench-ngf-bin.sh $(BUILD)
 
 # LAMMPS cost per atom-step of the decks, each unneeded effect on, and an in.chute stand-in (~3 min)

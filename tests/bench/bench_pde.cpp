@@ -1,0 +1,58 @@
+// ngf-pde-solve's solver: Newton (on ln g) against time stepping to the same residual, 100 .. 10^5
+// nodes, on a chute-like profile (flowing at both walls, creeping in the middle).
+//   build/tests/bench/ngf_bench_pde --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "pde/fluidity_pde.hpp"
+
+using namespace ngf::pde;
+
+namespace {
+Problem chute(std::size_t n) {
+  constexpr double d = 8e-4;
+  const Material m;
+  Problem p;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = static_cast<double>(i) / (n - 1);
+    p.z.push_back(30 * d * x);
+    p.mu.push_back(0.55 * std::abs(2 * x - 1));
+    p.P.push_back(300 + 100 * x);
+    p.d.push_back(d);
+  }
+  auto gl = [&](double mu, double P) {
+    return std::sqrt(P / (m.rho_s * d * d)) * (m.mu_2 - m.mu_s) * (mu - m.mu_s) / (m.b * mu * (m.mu_2 - mu));
+  };
+  p.bottom = {Boundary::dirichlet, gl(p.mu.front(), p.P.front())};
+  p.top = {Boundary::dirichlet, gl(p.mu.back(), p.P.back())};
+  return p;
+}
+
+void run(benchmark::State& st, Method method, double growth) {
+  const Problem p = chute(static_cast<std::size_t>(st.range(0)));
+  const Material m;
+  SolveOptions o;
+  o.method = method;
+  o.dt_growth = growth;
+  int iterations = 0;
+  for (auto _ : st) {
+    const Solution s = solve(p, m, o);
+    iterations = s.iterations;
+    benchmark::DoNotOptimize(s.g.data());
+  }
+  st.counters["iterations"] = iterations;
+  st.counters["nodes"] = static_cast<double>(p.z.size());
+}
+}  // namespace
+
+BENCHMARK_CAPTURE(run, newton, Method::newton, 1.3)->RangeMultiplier(10)->Range(100, 100000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(run, transient_adaptive_dt, Method::transient, 1.3)
+    ->RangeMultiplier(10)
+    ->Range(100, 100000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(run, transient_fixed_dt, Method::transient, 1.0)
+    ->RangeMultiplier(10)
+    ->Range(100, 10000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
