@@ -29,9 +29,8 @@ double lerp(const std::vector<double>& x, const std::vector<double>& y, double t
 }
 }  // namespace
 
-PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
+ProfileSolution solve_profile(const io::Table& t, const PdeOptions& opt) {
   if (opt.refine < 1 || opt.refine > 100000) throw core::UsageError("--refine must be between 1 and 100000");
-  const io::Table t = io::read_table(opt.profile);
   if (!t.find_meta("profile_format")) throw core::InputError(t.source + ": not an ngf-average profile");
   const double d_flow = t.meta_number("d_m");
 
@@ -139,6 +138,35 @@ PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
     v[i] = v[i - 1] + 0.5 * (r0 + r1) * (pr.z[i] - pr.z[i - 1]);
   }
 
+  ProfileSolution ps;
+  ps.problem = std::move(pr);
+  ps.material = m;
+  ps.material_source = source;
+  ps.solution = std::move(s);
+  ps.velocity_pde = std::move(v);
+  ps.velocity_dem = std::move(vdem);
+  ps.fluidity_dem = std::move(gdem);
+  ps.shear_rate_pde = std::move(rate);
+  ps.seconds = seconds;
+  ps.d = d_flow;
+  return ps;
+}
+
+PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
+  const io::Table t = io::read_table(opt.profile);
+  ProfileSolution ps = solve_profile(t, opt);
+  const Problem& pr = ps.problem;
+  const Material& m = ps.material;
+  const Solution& s = ps.solution;
+  const std::string& source = ps.material_source;
+  const double d_flow = ps.d, seconds = ps.seconds;
+  const std::size_t n = pr.z.size();
+  const auto& v = ps.velocity_pde;
+  const auto& vdem = ps.velocity_dem;
+  const auto& gdem = ps.fluidity_dem;
+  const auto& rate = ps.shear_rate_pde;
+  SolveOptions so;
+  so.method = parse_method(opt.method);
   io::Table out;
   for (const char* k : {"flow", "family", "top_bc", "d_m", "rho_s_kg_per_m3", "P_wall_Pa", "V_wall_m_per_s",
                         "gravity_m_per_s2", "scale"})
@@ -179,7 +207,7 @@ PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
   }
   io::write_table(opt.output, out, prov);
   PdeSummary sum;
-  sum.solution = std::move(s);
+  sum.solution = s;
   char b[256];
   std::snprintf(b, sizeof b, "%s: %zu nodes, %d iterations, scaled residual %.3g, %.3g s\n", sum.solution.log.c_str(), n,
                 sum.solution.iterations, sum.solution.residual_norm, seconds);

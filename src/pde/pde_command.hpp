@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/provenance.hpp"
+#include "io/table.hpp"
 #include "pde/fluidity_pde.hpp"
 
 namespace ngf::pde {
@@ -22,6 +23,20 @@ struct PdeOptions {
   bool flat_start = false;
   double tolerance = 1e-10;
 };
+
+// A profile's PDE solution at the nodes, with what the tools print next to it.
+struct ProfileSolution {
+  Problem problem;
+  Material material;
+  std::string material_source;
+  Solution solution;
+  std::vector<double> velocity_pde, velocity_dem, fluidity_dem, shear_rate_pde;
+  double seconds = 0;
+  double d = 0;  // the flow's d_m
+};
+
+// Builds the problem from an ngf-average profile (interval, refinement, boundary values) and solves it.
+ProfileSolution solve_profile(const io::Table& profile, const PdeOptions& opt);
 
 struct PdeSummary {
   Solution solution;

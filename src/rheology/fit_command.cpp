@@ -283,10 +283,9 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
   io::ParameterFile pf;
   std::string rep = "# ngf-fit report\n\n" + std::to_string(flows.size()) + " profiles.\n\n";
   pf.meta.emplace_back("profiles", std::to_string(flows.size()));
-  for (const auto& f : flows)
-    pf.meta.emplace_back("flow_" + std::to_string(f.layers.empty() ? -1 : f.layers.front().flow),
-                         f.name + " (" + family_names[f.family] + ", " + std::to_string(f.layers.size()) +
-                             " unflagged layers)");
+  for (std::size_t i = 0; i < flows.size(); ++i)
+    pf.meta.emplace_back("flow_" + std::to_string(i), flows[i].name + " (" + family_names[flows[i].family] + ", " +
+                                                          std::to_string(flows[i].layers.size()) + " unflagged layers)");
 
   // ------------------------------------------------------------ mu(I)
   std::vector<std::string> fams;
@@ -480,9 +479,8 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
     if (!opt.collapse_data.empty()) {
       io::Table t;
       t.meta.emplace_back("collapse_of", std::to_string(flows.size()) + " profiles");
-      for (const auto& f : flows)
-        if (!f.layers.empty())
-          t.meta.emplace_back("flow_" + std::to_string(f.layers.front().flow), f.name + " " + family_names[f.family]);
+      for (std::size_t i = 0; i < flows.size(); ++i)
+        t.meta.emplace_back("flow_" + std::to_string(i), flows[i].name + " " + family_names[flows[i].family]);
       t.comments.push_back("# family: 0 planar (one bulk point per flow), 1 gravity, 2 chute, 3 other");
       t.columns = {{"flow", "1"},
                    {"family", "1"},

@@ -1,0 +1,35 @@
+// ngf-compare: the three definitions of g side by side, with a summary, a report and figures.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "app_common.hpp"
+#include "compare/compare_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app;
+  ngf::compare::CompareOptions o;
+  bool quiet = false;
+  app.description(
+      "Compare the three definitions of the granular fluidity per flow and family: g = shear rate/mu (DEM), the "
+      "steady NGF PDE, and F(Phi) dv/d; with the velocity the PDE predicts, a summary table, a Markdown report and "
+      "gnuplot figures.");
+  app.add_option("profiles", o.profiles, "ngf-average profiles (one per flow)")->required();
+  app.add_option("--params", o.parameters, "ngf-fit parameter file")->required();
+  app.add_option("--pde", o.pde, "ngf-pde-solve outputs (matched by flow; flows without one are solved here)");
+  app.add_option("--A", o.A, "nonlocal amplitude for the flows solved here")->capture_default_str();
+  app.add_option("-o,--output", o.output, "summary TSV (- for stdout)")->capture_default_str();
+  app.add_option("--report", o.report, "Markdown report file");
+  app.add_option("--figures", o.figures, "directory for the PNG figures (with their data and gnuplot script)");
+  app.add_option("--max-log-error", o.max_log_error, "exit 3 if an overall RMS |ln(g_a/g_b)| exceeds this");
+  app.add_flag("-q,--quiet", quiet, "no report on stderr");
+  int status = 0;
+  const int rc = ngf::apps::run_tool(app, "ngf-compare", argc, argv, [&](const ngf::core::Provenance& prov) {
+    const auto s = ngf::compare::run_compare(o, prov);
+    if (!quiet) std::fputs(s.report.c_str(), stderr);
+    if (!s.pass) {
+      std::fprintf(stderr, "ngf-compare: agreement not met: %s\n", s.failure.c_str());
+      status = 3;
+    }
+  });
+  return rc ? rc : status;
+}

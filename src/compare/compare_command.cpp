@@ -1,0 +1,439 @@
+#include "compare/compare_command.hpp"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/parameters.hpp"
+#include "io/table.hpp"
+#include "pde/pde_command.hpp"
+#include "rheology/laws.hpp"
+
+namespace ngf::compare {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string fmt(const char* f, double x) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, x);
+  return b;
+}
+std::string num(double x) {
+  char b[32];
+  return std::string(b, std::to_chars(b, b + sizeof b, x).ptr);
+}
+
+const char* family_names[] = {"planar", "gravity", "chute", "other"};
+int family_code(const std::string& f) {
+  for (int k = 0; k < 3; ++k)
+    if (f == family_names[k]) return k;
+  return 3;
+}
+
+// |ln(a/b)| statistics over the points where both are positive.
+struct LogStats {
+  double sum2 = 0, max = 0;
+  std::size_t n = 0, skipped = 0;
+  void add(double a, double b) {
+    if (!(a > 0) || !(b > 0)) {
+      ++skipped;
+      return;
+    }
+    const double r = std::abs(std::log(a / b));
+    sum2 += r * r;
+    max = std::max(max, r);
+    ++n;
+  }
+  void merge(const LogStats& o) {
+    sum2 += o.sum2;
+    max = std::max(max, o.max);
+    n += o.n;
+    skipped += o.skipped;
+  }
+  double rms() const { return n ? std::sqrt(sum2 / n) : 0.0; }
+};
+
+struct Pairs {
+  LogStats op_pde, op_micro, pde_micro;
+  void merge(const Pairs& o) {
+    op_pde.merge(o.op_pde);
+    op_micro.merge(o.op_micro);
+    pde_micro.merge(o.pde_micro);
+  }
+};
+
+struct Layer {
+  double z_d, g_op, g_pde, g_micro, phi, gn;
+};
+
+struct FlowResult {
+  std::string name, source;
+  int family = 3;
+  std::vector<Layer> layers;  // unflagged layers inside the PDE interval
+  std::vector<double> node_z_d, v_dem, v_pde;
+  Pairs pairs;
+  double velocity_rel_rms = 0;
+  std::string pde_source;
+  // for the figures
+  std::vector<double> all_z_d, szz, sxz, szz_pred, sxz_pred, mu, I, phi_all, gn_all, dvn, gP, eos, kin;
+  std::vector<int> flags;
+};
+
+double interp(const std::vector<double>& x, const std::vector<double>& y, double t) {
+  if (t <= x.front()) return y.front();
+  if (t >= x.back()) return y.back();
+  const auto it = std::upper_bound(x.begin(), x.end(), t);
+  const std::size_t k = static_cast<std::size_t>(it - x.begin()) - 1;
+  const double a = (t - x[k]) / (x[k + 1] - x[k]);
+  return y[k] + a * (y[k + 1] - y[k]);
+}
+
+std::array<double, 3> gravity_of(const io::Table& t) {
+  std::array<double, 3> g{0, 0, 0};
+  const std::string* s = t.find_meta("gravity_m_per_s2");
+  if (!s) return g;
+  std::string v = *s;
+  for (char& c : v)
+    if (c == ',') c = ' ';
+  const char* p = v.data();
+  const char* end = p + v.size();
+  for (int k = 0; k < 3 && p < end; ++k) {
+    while (p < end && *p == ' ') ++p;
+    auto r = std::from_chars(p, end, g[k]);
+    p = r.ptr;
+  }
+  return g;
+}
+
+std::string row(const std::string& name, const Pairs& p, const std::string& extra = "") {
+  auto cell = [](const LogStats& s) { return s.n ? fmt("%.3f", s.rms()) + " / " + fmt("%.3f", s.max) : "—"; };
+  return "| " + name + " | " + std::to_string(p.op_micro.n) + " | " + cell(p.op_pde) + " | " + cell(p.op_micro) + " | " +
+         cell(p.pde_micro) + " |" + extra + "\n";
+}
+
+void write_file(const fs::path& p, const std::string& s) { io::write_text_output(p.string(), s); }
+
+}  // namespace
+
+CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& prov) {
+  if (opt.profiles.empty()) throw core::UsageError("no profiles given");
+  if (opt.parameters.empty()) throw core::UsageError("--params is required (ngf-fit's parameter file)");
+  const io::ParameterFile pf = io::read_parameters(opt.parameters);
+  for (const char* k : {"F0", "F_phi_star", "F_w", "F_c", "F_branch"})
+    if (!pf.find(k)) throw core::InputError(pf.source + ": no parameter '" + k + "' (run ngf-fit with the F(Phi) fit)");
+  const rheology::Hyperbola F{pf.value("F0"), pf.value("F_phi_star"), pf.value("F_w"), pf.value("F_c"),
+                              pf.value("F_branch") < 0 ? -1 : 1};
+  const rheology::Hyperbola Fp = rheology::paper_hyperbola;
+
+  // PDE solutions given as files, by flow
+  std::map<std::string, io::Table> given;
+  for (const auto& p : opt.pde) {
+    io::Table t = io::read_table(p);
+    if (!t.find_meta("pde_format")) throw core::InputError(t.source + ": not ngf-pde-solve output");
+    const std::string* f = t.find_meta("flow");
+    if (!f) throw core::InputError(t.source + ": no flow name in the header");
+    given.emplace(*f, std::move(t));
+  }
+
+  std::vector<FlowResult> flows;
+  for (const auto& path : opt.profiles) {
+    const io::Table t = io::read_table(path);
+    if (!t.find_meta("profile_format")) throw core::InputError(t.source + ": not an ngf-average profile");
+    FlowResult fr;
+    fr.source = t.source;
+    fr.name = t.find_meta("flow") ? *t.find_meta("flow") : path;
+    fr.family = family_code(t.find_meta("family") ? *t.find_meta("family") : "");
+    const double d = t.meta_number("d_m"), rho_s = t.meta_number("rho_s_kg_per_m3");
+    const auto &z = t.column("z"), &flags = t.column("flags"), &g = t.column("fluidity"),
+               &phis = t.column("packing_fraction_smoothed"), &dv = t.column("velocity_fluctuation"),
+               &dd = t.column("mean_diameter"), &gn = t.column("normalized_fluidity");
+    // the PDE: from a file, or solved here with the fitted mu(I); a flow without 3 unflagged layers
+    // (too little strain, say) has nothing to compare
+    std::vector<double> nz, ng;
+    const auto unflagged = std::count(flags.begin(), flags.end(), 0.0);
+    if (unflagged < 3) {
+      fr.pde_source = "none: " + std::to_string(unflagged) + " unflagged layers";
+      flows.push_back(std::move(fr));
+      continue;
+    }
+    if (auto it = given.find(fr.name); it != given.end()) {
+      nz = it->second.column("z");
+      ng = it->second.column("fluidity_pde");
+      fr.v_pde = it->second.column("velocity_pde");
+      fr.v_dem = it->second.column("velocity_dem");
+      fr.pde_source = it->second.source;
+    } else {
+      pde::PdeOptions po;
+      po.parameters = opt.parameters;
+      po.A = opt.A;
+      const pde::ProfileSolution ps = pde::solve_profile(t, po);
+      nz = ps.problem.z;
+      ng = ps.solution.g;
+      fr.v_pde = ps.velocity_pde;
+      fr.v_dem = ps.velocity_dem;
+      fr.pde_source = "solved here (A = " + num(opt.A) + ", " + ps.solution.log + ")";
+    }
+    for (double x : nz) fr.node_z_d.push_back(x / d);
+    double vscale = 0, vs2 = 0;
+    for (std::size_t i = 0; i < fr.v_dem.size(); ++i) {
+      vscale = std::max(vscale, std::abs(fr.v_dem[i]));
+      vs2 += (fr.v_pde[i] - fr.v_dem[i]) * (fr.v_pde[i] - fr.v_dem[i]);
+    }
+    fr.velocity_rel_rms = vscale > 0 && !fr.v_dem.empty() ? std::sqrt(vs2 / fr.v_dem.size()) / vscale : 0.0;
+    for (std::size_t r = 0; r < t.rows(); ++r) {
+      if (flags[r] != 0 || z[r] < nz.front() - 1e-12 || z[r] > nz.back() + 1e-12) continue;
+      const double dl = dd[r] > 0 ? dd[r] : d;
+      Layer L{z[r] / d, g[r], interp(nz, ng, z[r]), F(phis[r]) * dv[r] / dl, phis[r], gn[r]};
+      fr.layers.push_back(L);
+      fr.pairs.op_pde.add(L.g_op, L.g_pde);
+      fr.pairs.op_micro.add(L.g_op, L.g_micro);
+      fr.pairs.pde_micro.add(L.g_pde, L.g_micro);
+    }
+    // figure data: stresses with the equilibrium predictions, mu(I), the alternative collapses
+    const auto G = gravity_of(t);
+    const double w = t.meta_number("layer_width_m");
+    const auto &phi = t.column("packing_fraction"), &szz = t.column("stress_zz"), &sxz = t.column("stress_xz"),
+               &mu = t.column("friction_coefficient"), &I = t.column("inertial_number"), &P = t.column("pressure"),
+               &tau = t.column("shear_stress"), &gd = t.column("shear_rate");
+    const double Czz = t.find_meta("equilibrium_zz_constant_Pa") ? t.meta_number("equilibrium_zz_constant_Pa") : 0;
+    const double Cxz = t.find_meta("equilibrium_xz_constant_Pa") ? t.meta_number("equilibrium_xz_constant_Pa") : 0;
+    double acc = 0;
+    for (std::size_t r = 0; r < t.rows(); ++r) {
+      const double ip = acc + 0.5 * phi[r] * w;
+      acc += phi[r] * w;
+      fr.all_z_d.push_back(z[r] / d);
+      fr.flags.push_back(static_cast<int>(flags[r]));
+      fr.szz.push_back(szz[r]);
+      fr.sxz.push_back(sxz[r]);
+      fr.szz_pred.push_back(Czz - rho_s * G[2] * ip);
+      fr.sxz_pred.push_back(Cxz - rho_s * G[0] * ip);
+      fr.mu.push_back(mu[r]);
+      fr.I.push_back(I[r]);
+      fr.phi_all.push_back(phis[r]);
+      fr.gn_all.push_back(gn[r]);
+      fr.dvn.push_back(P[r] > 0 ? dv[r] / std::sqrt(P[r] / rho_s) : 0);
+      fr.gP.push_back(P[r] > 0 ? g[r] * d * std::sqrt(rho_s / P[r]) : 0);
+      fr.eos.push_back(dv[r] > 0 ? P[r] / (rho_s * dv[r] * dv[r]) : 0);
+      fr.kin.push_back(tau[r] > 0 ? d * rho_s * dv[r] * gd[r] / tau[r] : 0);
+    }
+    flows.push_back(std::move(fr));
+  }
+
+  // ---------------------------------------------------------------- summary and report
+  std::array<Pairs, 4> fam;
+  Pairs all;
+  for (const auto& f : flows) {
+    fam[f.family].merge(f.pairs);
+    all.merge(f.pairs);
+  }
+  CompareSummary sum;
+  io::Table st;
+  st.meta.emplace_back("parameters", pf.source);
+  st.meta.emplace_back("F", "F0 = " + num(F.F0) + ", phi_star = " + num(F.phi_star) + ", w = " + num(F.w) +
+                                ", c = " + num(F.c) + ", branch " + (F.branch < 0 ? "minus" : "plus"));
+  st.comments.push_back("# errors are |ln(g_a/g_b)| over each flow's unflagged layers inside its PDE interval; "
+                        "family: 0 planar, 1 gravity, 2 chute, 3 other");
+  st.columns = {{"flow", "1"},          {"family", "1"},       {"layers", "1"},       {"rms_ln_op_pde", "1"},
+                {"max_ln_op_pde", "1"}, {"rms_ln_op_micro", "1"}, {"max_ln_op_micro", "1"}, {"rms_ln_pde_micro", "1"},
+                {"max_ln_pde_micro", "1"}, {"velocity_rel_rms", "1"}};
+  st.data.assign(st.columns.size(), {});
+  for (std::size_t i = 0; i < flows.size(); ++i) {
+    const auto& f = flows[i];
+    st.meta.emplace_back("flow_" + std::to_string(i), f.name + " (" + family_names[f.family] + ")");
+    const double rowv[] = {static_cast<double>(i), static_cast<double>(f.family), static_cast<double>(f.layers.size()),
+                           f.pairs.op_pde.rms(), f.pairs.op_pde.max, f.pairs.op_micro.rms(), f.pairs.op_micro.max,
+                           f.pairs.pde_micro.rms(), f.pairs.pde_micro.max, f.velocity_rel_rms};
+    for (std::size_t c = 0; c < st.columns.size(); ++c) st.data[c].push_back(rowv[c]);
+  }
+  st.meta.emplace_back("overall_rms_ln_op_pde", num(all.op_pde.rms()));
+  st.meta.emplace_back("overall_rms_ln_op_micro", num(all.op_micro.rms()));
+  st.meta.emplace_back("overall_rms_ln_pde_micro", num(all.pde_micro.rms()));
+
+  std::string rep = "# ngf-compare: the three definitions of the granular fluidity\n\n";
+  rep += "g_op = γ̇/μ from the DEM profile; g_pde from the steady NGF equation with the fitted μ(I) (Dirichlet "
+         "ends at g_op); g_micro = F(Φ)·δv/d with the fitted F (" +
+         std::string(F.branch < 0 ? "−sqrt" : "+sqrt") + " branch, F = 0 at Φ = " + fmt("%.4f", F.zero()) +
+         "). Entries: RMS / max of |ln(g_a/g_b)| over the unflagged layers.\n\n";
+  rep += "| flow | layers | op vs pde | op vs micro | pde vs micro | velocity (RMS / max\\|v\\|) |\n|---|---|---|---|---|---|\n";
+  for (const auto& f : flows)
+    rep += f.layers.empty() ? "| " + f.name + " | 0 | — | — | — | " + f.pde_source + " |\n"
+                            : row(f.name, f.pairs, " " + fmt("%.3f", f.velocity_rel_rms) + " |");
+  rep += "\n| family | layers | op vs pde | op vs micro | pde vs micro |\n|---|---|---|---|---|\n";
+  for (int k = 0; k < 4; ++k)
+    if (fam[k].op_micro.n || fam[k].op_pde.n) rep += row(family_names[k], fam[k]);
+  rep += row("**all**", all);
+  if (all.op_micro.skipped)
+    rep += "\n" + std::to_string(all.op_micro.skipped) + " layers have g_op or g_micro <= 0 (F(Φ) < 0 above Φ = " +
+           fmt("%.4f", F.zero()) + ", or no shear) and are left out of the log errors.\n";
+  if (opt.max_log_error > 0) {
+    for (const auto& [name, s] : {std::pair{"op vs pde", &all.op_pde}, std::pair{"op vs micro", &all.op_micro},
+                                  std::pair{"pde vs micro", &all.pde_micro}})
+      if (s->n && s->rms() > opt.max_log_error) {
+        sum.pass = false;
+        sum.failure += std::string(sum.failure.empty() ? "" : "; ") + name + ": RMS |ln| " + fmt("%.3f", s->rms()) +
+                       " > " + fmt("%.3f", opt.max_log_error);
+      }
+    rep += "\n--max-log-error " + fmt("%.3f", opt.max_log_error) + ": " + (sum.pass ? "met" : "NOT met (" + sum.failure + ")") + "\n";
+  }
+
+  // ---------------------------------------------------------------- figures
+  if (!opt.figures.empty()) {
+    const fs::path dir(opt.figures);
+    fs::create_directories(dir);
+    std::string collapse = "# phi_smoothed normalized_fluidity family (planar: one bulk point per flow)\n";
+    std::string muI = "# I mu family\n", alt = "# family phi gn dv_norm g_P eos kin\n";
+    for (const auto& f : flows) {
+      std::vector<std::size_t> ok;
+      for (std::size_t r = 0; r < f.flags.size(); ++r)
+        if (f.flags[r] == 0) ok.push_back(r);
+      if (ok.empty()) continue;
+      auto add_point = [&](double phi, double gnv, double I, double mu, double dvn, double gP, double eos, double kin) {
+        collapse += num(phi) + " " + num(gnv) + " " + std::to_string(f.family) + "\n";
+        muI += num(I) + " " + num(mu) + " " + std::to_string(f.family) + "\n";
+        alt += std::to_string(f.family) + " " + num(phi) + " " + num(gnv) + " " + num(dvn) + " " + num(gP) + " " +
+               num(eos) + " " + num(kin) + "\n";
+      };
+      if (f.family == 0) {  // homogeneous: the bulk mean
+        double a[8] = {};
+        for (std::size_t r : ok) {
+          const double v[8] = {f.phi_all[r], f.gn_all[r], f.I[r], f.mu[r], f.dvn[r], f.gP[r], f.eos[r], f.kin[r]};
+          for (int k = 0; k < 8; ++k) a[k] += v[k] / ok.size();
+        }
+        add_point(a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7]);
+      } else {
+        for (std::size_t r : ok) add_point(f.phi_all[r], f.gn_all[r], f.I[r], f.mu[r], f.dvn[r], f.gP[r], f.eos[r], f.kin[r]);
+      }
+    }
+    write_file(dir / "collapse.dat", collapse);
+    write_file(dir / "mu_I.dat", muI);
+    write_file(dir / "alternatives.dat", alt);
+    std::string curve = "# phi F_fit F_paper\n";
+    for (double phi = 0.40; phi <= 0.66; phi += 0.001) curve += num(phi) + " " + num(F(phi)) + " " + num(Fp(phi)) + "\n";
+    write_file(dir / "F_curve.dat", curve);
+    std::string mucurve = "# I mu_fit mu_paper\n";
+    const rheology::MuI mp = rheology::paper_mu_i;
+    const bool have_mu = pf.find("mu_s") && pf.find("delta_mu") && pf.find("I0");
+    const rheology::MuI mf = have_mu ? rheology::MuI{pf.value("mu_s"), pf.value("delta_mu"), pf.value("I0")} : mp;
+    for (double lI = -4; lI <= 0.01; lI += 0.02) {
+      const double I = std::pow(10.0, lI);
+      mucurve += num(I) + " " + num(mf(I)) + " " + num(mp(I)) + "\n";
+    }
+    write_file(dir / "mu_I_curve.dat", mucurve);
+    // per flow: g(z) of the three definitions, velocities, stresses
+    for (std::size_t i = 0; i < flows.size(); ++i) {
+      const auto& f = flows[i];
+      std::string gz = "# z_over_d g_op g_pde g_micro\n";
+      for (const auto& L : f.layers) gz += num(L.z_d) + " " + num(L.g_op) + " " + num(L.g_pde) + " " + num(std::max(L.g_micro, 0.0)) + "\n";
+      write_file(dir / ("g_" + f.name + ".dat"), gz);
+      std::string vz = "# z_over_d v_dem v_pde\n";
+      for (std::size_t k = 0; k < f.node_z_d.size(); ++k)
+        vz += num(f.node_z_d[k]) + " " + num(f.v_dem[k]) + " " + num(f.v_pde[k]) + "\n";
+      write_file(dir / ("v_" + f.name + ".dat"), vz);
+      std::string sz = "# z_over_d -szz -szz_pred sxz sxz_pred flags\n";
+      for (std::size_t r = 0; r < f.all_z_d.size(); ++r)
+        sz += num(f.all_z_d[r]) + " " + num(-f.szz[r]) + " " + num(-f.szz_pred[r]) + " " + num(f.sxz[r]) + " " +
+              num(f.sxz_pred[r]) + " " + std::to_string(f.flags[r]) + "\n";
+      write_file(dir / ("stress_" + f.name + ".dat"), sz);
+    }
+    // the gnuplot script: markers as in the paper (crosses planar, circles gravity, triangles chute)
+    std::string gp =
+        "# written by ngf-compare; run: gnuplot figures.gp (in this directory)\n"
+        "set terminal pngcairo size 1100,800 font ',11' noenhanced\nset grid\n"
+        "pt(f) = f == 0 ? 2 : (f == 1 ? 7 : 9)\nlc(f) = f == 0 ? 1 : (f == 1 ? 2 : 3)\n"
+        "set output 'collapse.png'\nset title 'g d/dv against Phi (paper Fig. 2)'\nset xlabel 'Phi (smoothed +-2d)'\n"
+        "set ylabel 'g d / dv'\nset logscale y\nset yrange [0.01:*]\n"
+        "plot for [f=0:2] 'collapse.dat' u 1:($3==f ? $2 : 1/0) w p pt pt(f) lc lc(f) ps 1.3 t word('planar gravity chute', f+1), \\\n"
+        "  'F_curve.dat' u 1:($2 > 0 ? $2 : 1/0) w l lw 2 lc rgb 'black' t 'fitted F', \\\n"
+        "  'F_curve.dat' u 1:($3 > 0 ? $3 : 1/0) w l lw 2 dt 2 lc rgb 'gray40' t 'paper F (-sqrt branch)'\n"
+        "unset logscale y\nset yrange [*:*]\n"
+        "set output 'mu_I.png'\nset title 'mu(I)'\nset logscale x\nset xlabel 'I'\nset ylabel 'mu'\n"
+        "plot for [f=0:2] 'mu_I.dat' u 1:($3==f ? $2 : 1/0) w p pt pt(f) lc lc(f) ps 1.3 t word('planar gravity chute', f+1), \\\n"
+        "  'mu_I_curve.dat' u 1:2 w l lw 2 lc rgb 'black' t 'fit', 'mu_I_curve.dat' u 1:3 w l lw 2 dt 2 lc rgb 'gray40' t 'paper'\n"
+        "unset logscale x\n"
+        "set output 'alternatives.png'\nset multiplot layout 2,2 title 'the supplement''s alternative collapses'\nset logscale y\n"
+        "set xlabel 'dv / sqrt(P/rho_s)'\nset ylabel 'g d/dv'\nset logscale x\n"
+        "plot for [f=0:2] 'alternatives.dat' u ($1==f ? $4 : 1/0):3 w p pt pt(f) lc lc(f) t word('planar gravity chute', f+1)\n"
+        "unset logscale x\nset xlabel 'Phi'\nset ylabel 'g d sqrt(rho_s/P)'\n"
+        "plot for [f=0:2] 'alternatives.dat' u ($1==f ? $2 : 1/0):5 w p pt pt(f) lc lc(f) notitle\n"
+        "set ylabel 'P / (rho_s dv^2)'\n"
+        "plot for [f=0:2] 'alternatives.dat' u ($1==f ? $2 : 1/0):6 w p pt pt(f) lc lc(f) notitle\n"
+        "set ylabel 'd rho_s dv / eta'\n"
+        "plot for [f=0:2] 'alternatives.dat' u ($1==f ? $2 : 1/0):7 w p pt pt(f) lc lc(f) notitle\n"
+        "unset multiplot\nunset logscale y\n";
+    std::vector<std::string> pngs = {"collapse.png", "mu_I.png", "alternatives.png"};
+    for (int k = 0; k < 3; ++k) {
+      std::vector<const FlowResult*> members;
+      for (const auto& f : flows)
+        if (f.family == k && !f.layers.empty()) members.push_back(&f);
+      if (members.empty()) continue;
+      const int cols = members.size() > 4 ? 4 : static_cast<int>(members.size());
+      const int rows = static_cast<int>((members.size() + cols - 1) / cols);
+      const std::string fam_name = family_names[k];
+      gp += "set output 'g_" + fam_name + ".png'\nset terminal pngcairo size " + std::to_string(300 * cols + 200) + "," +
+            std::to_string(280 * rows + 120) + " font ',9' noenhanced\nset multiplot layout " + std::to_string(rows) + "," +
+            std::to_string(cols) + " title 'g(z), " + fam_name +
+            " flows (paper Fig. 3): g_op (points), g_pde (line), g_micro (open)'\nset logscale y\nset xlabel 'z/d'\nset ylabel 'g [1/s]'\n";
+      for (const auto* f : members)
+        gp += "set title '" + f->name + "'\nplot 'g_" + f->name + ".dat' u 1:2 w p pt 7 ps 0.7 lc 1 t 'op', '' u 1:3 w l lw 2 lc 2 t 'pde', '' u 1:($4 > 0 ? $4 : 1/0) w p pt 6 ps 0.7 lc 3 t 'micro'\n";
+      gp += "unset multiplot\nunset logscale y\n";
+      gp += "set output 'velocity_" + fam_name + ".png'\nset multiplot layout " + std::to_string(rows) + "," +
+            std::to_string(cols) + " title 'velocity: DEM (points) and predicted by the PDE (line), " + fam_name +
+            "'\nset xlabel 'z/d'\nset ylabel 'v_x [m/s]'\n";
+      for (const auto* f : members)
+        gp += "set title '" + f->name + "'\nplot 'v_" + f->name + ".dat' u 1:2 w p pt 7 ps 0.6 lc 1 t 'DEM', '' u 1:3 w l lw 2 lc 2 t 'PDE'\n";
+      gp += "unset multiplot\n";
+      pngs.push_back("g_" + fam_name + ".png");
+      pngs.push_back("velocity_" + fam_name + ".png");
+    }
+    // the supplement's stress figure: one flow per family (the paper's: planar V_f = 9, gravity P2-V1, chute 60)
+    std::vector<const FlowResult*> eq;
+    for (const char* want : {"planar-V9", "gravity-P2-V1", "chute-fv-60"})
+      for (const auto& f : flows)
+        if (f.name == want && !f.layers.empty()) eq.push_back(&f);
+    for (int k = 0; k < 3 && eq.size() < 3; ++k)
+      for (const auto& f : flows)
+        if (f.family == k && !f.layers.empty() &&
+            std::none_of(eq.begin(), eq.end(), [&](const FlowResult* e) { return e->family == k; })) {
+          eq.push_back(&f);
+          break;
+        }
+    if (!eq.empty()) {
+      gp += "set output 'equilibrium.png'\nset terminal pngcairo size 1400,500 font ',10' noenhanced\nset multiplot layout 1," +
+            std::to_string(eq.size()) +
+            " title 'equilibrium check (supplement): measured (points) and predicted (lines); flagged layers open'\n"
+            "set xlabel 'z/d'\nset ylabel 'stress [Pa]'\n";
+      for (const auto* f : eq)
+        gp += "set title '" + f->name + "'\nplot 'stress_" + f->name +
+              ".dat' u 1:($6==0 ? $2 : 1/0) w p pt 7 lc rgb 'black' t '-sigma_zz', '' u 1:($6!=0 ? $2 : 1/0) w p pt 6 lc rgb 'black' notitle, "
+              "'' u 1:3 w l lw 2 dt 4 lc rgb 'orange' t 'predicted', '' u 1:($6==0 ? $4 : 1/0) w p pt 7 lc rgb 'blue' t 'sigma_xz', "
+              "'' u 1:($6!=0 ? $4 : 1/0) w p pt 6 lc rgb 'blue' notitle, '' u 1:5 w l lw 2 dt 4 lc rgb 'orange' notitle\n";
+      gp += "unset multiplot\n";
+      pngs.push_back("equilibrium.png");
+    }
+    write_file(dir / "figures.gp", gp);
+    const std::string cmd = "cd '" + dir.string() + "' && gnuplot figures.gp > gnuplot.log 2>&1";
+    if (std::system(cmd.c_str()) != 0)
+      throw core::IoError(dir.string() + ": gnuplot failed (see gnuplot.log there; is gnuplot installed?)");
+    for (const auto& p : pngs) {
+      if (!fs::exists(dir / p) || fs::file_size(dir / p) == 0) throw core::IoError((dir / p).string() + ": not written by gnuplot");
+      sum.figures.push_back((dir / p).string());
+    }
+    rep += "\n## Figures\n\n";
+    for (const auto& p : pngs) rep += "- `" + (dir / p).string() + "`\n";
+  }
+  io::write_table(opt.output, st, prov);
+  if (!opt.report.empty()) io::write_text_output(opt.report, rep);
+  sum.report = rep;
+  return sum;
+}
+
+}  // namespace ngf::compare

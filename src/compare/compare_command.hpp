@@ -1,0 +1,33 @@
+#pragma once
+// ngf-compare's job as a library call: for each flow, the three definitions of the fluidity —
+// g_op = shear rate / mu (DEM), g_pde (the steady NGF equation), g_micro = F(Phi) dv/d — side by side,
+// with per-flow and per-family log errors, the velocity the PDE predicts, a summary table, a Markdown
+// report and figures (gnuplot).
+#include <string>
+#include <vector>
+
+#include "core/provenance.hpp"
+
+namespace ngf::compare {
+
+struct CompareOptions {
+  std::vector<std::string> profiles;  // ngf-average outputs
+  std::string parameters;             // ngf-fit output (mu(I) and F(Phi))
+  std::vector<std::string> pde;       // ngf-pde-solve outputs (matched by flow); missing flows are solved here
+  double A = 0.44;                    // for the flows solved here
+  std::string output = "-";           // summary TSV
+  std::string report;                 // Markdown
+  std::string figures;                // directory for PNGs, data and gnuplot scripts ("" = none)
+  double max_log_error = -1;          // > 0: fail (exit 3) when an overall RMS |ln g_a/g_b| exceeds it
+};
+
+struct CompareSummary {
+  std::string report;
+  bool pass = true;
+  std::string failure;
+  std::vector<std::string> figures;  // PNG files written
+};
+
+CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& prov);
+
+}  // namespace ngf::compare
