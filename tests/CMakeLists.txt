@@ -34,6 +34,17 @@ target_compile_definitions(ngf_cli_average_tests PRIVATE
 add_dependencies(ngf_cli_average_tests ngf-bin ngf-average)
 gtest_discover_tests(ngf_cli_average_tests DISCOVERY_TIMEOUT 30)
 
+add_executable(ngf_cli_chain_tests cli/test_cli_chain.cpp)
+target_link_libraries(ngf_cli_chain_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(ngf_cli_chain_tests PRIVATE
+  NGF_FIT="$<TARGET_FILE:ngf-fit>"
+  NGF_PDE="$<TARGET_FILE:ngf-pde-solve>"
+  NGF_COMPARE="$<TARGET_FILE:ngf-compare>"
+  NGF_SAMPLES="${PROJECT_SOURCE_DIR}/data-samples"
+  NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+add_dependencies(ngf_cli_chain_tests ngf-fit ngf-pde-solve ngf-compare)
+gtest_discover_tests(ngf_cli_chain_tests DISCOVERY_TIMEOUT 30)
+
 find_program(LMP lmp)
 if(LMP)
   add_test(NAME lammps.restitution

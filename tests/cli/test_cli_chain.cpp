@@ -1,0 +1,293 @@
+// ngf-fit, ngf-pde-solve and ngf-compare from the command line: bad-input tables, the chain on the
+// 20 bundled small-scale profiles with physical sanity checks, and ngf-compare on constructed inputs
+// with known answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <vector>
+
+#include "cli_util.hpp"
+
+namespace {
+
+const std::string fit = NGF_FIT, pde = NGF_PDE, cmp = NGF_COMPARE, samples = NGF_SAMPLES;
+const std::string profiles_dir = samples + "/profiles-small";
+
+std::string all_profiles() { return profiles_dir + "/*.profile.tsv"; }
+
+std::map<std::string, double> parameters(const std::string& text) {
+  std::map<std::string, double> p;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::string name;
+    double v;
+    ls >> name >> v;
+    p[name] = v;
+  }
+  return p;
+}
+
+std::map<std::string, std::string> header(const std::string& text) {
+  std::map<std::string, std::string> m;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto eq = line.find(" = ");
+    if (line.rfind("# ", 0) == 0 && eq != std::string::npos) m[line.substr(2, eq - 2)] = line.substr(eq + 3);
+  }
+  return m;
+}
+
+// columns of a TSV table by name
+std::map<std::string, std::vector<double>> columns(const std::string& text) {
+  std::map<std::string, std::vector<double>> c;
+  std::vector<std::string> names;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      if (line.find('\t') != std::string::npos && line[1] != ' ') {
+        names.clear();
+        std::istringstream ls(line.substr(1));
+        std::string n;
+        while (std::getline(ls, n, '\t')) names.push_back(n.substr(0, n.find('[')));
+      }
+      continue;
+    }
+    std::istringstream ls(line);
+    std::string x;
+    for (std::size_t i = 0; std::getline(ls, x, '\t') && i < names.size(); ++i) c[names[i]].push_back(std::stod(x));
+  }
+  return c;
+}
+
+struct Case {
+  const char* name;
+  std::string cmd;
+  int code;
+  std::string expect;
+};
+
+void run_table(const std::vector<Case>& cases, const std::string& tool) {
+  for (const auto& c : cases) {
+    const auto r = sh(c.cmd);
+    EXPECT_EQ(r.code, c.code) << c.name << "\n" << r.err;
+    const std::string& where = c.code == 0 ? r.out + r.err : r.err;
+    EXPECT_NE(where.find(c.expect), std::string::npos) << c.name << ": expected '" << c.expect << "' in\n" << where;
+    if (c.code == 1) EXPECT_EQ(r.err.rfind(tool + ": ", 0), 0u) << c.name << ": " << r.err;
+  }
+}
+
+// An awk filter that rewrites column NAME of a profile's data rows with EXPR (unflagged rows only).
+std::string edit_column(const std::string& name, const std::string& expr) {
+  return "awk -F'\\t' 'BEGIN {OFS = \"\\t\"} /^#layer/ {for (i = 1; i <= NF; i++) {n = $i; sub(/\\[.*/, \"\", n); "
+         "sub(/^#/, \"\", n); c[n] = i}} /^#/ {print; next} {if ($c[\"flags\"] == 0) $c[\"" +
+         name + "\"] = " + expr + "; print}'";
+}
+
+}  // namespace
+
+TEST(CliFit, Table) {
+  const std::string one = profiles_dir + "/planar-V1.profile.tsv";
+  const std::string zero_dv = (tmp() / "fit-zero-dv.tsv").string();
+  sh(edit_column("velocity_fluctuation", "0") + " " + one + " > " + zero_dv);
+  run_table(
+      {
+          {"help", fit + " --help", 0, "Fit the mu(I) law"},
+          {"version", fit + " --version", 0, "ngf-fit 0.1.0"},
+          {"no input", fit, 2, "ngf-fit: profiles is required"},
+          {"missing file", fit + " /nonexistent.tsv", 1, "/nonexistent.tsv: cannot open"},
+          {"not a profile", fit + " " + samples + "/planar-V1/meta.planar-V1.txt", 1, "data before the column header"},
+          {"zero dv", fit + " " + zero_dv, 1, "velocity fluctuation 0 in an unflagged layer"},
+          {"too few points", fit + " " + one, 1, "at least 4 needed"},
+          {"bad branch", fit + " --branch up " + one, 1, "--branch 'up'"},
+          {"bad start", fit + " --no-f --mu-start 0.3,0.5 " + all_profiles(), 1, "--mu-start: '0.3,0.5': expected 3"},
+          {"poor start", fit + " --no-f --mu-start 5,-3,1e-9 " + all_profiles() + " -o /dev/null", 1,
+           "mu(I): no convergence in 500 iterations"},
+      },
+      "ngf-fit");
+}
+
+TEST(CliFit, TwentyBundledFlowsGivePhysicalLaws) {
+  const auto r = sh(fit + " " + all_profiles() + " -o -");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto p = parameters(r.out);
+  const auto h = header(r.out);
+  EXPECT_EQ(h.at("profiles"), "20");
+  EXPECT_GT(p.at("mu_s"), 0.25);
+  EXPECT_LT(p.at("mu_s"), 0.5);
+  EXPECT_GT(p.at("mu_2"), p.at("mu_s"));
+  EXPECT_EQ(p.at("F_branch"), -1);  // the branch the paper's text describes
+  // F decreasing above 0.58, zero below 0.66
+  auto F = [&](double phi) {
+    const double u = phi - p.at("F_phi_star");
+    return p.at("F0") + (-u - std::sqrt(u * u + p.at("F_w") * p.at("F_w"))) / p.at("F_c");
+  };
+  EXPECT_LT(F(0.60), F(0.58));
+  EXPECT_LT(F(0.62), F(0.60));
+  EXPECT_GT(p.at("F_zero_phi"), 0.58);
+  EXPECT_LT(p.at("F_zero_phi"), 0.66);
+  // the report compares the supplement's alternatives
+  EXPECT_NE(r.err.find("equation of state"), std::string::npos);
+  EXPECT_NE(r.err.find("paper's hyperbola"), std::string::npos);
+}
+
+TEST(CliPde, Table) {
+  const std::string one = profiles_dir + "/planar-V1.profile.tsv";
+  const std::string bad_mu = (tmp() / "pde-mu2.tsv").string();
+  sh(edit_column("friction_coefficient", "0.97") + " " + one + " > " + bad_mu);
+  run_table(
+      {
+          {"help", pde + " --help", 0, "Solve the steady NGF equation"},
+          {"version", pde + " --version", 0, "ngf-pde-solve 0.1.0"},
+          {"no input", pde, 2, "ngf-pde-solve: profile is required"},
+          {"missing file", pde + " /nonexistent.tsv", 1, "/nonexistent.tsv: cannot open"},
+          {"bad method", pde + " --method euler " + one, 1, "unknown method 'euler'"},
+          {"bad bc", pde + " --top free " + one, 1, "--top 'free': expected dirichlet or neumann"},
+          {"mu >= mu_2", pde + " " + bad_mu, 1, "no steady local solution exists there"},
+          {"empty range", pde + " --z-range 100:200 " + one, 1, "fewer than 3 layers"},
+          {"both b and I0", pde + " --b 1 --I0 0.5 " + one, 1, "give --b or --I0, not both"},
+          {"ok", pde + " " + one, 0, "newton converged"},
+      },
+      "ngf-pde-solve");
+  const auto bad = sh(pde + " " + bad_mu + " -o /dev/null");
+  EXPECT_NE(bad.err.find("pde-mu2.tsv:"), std::string::npos) << "names the file and line: " << bad.err;
+}
+
+TEST(CliPde, NewtonAndTransientAgreeOnEveryBundledFlow) {
+  const auto list = sh("ls " + all_profiles());
+  std::istringstream in(list.out);
+  std::string f;
+  int n = 0;
+  while (std::getline(in, f)) {
+    const auto a = sh(pde + " -q " + f + " --refine 4");
+    if (a.code != 0) {  // flows without 3 unflagged layers have no interval: that must be the reason
+      EXPECT_NE(a.err.find("fewer than 3 layers"), std::string::npos) << f << ": " << a.err;
+      continue;
+    }
+    const auto b = sh(pde + " -q --method transient " + f + " --refine 4");
+    ASSERT_EQ(b.code, 0) << f << ": " << b.err;
+    EXPECT_LT(std::stod(header(a.out).at("residual_norm")), 1e-10);
+    const auto ga = columns(a.out).at("fluidity_pde"), gb = columns(b.out).at("fluidity_pde");
+    ASSERT_EQ(ga.size(), gb.size());
+    for (std::size_t i = 0; i < ga.size(); ++i) {
+      ASSERT_GT(ga[i], 0) << f;
+      EXPECT_NEAR(gb[i] / ga[i], 1.0, 1e-7) << f << " node " << i;
+    }
+    ++n;
+  }
+  EXPECT_GE(n, 10);
+}
+
+namespace {
+// A homogeneous flow where the three definitions agree exactly: mu and P constant, g_op = the local
+// mu(I) solution (which is then the PDE solution too), and dv such that F(Phi) dv/d = g_op.
+struct Constructed {
+  double mu_s = 0.37, delta_mu = 0.58, I0 = 0.56, F0 = 2.0, phi_star = 0.58, w = 0.0124, c = 0.048;
+  double mu = 0.45, P = 62.5, phi = 0.57, d = 8e-4, rho = 2500;
+  double F() const {
+    const double u = phi - phi_star;
+    return F0 + (-u - std::sqrt(u * u + w * w)) / c;
+  }
+  double g() const {
+    const double b = delta_mu / I0;
+    return std::sqrt(P / (rho * d * d)) * delta_mu * (mu - mu_s) / (b * mu * (mu_s + delta_mu - mu));
+  }
+  std::string params() const {
+    std::string s = "# ngf-fit 0.1.0\n# command: constructed\n#parameter\tvalue\tstandard_error\tunit\n";
+    auto row = [&](const char* n, double v) { s += std::string(n) + "\t" + std::to_string(v) + "\t0\t1\n"; };
+    char b[64];
+    auto rowx = [&](const char* n, double v) {
+      std::snprintf(b, sizeof b, "%.17g", v);
+      s += std::string(n) + "\t" + b + "\t0\t1\n";
+    };
+    rowx("mu_s", mu_s);
+    rowx("delta_mu", delta_mu);
+    rowx("I0", I0);
+    rowx("mu_2", mu_s + delta_mu);
+    rowx("b", delta_mu / I0);
+    rowx("F0", F0);
+    rowx("F_phi_star", phi_star);
+    rowx("F_w", w);
+    rowx("F_c", c);
+    row("F_branch", -1);
+    return s;
+  }
+  std::string profile(double dv_factor) const {
+    std::string s =
+        "# ngf-average 0.1.0\n# command: constructed\n# profile_format = ngf-profile 1\n# flow = constructed\n"
+        "# family = planar\n# d_m = 0.0008\n# rho_s_kg_per_m3 = 2500\n# layer_width_m = 0.0004\n"
+        "#layer[1]\tz[m]\tflags[1]\tpacking_fraction[1]\tpacking_fraction_smoothed[1]\tmean_diameter[m]\t"
+        "velocity_x[m/s]\tvelocity_fluctuation[m/s]\tstress_zz[Pa]\tstress_xz[Pa]\tpressure[Pa]\tshear_stress[Pa]\t"
+        "friction_coefficient[1]\tshear_rate[1/s]\tinertial_number[1]\tfluidity[1/s]\tnormalized_fluidity[1]\n";
+    const double gd = g() * mu, dv = g() * d / F() * dv_factor;
+    char b[512];
+    for (int k = 0; k < 30; ++k) {
+      const double z = (k + 0.5) * 4e-4;
+      std::snprintf(b, sizeof b, "%d\t%.17g\t0\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n",
+                    k, z, phi, phi, d, gd * z, dv, -P, mu * P, P, mu * P, mu, gd, gd * d / std::sqrt(P / rho), g(),
+                    g() * d / dv);
+      s += b;
+    }
+    return s;
+  }
+};
+}  // namespace
+
+TEST(CliCompare, ExactAgreementGivesZeroAndAKnownFactorIsReported) {
+  Constructed c;
+  const auto dir = tmp();
+  const std::string params = (dir / "cmp-params.tsv").string(), exact = (dir / "cmp-exact.tsv").string(),
+                    off = (dir / "cmp-off.tsv").string();
+  std::ofstream(params) << c.params();
+  std::ofstream(exact) << c.profile(1.0);
+  std::ofstream(off) << c.profile(2.0);  // dv twice too large: g_micro = 2 g_op
+  auto r = sh(cmp + " -q --params " + params + " " + exact);
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto col = columns(r.out);
+  EXPECT_NEAR(col.at("rms_ln_op_pde")[0], 0, 1e-9);
+  EXPECT_NEAR(col.at("rms_ln_op_micro")[0], 0, 1e-9);
+  EXPECT_NEAR(col.at("rms_ln_pde_micro")[0], 0, 1e-9);
+  r = sh(cmp + " -q --params " + params + " " + off);
+  ASSERT_EQ(r.code, 0) << r.err;
+  col = columns(r.out);
+  EXPECT_NEAR(col.at("rms_ln_op_micro")[0], std::log(2.0), 1e-9);
+  EXPECT_NEAR(col.at("max_ln_pde_micro")[0], std::log(2.0), 1e-9);
+  EXPECT_NEAR(col.at("rms_ln_op_pde")[0], 0, 1e-9);
+  // the Makefile's gate
+  r = sh(cmp + " -q --max-log-error 0.5 --params " + params + " " + off + " -o /dev/null");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("op vs micro: RMS |ln| 0.693 > 0.500"), std::string::npos) << r.err;
+  run_table(
+      {
+          {"no params", cmp + " " + exact, 2, "--params is required"},
+          {"params without F", cmp + " --params " + exact + " " + exact, 1, "data before the '#parameter"},
+      },
+      "ngf-compare");
+}
+
+TEST(CliCompare, ChainOnTheTwentyBundledFlows) {
+  const auto dir = tmp() / "chain";
+  fs::create_directories(dir);
+  const std::string params = (dir / "parameters.tsv").string();
+  auto r = sh(fit + " -q " + all_profiles() + " -o " + params);
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = sh(cmp + " -q --params " + params + " " + all_profiles() + " --report " + (dir / "report.md").string() +
+         " --figures " + (dir / "figures").string() + " -o " + (dir / "summary.tsv").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* png : {"collapse.png", "mu_I.png", "alternatives.png", "equilibrium.png", "g_planar.png",
+                          "g_gravity.png", "g_chute.png"})
+    EXPECT_GT(fs::exists(dir / "figures" / png) ? fs::file_size(dir / "figures" / png) : 0, 10000u) << png;
+  const std::string rep = slurp(dir / "report.md");
+  EXPECT_NE(rep.find("| **all** |"), std::string::npos);
+  // the agreement reached on these 20 small-scale flows (see data-samples/README.md): overall RMS
+  // |ln(g_op/g_micro)| and |ln(g_op/g_pde)| below 0.35 (a factor 1.4)
+  const auto h = header(slurp(dir / "summary.tsv"));
+  EXPECT_LT(std::stod(h.at("overall_rms_ln_op_micro")), 0.35);
+  EXPECT_LT(std::stod(h.at("overall_rms_ln_op_pde")), 0.35);
+}
