@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO    := results/demo
 SAMPLES := planar-V1 gravity-P1-V1 chute-fv-60
 
-.PHONY: all deps build demo test bench bench-lammps install clean samples reproduce profiles
+.PHONY: all deps build demo test bench bench-lammps install clean samples reproduce profiles bundle-profiles
 
 all: build
 
@@ -18,16 +18,27 @@ $(BUILD)/CMakeCache.txt: | deps
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The main job on the bundled samples: dumps -> layer data -> steady profiles with equilibrium checks.
-# (The ci samples are short: strain ~4 over the window, hence --min-strain 1.)
+# The main job on the bundled data: the ci dumps -> layer data -> steady profiles with equilibrium checks
+# (short runs: strain ~4 over the window, hence --min-strain 1); then the 20 bundled small-scale
+# profiles -> mu(I) and F(Phi) fits -> PDE solutions -> the comparison report and figures.
+PROFILES_SMALL := $(sort $(wildcard data-samples/profiles-small/*.profile.tsv))
 demo: build
-	@mkdir -p $(DEMO)
+	@mkdir -p $(DEMO)/pde
 	@for f in $(SAMPLES); do \
 	  $(BUILD)/ngf-bin --quiet --meta data-samples/$$f/meta.$$f.txt data-samples/$$f/dump.$$f.txt.zst \
 	    -o $(DEMO)/$$f.bins.h5 && \
 	  $(BUILD)/ngf-average --check-equilibrium --min-strain 1 $(DEMO)/$$f.bins.h5 -o $(DEMO)/$$f.profile.tsv \
 	    && echo "demo: $(DEMO)/$$f.profile.tsv" || exit 1; \
 	done
+	$(BUILD)/ngf-fit -q $(PROFILES_SMALL) -o $(DEMO)/parameters.tsv --report $(DEMO)/fit-report.md \
+	  --collapse-data $(DEMO)/collapse.tsv
+	@for p in $(PROFILES_SMALL); do f=$$(basename $$p .profile.tsv); \
+	  $(BUILD)/ngf-pde-solve -q --params $(DEMO)/parameters.tsv $$p -o $(DEMO)/pde/$$f.pde.tsv 2> $(DEMO)/pde/$$f.log \
+	    || grep -q "fewer than 3 layers" $(DEMO)/pde/$$f.log || { cat $(DEMO)/pde/$$f.log; exit 1; }; \
+	done
+	$(BUILD)/ngf-compare -q --params $(DEMO)/parameters.tsv --pde $$(ls $(DEMO)/pde/*.pde.tsv) $(PROFILES_SMALL) \
+	  -o $(DEMO)/summary.tsv --report $(DEMO)/report.md --figures $(DEMO)/figures
+	@echo "demo: $(DEMO)/report.md, $(DEMO)/fit-report.md, figures in $(DEMO)/figures/"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
@@ -83,7 +94,25 @@ $(RUN)/fit/parameters.tsv: $(foreach f,$(FLOWS),$(RUN)/$(f)/profile.tsv) | build
 	$(BUILD)/ngf-fit -q $(foreach f,$(FLOWS),$(RUN)/$(f)/profile.tsv) --report $(RUN)/fit/report.md \
 	  --collapse-data $(RUN)/fit/collapse.tsv -o $@
 
-reproduce: $(RUN)/fit/parameters.tsv
+# a flow with fewer than 3 unflagged layers has no PDE interval: its stamp records that
+$(RUN)/%/pde.done: $(RUN)/%/profile.tsv $(RUN)/fit/parameters.tsv
+	@rm -f $(RUN)/$*/pde.tsv
+	@$(BUILD)/ngf-pde-solve --params $(RUN)/fit/parameters.tsv $< -o $(RUN)/$*/pde.tsv 2> $(RUN)/$*/pde.log \
+	  || grep -q "fewer than 3 layers" $(RUN)/$*/pde.log || { cat $(RUN)/$*/pde.log; exit 1; }
+	@cat $(RUN)/$*/pde.log; touch $@
+
+$(RUN)/compare/summary.tsv: $(foreach f,$(FLOWS),$(RUN)/$(f)/pde.done)
+	@mkdir -p $(RUN)/compare
+	$(BUILD)/ngf-compare -q --params $(RUN)/fit/parameters.tsv --pde $$(ls $(RUN)/*/pde.tsv) \
+	  $(foreach f,$(FLOWS),$(RUN)/$(f)/profile.tsv) -o $@ --report $(RUN)/compare/report.md --figures $(RUN)/compare
+
+reproduce: $(RUN)/compare/summary.tsv
+	@echo "reproduce: $(RUN)/compare/report.md, $(RUN)/fit/report.md"
+
+# the bundled small-scale profiles (data-samples/profiles-small) from a finished SCALE=small reproduction
+bundle-profiles: $(foreach f,$(FLOWS),results/small/$(f)/profile.tsv)
+	@mkdir -p data-samples/profiles-small
+	@for f in $(FLOWS); do cp results/small/$$f/profile.tsv data-samples/profiles-small/$$f.profile.tsv; done
 
 clean:
 	rm -rf $(BUILD) results

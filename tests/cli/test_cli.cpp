@@ -164,7 +164,7 @@ TEST(Cli, Hdf5MatchesTsv) {
   H5Aclose(at);
   H5Fclose(f);
   EXPECT_EQ(static_cast<hsize_t>(n_layers), dims[1]);
-  EXPECT_EQ(dims[0], 21u);  // frames in the sample
+  EXPECT_EQ(dims[0], 31u);  // frames in the sample (30 intervals)
   const int c = col(tsv, "packing_fraction");
   for (hsize_t k = 0; k < dims[1]; ++k) {
     double mean = 0;
