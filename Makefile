@@ -36,7 +36,8 @@ demo: build
 	  $(BUILD)/ngf-pde-solve -q --params $(DEMO)/parameters.tsv $$p -o $(DEMO)/pde/$$f.pde.tsv 2> $(DEMO)/pde/$$f.log \
 	    || grep -q "fewer than 3 layers" $(DEMO)/pde/$$f.log || { cat $(DEMO)/pde/$$f.log; exit 1; }; \
 	done
-	$(BUILD)/ngf-compare -q --params $(DEMO)/parameters.tsv --pde $$(ls $(DEMO)/pde/*.pde.tsv) $(PROFILES_SMALL) \
+	$(BUILD)/ngf-compare -q --params $(DEMO)/parameters.tsv $$(for p in $(DEMO)/pde/*.pde.tsv; do printf -- '--pde %s ' $$p; done) \
+	  $(PROFILES_SMALL) \
 	  -o $(DEMO)/summary.tsv --report $(DEMO)/report.md --figures $(DEMO)/figures
 	@echo "demo: $(DEMO)/report.md, $(DEMO)/fit-report.md, figures in $(DEMO)/figures/"
 
@@ -103,7 +104,7 @@ $(RUN)/%/pde.done: $(RUN)/%/profile.tsv $(RUN)/fit/parameters.tsv
 
 $(RUN)/compare/summary.tsv: $(foreach f,$(FLOWS),$(RUN)/$(f)/pde.done)
 	@mkdir -p $(RUN)/compare
-	$(BUILD)/ngf-compare -q --params $(RUN)/fit/parameters.tsv --pde $$(ls $(RUN)/*/pde.tsv) \
+	$(BUILD)/ngf-compare -q --params $(RUN)/fit/parameters.tsv $$(for p in $(RUN)/*/pde.tsv; do printf -- '--pde %s ' $$p; done) \
 	  $(foreach f,$(FLOWS),$(RUN)/$(f)/profile.tsv) -o $@ --report $(RUN)/compare/report.md --figures $(RUN)/compare
 
 reproduce: $(RUN)/compare/summary.tsv

@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
       "gnuplot figures.");
   app.add_option("profiles", o.profiles, "ngf-average profiles (one per flow)")->required();
   app.add_option("--params", o.parameters, "ngf-fit parameter file")->required();
-  app.add_option("--pde", o.pde, "ngf-pde-solve outputs (matched by flow; flows without one are solved here)");
+  app.add_option("--pde", o.pde, "an ngf-pde-solve output (repeat per flow; flows without one are solved here)")
+      ->allow_extra_args(false);
   app.add_option("--A", o.A, "nonlocal amplitude for the flows solved here")->capture_default_str();
   app.add_option("-o,--output", o.output, "summary TSV (- for stdout)")->capture_default_str();
   app.add_option("--report", o.report, "Markdown report file");

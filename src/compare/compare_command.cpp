@@ -79,7 +79,9 @@ struct FlowResult {
   std::string name, source;
   int family = 3;
   std::vector<Layer> layers;  // unflagged layers inside the PDE interval
-  std::vector<double> node_z_d, v_dem, v_pde;
+  std::vector<double> node_z_d, node_g, v_dem, v_pde;
+  std::vector<Layer> interval;  // every layer inside the PDE interval (flagged ones too), for the figures
+  std::vector<int> interval_flags;
   Pairs pairs;
   double velocity_rel_rms = 0;
   std::string pde_source;
@@ -183,6 +185,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       fr.pde_source = "solved here (A = " + num(opt.A) + ", " + ps.solution.log + ")";
     }
     for (double x : nz) fr.node_z_d.push_back(x / d);
+    fr.node_g = ng;
     double vscale = 0, vs2 = 0;
     for (std::size_t i = 0; i < fr.v_dem.size(); ++i) {
       vscale = std::max(vscale, std::abs(fr.v_dem[i]));
@@ -190,9 +193,12 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     }
     fr.velocity_rel_rms = vscale > 0 && !fr.v_dem.empty() ? std::sqrt(vs2 / fr.v_dem.size()) / vscale : 0.0;
     for (std::size_t r = 0; r < t.rows(); ++r) {
-      if (flags[r] != 0 || z[r] < nz.front() - 1e-12 || z[r] > nz.back() + 1e-12) continue;
+      if (z[r] < nz.front() - 1e-12 || z[r] > nz.back() + 1e-12) continue;
       const double dl = dd[r] > 0 ? dd[r] : d;
       Layer L{z[r] / d, g[r], interp(nz, ng, z[r]), F(phis[r]) * dv[r] / dl, phis[r], gn[r]};
+      fr.interval.push_back(L);
+      fr.interval_flags.push_back(static_cast<int>(flags[r]));
+      if (flags[r] != 0) continue;
       fr.layers.push_back(L);
       fr.pairs.op_pde.add(L.g_op, L.g_pde);
       fr.pairs.op_micro.add(L.g_op, L.g_micro);
@@ -331,9 +337,16 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     // per flow: g(z) of the three definitions, velocities, stresses
     for (std::size_t i = 0; i < flows.size(); ++i) {
       const auto& f = flows[i];
-      std::string gz = "# z_over_d g_op g_pde g_micro\n";
-      for (const auto& L : f.layers) gz += num(L.z_d) + " " + num(L.g_op) + " " + num(L.g_pde) + " " + num(std::max(L.g_micro, 0.0)) + "\n";
+      std::string gz = "# z_over_d g_op g_pde g_micro flags (every layer of the PDE interval)\n";
+      for (std::size_t k = 0; k < f.interval.size(); ++k) {
+        const auto& L = f.interval[k];
+        gz += num(L.z_d) + " " + num(L.g_op) + " " + num(L.g_pde) + " " + num(std::max(L.g_micro, 0.0)) + " " +
+              std::to_string(f.interval_flags[k]) + "\n";
+      }
       write_file(dir / ("g_" + f.name + ".dat"), gz);
+      std::string gn_nodes = "# z_over_d g_pde (PDE nodes)\n";
+      for (std::size_t k = 0; k < f.node_z_d.size(); ++k) gn_nodes += num(f.node_z_d[k]) + " " + num(f.node_g[k]) + "\n";
+      write_file(dir / ("gpde_" + f.name + ".dat"), gn_nodes);
       std::string vz = "# z_over_d v_dem v_pde\n";
       for (std::size_t k = 0; k < f.node_z_d.size(); ++k)
         vz += num(f.node_z_d[k]) + " " + num(f.v_dem[k]) + " " + num(f.v_pde[k]) + "\n";
@@ -381,9 +394,12 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       gp += "set output 'g_" + fam_name + ".png'\nset terminal pngcairo size " + std::to_string(300 * cols + 200) + "," +
             std::to_string(280 * rows + 120) + " font ',9' noenhanced\nset multiplot layout " + std::to_string(rows) + "," +
             std::to_string(cols) + " title 'g(z), " + fam_name +
-            " flows (paper Fig. 3): g_op (points), g_pde (line), g_micro (open)'\nset logscale y\nset xlabel 'z/d'\nset ylabel 'g [1/s]'\n";
+            " flows (paper Fig. 3): g_op (filled; grey: flagged layers), g_pde (line), g_micro (open)'\nset logscale y\nset xlabel 'z/d'\nset ylabel 'g [1/s]'\n";
       for (const auto* f : members)
-        gp += "set title '" + f->name + "'\nplot 'g_" + f->name + ".dat' u 1:2 w p pt 7 ps 0.7 lc 1 t 'op', '' u 1:3 w l lw 2 lc 2 t 'pde', '' u 1:($4 > 0 ? $4 : 1/0) w p pt 6 ps 0.7 lc 3 t 'micro'\n";
+        gp += "set title '" + f->name + "'\nplot 'g_" + f->name +
+              ".dat' u 1:($5==0 ? $2 : 1/0) w p pt 7 ps 0.7 lc 1 t 'op', '' u 1:($5!=0 && $2 > 0 ? $2 : 1/0) w p pt 7 ps 0.5 lc rgb 'gray70' notitle, "
+              "'gpde_" + f->name + ".dat' u 1:2 w l lw 2 lc 2 t 'pde', 'g_" + f->name +
+              ".dat' u 1:($5==0 && $4 > 0 ? $4 : 1/0) w p pt 6 ps 0.7 lc 3 t 'micro', '' u 1:($5!=0 && $4 > 0 ? $4 : 1/0) w p pt 6 ps 0.5 lc rgb 'gray70' notitle\n";
       gp += "unset multiplot\nunset logscale y\n";
       gp += "set output 'velocity_" + fam_name + ".png'\nset multiplot layout " + std::to_string(rows) + "," +
             std::to_string(cols) + " title 'velocity: DEM (points) and predicted by the PDE (line), " + fam_name +

@@ -46,7 +46,7 @@ int family_code(const std::string& f) {
 }
 
 struct Flow {
-  std::string name, source;
+  std::string name, source, equilibrium;  // equilibrium: the profile's equilibrium_pass
   int family;
   std::vector<Point> layers;  // unflagged
   Point bulk{};               // mean over the unflagged layers (homogeneous planar flows)
@@ -60,6 +60,7 @@ Flow read_flow(const std::string& path, int index) {
   if (!fmt_line) throw core::InputError(t.source + ": not an ngf-average profile (no profile_format line)");
   f.name = t.find_meta("flow") ? *t.find_meta("flow") : path;
   f.family = family_code(t.find_meta("family") ? *t.find_meta("family") : "");
+  f.equilibrium = t.find_meta("equilibrium_pass") ? *t.find_meta("equilibrium_pass") : "not checked";
   const double rho_s = t.meta_number("rho_s_kg_per_m3");
   const double d_flow = t.meta_number("d_m");
   const double w = t.meta_number("layer_width_m");
@@ -281,7 +282,17 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
   FitSummary sum;
   sum.flows = flows.size();
   io::ParameterFile pf;
-  std::string rep = "# ngf-fit report\n\n" + std::to_string(flows.size()) + " profiles.\n\n";
+  std::string rep = "# ngf-fit report\n\n" + std::to_string(flows.size()) + " profiles.";
+  {
+    std::string none, failed;
+    for (const auto& f : flows) {
+      if (f.layers.empty()) none += (none.empty() ? "" : ", ") + f.name;
+      if (f.equilibrium == "no" && !f.layers.empty()) failed += (failed.empty() ? "" : ", ") + f.name;
+    }
+    if (!none.empty()) rep += " Without unflagged layers (not used): " + none + ".";
+    if (!failed.empty()) rep += " Failed their equilibrium check (used; see their profiles): " + failed + ".";
+  }
+  rep += "\n\n";
   pf.meta.emplace_back("profiles", std::to_string(flows.size()));
   for (std::size_t i = 0; i < flows.size(); ++i)
     pf.meta.emplace_back("flow_" + std::to_string(i), flows[i].name + " (" + family_names[flows[i].family] + ", " +
