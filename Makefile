@@ -79,6 +79,11 @@ MIN_STRAIN ?= $(MIN_STRAIN_$(SCALE))
 $(RUN)/%/.done:
 	$(MAKE) -C lammps-inputs SCALE=$(SCALE) NP=$(NP) FLOW=$* OUT=../$(RUN)
 
+# a flow that takes its wall pressure from another waits for it here too (else make -j would start
+# the source flow twice: once here, once inside the sub-make)
+FROM := $(shell awk -F'\t' '$$4 ~ /^from:/ {sub("from:", "", $$4); print $$1 ":" $$4}' lammps-inputs/flows.tsv)
+$(foreach p,$(FROM),$(eval $(RUN)/$(word 1,$(subst :, ,$(p)))/.done: $(RUN)/$(word 2,$(subst :, ,$(p)))/.done))
+
 $(RUN)/%/bins.h5: $(RUN)/%/.done | build
 	$(BUILD)/ngf-bin --quiet --meta $(RUN)/$*/meta.$*.txt $(RUN)/$*/dump.$*.txt.zst -o $@
 

@@ -105,7 +105,10 @@ Stencil stencil(const std::vector<double>& z, std::size_t i, bool ghost_left, bo
 // The discrete system in u = ln g: F_i = [a (wm g_{i-1} + w0 g_i + wp g_{i+1}) - c1 g_i - c2 g_i^2] / g_i.
 class System {
  public:
-  System(const Problem& p, const Coefficients& c) : p_(p), c_(c), n_(p.z.size()) {}
+  System(const Problem& p, const Coefficients& c) : p_(p), c_(c), n_(p.z.size()) {
+    st_.reserve(n_);  // the stencils do not change between iterations
+    for (std::size_t i = 0; i < n_; ++i) st_.push_back(fixed(i) ? Stencil{0, 0, 0} : st(i));
+  }
 
   std::size_t size() const { return n_; }
   bool fixed(std::size_t i) const {
@@ -116,15 +119,27 @@ class System {
   std::size_t right(std::size_t i) const { return i + 1 == n_ ? n_ - 2 : i + 1; }
   Stencil st(std::size_t i) const { return stencil(p_.z, i, i == 0, i + 1 == n_); }
 
+  // g = e^u once per evaluation (exp dominated the cost); neighbour ratios g_j/g_i from it, or from
+  // e^(u_j - u_i) where g under- or overflows (creeping zones ~300 orders of magnitude down)
+  void exponentials(const std::vector<double>& u) const {
+    g_.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) g_[i] = std::exp(u[i]);
+  }
+  double ratio(const std::vector<double>& u, std::size_t j, std::size_t i) const {
+    const double r = g_[j] / g_[i];
+    return std::isfinite(r) && r > 0 ? r : std::exp(u[j] - u[i]);
+  }
+
   // F_i and its scale; u fixed at Dirichlet nodes gives F_i = 0 there.
   void residual(const std::vector<double>& u, std::vector<double>& F, std::vector<double>& S) const {
     F.assign(n_, 0.0);
     S.assign(n_, 1.0);
+    exponentials(u);
     for (std::size_t i = 0; i < n_; ++i) {
       if (fixed(i)) continue;
-      const Stencil s = st(i);
-      const double rl = std::exp(u[left(i)] - u[i]), rr = std::exp(u[right(i)] - u[i]);
-      const double gi = std::exp(u[i]);
+      const Stencil& s = st_[i];
+      const double rl = ratio(u, left(i), i), rr = ratio(u, right(i), i);
+      const double gi = g_[i];
       const double src = i < p_.source.size() ? p_.source[i] / gi : 0.0;
       F[i] = c_.a[i] * (s.wm * rl + s.w0 + s.wp * rr) - c_.c1[i] - c_.c2[i] * gi + src;
       S[i] = std::abs(c_.c1[i]) + c_.c2[i] * gi + c_.a[i] * std::abs(s.w0) + std::abs(src) + 1e-300;
@@ -135,14 +150,15 @@ class System {
   // neighbour's coefficient.
   void jacobian(const std::vector<double>& u, Tridiagonal& J) const {
     J.resize(n_);
+    exponentials(u);
     for (std::size_t i = 0; i < n_; ++i) {
       if (fixed(i)) {
         J.diag[i] = 1.0;
         continue;
       }
-      const Stencil s = st(i);
-      const double rl = std::exp(u[left(i)] - u[i]), rr = std::exp(u[right(i)] - u[i]);
-      const double gi = std::exp(u[i]);
+      const Stencil& s = st_[i];
+      const double rl = ratio(u, left(i), i), rr = ratio(u, right(i), i);
+      const double gi = g_[i];
       const double dl = c_.a[i] * s.wm * rl, dr = c_.a[i] * s.wp * rr;
       const double src = i < p_.source.size() ? p_.source[i] / gi : 0.0;
       J.diag[i] = -dl - dr - c_.c2[i] * gi - src;
@@ -157,6 +173,8 @@ class System {
   const Problem& p_;
   const Coefficients& c_;
   std::size_t n_;
+  std::vector<Stencil> st_;
+  mutable std::vector<double> g_;  // e^u of the last evaluation
 };
 
 double max_scaled(const std::vector<double>& F, const std::vector<double>& S) {
