@@ -6,6 +6,8 @@ DEMO    := results/demo
 SAMPLES := planar-V1 gravity-P1-V1 chute-fv-60
 
 .PHONY: all deps build demo test bench bench-lammps install clean samples reproduce profiles bundle-profiles
+# the chain's intermediate files (LAMMPS stamps, layer data) are results, not temporaries: keep them
+.SECONDARY:
 
 all: build
 
