@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace ngf::pde {
 
@@ -44,14 +45,15 @@ struct Tridiagonal {
   bool solve(Eigen::VectorXd& r, Eigen::VectorXd& work) const {
     const Eigen::Index n = diag.size();
     work.resize(n);
-    double b = diag[0];
-    if (!(std::abs(b) > 0)) return false;
-    r[0] /= b;
+    // one division per row on the sequential chain (its latency is the cost of the sweep)
+    double inv = 1.0 / diag[0];
+    if (!std::isfinite(inv)) return false;
+    r[0] *= inv;
     for (Eigen::Index i = 1; i < n; ++i) {
-      work[i] = upper[i - 1] / b;
-      b = diag[i] - lower[i] * work[i];
-      if (!(std::abs(b) > 0)) return false;
-      r[i] = (r[i] - lower[i] * r[i - 1]) / b;
+      work[i] = upper[i - 1] * inv;
+      inv = 1.0 / (diag[i] - lower[i] * work[i]);
+      if (!std::isfinite(inv)) return false;
+      r[i] = (r[i] - lower[i] * r[i - 1]) * inv;
     }
     for (Eigen::Index i = n - 2; i >= 0; --i) r[i] -= work[i + 1] * r[i + 1];
     return true;
@@ -148,9 +150,10 @@ class System {
 
   // Jacobian dF/du as a tridiagonal (lower, diag, upper); a Neumann end's ghost folds into its
   // neighbour's coefficient.
-  void jacobian(const std::vector<double>& u, Tridiagonal& J) const {
+  // reuse: e^u is still that of the last residual() call, made at this u
+  void jacobian(const std::vector<double>& u, Tridiagonal& J, bool reuse = false) const {
     J.resize(n_);
-    exponentials(u);
+    if (!reuse || g_.size() != n_) exponentials(u);
     for (std::size_t i = 0; i < n_; ++i) {
       if (fixed(i)) {
         J.diag[i] = 1.0;
@@ -210,25 +213,27 @@ std::vector<double> start_values(const Problem& p, const Material& m, const Coef
       }
     std::fill(u.begin(), u.end(), k ? s / k : std::log(ref));
   } else {
-    // the local solution; where it vanishes (mu <= mu_s) ln g is interpolated linearly between the
-    // nearest flowing nodes (or the boundary values), so the start is positive and smooth
-    std::vector<double> known(n, std::nan(""));
+    // the local solution, spread by diffusion: sweeping from each end, ln g may fall by at most
+    // h/xi per node, xi = sqrt(a/|c1|) the nonlocal length (the exact decay rate of the linearised
+    // equation where mu < mu_s). Where the local solution vanishes or is tiny next to its
+    // neighbours this gives the cosh-like creeping profile the solution has, so Newton starts close.
+    std::vector<double> known(n, -std::numeric_limits<double>::infinity());
     for (std::size_t i = 0; i < n; ++i)
       if (gl[i] > 0) known[i] = std::log(gl[i]);
     if (p.bottom.kind == Boundary::dirichlet) known.front() = std::log(p.bottom.g);
     if (p.top.kind == Boundary::dirichlet) known.back() = std::log(p.top.g);
-    std::vector<std::size_t> idx;
-    for (std::size_t i = 0; i < n; ++i)
-      if (std::isfinite(known[i])) idx.push_back(i);
-    if (idx.empty()) {
-      std::fill(u.begin(), u.end(), std::log(ref));
-    } else {
-      for (std::size_t i = 0; i <= idx.front(); ++i) u[i] = known[idx.front()];
-      for (std::size_t i = idx.back(); i < n; ++i) u[i] = known[idx.back()];
-      for (std::size_t k = 0; k + 1 < idx.size(); ++k)
-        for (std::size_t i = idx[k]; i <= idx[k + 1]; ++i)
-          u[i] = known[idx[k]] + (known[idx[k + 1]] - known[idx[k]]) * (p.z[i] - p.z[idx[k]]) / (p.z[idx[k + 1]] - p.z[idx[k]]);
+    auto rate = [&](std::size_t i) { return std::sqrt(std::max(std::abs(c.c1[i]), 1e-300) / std::max(c.a[i], 1e-300)); };
+    std::vector<double> lft(known), rgt(known);
+    for (std::size_t i = 1; i < n; ++i)
+      lft[i] = std::max(lft[i], lft[i - 1] - (p.z[i] - p.z[i - 1]) * rate(i));
+    for (std::size_t i = n - 1; i-- > 0;)
+      rgt[i] = std::max(rgt[i], rgt[i + 1] - (p.z[i + 1] - p.z[i]) * rate(i));
+    bool any = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      u[i] = std::max(lft[i], rgt[i]);  // the envelope (the local solution where it dominates)
+      any = any || std::isfinite(u[i]);
     }
+    if (!any) std::fill(u.begin(), u.end(), std::log(ref));
   }
   if (p.bottom.kind == Boundary::dirichlet) u.front() = std::log(p.bottom.g);
   if (p.top.kind == Boundary::dirichlet) u.back() = std::log(p.top.g);
@@ -247,9 +252,10 @@ Solution newton(const Problem& p, const Material& m, const Coefficients& c, cons
   sys.residual(u, F, S);
   double phi = merit(F, S);
   double dtau = 1.0;  // pseudo time step (scaled units) once continuation is on
-  int it = 0, short_steps = 0;
+  int it = 0, short_steps = 0, evaluations = 1;
+  bool exps_current = true;  // the last residual() was evaluated at u
   for (; it < opt.max_iterations && max_scaled(F, S) > opt.tolerance; ++it) {
-    sys.jacobian(u, J);
+    sys.jacobian(u, J, exps_current);
     if (sol.continuation) {  // (S/dtau - J) du = F: damped towards small steps while dtau is small
       for (std::size_t i = 0; i < n; ++i)
         if (!sys.fixed(i)) J.diag[i] -= S[i] / dtau;
@@ -265,6 +271,7 @@ Solution newton(const Problem& p, const Material& m, const Coefficients& c, cons
     for (int ls = 0; ls < (sol.continuation ? 1 : 30); ++ls, lambda *= 0.5) {
       for (std::size_t i = 0; i < n; ++i) trial[i] = u[i] + lambda * du[i];
       sys.residual(trial, Ft, St);
+      ++evaluations;
       const double pt = merit(Ft, S);  // merit measured with the current scales
       // Newton: Armijo decrease; continuation: any step that does not blow the residual up
       if (std::isfinite(pt) && (sol.continuation ? pt <= 4 * phi : pt <= (1 - 1e-4 * lambda) * phi)) {
@@ -273,6 +280,7 @@ Solution newton(const Problem& p, const Material& m, const Coefficients& c, cons
       }
     }
     if (!sol.continuation) short_steps = (accepted && lambda < 1.0 / 64) ? short_steps + 1 : 0;
+    exps_current = accepted;
     if (!sol.continuation && (!accepted || short_steps >= 3)) {
       sol.continuation = true;  // Newton stalled: pseudo-transient continuation from here
       sol.log += "newton stalled at iteration " + std::to_string(it) + ", pseudo-transient continuation; ";
@@ -297,7 +305,8 @@ Solution newton(const Problem& p, const Material& m, const Coefficients& c, cons
   if (!(sol.residual_norm <= opt.tolerance))
     throw core::Error("PDE: Newton did not converge in " + std::to_string(it) + " iterations (scaled residual " +
                       std::to_string(sol.residual_norm) + "); try --method transient or a finer grid");
-  sol.log += "newton converged in " + std::to_string(it) + " iterations";
+  sol.log += "newton converged in " + std::to_string(it) + " iterations (" + std::to_string(evaluations) +
+             " residual evaluations)";
   sol.log_g = u;
   return sol;
 }
