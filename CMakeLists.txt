@@ -10,6 +10,11 @@ endif()
 
 option(NGF_BUILD_TESTS "Build the tests" ON)
 option(NGF_BUILD_BENCH "Build the benchmarks in tests/bench" ON)
+option(NGF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (make test-asan)" OFF)
+if(NGF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Every dependency is a Debian package (scripts/install-deps); nothing is downloaded.
 find_package(Threads REQUIRED)

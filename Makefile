@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO    := results/demo
 SAMPLES := planar-V1 gravity-P1-V1 chute-fv-60
 
-.PHONY: all deps build demo test bench bench-lammps install clean samples reproduce profiles bundle-profiles
+.PHONY: all deps build demo test test-asan bench bench-lammps install clean samples reproduce profiles bundle-profiles
 # the chain's intermediate files (LAMMPS stamps, layer data) are results, not temporaries: keep them
 .SECONDARY:
 
@@ -45,6 +45,15 @@ demo: build
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# the whole ctest suite under AddressSanitizer + UndefinedBehaviorSanitizer (LAMMPS tests excluded:
+# they test lmp, not our code; a sanitizer report exits 99, which no test expects); CI runs it after
+# make test
+test-asan: deps
+	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNGF_SANITIZE=ON -DNGF_BUILD_BENCH=OFF
+	cmake --build build-asan -j $(JOBS)
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1:exitcode=99 UBSAN_OPTIONS=halt_on_error=1:exitcode=99:print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS) -E lammps
 
 bench: build
 	$(BUILD)/tests/bench/ngf_bench_reader
