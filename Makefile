@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO    := results/demo
 SAMPLES := planar-V1 gravity-P1-V1 chute-fv-60
 
-.PHONY: all deps build demo test test-asan bench bench-lammps install clean samples reproduce profiles bundle-profiles
+.PHONY: all deps build demo test test-asan fuzz bench bench-lammps install clean samples reproduce profiles bundle-profiles
 # the chain's intermediate files (LAMMPS stamps, layer data) are results, not temporaries: keep them
 .SECONDARY:
 
@@ -54,6 +54,11 @@ test-asan: deps
 	cmake --build build-asan -j $(JOBS)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:exitcode=99 UBSAN_OPTIONS=halt_on_error=1:exitcode=99:print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS) -E lammps
+
+# libFuzzer on the dump and table readers (clang, ASan + UBSan); not part of CI
+FUZZ_SECONDS ?= 600
+fuzz: build
+	tests/fuzz/run.sh $(FUZZ_SECONDS)
 
 bench: build
 	$(BUILD)/tests/bench/ngf_bench_reader

@@ -76,8 +76,8 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
                                               : "not computed (--no-stress)");
     a.emplace_back("stress_sign", "Cauchy (compression negative)");
     if (meta_)  // the flow's metadata, carried forward for later tools (keys set above win)
-      for (const auto& [k, v] : meta_->entries())
-        if (std::none_of(a.begin(), a.end(), [&](const auto& kv) { return kv.first == k; })) a.emplace_back(k, v);
+      for (const auto& entry : meta_->entries())
+        if (std::none_of(a.begin(), a.end(), [&](const auto& kv) { return kv.first == entry.first; })) a.push_back(entry);
     writer_ = io::open_layer_writer(opt_.output, h);
   }
 
