@@ -13,37 +13,26 @@ target_link_libraries(ngf_unit_tests PRIVATE ngf GTest::gtest_main ZLIB::ZLIB zs
 target_compile_definitions(ngf_unit_tests PRIVATE NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 gtest_discover_tests(ngf_unit_tests DISCOVERY_TIMEOUT 30)
 
-add_executable(ngf_cli_tests cli/test_cli.cpp)
-target_link_libraries(ngf_cli_tests PRIVATE GTest::gtest_main ${HDF5_C_LIBRARIES})
+# CLI tests run the built tools: every test binary knows every tool and the bundled data
+function(ngf_cli_test name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARGN})
+  target_compile_definitions(${name} PRIVATE
+    NGF_BIN="$<TARGET_FILE:ngf-bin>"
+    NGF_AVERAGE="$<TARGET_FILE:ngf-average>"
+    NGF_FIT="$<TARGET_FILE:ngf-fit>"
+    NGF_PDE="$<TARGET_FILE:ngf-pde-solve>"
+    NGF_COMPARE="$<TARGET_FILE:ngf-compare>"
+    NGF_SAMPLES="${PROJECT_SOURCE_DIR}/data-samples"
+    NGF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  add_dependencies(${name} ${NGF_TOOLS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+endfunction()
+ngf_cli_test(ngf_cli_tests cli/test_cli.cpp ${HDF5_C_LIBRARIES})
 target_include_directories(ngf_cli_tests PRIVATE ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(ngf_cli_tests PRIVATE
-  NGF_BIN="$<TARGET_FILE:ngf-bin>"
-  NGF_SAMPLES="${PROJECT_SOURCE_DIR}/data-samples"
-  NGF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-add_dependencies(ngf_cli_tests ngf-bin)
-gtest_discover_tests(ngf_cli_tests DISCOVERY_TIMEOUT 30)
-
-add_executable(ngf_cli_average_tests cli/test_cli_average.cpp)
-target_link_libraries(ngf_cli_average_tests PRIVATE GTest::gtest_main)
-target_compile_definitions(ngf_cli_average_tests PRIVATE
-  NGF_BIN="$<TARGET_FILE:ngf-bin>"
-  NGF_AVERAGE="$<TARGET_FILE:ngf-average>"
-  NGF_SAMPLES="${PROJECT_SOURCE_DIR}/data-samples"
-  NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-add_dependencies(ngf_cli_average_tests ngf-bin ngf-average)
-gtest_discover_tests(ngf_cli_average_tests DISCOVERY_TIMEOUT 30)
-
-add_executable(ngf_cli_chain_tests cli/test_cli_chain.cpp)
-target_link_libraries(ngf_cli_chain_tests PRIVATE GTest::gtest_main)
-target_compile_definitions(ngf_cli_chain_tests PRIVATE
-  NGF_FIT="$<TARGET_FILE:ngf-fit>"
-  NGF_PDE="$<TARGET_FILE:ngf-pde-solve>"
-  NGF_COMPARE="$<TARGET_FILE:ngf-compare>"
-  NGF_SAMPLES="${PROJECT_SOURCE_DIR}/data-samples"
-  NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-add_dependencies(ngf_cli_chain_tests ngf-fit ngf-pde-solve ngf-compare)
-gtest_discover_tests(ngf_cli_chain_tests DISCOVERY_TIMEOUT 30)
+ngf_cli_test(ngf_cli_average_tests cli/test_cli_average.cpp)
+ngf_cli_test(ngf_cli_chain_tests cli/test_cli_chain.cpp)
 
 find_program(LMP lmp)
 if(LMP)

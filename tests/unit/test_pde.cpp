@@ -24,6 +24,21 @@ Problem uniform(std::size_t n, double L, double mu, double P) {
   return p;
 }
 
+// Solves p with both methods; every g finite and positive; then check(solution, method).
+template <class Check>
+void solve_both(const Problem& p, const Material& m, Check&& check) {
+  for (Method meth : {Method::newton, Method::transient}) {
+    SolveOptions o;
+    o.method = meth;
+    const auto s = solve(p, m, o);
+    for (double g : s.g) {
+      EXPECT_TRUE(std::isfinite(g)) << to_string(meth);
+      EXPECT_GT(g, 0) << to_string(meth);
+    }
+    check(s, meth);
+  }
+}
+
 double g_local(const Material& m, double mu, double P, double d) {
   return std::sqrt(P / (m.rho_s * d * d)) * (m.mu_2 - m.mu_s) * (mu - m.mu_s) / (m.b * mu * (m.mu_2 - mu));
 }
@@ -131,16 +146,9 @@ TEST(Pde, MuWithin1e9OfMu2StaysFinite) {
   p.mu[50] = m.mu_2 - 1e-9;
   p.bottom = {Boundary::dirichlet, g_local(m, 0.6, 62.5, kD)};
   p.top = p.bottom;
-  for (Method meth : {Method::newton, Method::transient}) {
-    SolveOptions o;
-    o.method = meth;
-    const auto s = solve(p, m, o);
-    for (double g : s.g) {
-      EXPECT_TRUE(std::isfinite(g));
-      EXPECT_GT(g, 0);
-    }
+  solve_both(p, m, [](const Solution& s, Method) {
     EXPECT_GT(s.g[50], 1e6 * s.g[0]);  // the fluidity follows the blow-up of the local solution
-  }
+  });
 }
 
 TEST(Pde, MuAboveMu2IsAnErrorNamingTheNode) {
@@ -190,16 +198,7 @@ TEST(Pde, TinyPressureAtAFreeSurface) {
   for (std::size_t i = 0; i < p.z.size(); ++i) p.P[i] = 100 * std::pow(1 - p.z[i] / p.z.back(), 2) + 1e-12;
   p.bottom = {Boundary::dirichlet, g_local(m, 0.45, 100, kD)};
   p.top = {Boundary::neumann, 0};
-  for (Method meth : {Method::newton, Method::transient}) {
-    SolveOptions o;
-    o.method = meth;
-    const auto s = solve(p, m, o);
-    for (double g : s.g) {
-      EXPECT_TRUE(std::isfinite(g));
-      EXPECT_GT(g, 0);
-    }
-    EXPECT_LT(s.residual_norm, 1e-10);
-  }
+  solve_both(p, m, [](const Solution& s, Method) { EXPECT_LT(s.residual_norm, 1e-10); });
 }
 
 TEST(Pde, GridsFrom10To1e5Nodes) {
