@@ -1,5 +1,6 @@
 #include "io/atomic_file.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -29,6 +30,14 @@ void install_cleanup_handlers() {
 }
 
 AtomicFile::AtomicFile(std::string final_path) : final_(std::move(final_path)) {
+  struct stat st;
+  if (::stat(final_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    // a device, FIFO or socket (-o /dev/null, -o /dev/stdout): written in place. Renaming a
+    // temporary file over it would replace /dev/null with a regular file (seen as root).
+    direct_ = true;
+    temp_ = final_;
+    return;
+  }
   temp_ = final_ + ".tmp." + std::to_string(::getpid());
   if (temp_.size() < sizeof g_pending) {
     std::memcpy(g_pending, temp_.c_str(), temp_.size() + 1);
@@ -37,11 +46,16 @@ AtomicFile::AtomicFile(std::string final_path) : final_(std::move(final_path)) {
 }
 
 AtomicFile::~AtomicFile() {
+  if (direct_) return;
   if (!committed_) ::unlink(temp_.c_str());
   g_has_pending = false;
 }
 
 void AtomicFile::commit() {
+  if (direct_) {
+    committed_ = true;
+    return;
+  }
   if (std::rename(temp_.c_str(), final_.c_str()) != 0)
     throw core::IoError(final_ + ": cannot rename the finished output into place: " + std::strerror(errno));
   committed_ = true;

@@ -1,6 +1,7 @@
 #pragma once
 // Output that appears under its final name only when complete: written to a temporary file in the
 // same directory and renamed on commit(); removed if never committed (error, exception, signal).
+// A path that exists and is not a regular file (/dev/null, a FIFO) is written in place instead.
 #include <string>
 
 namespace ngf::io {
@@ -18,6 +19,7 @@ class AtomicFile {
  private:
   std::string final_, temp_;
   bool committed_ = false;
+  bool direct_ = false;  // not a regular file: written in place
 };
 
 // Writes text to path ("-": stdout) atomically: the file appears complete or not at all.

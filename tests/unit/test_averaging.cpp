@@ -1,6 +1,8 @@
 // Block averaging, steady-state detection, profiles and the equilibrium checks against data with
 // known answers.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -365,6 +367,18 @@ TEST(Table, WriteReadRoundTrip) {
   t.data[1][1] = std::nan("");
   EXPECT_THROW(ngf::io::write_table(path + ".nan", t, prov), ngf::core::Error);
   EXPECT_FALSE(std::filesystem::exists(path + ".nan"));
+}
+
+TEST(Table, WritingToDevNullLeavesTheDevice) {
+  // regression: the temporary-file-and-rename once replaced /dev/null with a regular file
+  ngf::io::Table t;
+  t.columns = {{"z", "m"}};
+  t.data = {{1.0}};
+  ngf::io::write_table("/dev/null", t, ngf::core::Provenance{"ngf-test", "ngf-test"});
+  struct stat st;
+  ASSERT_EQ(::stat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+  EXPECT_FALSE(std::filesystem::exists("/dev/null.tmp." + std::to_string(::getpid())));
 }
 
 TEST(Table, BadTablesNameFileAndLine) {
