@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO    := results/demo
 SAMPLES := planar-V1 gravity-P1-V1 chute-fv-60
 
-.PHONY: all deps build demo test test-asan fuzz bench bench-lammps install clean samples reproduce profiles bundle-profiles
+.PHONY: all deps build demo test test-asan fuzz bench bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles
 # the chain's intermediate files (LAMMPS stamps, layer data) are results, not temporaries: keep them
 .SECONDARY:
 
@@ -50,7 +50,7 @@ test: build
 # they test lmp, not our code; a sanitizer report exits 99, which no test expects); CI runs it after
 # make test
 test-asan: deps
-	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNGF_SANITIZE=ON -DNGF_BUILD_BENCH=OFF
+	cmake --preset asan
 	cmake --build build-asan -j $(JOBS)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:exitcode=99 UBSAN_OPTIONS=halt_on_error=1:exitcode=99:print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS) -E lammps
@@ -64,6 +64,10 @@ bench: build
 	$(BUILD)/tests/bench/ngf_bench_reader
 	$(BUILD)/tests/bench/ngf_bench_pde --benchmark_counters_tabular=true
 	tests/bench/bench-ngf-bin.sh $(BUILD)
+
+# peak RSS of ngf-bin on 1x, 4x, 16x frames of a synthetic dump streamed through a pipe (~1.4 GB)
+bench-memory: build
+	tests/bench/bench-memory.sh $(BUILD)
 
 # LAMMPS cost per atom-step of the decks, each unneeded effect on, and an in.chute stand-in (~3 min)
 bench-lammps:

@@ -120,6 +120,41 @@ TEST(Cli, StdinMatchesFileAndThreadsAgree) {
   EXPECT_EQ(strip(a.out), strip(b.out)) << "output depends on threads or on reading from stdin";
 }
 
+TEST(Cli, SplitDumpGivesTheSameOutput) {
+  // the sample's frames split over two files (a restarted run, the boundary frame repeated): the layer
+  // data are identical, bit for bit, to those of the single file
+  const std::string meta = samples + "/planar-V1/meta.planar-V1.txt";
+  const std::string dump = samples + "/planar-V1/dump.planar-V1.txt.zst";
+  const fs::path a = tmp() / "split.1.txt", b = tmp() / "split.2.txt";
+  // frames 0..15 in the first file, 15..30 in the second (frame 15 repeated, as LAMMPS writes on
+  // restart); with dump_modify time yes each frame starts with ITEM: TIME
+  sh("zstd -dc " + dump + " | awk '/^ITEM: TIME$/ {n++} n <= 16' > " + a.string());
+  sh("zstd -dc " + dump + " | awk '/^ITEM: TIME$/ {n++} n >= 16' > " + b.string());
+  RunResult whole = run("--meta " + meta + " " + dump + " -o -");
+  RunResult parts = run("--meta " + meta + " " + a.string() + " " + b.string() + " -o -");
+  ASSERT_EQ(whole.code, 0) << whole.err;
+  ASSERT_EQ(parts.code, 0) << parts.err;
+  auto strip = [](const std::string& s) { return s.substr(s.find('\n', s.find("# command:")) + 1); };
+  EXPECT_EQ(strip(whole.out), strip(parts.out));
+}
+
+TEST(Cli, KilledRunLeavesNoOutput) {
+  // a run killed halfway (SIGTERM while it reads a slow stdin) leaves neither the output nor its
+  // temporary file
+  const fs::path out = tmp() / "killed.h5";
+  fs::remove(out);
+  const std::string dump = samples + "/planar-V1/dump.planar-V1.txt.zst";
+  const std::string cmd = "{ zstd -dc " + dump + "; sleep 3; zstd -dc " + dump + "; } | " + std::string(NGF_BIN) +
+                          " --meta " + samples + "/planar-V1/meta.planar-V1.txt - -o " + out.string() +
+                          " & pid=$!; sleep 1.5; ls " + tmp().string() + " | grep -c 'killed.h5.tmp'; kill -TERM $pid; wait $pid; echo rc=$?";
+  RunResult r = sh(cmd);
+  EXPECT_NE(r.out.find("1\n"), std::string::npos) << "no temporary file while running: " << r.out;
+  EXPECT_NE(r.out.find("rc=143"), std::string::npos) << r.out << r.err;  // died of SIGTERM
+  EXPECT_FALSE(fs::exists(out));
+  for (const auto& e : fs::directory_iterator(tmp()))
+    EXPECT_EQ(e.path().string().find("killed.h5.tmp"), std::string::npos) << "left behind: " << e.path();
+}
+
 TEST(Cli, FailedRunLeavesNoOutputFile) {
   const fs::path out = tmp() / "fail.h5";
   fs::remove(out);

@@ -6,8 +6,7 @@ set -eu  # no pipefail: the seeding pipes end in head, which closes them early
 here=$(cd "$(dirname "$0")/../.." && pwd)
 secs=${1:-${FUZZ_SECONDS:-600}}
 build=$here/build-fuzz
-cmake -S "$here" -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DNGF_FUZZ=ON \
-  -DNGF_BUILD_TESTS=OFF -DNGF_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
+(cd "$here" && cmake --preset fuzz > /dev/null)
 cmake --build "$build" -j 2 > /dev/null
 out=$here/results/fuzz
 mkdir -p "$out/dump/corpus" "$out/table/corpus"

@@ -150,6 +150,7 @@ TEST(Reader, BadInputNamesFileLineAndWhatWasExpected) {
       {"flat.txt", "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp pp ff\n0 1\n0 1\n1 1\n",
        "zero or negative extent along z"},
       {"empty.txt", "", "no frames in this file"},
+      {"longline.txt", "ITEM: TIMESTEP\n" + std::string(10 << 20, '7') + "\n", "header line longer than"},
       {"corrupt.gz", gzip(good).substr(0, 30) + std::string(40, 'x'), "gzip"},
       {"cut.gz", gzip(good).substr(0, 25), "truncated gzip stream"},
       {"corrupt.zst", zstd(good).substr(0, 12) + std::string(40, 'x'), "zstd"},
