@@ -6,6 +6,7 @@
 
 #include "averaging/selection.hpp"
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "io/layer_reader.hpp"
 #include "io/metadata.hpp"
 #include "io/table.hpp"
@@ -13,34 +14,6 @@
 namespace ngf::averaging {
 
 namespace {
-
-std::string num(double x) {
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
-
-std::array<double, 3> parse_vector(const std::string& s, const std::string& what) {
-  std::array<double, 3> v{};
-  std::string t = s;
-  for (char& c : t)
-    if (c == ',') c = ' ';
-  int n = 0;
-  const char* p = t.data();
-  const char* end = p + t.size();
-  while (p < end && n < 4) {
-    while (p < end && *p == ' ') ++p;
-    if (p == end) break;
-    double x;
-    auto r = std::from_chars(p, end, x);
-    if (r.ec != std::errc()) throw core::InputError(what + ": '" + s + "' is not three numbers");
-    if (n < 3) v[n] = x;
-    ++n;
-    p = r.ptr;
-  }
-  if (n != 3) throw core::InputError(what + ": '" + s + "' is not three numbers (gx gy gz)");
-  return v;
-}
 
 }  // namespace
 
@@ -64,7 +37,7 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
   if (!opt.time_window.empty()) r = select_time_window(opt.time_window, s.time);
   if (r.first >= r.last)
     throw core::InputError(s.source + ": " + r.reason + " selects no frames (" + std::to_string(s.frames()) +
-                           " frames, times " + num(s.time.front()) + " to " + num(s.time.back()) + " s)");
+                           " frames, times " + core::shortest(s.time.front()) + " to " + core::shortest(s.time.back()) + " s)");
   if (opt.steady == "auto") {
     FrameRange st = detect_steady(s, r.first, r.last);
     st.reason = r.reason + ", then " + st.reason;
@@ -81,9 +54,9 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
   // forcing, for the equilibrium check
   Forcing f;
   if (!opt.gravity.empty())
-    f.gravity = parse_vector(opt.gravity, "--gravity");
+    f.gravity = io::parse_vector3(opt.gravity, "--gravity");
   else if (s.attribute("gravity_m_per_s2"))
-    f.gravity = parse_vector(*s.attribute("gravity_m_per_s2"), s.source + ": gravity_m_per_s2");
+    f.gravity = io::parse_vector3(*s.attribute("gravity_m_per_s2"), s.source + ": gravity_m_per_s2");
   const std::string* top = s.attribute("top_bc");
   f.top_pressure = top && *top == "pressure";
   f.wall_pressure = opt.wall_pressure >= 0 ? opt.wall_pressure : (s.attribute("P_wall_Pa") ? s.number("P_wall_Pa") : 0);
@@ -113,35 +86,35 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
   meta("averaged_first_frame", std::to_string(p.first_frame));
   meta("averaged_first_timestep", std::to_string(s.timestep[p.first_frame]));
   meta("averaged_last_timestep", std::to_string(s.timestep[p.first_frame + p.frames_used - 1]));
-  meta("averaged_window_s", num(p.window_s));
+  meta("averaged_window_s", core::shortest(p.window_s));
   meta("block_length_frames", std::to_string(p.block_length));
   meta("blocks", std::to_string(p.blocks));
   meta("block_length_choice", p.block_length_reason);
   meta("standard_errors", "delete-one-block jackknife over the blocks (derived fields from the same blocks)");
   meta("mean_velocity_for_dv", to_string(ps.mean_velocity));
-  meta("phi_band_d", num(ps.phi_band_d));
+  meta("phi_band_d", core::shortest(ps.phi_band_d));
   meta("shear_rate_stencil", "central differences of v over +-" + std::to_string(p.gradient_half_layers) +
-                                 " layers (width " + num(2 * p.gradient_half_layers * p.layer_width / ps.d) +
+                                 " layers (width " + core::shortest(2 * p.gradient_half_layers * p.layer_width / ps.d) +
                                  " d), one-sided at the ends; rate = sqrt(vx'^2 + vy'^2)");
-  meta("wall_exclusion_d", num(ps.wall_exclusion_d));
-  meta("min_strain", num(ps.min_strain));
-  meta("min_grains", num(ps.min_grains));
-  meta("gap_m", num(p.gap_m));
-  meta("gap_se_m", num(p.gap_se_m));
+  meta("wall_exclusion_d", core::shortest(ps.wall_exclusion_d));
+  meta("min_strain", core::shortest(ps.min_strain));
+  meta("min_grains", core::shortest(ps.min_grains));
+  meta("gap_m", core::shortest(p.gap_m));
+  meta("gap_se_m", core::shortest(p.gap_se_m));
   if (res.stress_checked) {
     const auto& c = res.check;
-    meta("equilibrium_tolerance", num(c.tolerance));
+    meta("equilibrium_tolerance", core::shortest(c.tolerance));
     meta("equilibrium_pass", c.pass ? "yes" : "no");
     if (!c.problem.empty()) meta("equilibrium_problem", c.problem);
     for (const auto& k : c.components) {
       const std::string pre = "equilibrium_" + k.name + "_";
       meta(pre + "expectation", k.expectation);
       meta(pre + "layers", std::to_string(k.layers));
-      meta(pre + "max_rel", num(k.max_rel));
-      meta(pre + "rms_rel", num(k.rms_rel));
-      meta(pre + "noise_rel", num(k.noise_rel));
-      meta(pre + "max_excess_rel", num(k.max_excess));
-      meta(pre + "constant_Pa", num(k.constant));
+      meta(pre + "max_rel", core::shortest(k.max_rel));
+      meta(pre + "rms_rel", core::shortest(k.rms_rel));
+      meta(pre + "noise_rel", core::shortest(k.noise_rel));
+      meta(pre + "max_excess_rel", core::shortest(k.max_excess));
+      meta(pre + "constant_Pa", core::shortest(k.constant));
       meta(pre + "constant", k.fitted ? "fitted" : "imposed");
     }
   }

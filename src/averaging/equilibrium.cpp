@@ -19,19 +19,23 @@ std::string pct(double x) {
 }
 }  // namespace
 
+std::vector<double> integrated_packing(const std::vector<double>& phi, double w) {
+  std::vector<double> out(phi.size());
+  double acc = 0;
+  for (std::size_t j = 0; j < phi.size(); ++j) {
+    out[j] = acc + 0.5 * phi[j] * w;
+    acc += phi[j] * w;
+  }
+  return out;
+}
+
 EquilibriumCheck check_equilibrium(const Profile& p, const Forcing& f, double tolerance, unsigned excluded_flags) {
   EquilibriumCheck out;
   out.tolerance = tolerance;
   out.excluded_flags = excluded_flags;
   const std::size_t L = p.layer.size();
   const double rho_s = p.settings.rho_s;
-  // cumulative integral of Phi from the first output layer's lower edge (layer-centred midpoint rule)
-  std::vector<double> intphi(L);
-  double acc = 0;
-  for (std::size_t j = 0; j < L; ++j) {
-    intphi[j] = acc + 0.5 * p.value[q_packing_fraction][j] * p.layer_width;
-    acc += p.value[q_packing_fraction][j] * p.layer_width;
-  }
+  const std::vector<double> intphi = integrated_packing(p.value[q_packing_fraction], p.layer_width);
   std::vector<std::size_t> use;
   for (std::size_t j = 0; j < L; ++j)
     if (!(p.flags[j] & excluded_flags)) use.push_back(j);

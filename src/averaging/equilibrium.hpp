@@ -41,6 +41,10 @@ struct EquilibriumCheck {
   std::string problem;  // why the check could not run (no layers), empty otherwise
 };
 
+// int_0^z Phi dz' at each layer centre, from the first layer's lower edge (midpoint rule): the shape of
+// the predicted stress; shared with ngf-compare's figure.
+std::vector<double> integrated_packing(const std::vector<double>& phi, double layer_width);
+
 EquilibriumCheck check_equilibrium(const Profile& p, const Forcing& f, double tolerance,
                                    unsigned excluded_flags = flag_wall | flag_strain | flag_grains);
 

@@ -186,10 +186,7 @@ Profile compute_profile(const io::LayerSeries& s, std::size_t first, std::size_t
   double offset = 0;
   for (std::size_t i = first; i < last; ++i) offset += s.origin_z[i] - s.wall_bottom_z[i];
   offset /= N0;
-  {
-    const auto me = block_mean_error(gaps, 1);
-    pr.gap_m = me.mean;
-  }
+  for (double gp : gaps) pr.gap_m += gp / N0;
   Grid g;
   g.width = w;
   for (int k = 0; k < n; ++k) {
@@ -252,7 +249,9 @@ Profile compute_profile(const io::LayerSeries& s, std::size_t first, std::size_t
   } else {
     bool all_settled = true;
     std::string detail;
-    for (Primary p : {p_phi, p_vx, p_temperature, p_sxz, p_szz}) {
+    const std::pair<Primary, const char*> tested[] = {
+        {p_phi, "phi"}, {p_vx, "vx"}, {p_temperature, "T"}, {p_sxz, "sxz"}, {p_szz, "szz"}};
+    for (const auto& [p, name] : tested) {
       std::vector<std::span<const double>> xs;
       for (std::size_t j = 0; j < L; ++j)
         if (!(pr.flags[j] & (flag_wall | flag_grains))) xs.emplace_back(series[p][j]);
@@ -261,8 +260,7 @@ Profile compute_profile(const io::LayerSeries& s, std::size_t first, std::size_t
       bool settled = false;
       const std::size_t m = optimal_block_length_pooled(xs, &settled);
       all_settled = all_settled && settled;
-      static const char* names[] = {"phi", "", "", "vx", "", "", "", "T", "", "", "szz", "", "sxz", ""};
-      detail += std::string(detail.empty() ? "" : ", ") + names[p] + " " + std::to_string(m);
+      detail += std::string(detail.empty() ? "" : ", ") + name + " " + std::to_string(m);
       B = std::max(B, m);
     }
     // twice the shortest length the test accepts: block means at the acceptance edge still carry

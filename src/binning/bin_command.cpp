@@ -7,6 +7,7 @@
 
 #include "binning/layers.hpp"
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "io/layer_writer.hpp"
 #include "io/metadata.hpp"
 
@@ -18,12 +19,6 @@ std::string join(const std::vector<int>& v) {
   std::string s;
   for (std::size_t i = 0; i < v.size(); ++i) s += (i ? " " : "") + std::to_string(v[i]);
   return s;
-}
-
-std::string num(double x) {
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
 }
 
 class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
@@ -59,17 +54,17 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     h.layer_width = s.layer_width;
     h.n_layers = s.n_layers;
     auto& a = h.attributes;
-    a.emplace_back("layer_width_m", num(s.layer_width));
-    a.emplace_back("layer_width_d", num(opt_.layer_width_d));
+    a.emplace_back("layer_width_m", core::shortest(s.layer_width));
+    a.emplace_back("layer_width_d", core::shortest(opt_.layer_width_d));
     a.emplace_back("n_layers", std::to_string(s.n_layers));
     a.emplace_back("weighting", to_string(s.weighting));
     a.emplace_back("grid_origin", s.origin == Origin::bottom_wall ? "bottom wall surface, mean(z+R)" : "box bottom");
-    a.emplace_back("d_m", num(d));
-    a.emplace_back("rho_s_kg_per_m3", num(s.rho_s));
-    a.emplace_back("box_x_m", num(first.header.box.length(0)));
-    a.emplace_back("box_y_m", num(first.header.box.length(1)));
-    a.emplace_back("box_z_lo_m", num(first.header.box.lo[2]));
-    a.emplace_back("box_z_hi_m", num(first.header.box.hi[2]));
+    a.emplace_back("d_m", core::shortest(d));
+    a.emplace_back("rho_s_kg_per_m3", core::shortest(s.rho_s));
+    a.emplace_back("box_x_m", core::shortest(first.header.box.length(0)));
+    a.emplace_back("box_y_m", core::shortest(first.header.box.length(1)));
+    a.emplace_back("box_z_lo_m", core::shortest(first.header.box.lo[2]));
+    a.emplace_back("box_z_hi_m", core::shortest(first.header.box.hi[2]));
     a.emplace_back("flow_types", s.classes.flow_types.empty() ? "all non-wall" : join(s.classes.flow_types));
     a.emplace_back("stress_kinetic", "from velocity fluctuations about the interpolated layer mean");
     a.emplace_back("stress_contact", s.stress ? "per-atom virial (LAMMPS stress/atom), xy xz yz = dx*fy dx*fz dy*fz"

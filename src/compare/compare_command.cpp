@@ -10,7 +10,11 @@
 #include <map>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
+#include "core/interpolate.hpp"
 #include "io/atomic_file.hpp"
+#include "averaging/equilibrium.hpp"
+#include "io/metadata.hpp"
 #include "io/parameters.hpp"
 #include "io/table.hpp"
 #include "pde/pde_command.hpp"
@@ -22,22 +26,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string fmt(const char* f, double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
-std::string num(double x) {
-  char b[32];
-  return std::string(b, std::to_chars(b, b + sizeof b, x).ptr);
-}
-
-const char* family_names[] = {"planar", "gravity", "chute", "other"};
-int family_code(const std::string& f) {
-  for (int k = 0; k < 3; ++k)
-    if (f == family_names[k]) return k;
-  return 3;
-}
 
 // |ln(a/b)| statistics over the points where both are positive.
 struct LogStats {
@@ -90,34 +78,8 @@ struct FlowResult {
   std::vector<int> flags;
 };
 
-double interp(const std::vector<double>& x, const std::vector<double>& y, double t) {
-  if (t <= x.front()) return y.front();
-  if (t >= x.back()) return y.back();
-  const auto it = std::upper_bound(x.begin(), x.end(), t);
-  const std::size_t k = static_cast<std::size_t>(it - x.begin()) - 1;
-  const double a = (t - x[k]) / (x[k + 1] - x[k]);
-  return y[k] + a * (y[k + 1] - y[k]);
-}
-
-std::array<double, 3> gravity_of(const io::Table& t) {
-  std::array<double, 3> g{0, 0, 0};
-  const std::string* s = t.find_meta("gravity_m_per_s2");
-  if (!s) return g;
-  std::string v = *s;
-  for (char& c : v)
-    if (c == ',') c = ' ';
-  const char* p = v.data();
-  const char* end = p + v.size();
-  for (int k = 0; k < 3 && p < end; ++k) {
-    while (p < end && *p == ' ') ++p;
-    auto r = std::from_chars(p, end, g[k]);
-    p = r.ptr;
-  }
-  return g;
-}
-
 std::string row(const std::string& name, const Pairs& p, const std::string& extra = "") {
-  auto cell = [](const LogStats& s) { return s.n ? fmt("%.3f", s.rms()) + " / " + fmt("%.3f", s.max) : "—"; };
+  auto cell = [](const LogStats& s) { return s.n ? core::format("%.3f", s.rms()) + " / " + core::format("%.3f", s.max) : "—"; };
   return "| " + name + " | " + std::to_string(p.op_micro.n) + " | " + cell(p.op_pde) + " | " + cell(p.op_micro) + " | " +
          cell(p.pde_micro) + " |" + extra + "\n";
 }
@@ -153,7 +115,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     FlowResult fr;
     fr.source = t.source;
     fr.name = t.find_meta("flow") ? *t.find_meta("flow") : path;
-    fr.family = family_code(t.find_meta("family") ? *t.find_meta("family") : "");
+    fr.family = io::parse_family(t.find_meta("family") ? *t.find_meta("family") : "");
     const double d = t.meta_number("d_m"), rho_s = t.meta_number("rho_s_kg_per_m3");
     const auto &z = t.column("z"), &flags = t.column("flags"), &g = t.column("fluidity"),
                &phis = t.column("packing_fraction_smoothed"), &dv = t.column("velocity_fluctuation"),
@@ -182,7 +144,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       ng = ps.solution.g;
       fr.v_pde = ps.velocity_pde;
       fr.v_dem = ps.velocity_dem;
-      fr.pde_source = "solved here (A = " + num(opt.A) + ", " + ps.solution.log + ")";
+      fr.pde_source = "solved here (A = " + core::shortest(opt.A) + ", " + ps.solution.log + ")";
     }
     for (double x : nz) fr.node_z_d.push_back(x / d);
     fr.node_g = ng;
@@ -195,7 +157,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     for (std::size_t r = 0; r < t.rows(); ++r) {
       if (z[r] < nz.front() - 1e-12 || z[r] > nz.back() + 1e-12) continue;
       const double dl = dd[r] > 0 ? dd[r] : d;
-      Layer L{z[r] / d, g[r], interp(nz, ng, z[r]), F(phis[r]) * dv[r] / dl, phis[r], gn[r]};
+      Layer L{z[r] / d, g[r], core::interpolate(nz, ng, z[r]), F(phis[r]) * dv[r] / dl, phis[r], gn[r]};
       fr.interval.push_back(L);
       fr.interval_flags.push_back(static_cast<int>(flags[r]));
       if (flags[r] != 0) continue;
@@ -205,17 +167,17 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       fr.pairs.pde_micro.add(L.g_pde, L.g_micro);
     }
     // figure data: stresses with the equilibrium predictions, mu(I), the alternative collapses
-    const auto G = gravity_of(t);
+    const std::string* gs = t.find_meta("gravity_m_per_s2");
+    const auto G = gs ? io::parse_vector3(*gs, t.source + ": gravity_m_per_s2") : std::array<double, 3>{0, 0, 0};
     const double w = t.meta_number("layer_width_m");
     const auto &phi = t.column("packing_fraction"), &szz = t.column("stress_zz"), &sxz = t.column("stress_xz"),
                &mu = t.column("friction_coefficient"), &I = t.column("inertial_number"), &P = t.column("pressure"),
                &tau = t.column("shear_stress"), &gd = t.column("shear_rate");
     const double Czz = t.find_meta("equilibrium_zz_constant_Pa") ? t.meta_number("equilibrium_zz_constant_Pa") : 0;
     const double Cxz = t.find_meta("equilibrium_xz_constant_Pa") ? t.meta_number("equilibrium_xz_constant_Pa") : 0;
-    double acc = 0;
+    const std::vector<double> intphi = averaging::integrated_packing(phi, w);
     for (std::size_t r = 0; r < t.rows(); ++r) {
-      const double ip = acc + 0.5 * phi[r] * w;
-      acc += phi[r] * w;
+      const double ip = intphi[r];
       fr.all_z_d.push_back(z[r] / d);
       fr.flags.push_back(static_cast<int>(flags[r]));
       fr.szz.push_back(szz[r]);
@@ -244,8 +206,8 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   CompareSummary sum;
   io::Table st;
   st.meta.emplace_back("parameters", pf.source);
-  st.meta.emplace_back("F", "F0 = " + num(F.F0) + ", phi_star = " + num(F.phi_star) + ", w = " + num(F.w) +
-                                ", c = " + num(F.c) + ", branch " + (F.branch < 0 ? "minus" : "plus"));
+  st.meta.emplace_back("F", "F0 = " + core::shortest(F.F0) + ", phi_star = " + core::shortest(F.phi_star) + ", w = " + core::shortest(F.w) +
+                                ", c = " + core::shortest(F.c) + ", branch " + (F.branch < 0 ? "minus" : "plus"));
   st.comments.push_back("# errors are |ln(g_a/g_b)| over each flow's unflagged layers inside its PDE interval; "
                         "family: 0 planar, 1 gravity, 2 chute, 3 other");
   st.columns = {{"flow", "1"},          {"family", "1"},       {"layers", "1"},       {"rms_ln_op_pde", "1"},
@@ -254,41 +216,41 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   st.data.assign(st.columns.size(), {});
   for (std::size_t i = 0; i < flows.size(); ++i) {
     const auto& f = flows[i];
-    st.meta.emplace_back("flow_" + std::to_string(i), f.name + " (" + family_names[f.family] + ")");
+    st.meta.emplace_back("flow_" + std::to_string(i), f.name + " (" + io::family_name(f.family) + ")");
     const double rowv[] = {static_cast<double>(i), static_cast<double>(f.family), static_cast<double>(f.layers.size()),
                            f.pairs.op_pde.rms(), f.pairs.op_pde.max, f.pairs.op_micro.rms(), f.pairs.op_micro.max,
                            f.pairs.pde_micro.rms(), f.pairs.pde_micro.max, f.velocity_rel_rms};
     for (std::size_t c = 0; c < st.columns.size(); ++c) st.data[c].push_back(rowv[c]);
   }
-  st.meta.emplace_back("overall_rms_ln_op_pde", num(all.op_pde.rms()));
-  st.meta.emplace_back("overall_rms_ln_op_micro", num(all.op_micro.rms()));
-  st.meta.emplace_back("overall_rms_ln_pde_micro", num(all.pde_micro.rms()));
+  st.meta.emplace_back("overall_rms_ln_op_pde", core::shortest(all.op_pde.rms()));
+  st.meta.emplace_back("overall_rms_ln_op_micro", core::shortest(all.op_micro.rms()));
+  st.meta.emplace_back("overall_rms_ln_pde_micro", core::shortest(all.pde_micro.rms()));
 
   std::string rep = "# ngf-compare: the three definitions of the granular fluidity\n\n";
   rep += "g_op = γ̇/μ from the DEM profile; g_pde from the steady NGF equation with the fitted μ(I) (Dirichlet "
          "ends at g_op); g_micro = F(Φ)·δv/d with the fitted F (" +
-         std::string(F.branch < 0 ? "−sqrt" : "+sqrt") + " branch, F = 0 at Φ = " + fmt("%.4f", F.zero()) +
+         std::string(F.branch < 0 ? "−sqrt" : "+sqrt") + " branch, F = 0 at Φ = " + core::format("%.4f", F.zero()) +
          "). Entries: RMS / max of |ln(g_a/g_b)| over the unflagged layers.\n\n";
   rep += "| flow | layers | op vs pde | op vs micro | pde vs micro | velocity (RMS / max\\|v\\|) |\n|---|---|---|---|---|---|\n";
   for (const auto& f : flows)
     rep += f.layers.empty() ? "| " + f.name + " | 0 | — | — | — | " + f.pde_source + " |\n"
-                            : row(f.name, f.pairs, " " + fmt("%.3f", f.velocity_rel_rms) + " |");
+                            : row(f.name, f.pairs, " " + core::format("%.3f", f.velocity_rel_rms) + " |");
   rep += "\n| family | layers | op vs pde | op vs micro | pde vs micro |\n|---|---|---|---|---|\n";
   for (int k = 0; k < 4; ++k)
-    if (fam[k].op_micro.n || fam[k].op_pde.n) rep += row(family_names[k], fam[k]);
+    if (fam[k].op_micro.n || fam[k].op_pde.n) rep += row(io::family_name(k), fam[k]);
   rep += row("**all**", all);
   if (all.op_micro.skipped)
     rep += "\n" + std::to_string(all.op_micro.skipped) + " layers have g_op or g_micro <= 0 (F(Φ) < 0 above Φ = " +
-           fmt("%.4f", F.zero()) + ", or no shear) and are left out of the log errors.\n";
+           core::format("%.4f", F.zero()) + ", or no shear) and are left out of the log errors.\n";
   if (opt.max_log_error > 0) {
     for (const auto& [name, s] : {std::pair{"op vs pde", &all.op_pde}, std::pair{"op vs micro", &all.op_micro},
                                   std::pair{"pde vs micro", &all.pde_micro}})
       if (s->n && s->rms() > opt.max_log_error) {
         sum.pass = false;
-        sum.failure += std::string(sum.failure.empty() ? "" : "; ") + name + ": RMS |ln| " + fmt("%.3f", s->rms()) +
-                       " > " + fmt("%.3f", opt.max_log_error);
+        sum.failure += std::string(sum.failure.empty() ? "" : "; ") + name + ": RMS |ln| " + core::format("%.3f", s->rms()) +
+                       " > " + core::format("%.3f", opt.max_log_error);
       }
-    rep += "\n--max-log-error " + fmt("%.3f", opt.max_log_error) + ": " + (sum.pass ? "met" : "NOT met (" + sum.failure + ")") + "\n";
+    rep += "\n--max-log-error " + core::format("%.3f", opt.max_log_error) + ": " + (sum.pass ? "met" : "NOT met (" + sum.failure + ")") + "\n";
   }
 
   // ---------------------------------------------------------------- figures
@@ -303,10 +265,10 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
         if (f.flags[r] == 0) ok.push_back(r);
       if (ok.empty()) continue;
       auto add_point = [&](double phi, double gnv, double I, double mu, double dvn, double gP, double eos, double kin) {
-        collapse += num(phi) + " " + num(gnv) + " " + std::to_string(f.family) + "\n";
-        muI += num(I) + " " + num(mu) + " " + std::to_string(f.family) + "\n";
-        alt += std::to_string(f.family) + " " + num(phi) + " " + num(gnv) + " " + num(dvn) + " " + num(gP) + " " +
-               num(eos) + " " + num(kin) + "\n";
+        collapse += core::shortest(phi) + " " + core::shortest(gnv) + " " + std::to_string(f.family) + "\n";
+        muI += core::shortest(I) + " " + core::shortest(mu) + " " + std::to_string(f.family) + "\n";
+        alt += std::to_string(f.family) + " " + core::shortest(phi) + " " + core::shortest(gnv) + " " + core::shortest(dvn) + " " + core::shortest(gP) + " " +
+               core::shortest(eos) + " " + core::shortest(kin) + "\n";
       };
       if (f.family == 0) {  // homogeneous: the bulk mean
         double a[8] = {};
@@ -323,7 +285,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     write_file(dir / "mu_I.dat", muI);
     write_file(dir / "alternatives.dat", alt);
     std::string curve = "# phi F_fit F_paper\n";
-    for (double phi = 0.40; phi <= 0.66; phi += 0.001) curve += num(phi) + " " + num(F(phi)) + " " + num(Fp(phi)) + "\n";
+    for (double phi = 0.40; phi <= 0.66; phi += 0.001) curve += core::shortest(phi) + " " + core::shortest(F(phi)) + " " + core::shortest(Fp(phi)) + "\n";
     write_file(dir / "F_curve.dat", curve);
     std::string mucurve = "# I mu_fit mu_paper\n";
     const rheology::MuI mp = rheology::paper_mu_i;
@@ -331,7 +293,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     const rheology::MuI mf = have_mu ? rheology::MuI{pf.value("mu_s"), pf.value("delta_mu"), pf.value("I0")} : mp;
     for (double lI = -4; lI <= 0.01; lI += 0.02) {
       const double I = std::pow(10.0, lI);
-      mucurve += num(I) + " " + num(mf(I)) + " " + num(mp(I)) + "\n";
+      mucurve += core::shortest(I) + " " + core::shortest(mf(I)) + " " + core::shortest(mp(I)) + "\n";
     }
     write_file(dir / "mu_I_curve.dat", mucurve);
     // per flow: g(z) of the three definitions, velocities, stresses
@@ -340,21 +302,21 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       std::string gz = "# z_over_d g_op g_pde g_micro flags (every layer of the PDE interval)\n";
       for (std::size_t k = 0; k < f.interval.size(); ++k) {
         const auto& L = f.interval[k];
-        gz += num(L.z_d) + " " + num(L.g_op) + " " + num(L.g_pde) + " " + num(std::max(L.g_micro, 0.0)) + " " +
+        gz += core::shortest(L.z_d) + " " + core::shortest(L.g_op) + " " + core::shortest(L.g_pde) + " " + core::shortest(std::max(L.g_micro, 0.0)) + " " +
               std::to_string(f.interval_flags[k]) + "\n";
       }
       write_file(dir / ("g_" + f.name + ".dat"), gz);
       std::string gn_nodes = "# z_over_d g_pde (PDE nodes)\n";
-      for (std::size_t k = 0; k < f.node_z_d.size(); ++k) gn_nodes += num(f.node_z_d[k]) + " " + num(f.node_g[k]) + "\n";
+      for (std::size_t k = 0; k < f.node_z_d.size(); ++k) gn_nodes += core::shortest(f.node_z_d[k]) + " " + core::shortest(f.node_g[k]) + "\n";
       write_file(dir / ("gpde_" + f.name + ".dat"), gn_nodes);
       std::string vz = "# z_over_d v_dem v_pde\n";
       for (std::size_t k = 0; k < f.node_z_d.size(); ++k)
-        vz += num(f.node_z_d[k]) + " " + num(f.v_dem[k]) + " " + num(f.v_pde[k]) + "\n";
+        vz += core::shortest(f.node_z_d[k]) + " " + core::shortest(f.v_dem[k]) + " " + core::shortest(f.v_pde[k]) + "\n";
       write_file(dir / ("v_" + f.name + ".dat"), vz);
       std::string sz = "# z_over_d -szz -szz_pred sxz sxz_pred flags\n";
       for (std::size_t r = 0; r < f.all_z_d.size(); ++r)
-        sz += num(f.all_z_d[r]) + " " + num(-f.szz[r]) + " " + num(-f.szz_pred[r]) + " " + num(f.sxz[r]) + " " +
-              num(f.sxz_pred[r]) + " " + std::to_string(f.flags[r]) + "\n";
+        sz += core::shortest(f.all_z_d[r]) + " " + core::shortest(-f.szz[r]) + " " + core::shortest(-f.szz_pred[r]) + " " + core::shortest(f.sxz[r]) + " " +
+              core::shortest(f.sxz_pred[r]) + " " + std::to_string(f.flags[r]) + "\n";
       write_file(dir / ("stress_" + f.name + ".dat"), sz);
     }
     // the gnuplot script: markers as in the paper (crosses planar, circles gravity, triangles chute)
@@ -390,7 +352,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       if (members.empty()) continue;
       const int cols = members.size() > 4 ? 4 : static_cast<int>(members.size());
       const int rows = static_cast<int>((members.size() + cols - 1) / cols);
-      const std::string fam_name = family_names[k];
+      const std::string fam_name = io::family_name(k);
       gp += "set output 'g_" + fam_name + ".png'\nset terminal pngcairo size " + std::to_string(300 * cols + 200) + "," +
             std::to_string(280 * rows + 120) + " font ',9' noenhanced\nset multiplot layout " + std::to_string(rows) + "," +
             std::to_string(cols) + " title 'g(z), " + fam_name +

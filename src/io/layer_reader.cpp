@@ -104,7 +104,7 @@ LayerSeries from_table(const Table& t) {
 }
 
 // ---------------------------------------------------------------- HDF5
-std::string read_attr_string(hid_t obj, const char* name, hid_t a) {
+std::string read_attr_string(const char* name, hid_t a) {
   h5::Handle type(h5::check(H5Aget_type(a), std::string("type of ") + name), H5Tclose);
   if (H5Tget_class(type) == H5T_STRING) {
     if (H5Tis_variable_str(type) > 0) {
@@ -125,7 +125,6 @@ std::string read_attr_string(hid_t obj, const char* name, hid_t a) {
   h5::check(H5Aread(a, H5T_NATIVE_DOUBLE, &x), std::string("read ") + name);
   char buf[32];
   auto r = std::to_chars(buf, buf + sizeof buf, x);
-  (void)obj;
   return std::string(buf, r.ptr);
 }
 
@@ -133,7 +132,7 @@ herr_t collect_attr(hid_t obj, const char* name, const H5A_info_t*, void* op) {
   auto* out = static_cast<std::vector<std::pair<std::string, std::string>>*>(op);
   h5::Handle a(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
   if (a.id < 0) return -1;
-  out->emplace_back(name, read_attr_string(obj, name, a));
+  out->emplace_back(name, read_attr_string(name, a));
   return 0;
 }
 

@@ -85,4 +85,38 @@ std::vector<int> Metadata::integers(const std::string& key) const {
   return parse_int_list(text(key), path_ + ": metadata '" + key + "'");
 }
 
+std::array<double, 3> parse_vector3(const std::string& s, const std::string& what) {
+  std::array<double, 3> v{};
+  std::string t = s;
+  for (char& c : t)
+    if (c == ',') c = ' ';
+  int n = 0;
+  const char* p = t.data();
+  const char* end = p + t.size();
+  while (p < end && n < 4) {
+    while (p < end && *p == ' ') ++p;
+    if (p == end) break;
+    double x;
+    auto r = std::from_chars(p, end, x);
+    if (r.ec != std::errc()) throw core::InputError(what + ": '" + s + "' is not three numbers");
+    if (n < 3) v[n] = x;
+    ++n;
+    p = r.ptr;
+  }
+  if (n != 3) throw core::InputError(what + ": '" + s + "' is not three numbers (gx gy gz)");
+  return v;
+}
+
+FlowFamily parse_family(const std::string& name) {
+  if (name == "planar") return family_planar;
+  if (name == "gravity") return family_gravity;
+  if (name == "chute") return family_chute;
+  return family_other;
+}
+
+const char* family_name(int code) {
+  static const char* names[] = {"planar", "gravity", "chute", "other"};
+  return names[code >= 0 && code < 4 ? code : 3];
+}
+
 }  // namespace ngf::io

@@ -1,5 +1,6 @@
 #pragma once
 // Flow metadata files written by lammps-inputs/in.flow: "key = value" lines, '#' comments.
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -22,6 +23,15 @@ class Metadata {
 
 // "2,3" or "2 3" -> {2, 3}; what names the option or key in the error.
 std::vector<int> parse_int_list(const std::string& s, const std::string& what);
+// "gx gy gz" or "gx,gy,gz" -> three numbers; what names the option or key in the error.
+std::array<double, 3> parse_vector3(const std::string& s, const std::string& what);
+
+// The flow families of flows.tsv, as small codes for tables and plots: 0 planar, 1 gravity, 2 chute,
+// 3 anything else.
+enum FlowFamily : int { family_planar, family_gravity, family_chute, family_other };
+FlowFamily parse_family(const std::string& name);
+const char* family_name(int code);
+
 // "id type z" or "id,type,z" -> words.
 std::vector<std::string> parse_word_list(const std::string& s);
 

@@ -110,7 +110,6 @@ Table read_table(const std::string& path) {
   std::string line;
   std::int64_t lineno = 0;
   bool have_header = false;
-  std::vector<std::string> pending_comments;
   while (lines.next(line)) {
     ++lineno;
     if (!line.empty() && line.back() == '\r') line.pop_back();

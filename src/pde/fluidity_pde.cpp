@@ -170,8 +170,6 @@ class System {
     }
   }
 
-  const Coefficients& coef() const { return c_; }
-
  private:
   const Problem& p_;
   const Coefficients& c_;
@@ -191,7 +189,7 @@ double merit(const std::vector<double>& F, const std::vector<double>& S) {
   return 0.5 * m;
 }
 
-std::vector<double> start_values(const Problem& p, const Material& m, const Coefficients& c, bool flat,
+std::vector<double> start_values(const Problem& p, const Coefficients& c, bool flat,
                                  const std::vector<double>& gl) {
   const std::size_t n = p.z.size();
   std::vector<double> u(n);
@@ -237,15 +235,14 @@ std::vector<double> start_values(const Problem& p, const Material& m, const Coef
   }
   if (p.bottom.kind == Boundary::dirichlet) u.front() = std::log(p.bottom.g);
   if (p.top.kind == Boundary::dirichlet) u.back() = std::log(p.top.g);
-  (void)m;
   return u;
 }
 
-Solution newton(const Problem& p, const Material& m, const Coefficients& c, const SolveOptions& opt,
+Solution newton(const Problem& p, const Coefficients& c, const SolveOptions& opt,
                 const std::vector<double>& gl) {
   System sys(p, c);
   const std::size_t n = sys.size();
-  std::vector<double> u = start_values(p, m, c, opt.flat_start, gl), F, S, Ft, St, trial(n);
+  std::vector<double> u = start_values(p, c, opt.flat_start, gl), F, S, Ft, St, trial(n);
   Tridiagonal J;
   Eigen::VectorXd du(n), work(n);
   Solution sol;
@@ -317,11 +314,11 @@ Solution newton(const Problem& p, const Material& m, const Coefficients& c, cons
 // side, so g stays positive for any time step: there is no stability limit on dt for positivity;
 // dt limits only the accuracy of the transient (explicit source: dt < 1/|c1|), which does not matter
 // for the steady state. dt grows geometrically while the iteration converges.
-Solution transient(const Problem& p, const Material& m, const Coefficients& c, const SolveOptions& opt,
+Solution transient(const Problem& p, const Coefficients& c, const SolveOptions& opt,
                    const std::vector<double>& gl) {
   System sys(p, c);
   const std::size_t n = sys.size();
-  std::vector<double> u = start_values(p, m, c, opt.flat_start, gl), g(n), F, S;
+  std::vector<double> u = start_values(p, c, opt.flat_start, gl), g(n), F, S;
   for (std::size_t i = 0; i < n; ++i) g[i] = std::exp(u[i]);
   double rate = 0;  // fastest reaction rate: the first step resolves it
   for (std::size_t i = 0; i < n; ++i) rate = std::max(rate, std::abs(c.c1[i]) + c.c2[i] * g[i]);
@@ -410,7 +407,7 @@ Solution solve(const Problem& p, const Material& m, const SolveOptions& opt) {
     for (std::size_t i = 0; i < s.g.size(); ++i) s.log_g[i] = s.g[i] > 0 ? std::log(s.g[i]) : -INFINITY;
     s.log = "A = 0: the local solution";
   } else {
-    s = opt.method == Method::newton ? newton(p, m, c, opt, gl) : transient(p, m, c, opt, gl);
+    s = opt.method == Method::newton ? newton(p, c, opt, gl) : transient(p, c, opt, gl);
     s.g.resize(s.log_g.size());
     for (std::size_t i = 0; i < s.g.size(); ++i) s.g[i] = std::exp(s.log_g[i]);
   }

@@ -6,6 +6,8 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
+#include "core/interpolate.hpp"
 #include "io/parameters.hpp"
 #include "io/table.hpp"
 #include "rheology/laws.hpp"
@@ -13,19 +15,10 @@
 namespace ngf::pde {
 
 namespace {
-std::string num(double x) {
-  char b[32];
-  return std::string(b, std::to_chars(b, b + sizeof b, x).ptr);
-}
 Boundary::Kind kind(const std::string& s, const char* which) {
   if (s == "dirichlet") return Boundary::dirichlet;
   if (s == "neumann") return Boundary::neumann;
   throw core::UsageError(std::string("--") + which + " '" + s + "': expected dirichlet or neumann");
-}
-double lerp(const std::vector<double>& x, const std::vector<double>& y, double t, std::size_t& k) {
-  while (k + 2 < x.size() && x[k + 1] < t) ++k;
-  const double a = (t - x[k]) / (x[k + 1] - x[k]);
-  return y[k] + a * (y[k + 1] - y[k]);
 }
 }  // namespace
 
@@ -97,11 +90,10 @@ ProfileSolution solve_profile(const io::Table& t, const PdeOptions& opt) {
   for (std::size_t r = 0; r + 1 < zl.size(); ++r)
     for (int k = 0; k < opt.refine; ++k) pr.z.push_back(zl[r] + (zl[r + 1] - zl[r]) * k / opt.refine);
   pr.z.push_back(zl.back());
-  std::size_t k1 = 0, k2 = 0, k3 = 0;
   for (double zz : pr.z) {
-    pr.mu.push_back(lerp(zl, mul, zz, k1));
-    pr.P.push_back(lerp(zl, Pl, zz, k2));
-    pr.d.push_back(std::max(lerp(zl, dl, zz, k3), 0.0));
+    pr.mu.push_back(core::interpolate(zl, mul, zz));
+    pr.P.push_back(core::interpolate(zl, Pl, zz));
+    pr.d.push_back(std::max(core::interpolate(zl, dl, zz), 0.0));
   }
   for (std::size_t i = 0; i < pr.z.size(); ++i) {
     if (!(pr.d[i] > 0)) pr.d[i] = d_flow;
@@ -124,12 +116,11 @@ ProfileSolution solve_profile(const io::Table& t, const PdeOptions& opt) {
   // the velocity the model predicts: dv/dz = sign(sigma_xz) g mu from the bottom of the interval
   const std::size_t n = pr.z.size();
   std::vector<double> v(n), vdem(n), gdem(n), sx(n), rate(n);
-  std::size_t a1 = 0, a2 = 0, a3 = 0;
   const auto vl = sub(vx), gl = sub(g), sl = sub(sxz);
   for (std::size_t i = 0; i < n; ++i) {
-    vdem[i] = lerp(zl, vl, pr.z[i], a1);
-    gdem[i] = lerp(zl, gl, pr.z[i], a2);
-    sx[i] = lerp(zl, sl, pr.z[i], a3);
+    vdem[i] = core::interpolate(zl, vl, pr.z[i]);
+    gdem[i] = core::interpolate(zl, gl, pr.z[i]);
+    sx[i] = core::interpolate(zl, sl, pr.z[i]);
     rate[i] = s.g[i] * pr.mu[i];
   }
   v[0] = vdem[0];
@@ -165,8 +156,6 @@ PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
   const auto& vdem = ps.velocity_dem;
   const auto& gdem = ps.fluidity_dem;
   const auto& rate = ps.shear_rate_pde;
-  SolveOptions so;
-  so.method = parse_method(opt.method);
   io::Table out;
   for (const char* k : {"flow", "family", "top_bc", "d_m", "rho_s_kg_per_m3", "P_wall_Pa", "V_wall_m_per_s",
                         "gravity_m_per_s2", "scale"})
@@ -175,23 +164,23 @@ PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
   meta("pde_format", "ngf-pde 1");
   meta("profile", t.source);
   meta("equation", "0 = A^2 d^2 g'' - delta_mu (mu_s - mu)/(mu_2 - mu) g - b sqrt(rho_s d^2/P) mu g^2");
-  meta("A", num(m.A));
-  meta("mu_s", num(m.mu_s));
-  meta("mu_2", num(m.mu_2));
-  meta("b", num(m.b));
+  meta("A", core::shortest(m.A));
+  meta("mu_s", core::shortest(m.mu_s));
+  meta("mu_2", core::shortest(m.mu_2));
+  meta("b", core::shortest(m.b));
   meta("material_from", source);
-  meta("interval_d", num(pr.z.front() / d_flow) + " to " + num(pr.z.back() / d_flow));
+  meta("interval_d", core::shortest(pr.z.front() / d_flow) + " to " + core::shortest(pr.z.back() / d_flow));
   meta("nodes", std::to_string(n));
   meta("refine", std::to_string(opt.refine));
-  meta("bottom_bc", opt.bottom + (opt.bottom == "dirichlet" ? " g = " + num(pr.bottom.g) + " 1/s (DEM g at the end)" : ""));
-  meta("top_bc_pde", opt.top + (opt.top == "dirichlet" ? " g = " + num(pr.top.g) + " 1/s (DEM g at the end)" : ""));
-  meta("method", to_string(so.method));
+  meta("bottom_bc", opt.bottom + (opt.bottom == "dirichlet" ? " g = " + core::shortest(pr.bottom.g) + " 1/s (DEM g at the end)" : ""));
+  meta("top_bc_pde", opt.top + (opt.top == "dirichlet" ? " g = " + core::shortest(pr.top.g) + " 1/s (DEM g at the end)" : ""));
+  meta("method", opt.method);  // validated by solve_profile
   meta("start", opt.flat_start ? "flat" : "local solution");
   meta("iterations", std::to_string(s.iterations));
-  meta("residual_norm", num(s.residual_norm));
+  meta("residual_norm", core::shortest(s.residual_norm));
   meta("continuation", s.continuation ? "yes" : "no");
   meta("convergence", s.log);
-  meta("solve_seconds", num(seconds));
+  meta("solve_seconds", core::shortest(seconds));
   out.columns = {{"z", "m"},           {"z_over_d", "1"},       {"friction_coefficient", "1"},
                  {"pressure", "Pa"},   {"mean_diameter", "m"},  {"fluidity_pde", "1/s"},
                  {"fluidity_local", "1/s"}, {"fluidity_dem", "1/s"}, {"residual", "1/s"},

@@ -10,7 +10,9 @@
 #include <memory>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "io/atomic_file.hpp"
+#include "io/metadata.hpp"
 #include "io/parameters.hpp"
 #include "io/table.hpp"
 #include "rheology/laws.hpp"
@@ -18,16 +20,6 @@
 namespace ngf::rheology {
 
 namespace {
-
-std::string num(double x) {
-  char b[32];
-  return std::string(b, std::to_chars(b, b + sizeof b, x).ptr);
-}
-std::string fmt(const char* f, double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
 
 // One data point: a layer, or the bulk of a homogeneous planar flow.
 struct Point {
@@ -37,13 +29,6 @@ struct Point {
   int flow;
 };
 
-const char* family_names[] = {"planar", "gravity", "chute", "other"};
-int family_code(const std::string& f) {
-  if (f == "planar") return 0;
-  if (f == "gravity") return 1;
-  if (f == "chute") return 2;
-  return 3;
-}
 
 struct Flow {
   std::string name, source, equilibrium;  // equilibrium: the profile's equilibrium_pass
@@ -59,7 +44,7 @@ Flow read_flow(const std::string& path, int index) {
   const std::string* fmt_line = t.find_meta("profile_format");
   if (!fmt_line) throw core::InputError(t.source + ": not an ngf-average profile (no profile_format line)");
   f.name = t.find_meta("flow") ? *t.find_meta("flow") : path;
-  f.family = family_code(t.find_meta("family") ? *t.find_meta("family") : "");
+  f.family = io::parse_family(t.find_meta("family") ? *t.find_meta("family") : "");
   f.equilibrium = t.find_meta("equilibrium_pass") ? *t.find_meta("equilibrium_pass") : "not checked";
   const double rho_s = t.meta_number("rho_s_kg_per_m3");
   const double d_flow = t.meta_number("d_m");
@@ -75,9 +60,9 @@ Flow read_flow(const std::string& path, int index) {
     for (const auto* c : {&phi, &gn, &mu, &I, &dv, &P, &g, &gn_se, &mu_se, &I_se, &phi_se})
       if (!std::isfinite((*c)[r])) throw core::InputError(t.where(r) + ": a non-finite value in an unflagged layer");
     if (!(dv[r] > 0))
-      throw core::InputError(t.where(r) + ": velocity fluctuation " + num(dv[r]) +
+      throw core::InputError(t.where(r) + ": velocity fluctuation " + core::shortest(dv[r]) +
                              " in an unflagged layer: g d/dv undefined (no motion in the layer?)");
-    if (!(P[r] > 0)) throw core::InputError(t.where(r) + ": pressure " + num(P[r]) + " <= 0 in an unflagged layer");
+    if (!(P[r] > 0)) throw core::InputError(t.where(r) + ": pressure " + core::shortest(P[r]) + " <= 0 in an unflagged layer");
     f.layers.push_back({phi[r], phi_se[r], gn[r], gn_se[r], mu[r], mu_se[r], I[r], I_se[r], dv[r], P[r], tau[r],
                         gdot[r], g[r], d[r] > 0 ? d[r] : d_flow, rho_s, f.family, index});
   }
@@ -265,7 +250,7 @@ std::vector<double> cubic_smoother(const std::vector<double>& x, const std::vect
 
 std::string rms_row(const std::string& name, const LogRms& r) {
   std::string s = "| " + name;
-  for (int k : {4, 0, 1, 2}) s += " | " + (r.n[k] ? fmt("%.3f", r.rms[k]) + " (" + std::to_string(r.n[k]) + ")" : "—");
+  for (int k : {4, 0, 1, 2}) s += " | " + (r.n[k] ? core::format("%.3f", r.rms[k]) + " (" + std::to_string(r.n[k]) + ")" : "—");
   return s + " |\n";
 }
 
@@ -280,7 +265,6 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
   std::vector<Flow> flows;
   for (std::size_t i = 0; i < opt.profiles.size(); ++i) flows.push_back(read_flow(opt.profiles[i], static_cast<int>(i)));
   FitSummary sum;
-  sum.flows = flows.size();
   io::ParameterFile pf;
   std::string rep = "# ngf-fit report\n\n" + std::to_string(flows.size()) + " profiles.";
   {
@@ -295,7 +279,7 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
   rep += "\n\n";
   pf.meta.emplace_back("profiles", std::to_string(flows.size()));
   for (std::size_t i = 0; i < flows.size(); ++i)
-    pf.meta.emplace_back("flow_" + std::to_string(i), flows[i].name + " (" + family_names[flows[i].family] + ", " +
+    pf.meta.emplace_back("flow_" + std::to_string(i), flows[i].name + " (" + io::family_name(flows[i].family) + ", " +
                                                           std::to_string(flows[i].layers.size()) + " unflagged layers)");
 
   // ------------------------------------------------------------ mu(I)
@@ -309,7 +293,7 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
   if (opt.fit_mu) {
     Dataset mu;
     for (const auto& f : flows) {
-      if (std::find(fams.begin(), fams.end(), family_names[f.family]) == fams.end() || f.layers.empty()) continue;
+      if (std::find(fams.begin(), fams.end(), io::family_name(f.family)) == fams.end() || f.layers.empty()) continue;
       auto add = [&](const Point& p) {
         mu.x.push_back(p.I);
         mu.y.push_back(p.mu);
@@ -331,7 +315,7 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
     const ScatterFit sf = fit_with_scatter(mu_i_model(), mu, start);
     const FitResult& r = sf.r;
     if (!(r.p[1] > 0) || !(r.p[2] > 0))
-      throw FitError("mu(I): the fit ended at delta_mu = " + num(r.p[1]) + ", I0 = " + num(r.p[2]) +
+      throw FitError("mu(I): the fit ended at delta_mu = " + core::shortest(r.p[1]) + ", I0 = " + core::shortest(r.p[2]) +
                      " (must be > 0): the data do not span enough I, or a poor start (--mu-start)");
     const double mu2_se = std::sqrt(scaled_cov(r, 0, 0) + scaled_cov(r, 1, 1) + 2 * scaled_cov(r, 0, 1));
     const double b_se = propagate(r, [](const std::vector<double>& p) { return p[1] / p[2]; });
@@ -346,17 +330,17 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
       for (int b = a + 1; b < 3; ++b)
         add(std::string("cov_") + names[a] + "_" + names[b], scaled_cov(r, a, b), 0);
     pf.meta.emplace_back("mu_points", std::to_string(r.points) + " (" + opt.mu_points + ", families " + opt.mu_families + ")");
-    pf.meta.emplace_back("mu_chi2_per_dof", num(r.chi2_per_dof()));
-    pf.meta.emplace_back("mu_scatter_rel", num(sf.eps));
+    pf.meta.emplace_back("mu_chi2_per_dof", core::shortest(r.chi2_per_dof()));
+    pf.meta.emplace_back("mu_scatter_rel", core::shortest(sf.eps));
     pf.meta.emplace_back("mu_paper", "mu_s = 0.3704, mu_2 = 0.95, b = 1.041, I0 = 0.557");
     rep += "## μ(I) = μs + Δμ/(I0/I + 1)\n\n" + std::to_string(r.points) + " points (" + opt.mu_points +
            ", families " + opt.mu_families + "), " + std::to_string(r.iterations) +
-           " iterations, χ²/dof = " + fmt("%.3g", r.chi2_per_dof()) + " with an intrinsic scatter of " +
-           fmt("%.3g", 100 * sf.eps) + " % of μ added to the standard errors.\n\n| parameter | fit | paper |\n|---|---|---|\n";
-    rep += "| μs | " + fmt("%.4f", r.p[0]) + " ± " + fmt("%.4f", r.se[0]) + " | 0.3704 |\n";
-    rep += "| μ2 | " + fmt("%.4f", r.p[0] + r.p[1]) + " ± " + fmt("%.4f", mu2_se) + " | 0.95 |\n";
-    rep += "| I0 | " + fmt("%.4f", r.p[2]) + " ± " + fmt("%.4f", r.se[2]) + " | 0.557 |\n";
-    rep += "| b = Δμ/I0 | " + fmt("%.4f", r.p[1] / r.p[2]) + " ± " + fmt("%.4f", b_se) + " | 1.041 |\n\n";
+           " iterations, χ²/dof = " + core::format("%.3g", r.chi2_per_dof()) + " with an intrinsic scatter of " +
+           core::format("%.3g", 100 * sf.eps) + " % of μ added to the standard errors.\n\n| parameter | fit | paper |\n|---|---|---|\n";
+    rep += "| μs | " + core::format("%.4f", r.p[0]) + " ± " + core::format("%.4f", r.se[0]) + " | 0.3704 |\n";
+    rep += "| μ2 | " + core::format("%.4f", r.p[0] + r.p[1]) + " ± " + core::format("%.4f", mu2_se) + " | 0.95 |\n";
+    rep += "| I0 | " + core::format("%.4f", r.p[2]) + " ± " + core::format("%.4f", r.se[2]) + " | 0.557 |\n";
+    rep += "| b = Δμ/I0 | " + core::format("%.4f", r.p[1] / r.p[2]) + " ± " + core::format("%.4f", b_se) + " | 1.041 |\n\n";
   }
 
   // ------------------------------------------------------------ F(Phi) and the alternatives
@@ -423,27 +407,27 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
     pf.meta.emplace_back("F_form", "F0 + [-(phi - phi_star) + F_branch sqrt((phi - phi_star)^2 + F_w^2)] / F_c");
     pf.meta.emplace_back("F_branch_chosen", best->sign < 0 ? "minus (-sqrt)" : "plus (+sqrt)");
     pf.meta.emplace_back("F_points", std::to_string(r.points));
-    pf.meta.emplace_back("F_chi2_per_dof", num(r.chi2_per_dof()));
-    pf.meta.emplace_back("F_scatter_rel", num(best->fit->eps));
+    pf.meta.emplace_back("F_chi2_per_dof", core::shortest(r.chi2_per_dof()));
+    pf.meta.emplace_back("F_scatter_rel", core::shortest(best->fit->eps));
     pf.meta.emplace_back("F_paper", "F0 = 2.0, phi_star = 0.58, w^2 = 1.54e-4, c = 0.048, branch minus");
     rep += "## F(Φ) = F0 + [−(Φ−Φ*) ± sqrt((Φ−Φ*)² + w²)]/c\n\n" + std::to_string(r.points) +
            " points (planar flows: one bulk point each; other flows: every unflagged layer). ";
     for (const auto& b : br) {
       rep += std::string(b.sign < 0 ? "−sqrt" : "+sqrt") + " branch: ";
       if (b.fit)
-        rep += "χ²/dof " + fmt("%.3g", b.fit->r.chi2_per_dof()) + " with intrinsic scatter " +
-               fmt("%.3g", 100 * b.fit->eps) + " %. ";
+        rep += "χ²/dof " + core::format("%.3g", b.fit->r.chi2_per_dof()) + " with intrinsic scatter " +
+               core::format("%.3g", 100 * b.fit->eps) + " %. ";
       else
         rep += "failed (" + b.error + "). ";
     }
     rep += "The data choose the **" + std::string(best->sign < 0 ? "−sqrt" : "+sqrt") +
            "** branch (smaller intrinsic scatter).\n\n| parameter | fit | paper (−sqrt) |\n|---|---|---|\n";
-    rep += "| F0 | " + fmt("%.3f", h.F0) + " ± " + fmt("%.3f", r.se[0]) + " | 2.0 |\n";
-    rep += "| Φ* | " + fmt("%.4f", h.phi_star) + " ± " + fmt("%.4f", r.se[1]) + " | 0.58 |\n";
-    rep += "| w | " + fmt("%.4f", h.w) + " ± " + fmt("%.4f", r.se[2]) + " | 0.0124 |\n";
-    rep += "| c | " + fmt("%.4f", h.c) + " ± " + fmt("%.4f", r.se[3]) + " | 0.048 |\n";
-    rep += "| Φ where F = 0 | " + (std::isfinite(zero) ? fmt("%.4f", zero) + " ± " + fmt("%.4f", zero_se) : "none") +
-           " | " + fmt("%.4f", ph.zero()) + " |\n\n";
+    rep += "| F0 | " + core::format("%.3f", h.F0) + " ± " + core::format("%.3f", r.se[0]) + " | 2.0 |\n";
+    rep += "| Φ* | " + core::format("%.4f", h.phi_star) + " ± " + core::format("%.4f", r.se[1]) + " | 0.58 |\n";
+    rep += "| w | " + core::format("%.4f", h.w) + " ± " + core::format("%.4f", r.se[2]) + " | 0.0124 |\n";
+    rep += "| c | " + core::format("%.4f", h.c) + " ± " + core::format("%.4f", r.se[3]) + " | 0.048 |\n";
+    rep += "| Φ where F = 0 | " + (std::isfinite(zero) ? core::format("%.4f", zero) + " ± " + core::format("%.4f", zero_se) : "none") +
+           " | " + core::format("%.4f", ph.zero()) + " |\n\n";
 
     // the comparison of the supplement, as RMS of log residuals
     std::vector<double> y(pts.size()), m_fit(pts.size()), m_paper(pts.size()), m_pow(pts.size());
@@ -477,7 +461,7 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
     rep += "| model or collapse | all | planar | gravity | chute |\n|---|---|---|---|---|\n";
     rep += rms_row("g d/δv = F(Φ), fitted hyperbola", log_rms(pts, y, m_fit));
     rep += rms_row("g d/δv = F(Φ), paper's hyperbola (−sqrt)", log_rms(pts, y, m_paper));
-    rep += rms_row("g d/δv = A (1 − Φ/0.63)^0.75 (A = " + fmt("%.3g", A) + ")", log_rms(pts, y, m_pow));
+    rep += rms_row("g d/δv = A (1 − Φ/0.63)^0.75 (A = " + core::format("%.3g", A) + ")", log_rms(pts, y, m_pow));
     rep += rms_row("g d/δv vs Φ, cubic smoother", log_rms(pts, y, cubic_smoother(x_phi, y)));
     rep += rms_row("g d/δv vs δv/sqrt(P/ρs): g(δv, P)", log_rms(pts, y, cubic_smoother(x_dvn, y)));
     rep += rms_row("g d sqrt(ρs/P) vs Φ: g(Φ, P)", log_rms(pts, y_gP, cubic_smoother(x_phi, y_gP)));
@@ -491,7 +475,7 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
       io::Table t;
       t.meta.emplace_back("collapse_of", std::to_string(flows.size()) + " profiles");
       for (std::size_t i = 0; i < flows.size(); ++i)
-        t.meta.emplace_back("flow_" + std::to_string(i), flows[i].name + " " + family_names[flows[i].family]);
+        t.meta.emplace_back("flow_" + std::to_string(i), flows[i].name + " " + io::family_name(flows[i].family));
       t.comments.push_back("# family: 0 planar (one bulk point per flow), 1 gravity, 2 chute, 3 other");
       t.columns = {{"flow", "1"},
                    {"family", "1"},

@@ -23,7 +23,6 @@ struct FitOptions {
 
 struct FitSummary {
   std::string report;  // Markdown
-  std::size_t flows = 0;
 };
 
 FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov);

@@ -227,9 +227,9 @@ TEST(Profile, RecoversMeansAndHonestErrors) {
              (0.1 * c.noise * c.phi(p.height[j]) * ar1_standard_error(p.frames_used, a, std::sqrt(1 - a * a)));
   ratio /= p.layer.size();
   EXPECT_NEAR(ratio, 1.0, 0.2) << p.block_length_reason;
-  // ~95 % of the layers within 2 standard errors: the errors are neither too small nor too large
+  // ~95 % of the 60 layers within 2 standard errors: the errors are not too small (the ratio test
+  // above bounds them from both sides)
   EXPECT_GE(inside, 50);
-  EXPECT_LE(inside, 60);
   // flags: 4 d = 8 layers at each wall
   int wall = 0;
   for (unsigned f : p.flags) wall += (f & flag_wall) ? 1 : 0;

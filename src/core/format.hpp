@@ -1,0 +1,22 @@
+#pragma once
+// Numbers as text for headers, reports and messages.
+#include <charconv>
+#include <cstdio>
+#include <string>
+
+namespace ngf::core {
+
+// Shortest text that reads back to the same double.
+inline std::string shortest(double x) {
+  char b[32];
+  return std::string(b, std::to_chars(b, b + sizeof b, x).ptr);
+}
+
+// printf-style formatting of one number, for reports ("%.3f").
+inline std::string format(const char* spec, double x) {
+  char b[64];
+  std::snprintf(b, sizeof b, spec, x);
+  return b;
+}
+
+}  // namespace ngf::core
