@@ -29,33 +29,30 @@ std::string node_at(const Problem& p, std::size_t i) {
 struct Tridiagonal {
   Eigen::VectorXd lower, diag, upper;  // lower[i] = A(i, i-1), upper[i] = A(i, i+1)
   void resize(std::size_t n) {
-    lower.setZero(n);
-    diag.setZero(n);
-    upper.setZero(n);
+    lower.setZero(static_cast<Eigen::Index>(n));
+    diag.setZero(static_cast<Eigen::Index>(n));
+    upper.setZero(static_cast<Eigen::Index>(n));
   }
+  // adds v to A(i, j), j a neighbour of i or i itself
   void add(std::size_t i, std::size_t j, double v) {
-    if (j + 1 == i)
-      lower[i] += v;
-    else if (j == i + 1)
-      upper[i] += v;
-    else
-      diag[i] += v;
+    const auto k = static_cast<Eigen::Index>(i);
+    (j + 1 == i ? lower[k] : j == i + 1 ? upper[k] : diag[k]) += v;
   }
-  // Solves A x = r in place of r; false if a pivot vanishes.
-  bool solve(Eigen::VectorXd& r, Eigen::VectorXd& work) const {
+  // Solves A x = r in place of r, overwriting upper with the elimination's factors (no work array:
+  // fewer pages to touch); false if a pivot vanishes.
+  bool solve(Eigen::VectorXd& r) {
     const Eigen::Index n = diag.size();
-    work.resize(n);
     // one division per row on the sequential chain (its latency is the cost of the sweep)
     double inv = 1.0 / diag[0];
     if (!std::isfinite(inv)) return false;
     r[0] *= inv;
     for (Eigen::Index i = 1; i < n; ++i) {
-      work[i] = upper[i - 1] * inv;
-      inv = 1.0 / (diag[i] - lower[i] * work[i]);
+      upper[i - 1] *= inv;
+      inv = 1.0 / (diag[i] - lower[i] * upper[i - 1]);
       if (!std::isfinite(inv)) return false;
       r[i] = (r[i] - lower[i] * r[i - 1]) * inv;
     }
-    for (Eigen::Index i = n - 2; i >= 0; --i) r[i] -= work[i + 1] * r[i + 1];
+    for (Eigen::Index i = n - 2; i >= 0; --i) r[i] -= upper[i] * r[i + 1];
     return true;
   }
 };
@@ -104,90 +101,103 @@ Stencil stencil(const std::vector<double>& z, std::size_t i, bool ghost_left, bo
   return {2 / (hm * s), -2 / (hm * hp), 2 / (hp * s)};
 }
 
-// The discrete system in u = ln g: F_i = [a (wm g_{i-1} + w0 g_i + wp g_{i+1}) - c1 g_i - c2 g_i^2] / g_i.
+// One row of the discrete equation, the stencil folded into the coefficients:
+//   F_i = [awm g_l + aw0 g_i + awp g_r - c1 g_i - c2 g_i^2 + q] / g_i,
+// a = A^2 d^2, (l, r) the neighbours (a Neumann end's ghost is its mirrored neighbour).
+struct Row {
+  double awm = 0, aw0 = 0, awp = 0, c1 = 0, c2 = 0, q = 0;
+};
+
+// The discrete system in u = ln g.
 class System {
  public:
-  System(const Problem& p, const Coefficients& c) : p_(p), c_(c), n_(p.z.size()) {
-    st_.reserve(n_);  // the stencils do not change between iterations
-    for (std::size_t i = 0; i < n_; ++i) st_.push_back(fixed(i) ? Stencil{0, 0, 0} : st(i));
-  }
-
-  std::size_t size() const { return n_; }
-  bool fixed(std::size_t i) const {
-    return (i == 0 && p_.bottom.kind == Boundary::dirichlet) || (i + 1 == n_ && p_.top.kind == Boundary::dirichlet);
-  }
-  // neighbours of i, with a Neumann end's ghost = the mirrored neighbour
-  std::size_t left(std::size_t i) const { return i == 0 ? 1 : i - 1; }
-  std::size_t right(std::size_t i) const { return i + 1 == n_ ? n_ - 2 : i + 1; }
-  Stencil st(std::size_t i) const { return stencil(p_.z, i, i == 0, i + 1 == n_); }
-
-  // g = e^u once per evaluation (exp dominated the cost); neighbour ratios g_j/g_i from it, or from
-  // e^(u_j - u_i) where g under- or overflows (creeping zones ~300 orders of magnitude down)
-  void exponentials(const std::vector<double>& u) const {
-    g_.resize(n_);
-    for (std::size_t i = 0; i < n_; ++i) g_[i] = std::exp(u[i]);
-  }
-  double ratio(const std::vector<double>& u, std::size_t j, std::size_t i) const {
-    const double r = g_[j] / g_[i];
-    return std::isfinite(r) && r > 0 ? r : std::exp(u[j] - u[i]);
-  }
-
-  // F_i and its scale; u fixed at Dirichlet nodes gives F_i = 0 there.
-  void residual(const std::vector<double>& u, std::vector<double>& F, std::vector<double>& S) const {
-    F.assign(n_, 0.0);
-    S.assign(n_, 1.0);
-    exponentials(u);
+  System(const Problem& p, const Coefficients& c) : p_(p), n_(p.z.size()), rows_(n_) {
     for (std::size_t i = 0; i < n_; ++i) {
       if (fixed(i)) continue;
-      const Stencil& s = st_[i];
-      const double rl = ratio(u, left(i), i), rr = ratio(u, right(i), i);
-      const double gi = g_[i];
-      const double src = i < p_.source.size() ? p_.source[i] / gi : 0.0;
-      F[i] = c_.a[i] * (s.wm * rl + s.w0 + s.wp * rr) - c_.c1[i] - c_.c2[i] * gi + src;
-      S[i] = std::abs(c_.c1[i]) + c_.c2[i] * gi + c_.a[i] * std::abs(s.w0) + std::abs(src) + 1e-300;
+      const Stencil s = stencil(p_.z, i, i == 0, i + 1 == n_);
+      rows_[i] = {c.a[i] * s.wm, c.a[i] * s.w0, c.a[i] * s.wp, c.c1[i], c.c2[i], i < p.source.size() ? p.source[i] : 0.0};
     }
   }
 
-  // Jacobian dF/du as a tridiagonal (lower, diag, upper); a Neumann end's ghost folds into its
+  std::size_t size() const { return n_; }
+  const Row& row(std::size_t i) const { return rows_[i]; }
+  bool fixed(std::size_t i) const {
+    return (i == 0 && p_.bottom.kind == Boundary::dirichlet) || (i + 1 == n_ && p_.top.kind == Boundary::dirichlet);
+  }
+  std::size_t left(std::size_t i) const { return i == 0 ? 1 : i - 1; }
+  std::size_t right(std::size_t i) const { return i + 1 == n_ ? n_ - 2 : i + 1; }
+
+  // g_j/g_i from g = e^u, or from e^(u_j - u_i) where g under- or overflows (creeping zones ~300
+  // orders of magnitude down)
+  static double ratio(const std::vector<double>& u, const std::vector<double>& g, double inv_gi, std::size_t j,
+                      std::size_t i) {
+    const double r = g[j] * inv_gi;
+    return std::isfinite(r) && r > 0 ? r : std::exp(u[j] - u[i]);
+  }
+
+  struct Norms {
+    double max_scaled = 0, merit = 0;  // max |F_i|/S_i; 0.5 sum (F_i/S'_i)^2
+  };
+  // g = e^u (exp dominates the cost: once per node), F_i and its scale S_i = |c1| + c2 g + |aw0| +
+  // |q|/g, in one pass; u fixed at Dirichlet nodes gives F_i = 0. The merit uses the scales
+  // merit_scale if given (a line search compares trial points with the current point's scales).
+  Norms evaluate(const std::vector<double>& u, std::vector<double>& g, std::vector<double>& F, std::vector<double>& S,
+                 const std::vector<double>* merit_scale = nullptr) const {
+    for (std::size_t i = 0; i < n_; ++i) g[i] = std::exp(u[i]);
+    Norms nm;
+    for (std::size_t i = 0; i < n_; ++i) {
+      if (fixed(i)) {
+        F[i] = 0;
+        S[i] = 1;
+        continue;
+      }
+      const Row& r = rows_[i];
+      const double inv = 1 / g[i];
+      const double rl = ratio(u, g, inv, left(i), i), rr = ratio(u, g, inv, right(i), i);
+      const double src = r.q != 0 ? r.q * inv : 0.0;  // (g may underflow to 0: no 0 * inf)
+      F[i] = r.awm * rl + r.aw0 + r.awp * rr - r.c1 - r.c2 * g[i] + src;
+      S[i] = std::abs(r.c1) + r.c2 * g[i] + std::abs(r.aw0) + std::abs(src) + 1e-300;
+      const double x = F[i] / S[i], y = merit_scale ? F[i] / (*merit_scale)[i] : x;
+      nm.max_scaled = std::max(nm.max_scaled, std::abs(x));
+      nm.merit += 0.5 * y * y;
+    }
+    return nm;
+  }
+
+  // Jacobian dF/du at (u, g = e^u) as a tridiagonal; a Neumann end's ghost folds into its
   // neighbour's coefficient.
-  // reuse: e^u is still that of the last residual() call, made at this u
-  void jacobian(const std::vector<double>& u, Tridiagonal& J, bool reuse = false) const {
+  void jacobian(const std::vector<double>& u, const std::vector<double>& g, Tridiagonal& J) const {
     J.resize(n_);
-    if (!reuse || g_.size() != n_) exponentials(u);
     for (std::size_t i = 0; i < n_; ++i) {
       if (fixed(i)) {
         J.diag[i] = 1.0;
         continue;
       }
-      const Stencil& s = st_[i];
-      const double rl = ratio(u, left(i), i), rr = ratio(u, right(i), i);
-      const double gi = g_[i];
-      const double dl = c_.a[i] * s.wm * rl, dr = c_.a[i] * s.wp * rr;
-      const double src = i < p_.source.size() ? p_.source[i] / gi : 0.0;
-      J.diag[i] = -dl - dr - c_.c2[i] * gi - src;
-      J.add(i, left(i), fixed(left(i)) ? 0.0 : dl);
-      J.add(i, right(i), fixed(right(i)) ? 0.0 : dr);
+      const Row& r = rows_[i];
+      const double inv = 1 / g[i];
+      const double dl = r.awm * ratio(u, g, inv, left(i), i), dr = r.awp * ratio(u, g, inv, right(i), i);
+      J.diag[i] = -dl - dr - r.c2 * g[i] - (r.q != 0 ? r.q * inv : 0.0);
+      if (!fixed(left(i))) J.add(i, left(i), dl);
+      if (!fixed(right(i))) J.add(i, right(i), dr);
     }
+  }
+
+  // The residual of the g equation itself (1/s), for the output.
+  std::vector<double> g_residual(const std::vector<double>& g) const {
+    std::vector<double> res(n_, 0.0);
+    for (std::size_t i = 0; i < n_; ++i) {
+      if (fixed(i)) continue;
+      const Row& r = rows_[i];
+      res[i] = r.awm * g[left(i)] + r.aw0 * g[i] + r.awp * g[right(i)] - r.c1 * g[i] - r.c2 * g[i] * g[i] + r.q;
+    }
+    return res;
   }
 
  private:
   const Problem& p_;
-  const Coefficients& c_;
   std::size_t n_;
-  std::vector<Stencil> st_;
-  mutable std::vector<double> g_;  // e^u of the last evaluation
+  std::vector<Row> rows_;
 };
-
-double max_scaled(const std::vector<double>& F, const std::vector<double>& S) {
-  double m = 0;
-  for (std::size_t i = 0; i < F.size(); ++i) m = std::max(m, std::abs(F[i]) / S[i]);
-  return m;
-}
-double merit(const std::vector<double>& F, const std::vector<double>& S) {
-  double m = 0;
-  for (std::size_t i = 0; i < F.size(); ++i) m += (F[i] / S[i]) * (F[i] / S[i]);
-  return 0.5 * m;
-}
 
 std::vector<double> start_values(const Problem& p, const Coefficients& c, bool flat,
                                  const std::vector<double>& gl) {
@@ -215,20 +225,21 @@ std::vector<double> start_values(const Problem& p, const Coefficients& c, bool f
     // h/xi per node, xi = sqrt(a/|c1|) the nonlocal length (the exact decay rate of the linearised
     // equation where mu < mu_s). Where the local solution vanishes or is tiny next to its
     // neighbours this gives the cosh-like creeping profile the solution has, so Newton starts close.
-    std::vector<double> known(n, -std::numeric_limits<double>::infinity());
-    for (std::size_t i = 0; i < n; ++i)
-      if (gl[i] > 0) known[i] = std::log(gl[i]);
-    if (p.bottom.kind == Boundary::dirichlet) known.front() = std::log(p.bottom.g);
-    if (p.top.kind == Boundary::dirichlet) known.back() = std::log(p.top.g);
+    // The envelope of the two sweeps is the start (the local solution where it dominates).
+    const double none = -std::numeric_limits<double>::infinity();
+    auto known = [&](std::size_t i) {
+      if (i == 0 && p.bottom.kind == Boundary::dirichlet) return std::log(p.bottom.g);
+      if (i + 1 == n && p.top.kind == Boundary::dirichlet) return std::log(p.top.g);
+      return gl[i] > 0 ? std::log(gl[i]) : none;
+    };
     auto rate = [&](std::size_t i) { return std::sqrt(std::max(std::abs(c.c1[i]), 1e-300) / std::max(c.a[i], 1e-300)); };
-    std::vector<double> lft(known), rgt(known);
-    for (std::size_t i = 1; i < n; ++i)
-      lft[i] = std::max(lft[i], lft[i - 1] - (p.z[i] - p.z[i - 1]) * rate(i));
-    for (std::size_t i = n - 1; i-- > 0;)
-      rgt[i] = std::max(rgt[i], rgt[i + 1] - (p.z[i + 1] - p.z[i]) * rate(i));
-    bool any = false;
-    for (std::size_t i = 0; i < n; ++i) {
-      u[i] = std::max(lft[i], rgt[i]);  // the envelope (the local solution where it dominates)
+    u[0] = known(0);
+    for (std::size_t i = 1; i < n; ++i) u[i] = std::max(known(i), u[i - 1] - (p.z[i] - p.z[i - 1]) * rate(i));
+    double from_top = known(n - 1);
+    bool any = std::isfinite(u[n - 1]);
+    for (std::size_t i = n - 1; i-- > 0;) {
+      from_top = std::max(known(i), from_top - (p.z[i + 1] - p.z[i]) * rate(i));
+      u[i] = std::max(u[i], from_top);
       any = any || std::isfinite(u[i]);
     }
     if (!any) std::fill(u.begin(), u.end(), std::log(ref));
@@ -238,46 +249,44 @@ std::vector<double> start_values(const Problem& p, const Coefficients& c, bool f
   return u;
 }
 
-Solution newton(const Problem& p, const Coefficients& c, const SolveOptions& opt,
+Solution newton(const System& sys, const Problem& p, const Coefficients& c, const SolveOptions& opt,
                 const std::vector<double>& gl) {
-  System sys(p, c);
   const std::size_t n = sys.size();
-  std::vector<double> u = start_values(p, c, opt.flat_start, gl), F, S, Ft, St, trial(n);
+  // the current point (u, g = e^u, F, S) and a trial point; all work arrays allocated once here
+  std::vector<double> u = start_values(p, c, opt.flat_start, gl), g(n), F(n), S(n), ut(n), gt(n), Ft(n), St(n);
   Tridiagonal J;
-  Eigen::VectorXd du(n), work(n);
+  Eigen::VectorXd du(static_cast<Eigen::Index>(n));
   Solution sol;
-  sys.residual(u, F, S);
-  double phi = merit(F, S);
+  System::Norms now = sys.evaluate(u, g, F, S);
   double dtau = 1.0;  // pseudo time step (scaled units) once continuation is on
   int it = 0, short_steps = 0, evaluations = 1;
-  bool exps_current = true;  // the last residual() was evaluated at u
-  for (; it < opt.max_iterations && max_scaled(F, S) > opt.tolerance; ++it) {
-    sys.jacobian(u, J, exps_current);
+  for (; it < opt.max_iterations && now.max_scaled > opt.tolerance; ++it) {
+    sys.jacobian(u, g, J);
     if (sol.continuation) {  // (S/dtau - J) du = F: damped towards small steps while dtau is small
       for (std::size_t i = 0; i < n; ++i)
         if (!sys.fixed(i)) J.diag[i] -= S[i] / dtau;
     }
     for (std::size_t i = 0; i < n; ++i) du[i] = -F[i];
-    if (!J.solve(du, work)) throw core::Error("PDE: singular Newton matrix at iteration " + std::to_string(it));
+    if (!J.solve(du)) throw core::Error("PDE: singular Newton matrix at iteration " + std::to_string(it));
     double big = 0;
     for (std::size_t i = 0; i < n; ++i) big = std::max(big, std::abs(du[i]));
     if (!std::isfinite(big)) throw core::Error("PDE: non-finite Newton step at iteration " + std::to_string(it));
     // at most a factor e^10 per step in g
     double lambda = std::min(1.0, 10.0 / std::max(big, 1e-300));
     bool accepted = false;
+    System::Norms trial;
     for (int ls = 0; ls < (sol.continuation ? 1 : 30); ++ls, lambda *= 0.5) {
-      for (std::size_t i = 0; i < n; ++i) trial[i] = u[i] + lambda * du[i];
-      sys.residual(trial, Ft, St);
+      for (std::size_t i = 0; i < n; ++i) ut[i] = u[i] + lambda * du[i];
+      trial = sys.evaluate(ut, gt, Ft, St, &S);  // merit measured with the current scales
       ++evaluations;
-      const double pt = merit(Ft, S);  // merit measured with the current scales
       // Newton: Armijo decrease; continuation: any step that does not blow the residual up
-      if (std::isfinite(pt) && (sol.continuation ? pt <= 4 * phi : pt <= (1 - 1e-4 * lambda) * phi)) {
+      const double pt = trial.merit;
+      if (std::isfinite(pt) && (sol.continuation ? pt <= 4 * now.merit : pt <= (1 - 1e-4 * lambda) * now.merit)) {
         accepted = true;
         break;
       }
     }
     if (!sol.continuation) short_steps = (accepted && lambda < 1.0 / 64) ? short_steps + 1 : 0;
-    exps_current = accepted;
     if (!sol.continuation && (!accepted || short_steps >= 3)) {
       sol.continuation = true;  // Newton stalled: pseudo-transient continuation from here
       sol.log += "newton stalled at iteration " + std::to_string(it) + ", pseudo-transient continuation; ";
@@ -289,22 +298,26 @@ Solution newton(const Problem& p, const Coefficients& c, const SolveOptions& opt
       if (dtau < 1e-12) throw core::Error("PDE: pseudo-transient continuation stalled at iteration " + std::to_string(it));
       continue;
     }
-    const double old = std::sqrt(phi);
-    u.swap(trial);
+    const double old = std::sqrt(now.merit);
+    u.swap(ut);
+    g.swap(gt);
     F.swap(Ft);
     S.swap(St);
-    phi = merit(F, S);
+    now.max_scaled = trial.max_scaled;
+    now.merit = 0;  // the merit at the new point with its own scales
+    for (std::size_t i = 0; i < n; ++i) now.merit += 0.5 * (F[i] / S[i]) * (F[i] / S[i]);
     // switched evolution relaxation: the pseudo time step grows as the residual falls
-    if (sol.continuation) dtau = std::min(1e15, dtau * std::clamp(old / std::max(std::sqrt(phi), 1e-300), 0.5, 4.0) * 1.2);
+    if (sol.continuation) dtau = std::min(1e15, dtau * std::clamp(old / std::max(std::sqrt(now.merit), 1e-300), 0.5, 4.0) * 1.2);
   }
   sol.iterations = it;
-  sol.residual_norm = max_scaled(F, S);
+  sol.residual_norm = now.max_scaled;
   if (!(sol.residual_norm <= opt.tolerance))
     throw core::Error("PDE: Newton did not converge in " + std::to_string(it) + " iterations (scaled residual " +
                       std::to_string(sol.residual_norm) + "); try --method transient or a finer grid");
   sol.log += "newton converged in " + std::to_string(it) + " iterations (" + std::to_string(evaluations) +
              " residual evaluations)";
-  sol.log_g = u;
+  sol.log_g = std::move(u);
+  sol.g = std::move(g);  // e^u of the final point, from its evaluation
   return sol;
 }
 
@@ -314,18 +327,17 @@ Solution newton(const Problem& p, const Coefficients& c, const SolveOptions& opt
 // side, so g stays positive for any time step: there is no stability limit on dt for positivity;
 // dt limits only the accuracy of the transient (explicit source: dt < 1/|c1|), which does not matter
 // for the steady state. dt grows geometrically while the iteration converges.
-Solution transient(const Problem& p, const Coefficients& c, const SolveOptions& opt,
+Solution transient(const System& sys, const Problem& p, const Coefficients& c, const SolveOptions& opt,
                    const std::vector<double>& gl) {
-  System sys(p, c);
   const std::size_t n = sys.size();
-  std::vector<double> u = start_values(p, c, opt.flat_start, gl), g(n), F, S;
+  std::vector<double> u = start_values(p, c, opt.flat_start, gl), g(n), ge(n), F(n), S(n);
   for (std::size_t i = 0; i < n; ++i) g[i] = std::exp(u[i]);
   double rate = 0;  // fastest reaction rate: the first step resolves it
   for (std::size_t i = 0; i < n; ++i) rate = std::max(rate, std::abs(c.c1[i]) + c.c2[i] * g[i]);
   double dt = 0.1 / std::max(rate, 1e-300);
   const double growth = opt.dt_growth;
   Tridiagonal M;
-  Eigen::VectorXd next(n), work(n);
+  Eigen::VectorXd next(static_cast<Eigen::Index>(n));
   Solution sol;
   int step = 0;
   const int max_steps = 1000000;
@@ -337,21 +349,19 @@ Solution transient(const Problem& p, const Coefficients& c, const SolveOptions& 
         next[i] = g[i];
         continue;
       }
-      const Stencil s = sys.st(i);
-      const double a = c.a[i];
-      const double sink = std::max(c.c1[i], 0.0), source = -std::min(c.c1[i], 0.0);
-      const double q = i < p.source.size() ? p.source[i] : 0.0;  // manufactured-solution source
-      M.diag[i] = 1 / dt - a * s.w0 + sink + c.c2[i] * g[i] + (q < 0 ? -q / g[i] : 0.0);
-      double r = g[i] * (1 / dt + source) + (q > 0 ? q : 0.0);
-      for (const auto& [j, wj] : {std::pair{sys.left(i), s.wm}, std::pair{sys.right(i), s.wp}}) {
+      const Row& w = sys.row(i);
+      const double sink = std::max(w.c1, 0.0), source = -std::min(w.c1, 0.0);
+      M.diag[i] = 1 / dt - w.aw0 + sink + w.c2 * g[i] + (w.q < 0 ? -w.q / g[i] : 0.0);
+      double r = g[i] * (1 / dt + source) + (w.q > 0 ? w.q : 0.0);
+      for (const auto& [j, awj] : {std::pair{sys.left(i), w.awm}, std::pair{sys.right(i), w.awp}}) {
         if (sys.fixed(j))
-          r += a * wj * g[j];
+          r += awj * g[j];
         else
-          M.add(i, j, -a * wj);
+          M.add(i, j, -awj);
       }
       next[i] = r;
     }
-    if (!M.solve(next, work)) throw core::Error("PDE transient: singular step matrix");
+    if (!M.solve(next)) throw core::Error("PDE transient: singular step matrix");
     double change = 0;
     for (std::size_t i = 0; i < n; ++i) {
       if (!(next[i] > 0)) throw core::Error("PDE transient: g lost positivity at step " + std::to_string(step));
@@ -360,20 +370,19 @@ Solution transient(const Problem& p, const Coefficients& c, const SolveOptions& 
     }
     if (step % 10 == 0 || change < opt.tolerance) {
       for (std::size_t i = 0; i < n; ++i) u[i] = std::log(g[i]);
-      sys.residual(u, F, S);
-      if (max_scaled(F, S) <= opt.tolerance) break;
+      if (sys.evaluate(u, ge, F, S).max_scaled <= opt.tolerance) break;
     }
     if (growth > 1) dt *= change < 0.1 ? growth : 0.7;
   }
   for (std::size_t i = 0; i < n; ++i) u[i] = std::log(g[i]);
-  sys.residual(u, F, S);
   sol.iterations = step + 1;
-  sol.residual_norm = max_scaled(F, S);
+  sol.residual_norm = sys.evaluate(u, ge, F, S).max_scaled;
   if (!(sol.residual_norm <= opt.tolerance))
     throw core::Error("PDE transient: not steady after " + std::to_string(step) + " steps (scaled residual " +
                       std::to_string(sol.residual_norm) + ")");
   sol.log = "transient reached steady state in " + std::to_string(sol.iterations) + " steps";
-  sol.log_g = u;
+  sol.log_g = std::move(u);
+  sol.g = std::move(g);
   return sol;
 }
 
@@ -397,6 +406,7 @@ Solution solve(const Problem& p, const Material& m, const SolveOptions& opt) {
   for (std::size_t i = 0; i < gl.size(); ++i)
     if (c.c1[i] < 0) gl[i] = -c.c1[i] / c.c2[i];
   Solution s;
+  const System sys(p, c);
   if (m.A == 0) {
     // the local limit: the equation is algebraic, g = g_local (0 where mu <= mu_s); Dirichlet ends
     // are imposed as given
@@ -407,21 +417,10 @@ Solution solve(const Problem& p, const Material& m, const SolveOptions& opt) {
     for (std::size_t i = 0; i < s.g.size(); ++i) s.log_g[i] = s.g[i] > 0 ? std::log(s.g[i]) : -INFINITY;
     s.log = "A = 0: the local solution";
   } else {
-    s = opt.method == Method::newton ? newton(p, c, opt, gl) : transient(p, c, opt, gl);
-    s.g.resize(s.log_g.size());
-    for (std::size_t i = 0; i < s.g.size(); ++i) s.g[i] = std::exp(s.log_g[i]);
+    s = opt.method == Method::newton ? newton(sys, p, c, opt, gl) : transient(sys, p, c, opt, gl);
   }
-  s.g_local = gl;
-  // residual of the g equation itself, 1/s
-  const std::size_t n = p.z.size();
-  s.residual.assign(n, 0.0);
-  System sys(p, c);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (sys.fixed(i)) continue;
-    const Stencil st = sys.st(i);
-    s.residual[i] = c.a[i] * (st.wm * s.g[sys.left(i)] + st.w0 * s.g[i] + st.wp * s.g[sys.right(i)]) -
-                    c.c1[i] * s.g[i] - c.c2[i] * s.g[i] * s.g[i] + (i < p.source.size() ? p.source[i] : 0.0);
-  }
+  s.residual = sys.g_residual(s.g);  // of the g equation itself, 1/s
+  s.g_local = std::move(gl);
   return s;
 }
 
