@@ -57,6 +57,7 @@ add_library(ngf
   src/pde/fluidity_pde.cpp
   src/pde/pde_command.cpp
   src/compare/compare_command.cpp
+  src/compare/accuracy.cpp
 )
 target_include_directories(ngf PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(ngf PRIVATE ${HDF5_INCLUDE_DIRS})
@@ -65,7 +66,7 @@ target_link_libraries(ngf
   PRIVATE ${HDF5_C_LIBRARIES} ZLIB::ZLIB zstd::libzstd_shared FastFloat::fast_float)
 target_compile_options(ngf PRIVATE -Wall -Wextra)
 
-set(NGF_TOOLS ngf-bin ngf-average ngf-fit ngf-pde-solve ngf-compare)
+set(NGF_TOOLS ngf-bin ngf-average ngf-fit ngf-pde-solve ngf-compare ngf-accuracy)
 foreach(tool ${NGF_TOOLS})
   add_executable(${tool} apps/${tool}.cpp)
   target_link_libraries(${tool} PRIVATE ngf CLI11::CLI11)

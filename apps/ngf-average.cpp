@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   app.add_option("inputs", o.inputs, "ngf-bin outputs (.h5 or TSV, - for stdin); several parts of one run are merged")
       ->required();
   app.add_option("-o,--output", o.output, "profile TSV (- for stdout)")->capture_default_str();
-  app.add_option("--frames", o.frames, "frames FIRST:LAST (0-based, LAST exclusive; negative from the end)");
+  app.add_option("--frames", o.frames, "frames FIRST:LAST[:STRIDE] (0-based, LAST exclusive; negative from the end; every STRIDE-th)");
   app.add_option("--time-window", o.time_window, "frames with T0 <= time <= T1 (s), e.g. 0.5:");
   app.add_option("--steady", o.steady, "all: every selected frame; auto: drop the start transient (MSER-5)")
       ->capture_default_str();

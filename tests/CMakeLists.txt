@@ -8,6 +8,7 @@ add_executable(ngf_unit_tests
   unit/test_averaging.cpp
   unit/test_rheology.cpp
   unit/test_pde.cpp
+  unit/test_accuracy.cpp
 )
 target_link_libraries(ngf_unit_tests PRIVATE ngf GTest::gtest_main ZLIB::ZLIB zstd::libzstd_shared)
 target_compile_definitions(ngf_unit_tests PRIVATE NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
@@ -23,6 +24,7 @@ function(ngf_cli_test name source)
     NGF_FIT="$<TARGET_FILE:ngf-fit>"
     NGF_PDE="$<TARGET_FILE:ngf-pde-solve>"
     NGF_COMPARE="$<TARGET_FILE:ngf-compare>"
+    NGF_ACCURACY="$<TARGET_FILE:ngf-accuracy>"
     NGF_SAMPLES="${PROJECT_SOURCE_DIR}/data-samples"
     NGF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")

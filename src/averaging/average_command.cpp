@@ -21,23 +21,32 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
   if (opt.inputs.empty()) throw core::UsageError("no input given");
   std::vector<io::LayerSeries> parts;
   for (const auto& in : opt.inputs) parts.push_back(io::read_layer_series(in));
-  const io::LayerSeries s = io::merge_layer_series(std::move(parts));
-  if (s.frames() == 0) throw core::InputError(s.source + ": no frames");
+  io::LayerSeries merged = io::merge_layer_series(std::move(parts));
+  if (merged.frames() == 0) throw core::InputError(merged.source + ": no frames");
+  const io::LayerSeries* series = &merged;
 
   ProfileSettings ps = opt.profile;
   ps.mean_velocity = parse_mean_velocity(opt.mean_velocity);
-  if (!(ps.d > 0) && s.attribute("d_m")) ps.d = s.number("d_m");
-  if (!(ps.rho_s > 0) && s.attribute("rho_s_kg_per_m3")) ps.rho_s = s.number("rho_s_kg_per_m3");
+  if (!(ps.d > 0) && merged.attribute("d_m")) ps.d = merged.number("d_m");
+  if (!(ps.rho_s > 0) && merged.attribute("rho_s_kg_per_m3")) ps.rho_s = merged.number("rho_s_kg_per_m3");
 
   // frame selection
-  FrameRange r{0, s.frames(), "all frames"};
+  FrameRange r{0, merged.frames(), "all frames"};
   if (!opt.frames.empty() && !opt.time_window.empty())
     throw core::UsageError("--frames and --time-window exclude each other");
-  if (!opt.frames.empty()) r = parse_frame_range(opt.frames, s.frames());
-  if (!opt.time_window.empty()) r = select_time_window(opt.time_window, s.time);
+  if (!opt.frames.empty()) r = parse_frame_range(opt.frames, merged.frames());
+  if (!opt.time_window.empty()) r = select_time_window(opt.time_window, merged.time);
   if (r.first >= r.last)
-    throw core::InputError(s.source + ": " + r.reason + " selects no frames (" + std::to_string(s.frames()) +
-                           " frames, times " + core::shortest(s.time.front()) + " to " + core::shortest(s.time.back()) + " s)");
+    throw core::InputError(merged.source + ": " + r.reason + " selects no frames (" + std::to_string(merged.frames()) +
+                           " frames, times " + core::shortest(merged.time.front()) + " to " +
+                           core::shortest(merged.time.back()) + " s)");
+  io::LayerSeries thinned;
+  if (r.stride > 1) {  // every stride-th frame, averaged as a series of its own
+    thinned = thin_frames(merged, r.first, r.last, r.stride);
+    series = &thinned;
+    r = {0, thinned.frames(), r.reason + " (" + std::to_string(thinned.frames()) + " frames)", 1};
+  }
+  const io::LayerSeries& s = *series;
   if (opt.steady == "auto") {
     FrameRange st = detect_steady(s, r.first, r.last);
     st.reason = r.reason + ", then " + st.reason;

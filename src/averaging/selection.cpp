@@ -23,8 +23,13 @@ bool parse_long(const std::string& s, long long& x) {
 FrameRange parse_frame_range(const std::string& spec, std::size_t frames) {
   const auto colon = spec.find(':');
   if (colon == std::string::npos)
-    throw core::UsageError("--frames '" + spec + "': expected FIRST:LAST (0-based, LAST exclusive, e.g. 100: or :-10)");
-  const std::string a = spec.substr(0, colon), b = spec.substr(colon + 1);
+    throw core::UsageError("--frames '" + spec +
+                           "': expected FIRST:LAST[:STRIDE] (0-based, LAST exclusive, e.g. 100: or :-10 or ::5)");
+  std::string a = spec.substr(0, colon), b = spec.substr(colon + 1), c;
+  if (const auto second = b.find(':'); second != std::string::npos) {
+    c = b.substr(second + 1);
+    b = b.substr(0, second);
+  }
   const long long n = static_cast<long long>(frames);
   auto index = [&](const std::string& t, long long dflt) {
     if (t.empty()) return dflt;
@@ -36,8 +41,35 @@ FrameRange parse_frame_range(const std::string& spec, std::size_t frames) {
   FrameRange r;
   r.first = static_cast<std::size_t>(index(a, 0));
   r.last = static_cast<std::size_t>(index(b, n));
+  if (!c.empty()) {
+    long long v;
+    if (!parse_long(c, v) || v < 1) throw core::UsageError("--frames '" + spec + "': stride '" + c + "' is not an integer >= 1");
+    r.stride = static_cast<std::size_t>(v);
+  }
   r.reason = "--frames " + spec;
   return r;
+}
+
+io::LayerSeries thin_frames(const io::LayerSeries& s, std::size_t first, std::size_t last, std::size_t stride) {
+  io::LayerSeries t;
+  t.source = s.source;
+  t.attributes = s.attributes;
+  t.layer_width = s.layer_width;
+  t.n_layers = s.n_layers;
+  const std::size_t L = static_cast<std::size_t>(s.n_layers);
+  for (std::size_t f = first; f < last && f < s.frames(); f += stride) {
+    t.timestep.push_back(s.timestep[f]);
+    t.flow_grains.push_back(s.flow_grains[f]);
+    t.time.push_back(s.time[f]);
+    t.wall_bottom_z.push_back(s.wall_bottom_z[f]);
+    t.wall_top_z.push_back(s.wall_top_z[f]);
+    t.origin_z.push_back(s.origin_z[f]);
+    for (std::size_t k = 0; k < s.field.size(); ++k)
+      if (!s.field[k].empty())
+        t.field[k].insert(t.field[k].end(), s.field[k].begin() + static_cast<std::ptrdiff_t>(f * L),
+                          s.field[k].begin() + static_cast<std::ptrdiff_t>((f + 1) * L));
+  }
+  return t;
 }
 
 FrameRange select_time_window(const std::string& spec, const std::vector<double>& time) {

@@ -11,12 +11,18 @@ namespace ngf::averaging {
 struct FrameRange {
   std::size_t first = 0, last = 0;  // [first, last)
   std::string reason;               // for the header: what was asked and what it gave
+  std::size_t stride = 1;           // every stride-th frame of [first, last)
 };
 
-// "A:B" (0-based, B exclusive, either may be empty, negative counts from the end) -> [first, last).
+// "A:B" or "A:B:S" (0-based, B exclusive, either may be empty, negative counts from the end; S > 0
+// takes every S-th frame) -> [first, last) and the stride.
 FrameRange parse_frame_range(const std::string& spec, std::size_t frames);
 // "t0:t1" in seconds of the dump's time (either may be empty) -> the frames inside.
 FrameRange select_time_window(const std::string& spec, const std::vector<double>& time);
+
+// The frames first, first + stride, ... < last of s, as a series of their own (the accuracy study
+// thins a densely sampled run to see where frames stop being independent).
+io::LayerSeries thin_frames(const io::LayerSeries& s, std::size_t first, std::size_t last, std::size_t stride);
 
 // MSER-5 truncation point (White 1997): the start that minimises the squared standard error of the
 // remaining mean, searched over the first half, on batches of 5 values. Returns an index into x.

@@ -92,10 +92,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   if (opt.profiles.empty()) throw core::UsageError("no profiles given");
   if (opt.parameters.empty()) throw core::UsageError("--params is required (ngf-fit's parameter file)");
   const io::ParameterFile pf = io::read_parameters(opt.parameters);
-  for (const char* k : {"F0", "F_phi_star", "F_w", "F_c", "F_branch"})
-    if (!pf.find(k)) throw core::InputError(pf.source + ": no parameter '" + k + "' (run ngf-fit with the F(Phi) fit)");
-  const rheology::Hyperbola F{pf.value("F0"), pf.value("F_phi_star"), pf.value("F_w"), pf.value("F_c"),
-                              pf.value("F_branch") < 0 ? -1 : 1};
+  const rheology::Hyperbola F = rheology::hyperbola_from(pf);
   const rheology::Hyperbola Fp = rheology::paper_hyperbola;
 
   // PDE solutions given as files, by flow
@@ -290,7 +287,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     std::string mucurve = "# I mu_fit mu_paper\n";
     const rheology::MuI mp = rheology::paper_mu_i;
     const bool have_mu = pf.find("mu_s") && pf.find("delta_mu") && pf.find("I0");
-    const rheology::MuI mf = have_mu ? rheology::MuI{pf.value("mu_s"), pf.value("delta_mu"), pf.value("I0")} : mp;
+    const rheology::MuI mf = have_mu ? rheology::mu_i_from(pf) : mp;
     for (double lI = -4; lI <= 0.01; lI += 0.02) {
       const double I = std::pow(10.0, lI);
       mucurve += core::shortest(I) + " " + core::shortest(mf(I)) + " " + core::shortest(mp(I)) + "\n";

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <limits>
 
+#include "core/error.hpp"
+#include "io/parameters.hpp"
+
 namespace ngf::rheology {
 
 Model mu_i_model() {
@@ -58,6 +61,23 @@ double Hyperbola::zero() const {
   const double u = (c * c * F0 * F0 - w * w) / (2 * c * F0);
   if (branch * (u - c * F0) < 0) return std::numeric_limits<double>::quiet_NaN();
   return phi_star + u;
+}
+
+namespace {
+void require(const io::ParameterFile& pf, std::initializer_list<const char*> keys, const char* fit) {
+  for (const char* k : keys)
+    if (!pf.find(k)) throw core::InputError(pf.source + ": no parameter '" + k + "' (run ngf-fit with the " + fit + " fit)");
+}
+}  // namespace
+
+MuI mu_i_from(const io::ParameterFile& pf) {
+  require(pf, {"mu_s", "delta_mu", "I0"}, "mu(I)");
+  return {pf.value("mu_s"), pf.value("delta_mu"), pf.value("I0")};
+}
+
+Hyperbola hyperbola_from(const io::ParameterFile& pf) {
+  require(pf, {"F0", "F_phi_star", "F_w", "F_c", "F_branch"}, "F(Phi)");
+  return {pf.value("F0"), pf.value("F_phi_star"), pf.value("F_w"), pf.value("F_c"), pf.value("F_branch") < 0 ? -1 : 1};
 }
 
 }  // namespace ngf::rheology

@@ -6,6 +6,10 @@
 
 #include "rheology/nlfit.hpp"
 
+namespace ngf::io {
+struct ParameterFile;
+}
+
 namespace ngf::rheology {
 
 // mu(I) = mu_s + delta_mu / (I0 / I + 1); parameters {mu_s, delta_mu, I0}.
@@ -35,5 +39,10 @@ constexpr Hyperbola paper_hyperbola{2.0, 0.58, 0.012409673645990857 /* sqrt(1.54
 
 // The locally Newtonian power law of the supplement, g d/dv = A (1 - Phi/Phi_c)^0.75, Phi_c = 0.63.
 constexpr double power_law_phi_c = 0.63, power_law_exponent = 0.75;
+
+// The fitted laws from an ngf-fit parameter file; throw InputError naming the file and the missing
+// parameter (a file without that fit).
+MuI mu_i_from(const io::ParameterFile& pf);
+Hyperbola hyperbola_from(const io::ParameterFile& pf);
 
 }  // namespace ngf::rheology

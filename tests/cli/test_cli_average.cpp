@@ -179,3 +179,50 @@ TEST(CliAverage, SamplesPassTheirFamiliesEquilibriumChecks) {
     }
   }
 }
+
+// ngf-accuracy over strided frame selections of one sample: the table of its command line, and the
+// noise it reports behaving as sampling noise must (fewer frames of the same window: no less noise;
+// the strided profile within its errors of the whole).
+TEST(CliAccuracy, TableAndStridedSelections) {
+  const std::string acc = NGF_ACCURACY, planar = bins("planar-V1", ".h5");
+  const std::string all = (tmp() / "acc-all.tsv").string(), half = (tmp() / "acc-half.tsv").string(),
+                    sixth = (tmp() / "acc-sixth.tsv").string();
+  ASSERT_EQ(sh(avg + " -q --min-strain 1 " + planar + " -o " + all).code, 0);
+  ASSERT_EQ(sh(avg + " -q --min-strain 1 --frames ::2 " + planar + " -o " + half).code, 0);
+  ASSERT_EQ(sh(avg + " -q --min-strain 1 --frames ::6 " + planar + " -o " + sixth).code, 0);
+  EXPECT_NE(parse(sh("cat " + half).out).meta.at("frame_selection").find("(16 frames)"), std::string::npos);
+  const std::vector<Case> cases = {
+      {"help", acc + " --help", 0, "Accuracy of a profile"},
+      {"version", acc + " --version", 0, "ngf-accuracy 0.1.0"},
+      {"no input", acc, 2, "ngf-accuracy: table is required"},
+      {"missing file", acc + " /nonexistent.tsv", 1, "ngf-accuracy: /nonexistent.tsv: cannot open"},
+      {"not a table", acc + " " + sample_meta("planar-V1"), 1, "data before the column header"},
+      {"missing field", acc + " --fields bogus " + all, 1, "no column 'bogus'"},
+      {"params not a parameter file", acc + " --params " + all + " " + all, 1, "(not ngf-fit output?)"},
+      {"bad stride", avg + " --frames ::0 " + planar, 1, "stride '0' is not an integer >= 1"},
+      {"itself", acc + " --fields packing_fraction -r " + all + " " + all, 0, "\npacking_fraction\t"},
+      {"no reference: NA", acc + " --fields pressure " + all, 0, "\tNA\tNA\tNA\tNA\tNA\n"},
+  };
+  for (const auto& c : cases) {
+    const auto r = sh(c.cmd);
+    EXPECT_EQ(r.code, c.code) << c.name << "\n" << r.err;
+    const std::string& where = c.code == 0 ? r.out : r.err;
+    EXPECT_NE(where.find(c.expect), std::string::npos) << c.name << ": expected '" << c.expect << "' in\n" << where;
+  }
+  auto row = [&](const std::string& table, const std::string& field) {
+    const auto r = sh(acc + " --fields " + field + " -r " + all + " " + table + " | grep -v '^#'");
+    std::istringstream in(r.out);
+    std::string name;
+    std::vector<double> v(9);
+    in >> name;
+    for (double& x : v) in >> x;
+    return v;  // layers, relative_se_median, value, value_se, bias, bias_se, rms, max, rms_z
+  };
+  for (const std::string field : {"packing_fraction", "velocity_fluctuation", "pressure"}) {
+    const auto self = row(all, field), h = row(half, field), s = row(sixth, field);
+    EXPECT_EQ(self[4], 0) << field;
+    EXPECT_GE(h[1], 0.9 * self[1]) << field;  // fewer frames of the same window: no less noise
+    EXPECT_GE(s[1], h[1] * 0.9) << field;
+    EXPECT_LT(std::abs(s[4]), 3 * s[5]) << field;  // and no bias beyond the errors
+  }
+}

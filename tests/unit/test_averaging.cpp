@@ -109,6 +109,13 @@ TEST(Selection, FrameRangesAndTimeWindows) {
   EXPECT_EQ(r.last, 100u);
   EXPECT_THROW(parse_frame_range("5", 100), ngf::core::UsageError);
   EXPECT_THROW(parse_frame_range("a:b", 100), ngf::core::UsageError);
+  r = parse_frame_range("10:20:3", 100);
+  EXPECT_EQ(r.first, 10u);
+  EXPECT_EQ(r.last, 20u);
+  EXPECT_EQ(r.stride, 3u);
+  EXPECT_EQ(parse_frame_range("::", 100).stride, 1u);
+  EXPECT_THROW(parse_frame_range("::0", 100), ngf::core::UsageError);
+  EXPECT_THROW(parse_frame_range("::x", 100), ngf::core::UsageError);
   const std::vector<double> t{0, 0.1, 0.2, 0.3, 0.4};
   r = select_time_window("0.15:0.35", t);
   EXPECT_EQ(r.first, 2u);
@@ -425,4 +432,25 @@ TEST(LayerSeries, MergeChecksPartsAndDropsRepeatedFrames) {
   auto other_grid = b;
   other_grid.layer_width *= 2;
   EXPECT_THROW(ngf::io::merge_layer_series({a, other_grid}), ngf::core::InputError);
+}
+
+TEST(Selection, ThinningKeepsEveryStrideThFrameWhole) {
+  ngf::io::LayerSeries s;
+  s.n_layers = 2;
+  s.layer_width = 1;
+  for (int f = 0; f < 10; ++f) {
+    s.timestep.push_back(100 * f);
+    s.flow_grains.push_back(5);
+    s.time.push_back(0.1 * f);
+    s.wall_bottom_z.push_back(0);
+    s.wall_top_z.push_back(f);
+    s.origin_z.push_back(0);
+    for (int k = 0; k < 2; ++k) s.field[0].push_back(10 * f + k);
+  }
+  const auto t = thin_frames(s, 1, 10, 4);  // frames 1, 5, 9
+  ASSERT_EQ(t.frames(), 3u);
+  EXPECT_EQ(t.timestep[1], 500);
+  EXPECT_DOUBLE_EQ(t.wall_top_z[2], 9);
+  EXPECT_DOUBLE_EQ(t.at(ngf::binning::Field(0), 2, 1), 91);
+  EXPECT_TRUE(t.field[1].empty());  // absent fields stay absent
 }
