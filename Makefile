@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO    := results/demo
 SAMPLES := planar-V1 gravity-P1-V1 chute-fv-60
 
-.PHONY: all deps build demo test test-asan fuzz bench bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles
+.PHONY: all deps build demo test test-asan fuzz bench bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study
 # the chain's intermediate files (LAMMPS stamps, layer data) are results, not temporaries: keep them
 .SECONDARY:
 
@@ -62,7 +62,7 @@ fuzz: build
 
 bench: build
 	$(BUILD)/tests/bench/ngf_bench_reader
-	$(BUILD)/tests/bench/ngf_bench_pde --benchmark_counters_tabular=true
+	tests/bench/bench-pde.sh $(BUILD)
 	tests/bench/bench-ngf-bin.sh $(BUILD)
 
 # peak RSS of ngf-bin on 1x, 4x, 16x frames of a synthetic dump streamed through a pipe (~1.4 GB)
@@ -72,6 +72,11 @@ bench-memory: build
 # LAMMPS cost per atom-step of the decks, each unneeded effect on, and an in.chute stand-in (~3 min)
 bench-lammps:
 	tests/bench/bench-lammps.sh
+
+# The accuracy-vs-cost study (issue 8): 12 LAMMPS runs (~3100 core-seconds, ~26 min at -j2), then our
+# tools over them; tables, plot and report in results/accuracy/README.md. Finished runs are kept.
+accuracy-study: build
+	$(MAKE) -C studies/accuracy -j $(JOBS) OUT=$(abspath results/accuracy) BUILD=$(abspath $(BUILD))
 
 install: build
 	cmake --install $(BUILD)

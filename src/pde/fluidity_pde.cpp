@@ -38,21 +38,57 @@ struct Tridiagonal {
     const auto k = static_cast<Eigen::Index>(i);
     (j + 1 == i ? lower[k] : j == i + 1 ? upper[k] : diag[k]) += v;
   }
-  // Solves A x = r in place of r, overwriting upper with the elimination's factors (no work array:
-  // fewer pages to touch); false if a pivot vanishes.
+  // Solves A x = r in place of r, overwriting lower and upper with the elimination's factors (no
+  // work array: fewer pages to touch); false if a pivot vanishes. Twisted elimination: rows 0.. and
+  // rows n-1.. are eliminated towards the middle at once, two independent chains of divisions (the
+  // latency of one chain is the cost of Thomas' sweep), which meet at row m.
   bool solve(Eigen::VectorXd& r) {
-    const Eigen::Index n = diag.size();
-    // one division per row on the sequential chain (its latency is the cost of the sweep)
-    double inv = 1.0 / diag[0];
-    if (!std::isfinite(inv)) return false;
-    r[0] *= inv;
-    for (Eigen::Index i = 1; i < n; ++i) {
-      upper[i - 1] *= inv;
-      inv = 1.0 / (diag[i] - lower[i] * upper[i - 1]);
-      if (!std::isfinite(inv)) return false;
-      r[i] = (r[i] - lower[i] * r[i - 1]) * inv;
+    const Eigen::Index n = diag.size(), m = n / 2;
+    if (n == 0) return true;
+    double cf = 0, df = 0;  // forward: x_i = df_i - cf_i x_{i+1}, kept in upper[i], r[i] for i < m
+    double ab = 0, db = 0;  // backward: x_j = db_j - ab_j x_{j-1}, kept in lower[j], r[j] for j > m
+    bool ok = true;
+    auto forward = [&](Eigen::Index i) {
+      const double inv = 1.0 / (diag[i] - lower[i] * cf);
+      ok = ok && std::isfinite(inv);
+      cf = upper[i] * inv;
+      df = (r[i] - lower[i] * df) * inv;
+      upper[i] = cf;
+      r[i] = df;
+    };
+    auto backward = [&](Eigen::Index j) {
+      const double inv = 1.0 / (diag[j] - upper[j] * ab);
+      ok = ok && std::isfinite(inv);
+      ab = lower[j] * inv;
+      db = (r[j] - upper[j] * db) * inv;
+      lower[j] = ab;
+      r[j] = db;
+    };
+    const Eigen::Index nf = m, nb = n - 1 - m;  // nb = nf or nf - 1
+    for (Eigen::Index k = 0; k < nb; ++k) {
+      forward(k);
+      backward(n - 1 - k);
     }
-    for (Eigen::Index i = n - 2; i >= 0; --i) r[i] -= upper[i] * r[i + 1];
+    if (nf > nb) forward(nf - 1);
+    // the meeting row
+    double den = diag[m], rhs = r[m];
+    if (m > 0) {
+      den -= lower[m] * upper[m - 1];
+      rhs -= lower[m] * r[m - 1];
+    }
+    if (m + 1 < n) {
+      den -= upper[m] * lower[m + 1];
+      rhs -= upper[m] * r[m + 1];
+    }
+    const double xm = rhs / den;
+    if (!ok || !std::isfinite(xm)) return false;
+    r[m] = xm;
+    // back-substitution outwards, again two independent chains
+    for (Eigen::Index k = 1; k <= nb; ++k) {
+      r[m - k] -= upper[m - k] * r[m - k + 1];
+      r[m + k] -= lower[m + k] * r[m + k - 1];
+    }
+    if (nf > nb) r[0] -= upper[0] * r[1];
     return true;
   }
 };
@@ -136,7 +172,9 @@ class System {
   }
 
   struct Norms {
-    double max_scaled = 0, merit = 0;  // max |F_i|/S_i; 0.5 sum (F_i/S'_i)^2
+    double max_scaled = 0;  // max |F_i|/S_i
+    double merit = 0;       // 0.5 sum (F_i/S'_i)^2, S' = merit_scale (S if none)
+    double own_merit = 0;   // 0.5 sum (F_i/S_i)^2
   };
   // g = e^u (exp dominates the cost: once per node), F_i and its scale S_i = |c1| + c2 g + |aw0| +
   // |q|/g, in one pass; u fixed at Dirichlet nodes gives F_i = 0. The merit uses the scales
@@ -160,6 +198,7 @@ class System {
       const double x = F[i] / S[i], y = merit_scale ? F[i] / (*merit_scale)[i] : x;
       nm.max_scaled = std::max(nm.max_scaled, std::abs(x));
       nm.merit += 0.5 * y * y;
+      nm.own_merit += 0.5 * x * x;
     }
     return nm;
   }
@@ -304,8 +343,7 @@ Solution newton(const System& sys, const Problem& p, const Coefficients& c, cons
     F.swap(Ft);
     S.swap(St);
     now.max_scaled = trial.max_scaled;
-    now.merit = 0;  // the merit at the new point with its own scales
-    for (std::size_t i = 0; i < n; ++i) now.merit += 0.5 * (F[i] / S[i]) * (F[i] / S[i]);
+    now.merit = trial.own_merit;  // the merit at the new point with its own scales
     // switched evolution relaxation: the pseudo time step grows as the residual falls
     if (sol.continuation) dtau = std::min(1e15, dtau * std::clamp(old / std::max(std::sqrt(now.merit), 1e-300), 0.5, 4.0) * 1.2);
   }

@@ -13,3 +13,7 @@ $(OUT)/runs/%/.done: | runs.tsv study-run.sh
 	@echo "lammps: $*"
 	@./study-run.sh $* $(OUT)/runs/$* || { echo "lammps: $* failed, log in $(OUT)/runs/$*.tmp/log.lammps" >&2; exit 1; }
 	@touch $@
+
+# stage 2: our tools over the runs; reruns whenever the runs, the tools or the scripts change
+$(OUT)/README.md: runs analyse.sh report.sh $(wildcard $(BUILD)/ngf-*)
+	./analyse.sh $(OUT) $(BUILD)

@@ -8,3 +8,6 @@ if(benchmark_FOUND)
   add_executable(ngf_bench_pde bench_pde.cpp)
   target_link_libraries(ngf_bench_pde PRIVATE ngf benchmark::benchmark)
 endif()
+# the floor for text parsing (bench-ngf-bin.sh): no Google Benchmark needed
+add_executable(ngf_bench_parse_floor parse_floor.cpp)
+target_link_libraries(ngf_bench_parse_floor PRIVATE FastFloat::fast_float)

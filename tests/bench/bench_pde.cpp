@@ -1,7 +1,13 @@
 // ngf-pde-solve's solver: Newton (on ln g) against time stepping to the same residual, 100 .. 10^5
 // nodes, on a chute-like profile (flowing at both walls, creeping in the middle).
-//   build/tests/bench/ngf_bench_pde --benchmark_counters_tabular=true
+//   build/tests/bench/ngf_bench_pde --benchmark_counters_tabular=true   (tests/bench/bench-pde.sh
+//   runs it and prints the ratio table)
+// Heap: by default glibc returns freed memory above 128 KB at the top of the heap to the system, so
+// a loop of solves (~200 KB of work arrays at 1000 nodes) faults its pages in again on every solve.
+// The benchmarks run with that trimming off ("kept heap", the solver's own cost, as in a process that
+// solves many profiles) and, for Newton, also with glibc's default ("trimmed heap").
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 
 #include <cmath>
 
@@ -29,7 +35,8 @@ Problem chute(std::size_t n) {
   return p;
 }
 
-void run(benchmark::State& st, Method method, double growth) {
+void run(benchmark::State& st, Method method, double growth, bool keep_heap) {
+  mallopt(M_TRIM_THRESHOLD, keep_heap ? 1 << 30 : 128 * 1024);
   const Problem p = chute(static_cast<std::size_t>(st.range(0)));
   const Material m;
   SolveOptions o;
@@ -46,12 +53,16 @@ void run(benchmark::State& st, Method method, double growth) {
 }
 }  // namespace
 
-BENCHMARK_CAPTURE(run, newton, Method::newton, 1.3)->RangeMultiplier(10)->Range(100, 100000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(run, transient_adaptive_dt, Method::transient, 1.3)
+BENCHMARK_CAPTURE(run, newton, Method::newton, 1.3, true)->RangeMultiplier(10)->Range(100, 100000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(run, newton_trimmed_heap, Method::newton, 1.3, false)
     ->RangeMultiplier(10)
     ->Range(100, 100000)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(run, transient_fixed_dt, Method::transient, 1.0)
+BENCHMARK_CAPTURE(run, transient_adaptive_dt, Method::transient, 1.3, true)
+    ->RangeMultiplier(10)
+    ->Range(100, 100000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(run, transient_fixed_dt, Method::transient, 1.0, true)
     ->RangeMultiplier(10)
     ->Range(100, 10000)
     ->Unit(benchmark::kMillisecond);

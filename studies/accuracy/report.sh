@@ -1,0 +1,111 @@
+#!/usr/bin/env bash
+# The accuracy study's Markdown report from its tables: report.sh OUT > OUT/README.md
+set -euo pipefail
+out=$1
+t=$out/tables
+cpu_model=$(awk -F': ' '/^model name/ {print $2; exit}' /proc/cpuinfo)
+lmp_version=$(awk '$1 == "lammps_version" {print $3; exit}' "$out"/runs/base-planar-V1/meta.planar-V1.txt)
+
+# md TSV AWK-PROGRAM: rows of a table through an awk program that prints Markdown rows
+md() { awk -F'\t' "!/^#/ { $2 }" "$1"; }
+f3() { printf '%.3g' "$1"; }
+
+cat <<EOF
+# Accuracy against cost: the measured study
+
+Made by \`make accuracy-study\` (\`studies/accuracy/\`) on $(date -u +%Y-%m-%d), on $(nproc) cores of
+"$cpu_model", with Debian's LAMMPS $lmp_version, one core per LAMMPS run.
+
+Every knob is varied alone about the \`small\` scale's defaults: 1926 grains (10 d × 6.25 d × ~20 d),
+κ = kn/(P0 d) = 10⁴, layers 0.5 d, cross-section weighting, wall exclusion 4 d, 200 frames over a strain
+of ~25. Two flows carry the study: \`planar-V1\` (homogeneous shear, μ(I) side) and \`gravity-P1-V1\`
+(shear against gravity: Φ and I vary through the depth, the F(Φ) side). Accuracy is measured against
+the best-resolved run of each series. Costs are CPU seconds: LAMMPS from each run's \`/usr/bin/time\`,
+our tools from \`/usr/bin/time\`, the PDE solver from its own timer (\`solve_seconds\`, median of 5).
+
+**Yardstick for the laws.** \`mu_law\` = ln(μ/μ(I)) and \`F_law\` = ln((g d/δv)/F(Φ)), averaged over a
+profile's unflagged layers, with μ(I) and F(Φ) fitted to the 20 bundled small-scale profiles. A knob's
+*shift* is the change of that mean residual from the reference run: the relative shift of μ(I) (or of
+F(Φ), i.e. of g at given Φ and δv) that the knob causes at the flow's I and Φ. ± is the standard error
+taken as if the layers were fully correlated (they share the frames): an upper bound.
+
+![accuracy against cost](accuracy-cost.png)
+
+Each point is one setting; the y axis is the knob's figure for the error in g (the frames' relative
+standard error; the stiffness and size shifts of F_law; the layer width's and PDE grid's RMS relative
+difference in g). The reference run of each series has no point (its error is zero by definition).
+
+## Frames: how many, how far apart
+\`base-*\` runs write 1000 frames over the sampled window. *stride-s* keeps every s-th frame of the
+same window; *first-N* keeps the first N frames (a shorter window: a shorter run). Reference: all
+1000 frames. se: median over layers of the relative standard error (block averaging). N_eff =
+N (se_naive/se)², se_naive the error with every frame its own block: N_eff ≈ N while frames are
+independent; N_eff stops growing when they are not. (Layers flagged only at the walls here:
+\`--min-strain 0\`, so that the short windows keep the same layers.) LAMMPS cost: the stages before
+sampling, the window's share of the sampled stage, and the dump cost of its frames (from the log).
+
+| flow | selection | frames | interval (steps) | LAMMPS CPU s | tools CPU s | se Φ | se δv | se μ | se g | N_eff (g) | bias g |
+|---|---|---|---|---|---|---|---|---|---|---|---|
+$(md "$t/frames.tsv" 'printf "| %s | %s | %d | %d | %.0f | %.2f | %.2g | %.2g | %.2g | %.2g | %s | %+.3f ± %.3f |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13')
+
+$(awk -F'\t' '!/^#/ && $2 ~ /^stride/ {n[$1]++; se[$1, n[$1]] = $10; fr[$1, n[$1]] = $3; ne[$1, n[$1]] = $11}
+  END {for (f in n) printf "%s: se g %.3g with %d frames, %.3g with %d (×%.2f for ×%.0f fewer frames; independent frames would give ×%.2f); N_eff %s of %d.\n\n", f, se[f, 1], fr[f, 1], se[f, n[f]], fr[f, n[f]], se[f, n[f]] / se[f, 1], fr[f, 1] / fr[f, n[f]], sqrt(fr[f, 1] / fr[f, n[f]]), ne[f, 1], fr[f, 1]}' "$t/frames.tsv")
+
+## Grain stiffness κ = kn/(P0 d)
+Every step count scales with sqrt(κ/10⁴), so each stage covers the same physical time and strain:
+the cost should grow as sqrt(κ). Reference: κ = 2·10⁵ (the paper's).
+
+EOF
+for flow in planar-V1 gravity-P1-V1; do
+  echo "**$flow**"
+  echo
+  echo "| κ | LAMMPS CPU s | cost ratio | sqrt(κ/10⁴) | layers | shift μ(I) | shift F(Φ) | bias Φ |"
+  echo "|---|---|---|---|---|---|---|---|"
+  md "$t/kappa-$flow.tsv" 'printf "| %s | %.0f | %.2f | %.2f | %d | %+.3f ± %.3f | %+.3f ± %.3f | %+.4f ± %.4f |\n", $3, $5, $6, sqrt($3 / 1e4), $7, $8, $9, $10, $11, $12, $13'
+  echo
+done
+cat <<EOF
+## System size
+Box height (grain count, and with it the gap: at the same V_f the shear rate halves as the gap
+doubles) and box width (x), at the small scale's other settings. Reference: the largest of each.
+
+| series | value | grains | LAMMPS CPU s | cost ratio | layers | shift μ(I) | shift F(Φ) | bias Φ |
+|---|---|---|---|---|---|---|---|---|
+$(for s in height width; do md "$t/$s.tsv" "printf \"| $s | %s× | %d | %.0f | %.2f | %d | %+.3f ± %.3f | %+.3f ± %.3f | %+.4f ± %.4f |\n\", \$3, \$4, \$5, \$6, \$7, \$8, \$9, \$10, \$11, \$12, \$13"; done)
+
+## Wall-exclusion margin
+Layers within the margin of a wall are flagged and left out (the paper excludes 4 d, our default).
+Analysis only: no extra LAMMPS. Reference: 6 d.
+
+| flow | margin (d) | layers | shift μ(I) | shift F(Φ) |
+|---|---|---|---|---|
+$(md "$t/exclusion.tsv" 'printf "| %s | %s | %d | %+.3f ± %.3f | %+.3f ± %.3f |\n", $1, $2, $3, $4, $5, $6, $7')
+
+## Layer width and weighting
+ngf-bin's layer width and its weighting of a grain into layers: cross-section (the paper: the area of
+the grain's cut at the layer centre) or slab (the exact volume of the grain inside the layer).
+Reference: 0.25 d, cross-section. se: median relative standard error; bias and RMS: relative
+difference from the reference, interpolated onto each layer centre. The shear rate comes from
+central differences over ±1 d at every width.
+
+| flow | width (d) | weighting | tools CPU s | layers | se Φ | bias Φ | RMS Φ | se γ̇ | bias γ̇ | RMS γ̇ | RMS g |
+|---|---|---|---|---|---|---|---|---|---|---|---|
+$(md "$t/layers.tsv" 'printf "| %s | %s | %s | %.2f | %d | %.2g | %+.4f | %.4f | %.2g | %+.4f | %.4f | %.4f |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12')
+
+## PDE grid and method
+\`ngf-pde-solve --refine k\` on the bundled small-scale \`chute-fv-60\` profile (flowing at both walls,
+creeping between), Newton and the semi-implicit transient to the same tolerance (1e-10 scaled residual).
+Error: RMS and max relative difference of g_pde from Newton at k = 256, at each grid's nodes.
+
+| method | k | nodes | solve s (median of 5) | iterations / steps | RMS error g | max error g |
+|---|---|---|---|---|---|---|
+$(md "$t/pde.tsv" 'printf "| %s | %s | %d | %.3g | %s | %.2g | %.2g |\n", $1, $2, $3, $4, $5, $6, $7')
+
+## Extending the ranges
+The ranges were chosen so that the LAMMPS runs fit in ~26 min on 2 cores (\`make -j2\`). To extend:
+add rows to \`studies/accuracy/runs.tsv\` (any \`-var\` override of \`lammps-inputs/scale-small.lmp\`:
+\`kappa\`, \`box_x_d\`/\`lattice_nx\`, \`lattice_nz\`, \`frames\`, \`strain_sample\`, ...; a \`kappa\` row scales
+the step counts itself), add the run to the matching \`series_table\` line of \`analyse.sh\`, and run
+\`make accuracy-study\` again: finished runs are kept. Full refits of μ(I) and F(Φ) per setting need
+all 20 flows per setting (\`make reproduce SCALE=...\` with a scale file of that setting): ×20 the cost.
+EOF
