@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO    := results/demo
 SAMPLES := planar-V1 gravity-P1-V1 chute-fv-60
 
-.PHONY: all deps build demo test test-asan fuzz bench bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study
+.PHONY: all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study
 # the chain's intermediate files (LAMMPS stamps, layer data) are results, not temporaries: keep them
 .SECONDARY:
 
@@ -60,7 +60,12 @@ FUZZ_SECONDS ?= 600
 fuzz: build
 	tests/fuzz/run.sh $(FUZZ_SECONDS)
 
-bench: build
+# every benchmark (~25 min; run it on an idle machine): our tools, then LAMMPS
+bench: bench-tools bench-lammps
+
+# the reader microbenchmark, the PDE solver (Newton against time stepping), ngf-bin's throughput on
+# text/gz/zst/binary beside cat, a bare parsing loop, numpy and MDAnalysis (~5 min)
+bench-tools: build
 	$(BUILD)/tests/bench/ngf_bench_reader
 	tests/bench/bench-pde.sh $(BUILD)
 	tests/bench/bench-ngf-bin.sh $(BUILD)
@@ -69,8 +74,9 @@ bench: build
 bench-memory: build
 	tests/bench/bench-memory.sh $(BUILD)
 
-# LAMMPS cost per atom-step of the decks, each unneeded effect on, and an in.chute stand-in (~3 min)
-bench-lammps:
+# LAMMPS cost per atom-step: the decks with each unneeded effect on, each family at each scale, and an
+# in.chute stand-in (~20 min)
+bench-lammps: deps
 	tests/bench/bench-lammps.sh
 
 # The accuracy-vs-cost study (issue 8): 12 LAMMPS runs (~3100 core-seconds, ~26 min at -j2), then our
