@@ -179,46 +179,38 @@ class System {
   // g = e^u (exp dominates the cost: once per node), F_i and its scale S_i = |c1| + c2 g + |aw0| +
   // |q|/g, in one pass; u fixed at Dirichlet nodes gives F_i = 0. The merit uses the scales
   // merit_scale if given (a line search compares trial points with the current point's scales).
+  // With J, the same pass also fills the Jacobian dF/du there (a Neumann end's ghost folds into its
+  // neighbour's coefficient): Newton's next matrix costs no pass of its own.
   Norms evaluate(const std::vector<double>& u, std::vector<double>& g, std::vector<double>& F, std::vector<double>& S,
-                 const std::vector<double>* merit_scale = nullptr) const {
+                 const std::vector<double>* merit_scale = nullptr, Tridiagonal* J = nullptr) const {
     for (std::size_t i = 0; i < n_; ++i) g[i] = std::exp(u[i]);
+    if (J) J->resize(n_);
     Norms nm;
     for (std::size_t i = 0; i < n_; ++i) {
       if (fixed(i)) {
         F[i] = 0;
         S[i] = 1;
+        if (J) J->diag[static_cast<Eigen::Index>(i)] = 1.0;
         continue;
       }
       const Row& r = rows_[i];
       const double inv = 1 / g[i];
-      const double rl = ratio(u, g, inv, left(i), i), rr = ratio(u, g, inv, right(i), i);
+      const std::size_t l = left(i), k = right(i);
+      const double dl = r.awm * ratio(u, g, inv, l, i), dr = r.awp * ratio(u, g, inv, k, i);
       const double src = r.q != 0 ? r.q * inv : 0.0;  // (g may underflow to 0: no 0 * inf)
-      F[i] = r.awm * rl + r.aw0 + r.awp * rr - r.c1 - r.c2 * g[i] + src;
+      F[i] = dl + r.aw0 + dr - r.c1 - r.c2 * g[i] + src;
       S[i] = std::abs(r.c1) + r.c2 * g[i] + std::abs(r.aw0) + std::abs(src) + 1e-300;
       const double x = F[i] / S[i], y = merit_scale ? F[i] / (*merit_scale)[i] : x;
       nm.max_scaled = std::max(nm.max_scaled, std::abs(x));
       nm.merit += 0.5 * y * y;
       nm.own_merit += 0.5 * x * x;
+      if (J) {
+        J->diag[static_cast<Eigen::Index>(i)] = -dl - dr - r.c2 * g[i] - src;
+        if (!fixed(l)) J->add(i, l, dl);
+        if (!fixed(k)) J->add(i, k, dr);
+      }
     }
     return nm;
-  }
-
-  // Jacobian dF/du at (u, g = e^u) as a tridiagonal; a Neumann end's ghost folds into its
-  // neighbour's coefficient.
-  void jacobian(const std::vector<double>& u, const std::vector<double>& g, Tridiagonal& J) const {
-    J.resize(n_);
-    for (std::size_t i = 0; i < n_; ++i) {
-      if (fixed(i)) {
-        J.diag[i] = 1.0;
-        continue;
-      }
-      const Row& r = rows_[i];
-      const double inv = 1 / g[i];
-      const double dl = r.awm * ratio(u, g, inv, left(i), i), dr = r.awp * ratio(u, g, inv, right(i), i);
-      J.diag[i] = -dl - dr - r.c2 * g[i] - (r.q != 0 ? r.q * inv : 0.0);
-      if (!fixed(left(i))) J.add(i, left(i), dl);
-      if (!fixed(right(i))) J.add(i, right(i), dr);
-    }
   }
 
   // The residual of the g equation itself (1/s), for the output.
@@ -264,21 +256,18 @@ std::vector<double> start_values(const Problem& p, const Coefficients& c, bool f
     // h/xi per node, xi = sqrt(a/|c1|) the nonlocal length (the exact decay rate of the linearised
     // equation where mu < mu_s). Where the local solution vanishes or is tiny next to its
     // neighbours this gives the cosh-like creeping profile the solution has, so Newton starts close.
-    // The envelope of the two sweeps is the start (the local solution where it dominates).
+    // The envelope of the two sweeps is the start (the local solution where it dominates); both run
+    // in place over the known values (a value the forward sweep raised only ever lowers a backward
+    // one below it, so the envelope is the same).
     const double none = -std::numeric_limits<double>::infinity();
-    auto known = [&](std::size_t i) {
-      if (i == 0 && p.bottom.kind == Boundary::dirichlet) return std::log(p.bottom.g);
-      if (i + 1 == n && p.top.kind == Boundary::dirichlet) return std::log(p.top.g);
-      return gl[i] > 0 ? std::log(gl[i]) : none;
-    };
+    for (std::size_t i = 0; i < n; ++i) u[i] = gl[i] > 0 ? std::log(gl[i]) : none;
+    if (p.bottom.kind == Boundary::dirichlet) u.front() = std::log(p.bottom.g);
+    if (p.top.kind == Boundary::dirichlet) u.back() = std::log(p.top.g);
     auto rate = [&](std::size_t i) { return std::sqrt(std::max(std::abs(c.c1[i]), 1e-300) / std::max(c.a[i], 1e-300)); };
-    u[0] = known(0);
-    for (std::size_t i = 1; i < n; ++i) u[i] = std::max(known(i), u[i - 1] - (p.z[i] - p.z[i - 1]) * rate(i));
-    double from_top = known(n - 1);
+    for (std::size_t i = 1; i < n; ++i) u[i] = std::max(u[i], u[i - 1] - (p.z[i] - p.z[i - 1]) * rate(i));
     bool any = std::isfinite(u[n - 1]);
     for (std::size_t i = n - 1; i-- > 0;) {
-      from_top = std::max(known(i), from_top - (p.z[i + 1] - p.z[i]) * rate(i));
-      u[i] = std::max(u[i], from_top);
+      u[i] = std::max(u[i], u[i + 1] - (p.z[i + 1] - p.z[i]) * rate(i));
       any = any || std::isfinite(u[i]);
     }
     if (!any) std::fill(u.begin(), u.end(), std::log(ref));
@@ -296,14 +285,17 @@ Solution newton(const System& sys, const Problem& p, const Coefficients& c, cons
   Tridiagonal J;
   Eigen::VectorXd du(static_cast<Eigen::Index>(n));
   Solution sol;
-  System::Norms now = sys.evaluate(u, g, F, S);
+  Tridiagonal Jt;  // the Jacobian at the trial point, from its evaluation
+  System::Norms now = sys.evaluate(u, g, F, S, nullptr, &J);
+  bool j_current = true;  // J is the Jacobian at u (a solve consumes it)
   double dtau = 1.0;  // pseudo time step (scaled units) once continuation is on
   int it = 0, short_steps = 0, evaluations = 1;
   for (; it < opt.max_iterations && now.max_scaled > opt.tolerance; ++it) {
-    sys.jacobian(u, g, J);
+    if (!j_current) sys.evaluate(u, g, F, S, nullptr, &J);  // after a rejected continuation step
+    j_current = false;
     if (sol.continuation) {  // (S/dtau - J) du = F: damped towards small steps while dtau is small
       for (std::size_t i = 0; i < n; ++i)
-        if (!sys.fixed(i)) J.diag[i] -= S[i] / dtau;
+        if (!sys.fixed(i)) J.diag[static_cast<Eigen::Index>(i)] -= S[i] / dtau;
     }
     for (std::size_t i = 0; i < n; ++i) du[i] = -F[i];
     if (!J.solve(du)) throw core::Error("PDE: singular Newton matrix at iteration " + std::to_string(it));
@@ -316,7 +308,7 @@ Solution newton(const System& sys, const Problem& p, const Coefficients& c, cons
     System::Norms trial;
     for (int ls = 0; ls < (sol.continuation ? 1 : 30); ++ls, lambda *= 0.5) {
       for (std::size_t i = 0; i < n; ++i) ut[i] = u[i] + lambda * du[i];
-      trial = sys.evaluate(ut, gt, Ft, St, &S);  // merit measured with the current scales
+      trial = sys.evaluate(ut, gt, Ft, St, &S, &Jt);  // merit measured with the current scales
       ++evaluations;
       // Newton: Armijo decrease; continuation: any step that does not blow the residual up
       const double pt = trial.merit;
@@ -342,6 +334,8 @@ Solution newton(const System& sys, const Problem& p, const Coefficients& c, cons
     g.swap(gt);
     F.swap(Ft);
     S.swap(St);
+    std::swap(J, Jt);
+    j_current = true;
     now.max_scaled = trial.max_scaled;
     now.merit = trial.own_merit;  // the merit at the new point with its own scales
     // switched evolution relaxation: the pseudo time step grows as the residual falls

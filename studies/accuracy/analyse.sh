@@ -28,7 +28,8 @@ acc() {
     $1 == q {print $(col[c]); found = 1}
     END {if (!found) print "NA"}' "$1"
 }
-meta() { awk -v k="$2" '$1 == "#" && $2 == k && $3 == "=" {print $4; exit}' "$1"; }
+# meta FILE KEY: a "key = value" line of a LAMMPS metadata file or a "# key = value" line of a table
+meta() { awk -v k="$2" '{sub(/^# /, "")} $1 == k && $2 == "=" {print $3; exit}' "$1"; }
 fmt() { awk -v x="$1" -v p="${2:-3}" 'BEGIN {if (x == "NA" || x == "") print "NA"; else printf "%.*g\n", p, x}'; }
 # "shift ± se" with 2 digits
 pm() { awk -v x="$1" -v e="$2" 'BEGIN {if (x == "NA") print "NA"; else printf "%+.3f ± %.3f", x, e}'; }
@@ -82,7 +83,6 @@ for flow in planar-V1 gravity-P1-V1; do
   run_cpu=$(cpu "$d/time.txt")
   bin_cpu=$(awk '{print $1 + $4; exit}' "$a/$r/tools.time")  # the first line: ngf-bin over all frames
   ref=$f/stride-1.tsv
-  [ -s "$ref" ] || "$build/ngf-average" -q --min-strain 0 "$a/$r/bins.h5" -o "$ref"
   # same window, every s-th frame; then the first N frames (shorter windows) at full density
   for sel in stride-1 stride-2 stride-5 stride-10 stride-20 stride-50 first-500 first-250 first-125 first-62; do
     case $sel in
@@ -90,9 +90,12 @@ for flow in planar-V1 gravity-P1-V1; do
       first-*) n=${sel#first-}; s=1; spec="0:$n"; window=$(awk -v n="$n" -v t="$total" 'BEGIN {print n / t}'); interval=$every ;;
     esac
     p=$f/$sel.tsv
-    [ -s "$p" ] || { : > "$f/$sel.time"; timed "$f/$sel.time" "$build/ngf-average" -q --min-strain 0 --frames "$spec" "$a/$r/bins.h5" -o "$p"; }
+    # the paper's strain criterion (25) scaled to the window, so that every selection keeps the
+    # layers that reach strain 25 over the whole run
+    ms=$(awk -v w="$window" 'BEGIN {print 25 * w}')
+    [ -s "$p" ] || { : > "$f/$sel.time"; timed "$f/$sel.time" "$build/ngf-average" -q --min-strain "$ms" --frames "$spec" "$a/$r/bins.h5" -o "$p"; }
     # the naive error (every frame its own block) for N_eff = N (se_naive/se)^2
-    [ -s "$f/$sel.naive.tsv" ] || "$build/ngf-average" -q --min-strain 0 --block-frames 1 --frames "$spec" "$a/$r/bins.h5" -o "$f/$sel.naive.tsv" 2>/dev/null || true
+    [ -s "$f/$sel.naive.tsv" ] || "$build/ngf-average" -q --min-strain "$ms" --block-frames 1 --frames "$spec" "$a/$r/bins.h5" -o "$f/$sel.naive.tsv" 2>/dev/null || true
     "$build/ngf-accuracy" -r "$ref" "$p" -o "$f/$sel.acc.tsv"
     neff=NA
     if [ -s "$f/$sel.naive.tsv" ]; then
@@ -123,6 +126,7 @@ series_table() {  # series_table NAME REFERENCE_RUN RUN...
     flow=$(awk -F'\t' -v i="$r" '$1 == i {print $2}' "$here/runs.tsv")
     base_cpu=$(lammps_cpu "base-$flow")  # cost relative to the small scale's defaults
     value=$(awk -F'\t' -v i="$r" '$1 == i {print $4}' "$here/runs.tsv")
+    case $name:$r in height:base-* | width:base-*) value=1 ;; esac  # the small scale's own size
     local ref=$a/$refrun/profile.tsv
     "$build/ngf-accuracy" --params "$params" -r "$ref" "$a/$r/profile.tsv" -o "$a/$r/accuracy-$name.tsv"
     local c g
@@ -219,7 +223,9 @@ mkdir -p "$pd"
 awk -F'\t' '!/^#/ && $2 ~ /^stride/ {print $5 + $6, $10, 0}' "$tf" | sort -g > "$pd/frames-stride.dat"
 awk -F'\t' '!/^#/ && ($2 ~ /^first/ || $2 == "stride-1") {print $5 + $6, $10, 0}' "$tf" | sort -g > "$pd/frames-window.dat"
 for s in kappa-planar-V1 kappa-gravity-P1-V1 height width; do
-  awk -F'\t' '!/^#/ && $11 != "NA" && $5 != "" {e = $10 < 0 ? -$10 : $10; print $5, e, $11}' "$t/$s.tsv" | sort -g > "$pd/$s.dat"
+  # |shift| with its error bar, the lower end kept above zero for the log axis (reference rows left out)
+  awk -F'\t' '!/^#/ && $10 != 0 {e = $10 < 0 ? -$10 : $10; lo = e - $11; if (lo < e / 10) lo = e / 10; print $5, e, lo, e + $11}' \
+    "$t/$s.tsv" | sort -g > "$pd/$s.dat"
 done
 awk -F'\t' '!/^#/ && $3 == "cross-section" {print $4, $12, 0}' "$tw" | sort -g > "$pd/layers.dat"
 awk -F'\t' '!/^#/ && $1 == "newton" {print $4, $6, 0}' "$tp" | sort -g > "$pd/pde-newton.dat"
@@ -228,16 +234,18 @@ cat > "$pd/accuracy-cost.gp" <<'EOF'
 set terminal pngcairo size 1000,700 font ",11"
 set output "accuracy-cost.png"
 set logscale xy
+set format x "10^{%L}"
+set format y "10^{%L}"
 set xlabel "cost, CPU seconds (LAMMPS for the run knobs, our tools for the analysis knobs)"
 set ylabel "relative error in g (see the tables for each knob's definition)"
 set key outside right
 set grid
 plot "frames-stride.dat" u 1:2 w lp pt 7 t "frames: interval (same window)", \
      "frames-window.dat" u 1:2 w lp pt 5 t "frames: window length", \
-     "kappa-planar-V1.dat" u 1:2:3 w yerrorlines pt 9 t "stiffness (planar)", \
-     "kappa-gravity-P1-V1.dat" u 1:2:3 w yerrorlines pt 11 t "stiffness (gravity)", \
-     "height.dat" u 1:2:3 w yerrorlines pt 13 t "box height", \
-     "width.dat" u 1:2:3 w yerrorlines pt 15 t "box width", \
+     "kappa-planar-V1.dat" u 1:2:3:4 w yerrorlines pt 9 t "stiffness (planar)", \
+     "kappa-gravity-P1-V1.dat" u 1:2:3:4 w yerrorlines pt 11 t "stiffness (gravity)", \
+     "height.dat" u 1:2:3:4 w yerrorlines pt 13 t "box height", \
+     "width.dat" u 1:2:3:4 w yerrorlines pt 15 t "box width", \
      "layers.dat" u 1:2 w lp pt 4 t "layer width", \
      "pde-newton.dat" u 1:2 w lp pt 6 t "PDE grid, Newton", \
      "pde-transient.dat" u 1:2 w lp pt 8 t "PDE grid, transient"

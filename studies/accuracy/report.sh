@@ -27,7 +27,8 @@ our tools from \`/usr/bin/time\`, the PDE solver from its own timer (\`solve_sec
 profile's unflagged layers, with μ(I) and F(Φ) fitted to the 20 bundled small-scale profiles. A knob's
 *shift* is the change of that mean residual from the reference run: the relative shift of μ(I) (or of
 F(Φ), i.e. of g at given Φ and δv) that the knob causes at the flow's I and Φ. ± is the standard error
-taken as if the layers were fully correlated (they share the frames): an upper bound.
+taken as if the layers' errors were fully correlated (they share the frames): an upper bound; were
+they independent it would be ± divided by √layers. A shift beyond its ± is resolved for certain.
 
 ![accuracy against cost](accuracy-cost.png)
 
@@ -40,16 +41,29 @@ difference in g). The reference run of each series has no point (its error is ze
 same window; *first-N* keeps the first N frames (a shorter window: a shorter run). Reference: all
 1000 frames. se: median over layers of the relative standard error (block averaging). N_eff =
 N (se_naive/se)², se_naive the error with every frame its own block: N_eff ≈ N while frames are
-independent; N_eff stops growing when they are not. (Layers flagged only at the walls here:
-\`--min-strain 0\`, so that the short windows keep the same layers.) LAMMPS cost: the stages before
+independent; N_eff stops growing when they are not. (The strain criterion, 25 over the window, is scaled to each
+window, so that every selection keeps the same layers.) LAMMPS cost: the stages before
 sampling, the window's share of the sampled stage, and the dump cost of its frames (from the log).
 
-| flow | selection | frames | interval (steps) | LAMMPS CPU s | tools CPU s | se Φ | se δv | se μ | se g | N_eff (g) | bias g |
-|---|---|---|---|---|---|---|---|---|---|---|---|
-$(md "$t/frames.tsv" 'printf "| %s | %s | %d | %d | %.0f | %.2f | %.2g | %.2g | %.2g | %.2g | %s | %+.3f ± %.3f |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13')
+| flow | selection | frames | interval (steps) | LAMMPS CPU s | tools CPU s | se Φ | se δv | se μ | se g | N_eff (g) | se g · √N | bias g |
+|---|---|---|---|---|---|---|---|---|---|---|---|---|
+$(md "$t/frames.tsv" 'printf "| %s | %s | %d | %d | %.0f | %.2f | %.2g | %.2g | %.2g | %.2g | %s | %s | %+.3f ± %.3f |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, sprintf("%.3f", $10 * sqrt($3)), $12, $13')
+
+The block-averaged error follows 1/√N_eff, not 1/√N: while frames are independent (few, far apart)
+N_eff ≈ N and se g · √N stays constant; once they are closer than the correlation time, more frames
+of the same window add nothing (N_eff saturates, se g · √N grows). A longer window (first-N rows) is
+what lowers the error, ∝ 1/√(window).
 
 $(awk -F'\t' '!/^#/ && $2 ~ /^stride/ {n[$1]++; se[$1, n[$1]] = $10; fr[$1, n[$1]] = $3; ne[$1, n[$1]] = $11}
   END {for (f in n) printf "%s: se g %.3g with %d frames, %.3g with %d (×%.2f for ×%.0f fewer frames; independent frames would give ×%.2f); N_eff %s of %d.\n\n", f, se[f, 1], fr[f, 1], se[f, n[f]], fr[f, n[f]], se[f, n[f]] / se[f, 1], fr[f, 1] / fr[f, n[f]], sqrt(fr[f, 1] / fr[f, n[f]]), ne[f, 1], fr[f, 1]}' "$t/frames.tsv")
+
+**Cheapest sampling for a target error in g** (from the rows above; the stages before sampling are
+paid in every row):
+
+| flow | target se g | cheapest selection | LAMMPS CPU s |
+|---|---|---|---|
+$(for target in 0.1 0.05 0.03 0.02; do awk -F'\t' -v tg="$target" '!/^#/ && $10 <= tg {c = $5 + $6; if (!($1 in best) || c < best[$1]) {best[$1] = c; sel[$1] = $2 " (" $3 " frames)"}}
+  END {for (f in best) printf "| %s | %s | %s | %.0f |\n", f, tg, sel[f], best[f]}' "$t/frames.tsv"; done)
 
 ## Grain stiffness κ = kn/(P0 d)
 Every step count scales with sqrt(κ/10⁴), so each stage covers the same physical time and strain:
@@ -57,7 +71,8 @@ the cost should grow as sqrt(κ). Reference: κ = 2·10⁵ (the paper's).
 
 EOF
 for flow in planar-V1 gravity-P1-V1; do
-  echo "**$flow**"
+  echo "**$flow**: LAMMPS cost ∝ κ^$(awk -F'\t' '!/^#/ {x = log($3); y = log($5); n++; sx += x; sy += y; sxx += x * x; sxy += x * y}
+    END {printf "%.2f", (n * sxy - sx * sy) / (n * sxx - sx * sx)}' "$t/kappa-$flow.tsv") (least squares over the four runs; sqrt would be 0.50)"
   echo
   echo "| κ | LAMMPS CPU s | cost ratio | sqrt(κ/10⁴) | layers | shift μ(I) | shift F(Φ) | bias Φ |"
   echo "|---|---|---|---|---|---|---|---|"
@@ -67,9 +82,11 @@ done
 cat <<EOF
 ## System size
 Box height (grain count, and with it the gap: at the same V_f the shear rate halves as the gap
-doubles) and box width (x), at the small scale's other settings. Reference: the largest of each.
+doubles) and box width (x), at the small scale's other settings. Reference: the largest of each. At
+the same V_f a taller box shears more slowly, so Φ and μ differ through I: the law shifts, not bias Φ,
+are the size effect there.
 
-| series | value | grains | LAMMPS CPU s | cost ratio | layers | shift μ(I) | shift F(Φ) | bias Φ |
+| series | value | flowing grains | LAMMPS CPU s | cost ratio | layers | shift μ(I) | shift F(Φ) | bias Φ |
 |---|---|---|---|---|---|---|---|---|
 $(for s in height width; do md "$t/$s.tsv" "printf \"| $s | %s× | %d | %.0f | %.2f | %d | %+.3f ± %.3f | %+.3f ± %.3f | %+.4f ± %.4f |\n\", \$3, \$4, \$5, \$6, \$7, \$8, \$9, \$10, \$11, \$12, \$13"; done)
 
