@@ -39,7 +39,7 @@ row() {  # row NAME INPUT_BYTES SECONDS REFERENCE_NAME REFERENCE_SECONDS
     r = rn == "-" ? "—" : sprintf("%.2f of %s", rs / s, rn)
     printf "| %s | %.0f | %.0f | %.3g | %s |\n", n, b / 1e6 / s, tb / 1e6 / s, pf / s, r}'
 }
-ngf() { "$build/ngf-bin" -q --meta "$meta" "$@" -o "$work/out.h5"; }
+ngf=("$build/ngf-bin" -q --meta "$meta" -o "$work/out.h5")
 
 c_txt=$(run3 cat "$txt")
 c_bin=$(run3 cat "$bin")
@@ -49,7 +49,7 @@ floor=$(run3 "$build/tests/bench/ngf_bench_parse_floor" "$txt")
 declare -A b
 for fmt in txt gz zst bin; do
   case $fmt in txt) in=$txt ;; gz) in=$txt.gz ;; zst) in=$txt.zst ;; bin) in=$bin ;; esac
-  for j in 1 2; do b[$fmt$j]=$(run3 ngf -j "$j" "$in"); done
+  for j in 1 2; do b[$fmt$j]=$(run3 "${ngf[@]}" -j "$j" "$in"); done
 done
 np=NA mda=NA
 if /usr/bin/python3 -c 'import numpy' 2>/dev/null; then np=$(run3 /usr/bin/python3 "$here/tests/bench/baseline_numpy.py" "$txt" "$layers"); fi
