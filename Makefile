@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO    := results/demo
 SAMPLES := planar-V1 gravity-P1-V1 chute-fv-60
 
-.PHONY: all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study
+.PHONY: all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study bundle-accuracy
 # the chain's intermediate files (LAMMPS stamps, layer data) are results, not temporaries: keep them
 .SECONDARY:
 
@@ -83,6 +83,11 @@ bench-lammps: deps
 # tools over them; tables, plot and report in results/accuracy/README.md. Finished runs are kept.
 accuracy-study: build
 	$(MAKE) -C studies/accuracy -j $(JOBS) OUT=$(abspath results/accuracy) BUILD=$(abspath $(BUILD))
+
+# the last study's report and plot, kept in the repository (results/ is not)
+bundle-accuracy: results/accuracy/README.md
+	sed 's|(accuracy-cost.png)|(figures/accuracy-cost.png)|' results/accuracy/README.md > docs/accuracy-study.md
+	cp results/accuracy/accuracy-cost.png docs/figures/accuracy-cost.png
 
 install: build
 	cmake --install $(BUILD)

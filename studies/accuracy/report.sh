@@ -14,7 +14,8 @@ cat <<EOF
 # Accuracy against cost: the measured study
 
 Made by \`make accuracy-study\` (\`studies/accuracy/\`) on $(date -u +%Y-%m-%d), on $(nproc) cores of
-"$cpu_model", with Debian's LAMMPS $lmp_version, one core per LAMMPS run.
+"$cpu_model" with $(awk '/^MemTotal/ {printf "%.0f", $2 / 1048576}' /proc/meminfo) GiB, Debian's LAMMPS $lmp_version, one core per LAMMPS run
+(12 runs, $(awk '{for (i = 1; i < NF; i++) if ($(i + 1) == "s" && $(i + 2) == "user,") s += $i} END {printf "%.0f", s}' "$out"/runs/*/time.txt) CPU seconds in all).
 
 Every knob is varied alone about the \`small\` scale's defaults: 1926 grains (10 d × 6.25 d × ~20 d),
 κ = kn/(P0 d) = 10⁴, layers 0.5 d, cross-section weighting, wall exclusion 4 d, 200 frames over a strain

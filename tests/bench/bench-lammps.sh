@@ -49,11 +49,13 @@ if [[ " $sections " == *" variants "* ]]; then
   done
 fi
 if [[ " $sections " == *" scales "* ]]; then
-  # short stages; the chute's dilation shear (fixed volume) cut to strain 0.2: the cost per atom-step
+  # short stages (the chute's dilation shear at strain 1, as in scale-bench.lmp): the cost per atom-step
   # is that of the sampled stage, not of the physics. The paper scale settles in 10^5 steps here (its
   # deck: 2*10^5) and is run once (~2 min per family on one core).
-  short=(-var steps_steady_min 2000 -var steps_steady_max 2000 -var steps_sample_min 10000 -var steps_sample_max 10000
-         -var steps_steady_chute 2000 -var steps_sample_chute 10000 -var frames 5 -var strain_dilate 0.2)
+  # the stage lengths of scale-bench.lmp, so the two tables compare (with a 2000-step pre-shear and
+  # a 10000-step sample the same system measured ~40 % more per atom-step: the flow had just started)
+  short=(-var steps_steady_min 10000 -var steps_steady_max 10000 -var steps_sample_min 20000 -var steps_sample_max 20000
+         -var steps_steady_chute 10000 -var steps_sample_chute 20000 -var frames 10 -var strain_dilate 1)
   printf "\n| scale | flow | grains | κ | µs/atom-step | ratio to in.chute |\n|---|---|---|---|---|---|\n"
   for scale in ci small paper; do
     reps=$repeat
