@@ -33,6 +33,12 @@ struct Tridiagonal {
     diag.setZero(static_cast<Eigen::Index>(n));
     upper.setZero(static_cast<Eigen::Index>(n));
   }
+  // n rows, contents left as they are (the caller sets every entry: no zeroing pass)
+  void reserve_rows(std::size_t n) {
+    lower.resize(static_cast<Eigen::Index>(n));
+    diag.resize(static_cast<Eigen::Index>(n));
+    upper.resize(static_cast<Eigen::Index>(n));
+  }
   // adds v to A(i, j), j a neighbour of i or i itself
   void add(std::size_t i, std::size_t j, double v) {
     const auto k = static_cast<Eigen::Index>(i);
@@ -184,13 +190,15 @@ class System {
   Norms evaluate(const std::vector<double>& u, std::vector<double>& g, std::vector<double>& F, std::vector<double>& S,
                  const std::vector<double>* merit_scale = nullptr, Tridiagonal* J = nullptr) const {
     for (std::size_t i = 0; i < n_; ++i) g[i] = std::exp(u[i]);
-    if (J) J->resize(n_);
+    if (J) J->reserve_rows(n_);
     Norms nm;
     for (std::size_t i = 0; i < n_; ++i) {
+      const auto e = static_cast<Eigen::Index>(i);
+      if (J) J->lower[e] = J->upper[e] = 0;
       if (fixed(i)) {
         F[i] = 0;
         S[i] = 1;
-        if (J) J->diag[static_cast<Eigen::Index>(i)] = 1.0;
+        if (J) J->diag[e] = 1.0;
         continue;
       }
       const Row& r = rows_[i];
@@ -205,7 +213,7 @@ class System {
       nm.merit += 0.5 * y * y;
       nm.own_merit += 0.5 * x * x;
       if (J) {
-        J->diag[static_cast<Eigen::Index>(i)] = -dl - dr - r.c2 * g[i] - src;
+        J->diag[e] = -dl - dr - r.c2 * g[i] - src;
         if (!fixed(l)) J->add(i, l, dl);
         if (!fixed(k)) J->add(i, k, dr);
       }

@@ -36,7 +36,10 @@ Problem chute(std::size_t n) {
 }
 
 void run(benchmark::State& st, Method method, double growth, bool keep_heap) {
+  // kept: no trimming, and blocks up to 32 MB from the heap rather than fresh mmap pages (setting
+  // the trim threshold turns off glibc's own raising of the mmap threshold)
   mallopt(M_TRIM_THRESHOLD, keep_heap ? 1 << 30 : 128 * 1024);
+  mallopt(M_MMAP_THRESHOLD, keep_heap ? 32 << 20 : 128 * 1024);
   const Problem p = chute(static_cast<std::size_t>(st.range(0)));
   const Material m;
   SolveOptions o;
