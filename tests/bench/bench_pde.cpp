@@ -5,7 +5,8 @@
 // Heap: by default glibc returns freed memory above 128 KB at the top of the heap to the system, so
 // a loop of solves (~200 KB of work arrays at 1000 nodes) faults its pages in again on every solve.
 // The benchmarks run with that trimming off ("kept heap", the solver's own cost, as in a process that
-// solves many profiles) and, for Newton, also with glibc's default ("trimmed heap").
+// solves many profiles) and, for Newton, also with the trim and mmap thresholds fixed at glibc's
+// initial 128 KB ("trimmed heap"; once set, glibc no longer raises them by itself).
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
