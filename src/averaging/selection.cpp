@@ -56,19 +56,7 @@ io::LayerSeries thin_frames(const io::LayerSeries& s, std::size_t first, std::si
   t.attributes = s.attributes;
   t.layer_width = s.layer_width;
   t.n_layers = s.n_layers;
-  const std::size_t L = static_cast<std::size_t>(s.n_layers);
-  for (std::size_t f = first; f < last && f < s.frames(); f += stride) {
-    t.timestep.push_back(s.timestep[f]);
-    t.flow_grains.push_back(s.flow_grains[f]);
-    t.time.push_back(s.time[f]);
-    t.wall_bottom_z.push_back(s.wall_bottom_z[f]);
-    t.wall_top_z.push_back(s.wall_top_z[f]);
-    t.origin_z.push_back(s.origin_z[f]);
-    for (std::size_t k = 0; k < s.field.size(); ++k)
-      if (!s.field[k].empty())
-        t.field[k].insert(t.field[k].end(), s.field[k].begin() + static_cast<std::ptrdiff_t>(f * L),
-                          s.field[k].begin() + static_cast<std::ptrdiff_t>((f + 1) * L));
-  }
+  for (std::size_t f = first; f < last && f < s.frames(); f += stride) t.append_frame(s, f);
   return t;
 }
 

@@ -207,6 +207,20 @@ LayerSeries read_layer_series(const std::string& path) {
   return s;
 }
 
+void LayerSeries::append_frame(const LayerSeries& from, std::size_t i) {
+  timestep.push_back(from.timestep[i]);
+  flow_grains.push_back(from.flow_grains[i]);
+  time.push_back(from.time[i]);
+  wall_bottom_z.push_back(from.wall_bottom_z[i]);
+  wall_top_z.push_back(from.wall_top_z[i]);
+  origin_z.push_back(from.origin_z[i]);
+  const std::size_t L = static_cast<std::size_t>(from.n_layers);
+  for (std::size_t f = 0; f < from.field.size(); ++f)
+    if (!from.field[f].empty())
+      field[f].insert(field[f].end(), from.field[f].begin() + static_cast<std::ptrdiff_t>(i * L),
+                      from.field[f].begin() + static_cast<std::ptrdiff_t>((i + 1) * L));
+}
+
 LayerSeries merge_layer_series(std::vector<LayerSeries> parts) {
   if (parts.empty()) throw core::UsageError("no layer data given");
   if (parts.size() == 1) return std::move(parts.front());
@@ -238,7 +252,6 @@ LayerSeries merge_layer_series(std::vector<LayerSeries> parts) {
   out.attributes = parts.front().attributes;
   out.layer_width = parts.front().layer_width;
   out.n_layers = parts.front().n_layers;
-  const std::size_t n = out.n_layers;
   for (const LayerSeries& s : parts) {
     for (std::size_t i = 0; i < s.frames(); ++i) {
       if (!out.timestep.empty() && s.timestep[i] <= out.timestep.back()) {
@@ -247,15 +260,7 @@ LayerSeries merge_layer_series(std::vector<LayerSeries> parts) {
                                std::to_string(s.timestep[i]) + ") overlaps the previous part (last timestep " +
                                std::to_string(out.timestep.back()) + ")");
       }
-      out.timestep.push_back(s.timestep[i]);
-      out.flow_grains.push_back(s.flow_grains[i]);
-      out.time.push_back(s.time[i]);
-      out.wall_bottom_z.push_back(s.wall_bottom_z[i]);
-      out.wall_top_z.push_back(s.wall_top_z[i]);
-      out.origin_z.push_back(s.origin_z[i]);
-      for (int f = 0; f < field_count; ++f)
-        if (s.has(static_cast<binning::Field>(f)))
-          out.field[f].insert(out.field[f].end(), s.field[f].begin() + i * n, s.field[f].begin() + (i + 1) * n);
+      out.append_frame(s, i);
     }
   }
   return out;

@@ -24,6 +24,8 @@ struct LayerSeries {
   std::size_t frames() const { return timestep.size(); }
   bool has(binning::Field f) const { return !field[f].empty(); }
   double at(binning::Field f, std::size_t frame, int k) const { return field[f][frame * n_layers + k]; }
+  // appends frame i of from (same layer grid) to this series
+  void append_frame(const LayerSeries& from, std::size_t i);
   const std::string* attribute(const std::string& key) const;
   double number(const std::string& key) const;  // throws InputError naming the source
 };
