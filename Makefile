@@ -60,7 +60,7 @@ FUZZ_SECONDS ?= 600
 fuzz: build
 	tests/fuzz/run.sh $(FUZZ_SECONDS)
 
-# every benchmark (~25 min; run it on an idle machine): our tools, then LAMMPS
+# every benchmark (~40 min; run it on an idle machine): our tools, then LAMMPS
 bench: bench-tools bench-lammps
 
 # the reader microbenchmark, the PDE solver (Newton against time stepping), ngf-bin's throughput on
@@ -75,7 +75,7 @@ bench-memory: build
 	tests/bench/bench-memory.sh $(BUILD)
 
 # LAMMPS cost per atom-step: the decks with each unneeded effect on, each family at each scale, and an
-# in.chute stand-in (~20 min)
+# in.chute stand-in (~35 min: 15 for the effects, 18 for the scales)
 bench-lammps: deps
 	tests/bench/bench-lammps.sh
 

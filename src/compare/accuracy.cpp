@@ -157,25 +157,15 @@ std::vector<Accuracy> assess(const io::Table& t, const io::Table* reference, con
   if (names.empty() && parameters.empty()) throw core::InputError(t.source + ": none of the study's fields is in the table");
   std::vector<Accuracy> out;
   for (const std::string& f : names) {
-    const Series s = field_series(t, f, r);
-    if (reference) {
-      const Series sr = field_series(*reference, f, rr);
-      out.push_back(compare_series(f, s, &sr, true, t.source));
-    } else {
-      out.push_back(compare_series(f, s, nullptr, true, t.source));
-    }
+    const Series sr = reference ? field_series(*reference, f, rr) : Series{};
+    out.push_back(compare_series(f, field_series(t, f, r), reference ? &sr : nullptr, true, t.source));
   }
   if (!parameters.empty()) {
     const io::ParameterFile pf = io::read_parameters(parameters);
     for (bool mu_law : {true, false}) {
-      const Series s = law_series(t, r, pf, mu_law);
-      const std::string name = mu_law ? "mu_law" : "F_law";
-      if (reference) {
-        const Series sr = law_series(*reference, rr, pf, mu_law);
-        out.push_back(compare_series(name, s, &sr, false, t.source));
-      } else {
-        out.push_back(compare_series(name, s, nullptr, false, t.source));
-      }
+      const Series sr = reference ? law_series(*reference, rr, pf, mu_law) : Series{};
+      out.push_back(compare_series(mu_law ? "mu_law" : "F_law", law_series(t, r, pf, mu_law), reference ? &sr : nullptr,
+                                   false, t.source));
     }
   }
   return out;

@@ -95,14 +95,11 @@ for flow in planar-V1 gravity-P1-V1; do
     ms=$(awk -v w="$window" 'BEGIN {print 25 * w}')
     [ -s "$p" ] || { : > "$f/$sel.time"; timed "$f/$sel.time" "$build/ngf-average" -q --min-strain "$ms" --frames "$spec" "$a/$r/bins.h5" -o "$p"; }
     # the naive error (every frame its own block) for N_eff = N (se_naive/se)^2
-    [ -s "$f/$sel.naive.tsv" ] || "$build/ngf-average" -q --min-strain "$ms" --block-frames 1 --frames "$spec" "$a/$r/bins.h5" -o "$f/$sel.naive.tsv" 2>/dev/null || true
+    [ -s "$f/$sel.naive.tsv" ] || "$build/ngf-average" -q --min-strain "$ms" --block-frames 1 --frames "$spec" "$a/$r/bins.h5" -o "$f/$sel.naive.tsv"
     "$build/ngf-accuracy" -r "$ref" "$p" -o "$f/$sel.acc.tsv"
-    neff=NA
-    if [ -s "$f/$sel.naive.tsv" ]; then
-      "$build/ngf-accuracy" "$f/$sel.naive.tsv" -o "$f/$sel.naive.acc.tsv"
-      neff=$(awk -v n="$n" -v a="$(acc "$f/$sel.naive.acc.tsv" fluidity relative_se_median)" \
-                 -v b="$(acc "$f/$sel.acc.tsv" fluidity relative_se_median)" 'BEGIN {printf "%.1f", n * (a / b)^2}')
-    fi
+    "$build/ngf-accuracy" "$f/$sel.naive.tsv" -o "$f/$sel.naive.acc.tsv"
+    neff=$(awk -v n="$n" -v a="$(acc "$f/$sel.naive.acc.tsv" fluidity relative_se_median)" \
+               -v b="$(acc "$f/$sel.acc.tsv" fluidity relative_se_median)" 'BEGIN {printf "%.1f", n * (a / b)^2}')
     # LAMMPS cost of this selection: the stages before sampling (paid whatever is sampled), the window's
     # share of the sampled stage's compute, and the dumps of its frames (the log's Output time)
     lc=$(awk -v c="$run_cpu" -v l="$loop" -v o="$output" -v w="$window" -v n="$n" -v t="$total" \

@@ -8,7 +8,6 @@ lmp_version=$(awk '$1 == "lammps_version" {print $3; exit}' "$out"/runs/base-pla
 
 # md TSV AWK-PROGRAM: rows of a table through an awk program that prints Markdown rows
 md() { awk -F'\t' "!/^#/ { $2 }" "$1"; }
-f3() { printf '%.3g' "$1"; }
 
 cat <<EOF
 # Accuracy against cost: the measured study
