@@ -1,13 +1,21 @@
-# LAMMPS runs of the 20 flows in flows.tsv.
+# LAMMPS runs of the 20 flows in flows.tsv, each a chain that survives any stop (run-flow.sh).
 #   make -C lammps-inputs SCALE=ci                  all 20 flows
 #   make -C lammps-inputs SCALE=small FLOW=planar-V1 one flow
-#   NP=2 runs LAMMPS under mpirun; finished runs (a .done stamp) are not rerun; safe with -j.
+#   make -C lammps-inputs SCALE=long                the long runs (in data-samples/long: they are kept)
+#   NP=2 runs LAMMPS under mpirun; safe with -j. A stopped run (Ctrl-C, a kill, a lost machine) is
+#   resumed from its latest checkpoint by the next make; a finished run (a .done stamp) is not rerun,
+#   even when a deck changes (the run keeps the deck it ran in OUTDIR/deck): remove its directory to redo.
+#   The long scale needs the tools built (NGF_BIN: each sampled part becomes layer data at once).
 SCALE ?= ci
 NP    ?= 1
-OUT   ?= ../results/$(SCALE)
+OUT_long := ../data-samples/long
+OUT   ?= $(or $(OUT_$(SCALE)),../results/$(SCALE))
 FLOWS := $(shell awk -F'\t' '!/^\#/ && $$1 != "name" {print $$1}' flows.tsv)
 FLOW  ?= $(FLOWS)
-DECK  := in.flow material.lmp fixed-volume.lmp scale-$(SCALE).lmp run-flow.sh
+NGF_BIN_long := $(abspath ../build/ngf-bin)
+export NGF_BIN ?= $(NGF_BIN_$(SCALE))
+# keep the part dumps too (NGF_KEEP_DUMPS=1: in OUTDIR/parts/kept/, never committed)
+export NGF_KEEP_DUMPS
 
 .PHONY: all list
 all: $(foreach f,$(FLOW),$(OUT)/$(f)/.done)
@@ -19,10 +27,10 @@ list:
 FROM := $(shell awk -F'\t' '$$4 ~ /^from:/ {sub("from:", "", $$4); print $$1 ":" $$4}' flows.tsv)
 $(foreach p,$(FROM),$(eval $(OUT)/$(word 1,$(subst :, ,$(p)))/.done: $(OUT)/$(word 2,$(subst :, ,$(p)))/.done))
 
-$(OUT)/%/.done: $(DECK) flows.tsv
-	@rm -rf $(OUT)/$*.tmp && mkdir -p $(OUT)
+$(OUT)/%/.done: | flows.tsv
+	@mkdir -p $(OUT)
 	@echo "lammps: $* ($(SCALE), np $(NP))"
-	@/usr/bin/time -f "%e s wall, %U s user" -o $(OUT)/$*.tmp.time ./run-flow.sh $* $(SCALE) $(OUT)/$*.tmp $(NP) \
-	  || { echo "lammps: $* failed, log in $(OUT)/$*.tmp/log.lammps" >&2; exit 1; }
-	@mv $(OUT)/$*.tmp.time $(OUT)/$*.tmp/time.txt
-	@rm -rf $(OUT)/$* && mv $(OUT)/$*.tmp $(OUT)/$* && touch $@
+	@rc=0; ./run-flow.sh $* $(SCALE) $(OUT)/$* $(NP) || rc=$$?; \
+	  if [ $$rc -eq 75 ]; then echo "lammps: $* stopped before the end: make again to resume" >&2; exit 1; fi; \
+	  [ $$rc -eq 0 ] || { echo "lammps: $* failed, logs in $(OUT)/$*/" >&2; exit 1; }
+	@touch $@

@@ -46,6 +46,10 @@ if(LMP)
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/ci-flow.sh ${PROJECT_SOURCE_DIR}/lammps-inputs ${flow}
                      ${CMAKE_CURRENT_BINARY_DIR}/tmp/lammps)
   endforeach()
+  # a ci run stopped by SIGTERM mid-sampling and resumed gives the uninterrupted run's frames and profile
+  add_test(NAME lammps.chain-resume
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/chain-resume.sh ${PROJECT_SOURCE_DIR}/lammps-inputs
+                   ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/lammps)
 endif()
 
 if(NGF_BUILD_BENCH)

@@ -192,6 +192,9 @@ class Hdf5Writer final : public LayerWriter {
     H5Handle sp(check(H5Screate_simple(rank, dims, maxd), "space"), H5Sclose);
     H5Handle pl(check(H5Pcreate(H5P_DATASET_CREATE), "plist"), H5Pclose);
     H5Pset_chunk(pl, rank, chunk);
+    // byte shuffle + deflate: layer data of long chains are kept in the repository (~2x smaller)
+    H5Pset_shuffle(pl);
+    H5Pset_deflate(pl, 4);
     H5Handle ds(check(H5Dcreate2(group, name, type, sp, H5P_DEFAULT, pl, H5P_DEFAULT), std::string("dataset ") + name),
                 H5Dclose);
     attr_text(ds, "unit", unit);
