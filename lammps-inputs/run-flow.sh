@@ -14,148 +14,155 @@
 # a scale: the flow's row of scale-SCALE.flows.tsv (flow, then -var NAME VALUE pairs).
 # When the chain is done, OUTDIR/log.lammps holds every leg's log and the MEAN_TOP_WALL_PRESSURE line.
 set -euo pipefail
-flow=$1 scale=$2 out=$3 np=${4:-1}
-shift $(( $# < 4 ? $# : 4 ))
-[[ $np =~ ^[1-9][0-9]*$ ]] || { echo "run-flow.sh: NP must be a positive integer, not '$np' (run-flow.sh FLOW SCALE OUTDIR [NP [lmp arguments]])" >&2; exit 2; }
-here=$(cd "$(dirname "$0")" && pwd)
-die() { echo "run-flow.sh: $flow: $*" >&2; exit 2; }
-row=$(awk -F'\t' -v f="$flow" '!/^#/ && $1 == f' "$here/flows.tsv")
-[ -n "$row" ] || { echo "run-flow.sh: no flow '$flow' in flows.tsv" >&2; exit 2; }
-IFS=$'\t' read -r name family vf pf gf theta topbc <<<"$row"
-mkdir -p "$out/chain" "$out/parts"
-out=$(cd "$out" && pwd)
+# the whole script is one function, read before it runs: bash reads a script as it goes, and a leg
+# lasts hours, during which this file may be edited
+main() {
+  flow=$1 scale=$2 out=$3 np=${4:-1}
+  shift $(( $# < 4 ? $# : 4 ))
+  [[ $np =~ ^[1-9][0-9]*$ ]] || { echo "run-flow.sh: NP must be a positive integer, not '$np' (run-flow.sh FLOW SCALE OUTDIR [NP [lmp arguments]])" >&2; exit 2; }
+  here=$(cd "$(dirname "$0")" && pwd)
+  die() { echo "run-flow.sh: $flow: $*" >&2; exit 2; }
+  row=$(awk -F'\t' -v f="$flow" '!/^#/ && $1 == f' "$here/flows.tsv")
+  [ -n "$row" ] || { echo "run-flow.sh: no flow '$flow' in flows.tsv" >&2; exit 2; }
+  IFS=$'\t' read -r name family vf pf gf theta topbc <<<"$row"
+  mkdir -p "$out/chain" "$out/parts"
+  out=$(cd "$out" && pwd)
 
-# the checkpoint to go on from: the newest whose state file (written after its restart) exists
-latest_checkpoint() {
-  local s
-  for s in $(ls -r "$1"/chain/ckpt_*.state.lmp 2>/dev/null); do
-    [ -s "${s%.state.lmp}.restart.bin" ] && { basename "$s" .state.lmp; return; }
-  done
-  echo none
-}
-resume=$(latest_checkpoint "$out")
-state_value() { awk -v k="$1" '$1 == "variable" && $2 == k {print $4}' "$out/chain/$resume.state.lmp"; }
-if [ "$resume" = none ]; then
-  # nothing to go on from (new, or stopped before the first checkpoint): start from the beginning
-  # the run reads its own copy of the deck: LAMMPS reads input files as it goes, so editing the decks
-  # during a run would change it midway; the copy also records what made the data
-  mkdir -p "$out/deck"
-  cp "$here/in.flow" "$here/chain-setup.lmp" "$here/material.lmp" "$here/fixed-volume.lmp" "$here/metadata.lmp" "$here/scale-$scale.lmp" \
-     "$here/part-done.sh" "$here/part-goal.sh" "$out/deck/"
-  [ ! -f "$here/scale-$scale.flows.tsv" ] || cp "$here/scale-$scale.flows.tsv" "$out/deck/"
-  : > "$out/chain/args"
-  [ $# -eq 0 ] || printf '%s\n' "$@" > "$out/chain/args"
-else
-  [ "$(state_value chain_flow)" = "$name" ] && [ "$(state_value chain_scale)" = "$scale" ] ||
-    die "$out/chain/$resume is a checkpoint of $(state_value chain_flow) at scale $(state_value chain_scale), not of $name at $scale"
-  if [ $# -gt 0 ] && [ "$(printf '%s\n' "$@")" != "$(cat "$out/chain/args")" ]; then
-    die "a resumed chain keeps the arguments it started with ($(tr '\n' ' ' < "$out/chain/args")), not: $*"
-  fi
-  if [ "$(state_value chain_stage)" = 6 ] && [ -s "$out/log.lammps" ]; then exit 0; fi
-fi
-mapfile -t extra < "$out/chain/args"
-if [ -f "$out/deck/scale-$scale.flows.tsv" ]; then
-  read -r -a per_flow <<<"$(awk -F'\t' -v f="$name" '!/^#/ && $1 == f {$1 = ""; print}' "$out/deck/scale-$scale.flows.tsv")"
-  extra=("${per_flow[@]}" "${extra[@]}")
-fi
-
-if [[ $pf == from:* ]]; then
-  src=${pf#from:}
-  log="$(dirname "$out")/$src/log.lammps"
-  [ -f "$log" ] || die "needs $src first (no $log)"
-  # mean top-wall pressure over the sampled stage of the source run
-  p=$(awk '/^MEAN_TOP_WALL_PRESSURE/ {print $2}' "$log" | tail -1)
-  [ -n "$p" ] || die "no MEAN_TOP_WALL_PRESSURE in $log"
-  extra+=(-var Pwall_abs "$p")
-  pf=1
-fi
-hook=()
-if [ -n "${NGF_BIN:-}" ]; then
-  hook=(-var part_hook "deck/part-done.sh" -var part_hook_on 1)
-  printf '%s\n' "$NGF_BIN" > "$out/chain/ngf-bin"
-  if [ -n "${NGF_KEEP_DUMPS:-}" ]; then touch "$out/chain/keep-dumps"; else rm -f "$out/chain/keep-dumps"; fi
-fi
-
-lmp_cmd=(lmp)
-[ "$np" -gt 1 ] && lmp_cmd=(mpirun --allow-run-as-root -np "$np" lmp)
-legs=("$out"/log.leg-*.lammps)
-[ -e "${legs[0]}" ] || legs=()
-leg=$(( ${#legs[@]} + 1 ))
-legname=$(printf 'leg-%03d' "$leg")
-[ -s "$out/ledger.tsv" ] || printf '#leg\tstarted_utc\thost\tnp\tstart_stage\tstart_part\tend_stage\tend_part\twall_s\tcpu_s\texit\n' > "$out/ledger.tsv"
-stage0=$([ "$resume" = none ] && echo 1 || state_value chain_stage)
-part0=$([ "$resume" = none ] && echo 0 || state_value chain_part)
-started=$(date -u +%Y-%m-%dT%H:%M:%SZ)
-cd "$out"
-# lmp runs in the background so that a SIGTERM or SIGINT reaching this script (a batch job's wall
-# time, Ctrl-C) is passed on to it at once; whatever stops it, the leg's ledger line is written. CPU
-# time: this shell's children (lmp, the part hooks it ran, mpirun's ranks), from the builtin times.
-child=
-stop() { [ -z "$child" ] || kill -TERM "$child" 2>/dev/null || true; }
-trap stop TERM INT HUP
-# (times must run in this shell, not in a $(...) subshell, which has children of its own)
-children_cpu() { awk 'NR == 2 {for (i = 1; i <= 2; i++) {split($i, t, /[ms]/); s += t[1] * 60 + t[2]}; printf "%.2f", s}' "$1"; }
-times > "chain/$legname.times0"
-t0=$(date +%s.%N)
-set +e
-"${lmp_cmd[@]}" -in deck/in.flow -log "log.$legname.lammps" -screen none -var deckdir deck -var outdir . \
-  -var flow "$name" -var family "$family" -var Vf "$vf" -var Pf "$pf" -var Gf "$gf" -var theta "$theta" \
-  -var topbc "$topbc" -var scale "$scale" -var resume "$resume" "${hook[@]}" "${extra[@]}" &
-child=$!
-wait "$child"; rc=$?
-# a trapped signal ends wait early: wait again until lmp has ended
-while kill -0 "$child" 2>/dev/null; do wait "$child"; rc=$?; done
-set -e
-trap - TERM INT HUP
-wall=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN {printf "%.2f", b - a}')
-times > "chain/$legname.times1"
-cpu=$(awk -v a="$(children_cpu "chain/$legname.times0")" -v b="$(children_cpu "chain/$legname.times1")" 'BEGIN {printf "%.2f", b - a}')
-rm -f "chain/$legname.times0" "chain/$legname.times1"
-cur=$(latest_checkpoint .)
-end_stage=$([ "$cur" = none ] && echo 0 || awk '$2 == "chain_stage" {print $4}' "chain/$cur.state.lmp")
-end_part=$([ "$cur" = none ] && echo 0 || awk '$2 == "chain_part" {print $4}' "chain/$cur.state.lmp")
-printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$legname" "$started" "$(hostname)" "$np" "$stage0" "$part0" \
-  "$end_stage" "$end_part" "$wall" "$cpu" "$rc" >> ledger.tsv
-if grep -q "different newton" "log.$legname.lammps" 2>/dev/null; then
-  echo "run-flow.sh: $flow: LAMMPS read a restart written with another newton setting (log.$legname.lammps)" >&2; exit 1
-fi
-# continuity across every checkpoint a process resumed from: the contact stress sums (xz, zz), the top
-# wall's height and pressure computed from the restored state must be the writer's (in.flow prints both
-# sides; exact here, as LAMMPS restores positions, velocities and contact history bit for bit)
-if [ -s parts/continuity.txt ] && ! awk '
-  $3 == "closed" {c[$1 " " $2] = $0}
-  $3 == "resumed" && (($1 " " $2) in c) {
-    split(c[$1 " " $2], w, " ")
-    scale = (w[5] < 0 ? -w[5] : w[5])
-    for (i = 4; i <= 7; i++) {
-      d = $i - w[i]; if (d < 0) d = -d
-      ref = (i <= 5 ? scale : (w[i] < 0 ? -w[i] : w[i]))
-      if (d > 1e-9 * ref) {printf "part %d, step %d: %s %s after the restart, %s before\n", $1, $2, (i == 4 ? "sum sigma_xz" : i == 5 ? "sum sigma_zz" : i == 6 ? "top wall height" : "top wall pressure"), $i, w[i]; bad = 1}
-    }
+  # the checkpoint to go on from: the newest whose state file (written after its restart) exists
+  latest_checkpoint() {
+    local s
+    for s in $(ls -r "$1"/chain/ckpt_*.state.lmp 2>/dev/null); do
+      [ -s "${s%.state.lmp}.restart.bin" ] && { basename "$s" .state.lmp; return; }
+    done
+    echo none
   }
-  END {exit bad}' parts/continuity.txt > chain/continuity.err; then
-  echo "run-flow.sh: $flow: the state read from a checkpoint is not the one written (contact history lost?): $(head -1 chain/continuity.err)" >&2
-  exit 1
-fi
-if [ "$end_stage" != 6 ]; then
-  if grep -q "^ERROR" "log.$legname.lammps" 2>/dev/null; then
-    echo "run-flow.sh: $flow: LAMMPS stopped on an error: $(grep -m1 '^ERROR' "log.$legname.lammps")" >&2; exit 1
+  resume=$(latest_checkpoint "$out")
+  state_value() { awk -v k="$1" '$1 == "variable" && $2 == k {print $4}' "$out/chain/$resume.state.lmp"; }
+  if [ "$resume" = none ]; then
+    # nothing to go on from (new, or stopped before the first checkpoint): start from the beginning
+    # the run reads its own copy of the deck: LAMMPS reads input files as it goes, so editing the decks
+    # during a run would change it midway; the copy also records what made the data
+    mkdir -p "$out/deck"
+    cp "$here/in.flow" "$here/chain-setup.lmp" "$here/material.lmp" "$here/fixed-volume.lmp" "$here/metadata.lmp" "$here/scale-$scale.lmp" \
+       "$here/part-done.sh" "$here/part-goal.sh" "$out/deck/"
+    [ ! -f "$here/scale-$scale.flows.tsv" ] || cp "$here/scale-$scale.flows.tsv" "$out/deck/"
+    : > "$out/chain/args"
+    [ $# -eq 0 ] || printf '%s\n' "$@" > "$out/chain/args"
+  else
+    [ "$(state_value chain_flow)" = "$name" ] && [ "$(state_value chain_scale)" = "$scale" ] ||
+      die "$out/chain/$resume is a checkpoint of $(state_value chain_flow) at scale $(state_value chain_scale), not of $name at $scale"
+    if [ $# -gt 0 ] && [ "$(printf '%s\n' "$@")" != "$(cat "$out/chain/args")" ]; then
+      die "a resumed chain keeps the arguments it started with ($(tr '\n' ' ' < "$out/chain/args")), not: $*"
+    fi
+    if [ "$(state_value chain_stage)" = 6 ] && [ -s "$out/log.lammps" ]; then exit 0; fi
   fi
-  echo "run-flow.sh: $flow: leg $leg stopped at stage $end_stage part $end_part (exit $rc); run again to resume" >&2
-  exit 75
-fi
-[ "$rc" -eq 0 ] || { echo "run-flow.sh: $flow: lmp exited $rc after the chain finished" >&2; exit 1; }
+  mapfile -t extra < "$out/chain/args"
+  if [ -f "$out/deck/scale-$scale.flows.tsv" ]; then
+    read -r -a per_flow <<<"$(awk -F'\t' -v f="$name" '!/^#/ && $1 == f {$1 = ""; print}' "$out/deck/scale-$scale.flows.tsv")"
+    extra=("${per_flow[@]}" "${extra[@]}")
+  fi
 
-# the chain is done: the parts' dumps joined (without NGF_BIN), the legs' logs in one, the wall pressure
-n_parts=$(awk '$2 == "n_parts" {print $4}' "chain/$cur.state.lmp")
-if [ -z "${NGF_BIN:-}" ] && ls parts/dump.part-*.txt.zst > /dev/null 2>&1; then
-  # zstd frames concatenate into one valid stream
-  cat parts/dump.part-*.txt.zst > "dump.$name.txt.zst.tmp" && mv "dump.$name.txt.zst.tmp" "dump.$name.txt.zst"
-  rm -f parts/dump.part-*.txt.zst
-fi
-cat log.leg-*.lammps > log.lammps
-# a part redone after a stop appears twice: its last line counts
-awk '{p[$1] = $4} END {for (k in p) {s += p[k]; n++}; if (n) printf "MEAN_TOP_WALL_PRESSURE %.10g parts %d\n", s / n, n}' \
-  parts/wall-pressure.txt >> log.lammps
-grep -q MEAN_TOP_WALL_PRESSURE log.lammps || { echo "run-flow.sh: $flow: no wall pressure of the sampled parts" >&2; exit 1; }
-: "${n_parts:=0}"
+  if [[ $pf == from:* ]]; then
+    src=${pf#from:}
+    log="$(dirname "$out")/$src/log.lammps"
+    [ -f "$log" ] || die "needs $src first (no $log)"
+    # mean top-wall pressure over the sampled stage of the source run
+    p=$(awk '/^MEAN_TOP_WALL_PRESSURE/ {print $2}' "$log" | tail -1)
+    [ -n "$p" ] || die "no MEAN_TOP_WALL_PRESSURE in $log"
+    extra+=(-var Pwall_abs "$p")
+    pf=1
+  fi
+  hook=()
+  if [ -n "${NGF_BIN:-}" ]; then
+    hook=(-var part_hook "deck/part-done.sh" -var part_hook_on 1)
+    # this leg's own copy of the tools (a rebuild during a leg of hours must not change or break it)
+    mkdir -p "$out/chain/tools"
+    for t in ngf-bin ngf-average; do cp "$(dirname "$NGF_BIN")/$t" "$out/chain/tools/$t.new" && mv "$out/chain/tools/$t.new" "$out/chain/tools/$t"; done
+    printf '%s\n' "$out/chain/tools/ngf-bin" > "$out/chain/ngf-bin"
+    if [ -n "${NGF_KEEP_DUMPS:-}" ]; then touch "$out/chain/keep-dumps"; else rm -f "$out/chain/keep-dumps"; fi
+  fi
+
+  lmp_cmd=(lmp)
+  [ "$np" -gt 1 ] && lmp_cmd=(mpirun --allow-run-as-root -np "$np" lmp)
+  legs=("$out"/log.leg-*.lammps)
+  [ -e "${legs[0]}" ] || legs=()
+  leg=$(( ${#legs[@]} + 1 ))
+  legname=$(printf 'leg-%03d' "$leg")
+  [ -s "$out/ledger.tsv" ] || printf '#leg\tstarted_utc\thost\tnp\tstart_stage\tstart_part\tend_stage\tend_part\twall_s\tcpu_s\texit\n' > "$out/ledger.tsv"
+  stage0=$([ "$resume" = none ] && echo 1 || state_value chain_stage)
+  part0=$([ "$resume" = none ] && echo 0 || state_value chain_part)
+  started=$(date -u +%Y-%m-%dT%H:%M:%SZ)
+  cd "$out"
+  # lmp runs in the background so that a SIGTERM or SIGINT reaching this script (a batch job's wall
+  # time, Ctrl-C) is passed on to it at once; whatever stops it, the leg's ledger line is written. CPU
+  # time: this shell's children (lmp, the part hooks it ran, mpirun's ranks), from the builtin times.
+  child=
+  stop() { [ -z "$child" ] || kill -TERM "$child" 2>/dev/null || true; }
+  trap stop TERM INT HUP
+  # (times must run in this shell, not in a $(...) subshell, which has children of its own)
+  children_cpu() { awk 'NR == 2 {for (i = 1; i <= 2; i++) {split($i, t, /[ms]/); s += t[1] * 60 + t[2]}; printf "%.2f", s}' "$1"; }
+  times > "chain/$legname.times0"
+  t0=$(date +%s.%N)
+  set +e
+  "${lmp_cmd[@]}" -in deck/in.flow -log "log.$legname.lammps" -screen none -var deckdir deck -var outdir . \
+    -var flow "$name" -var family "$family" -var Vf "$vf" -var Pf "$pf" -var Gf "$gf" -var theta "$theta" \
+    -var topbc "$topbc" -var scale "$scale" -var resume "$resume" "${hook[@]}" "${extra[@]}" &
+  child=$!
+  wait "$child"; rc=$?
+  # a trapped signal ends wait early: wait again until lmp has ended
+  while kill -0 "$child" 2>/dev/null; do wait "$child"; rc=$?; done
+  set -e
+  trap - TERM INT HUP
+  wall=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN {printf "%.2f", b - a}')
+  times > "chain/$legname.times1"
+  cpu=$(awk -v a="$(children_cpu "chain/$legname.times0")" -v b="$(children_cpu "chain/$legname.times1")" 'BEGIN {printf "%.2f", b - a}')
+  rm -f "chain/$legname.times0" "chain/$legname.times1"
+  cur=$(latest_checkpoint .)
+  end_stage=$([ "$cur" = none ] && echo 0 || awk '$2 == "chain_stage" {print $4}' "chain/$cur.state.lmp")
+  end_part=$([ "$cur" = none ] && echo 0 || awk '$2 == "chain_part" {print $4}' "chain/$cur.state.lmp")
+  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$legname" "$started" "$(hostname)" "$np" "$stage0" "$part0" \
+    "$end_stage" "$end_part" "$wall" "$cpu" "$rc" >> ledger.tsv
+  if grep -q "different newton" "log.$legname.lammps" 2>/dev/null; then
+    echo "run-flow.sh: $flow: LAMMPS read a restart written with another newton setting (log.$legname.lammps)" >&2; exit 1
+  fi
+  # continuity across every checkpoint a process resumed from: the contact stress sums (xz, zz), the top
+  # wall's height and pressure computed from the restored state must be the writer's (in.flow prints both
+  # sides; exact here, as LAMMPS restores positions, velocities and contact history bit for bit)
+  if [ -s parts/continuity.txt ] && ! awk '
+    $3 == "closed" {c[$1 " " $2] = $0}
+    $3 == "resumed" && (($1 " " $2) in c) {
+      split(c[$1 " " $2], w, " ")
+      scale = (w[5] < 0 ? -w[5] : w[5])
+      for (i = 4; i <= 7; i++) {
+        d = $i - w[i]; if (d < 0) d = -d
+        ref = (i <= 5 ? scale : (w[i] < 0 ? -w[i] : w[i]))
+        if (d > 1e-9 * ref) {printf "part %d, step %d: %s %s after the restart, %s before\n", $1, $2, (i == 4 ? "sum sigma_xz" : i == 5 ? "sum sigma_zz" : i == 6 ? "top wall height" : "top wall pressure"), $i, w[i]; bad = 1}
+      }
+    }
+    END {exit bad}' parts/continuity.txt > chain/continuity.err; then
+    echo "run-flow.sh: $flow: the state read from a checkpoint is not the one written (contact history lost?): $(head -1 chain/continuity.err)" >&2
+    exit 1
+  fi
+  if [ "$end_stage" != 6 ]; then
+    if grep -q "^ERROR" "log.$legname.lammps" 2>/dev/null; then
+      echo "run-flow.sh: $flow: LAMMPS stopped on an error: $(grep -m1 '^ERROR' "log.$legname.lammps")" >&2; exit 1
+    fi
+    echo "run-flow.sh: $flow: leg $leg stopped at stage $end_stage part $end_part (exit $rc); run again to resume" >&2
+    exit 75
+  fi
+  [ "$rc" -eq 0 ] || { echo "run-flow.sh: $flow: lmp exited $rc after the chain finished" >&2; exit 1; }
+
+  # the chain is done: the parts' dumps joined (without NGF_BIN), the legs' logs in one, the wall pressure
+  if [ -z "${NGF_BIN:-}" ] && ls parts/dump.part-*.txt.zst > /dev/null 2>&1; then
+    # zstd frames concatenate into one valid stream
+    cat parts/dump.part-*.txt.zst > "dump.$name.txt.zst.tmp" && mv "dump.$name.txt.zst.tmp" "dump.$name.txt.zst"
+    rm -f parts/dump.part-*.txt.zst
+  fi
+  cat log.leg-*.lammps > log.lammps
+  # a part redone after a stop appears twice: its last line counts
+  awk '{p[$1] = $4} END {for (k in p) {s += p[k]; n++}; if (n) printf "MEAN_TOP_WALL_PRESSURE %.10g parts %d\n", s / n, n}' \
+    parts/wall-pressure.txt >> log.lammps
+  grep -q MEAN_TOP_WALL_PRESSURE log.lammps || { echo "run-flow.sh: $flow: no wall pressure of the sampled parts" >&2; exit 1; }
+}
+main "$@"
+exit $?

@@ -39,8 +39,7 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     if (!(d > 0)) throw core::InputError(first.header.where() + ": cannot determine the mean diameter d");
     s.layer_width = opt_.layer_width_d * d;
     s.n_layers = 1;
-    double zb, zt;
-    LayerBinner(s).wall_heights(first, zb, zt);
+    const double zb = LayerBinner(s).wall_heights(first).bottom;
     const double z0 = s.origin == Origin::bottom_wall ? zb : first.header.box.lo[2];
     s.n_layers = opt_.n_layers > 0 ? opt_.n_layers
                                    : static_cast<int>(std::ceil((first.header.box.hi[2] - z0) / s.layer_width));

@@ -67,26 +67,55 @@ LayerBinner::Role LayerBinner::role(const dump::Frame& f, std::size_t i, double 
   return static_cast<Role>(r);
 }
 
-void LayerBinner::wall_heights(const dump::Frame& f, double& zb, double& zt) const {
+LayerBinner::WallHeights LayerBinner::wall_heights(const dump::Frame& f) const {
   const double zmid = 0.5 * (f.header.box.lo[2] + f.header.box.hi[2]);
-  double sb = 0, st = 0;
-  std::int64_t nb = 0, nt = 0;
+  // the grains' surface heights facing the flow (bottom: z + R, top: R - z, so that larger is nearer)
+  std::vector<double> eb, et;
+  double db = 0, dt = 0;
   for (std::size_t i = 0; i < f.size(); ++i) {
     const Role r = role(f, i, zmid);
     if (r == bottom) {
-      sb += f.z[i] + 0.5 * f.diameter[i];
-      ++nb;
+      eb.push_back(f.z[i] + 0.5 * f.diameter[i]);
+      db += f.diameter[i];
     } else if (r == top) {
-      st += f.z[i] - 0.5 * f.diameter[i];
-      ++nt;
+      et.push_back(0.5 * f.diameter[i] - f.z[i]);
+      dt += f.diameter[i];
     }
   }
-  zb = nb ? sb / nb : f.header.box.lo[2];
-  zt = nt ? st / nt : f.header.box.hi[2];
-  if (s_.origin == Origin::bottom_wall && nb == 0)
+  if (s_.origin == Origin::bottom_wall && eb.empty())
     throw core::InputError(f.header.where() +
                            ": no bottom-wall grains in this frame (set the wall types with --wall-types or --meta, "
                            "or use --origin box)");
+  auto mean = [](const std::vector<double>& e) {
+    double s = 0;
+    for (double x : e) s += x;
+    return s / static_cast<double>(e.size());
+  };
+  // the face: the mean over the grains within one mean wall-grain diameter of the outermost one
+  auto face = [](const std::vector<double>& e, double d) {
+    double emax = e.front();
+    for (double x : e) emax = std::max(emax, x);
+    double s = 0;
+    std::size_t n = 0;
+    for (double x : e)
+      if (x >= emax - d) {
+        s += x;
+        ++n;
+      }
+    return s / static_cast<double>(n);
+  };
+  WallHeights w;
+  w.bottom = w.bottom_face = f.header.box.lo[2];
+  w.top = w.top_face = f.header.box.hi[2];
+  if (!eb.empty()) {
+    w.bottom = mean(eb);
+    w.bottom_face = face(eb, db / static_cast<double>(eb.size()));
+  }
+  if (!et.empty()) {
+    w.top = -mean(et);
+    w.top_face = -face(et, dt / static_cast<double>(et.size()));
+  }
+  return w;
 }
 
 LayerFrame LayerBinner::bin(const dump::Frame& f) const {
@@ -103,7 +132,11 @@ LayerFrame LayerBinner::bin(const dump::Frame& f) const {
   } else {
     throw core::InputError(h.where() + ": the dump has no ITEM: TIME and no time step is known (give --dt or --meta)");
   }
-  wall_heights(f, out.wall_bottom_z, out.wall_top_z);
+  const WallHeights wh = wall_heights(f);
+  out.wall_bottom_z = wh.bottom;
+  out.wall_top_z = wh.top;
+  out.wall_bottom_face_z = wh.bottom_face;
+  out.wall_top_face_z = wh.top_face;
   const double z0 = s_.origin == Origin::bottom_wall ? out.wall_bottom_z : h.box.lo[2];
   out.origin_z = z0;
   for (auto& v : out.field) v.assign(n, 0.0);

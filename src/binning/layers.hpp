@@ -77,6 +77,9 @@ struct LayerFrame {
   std::int64_t timestep = 0;
   double time = 0;
   double wall_bottom_z = 0, wall_top_z = 0;  // m: mean(z + R) / mean(z - R) of the wall's grains (box bounds if none)
+  // m: the faces the flowing grains touch: mean(z + R) of the bottom wall's grains within one wall-grain
+  // diameter of its highest z + R, mean(z - R) of the top wall's within one of its lowest (box bounds if none)
+  double wall_bottom_face_z = 0, wall_top_face_z = 0;
   double origin_z = 0;                       // m, height of the grid's lower edge
   std::int64_t flow_grains = 0;
   std::array<std::vector<double>, field_count> field;  // each n_layers long
@@ -86,8 +89,12 @@ class LayerBinner {
  public:
   explicit LayerBinner(BinSettings s);
   LayerFrame bin(const dump::Frame& frame) const;
-  // Wall heights of a frame (used to set up the grid before binning).
-  void wall_heights(const dump::Frame& frame, double& bottom, double& top) const;
+  // Wall heights of a frame (used to set up the grid before binning): the means over each wall's grains
+  // and the faces the flow touches (LayerFrame).
+  struct WallHeights {
+    double bottom = 0, top = 0, bottom_face = 0, top_face = 0;
+  };
+  WallHeights wall_heights(const dump::Frame& frame) const;
 
  private:
   enum Role : unsigned char { ignore, flow, bottom, top };

@@ -73,6 +73,7 @@ LayerSeries from_table(const Table& t) {
   const auto& tm = t.column("time");
   const auto& zb = t.column("wall_bottom_z");
   const auto& zt = t.column("wall_top_z");
+  const int cfb = t.find_column("wall_bottom_face_z"), cft = t.find_column("wall_top_face_z");
   const auto& ng = t.column("flow_grains");
   const std::size_t n = static_cast<std::size_t>(s.n_layers);
   if (t.rows() % n != 0)
@@ -98,6 +99,10 @@ LayerSeries from_table(const Table& t) {
     s.time.push_back(tm[r0]);
     s.wall_bottom_z.push_back(zb[r0]);
     s.wall_top_z.push_back(zt[r0]);
+    if (cfb >= 0 && cft >= 0) {
+      s.wall_bottom_face_z.push_back(t.data[cfb][r0]);
+      s.wall_top_face_z.push_back(t.data[cft][r0]);
+    }
   }
   fill_origin(s);
   return s;
@@ -185,6 +190,10 @@ LayerSeries from_hdf5(const std::string& path) {
   s.wall_bottom_z = read_dataset<double>(f, "frames/wall_bottom_z", H5T_NATIVE_DOUBLE, nf, path);
   s.wall_top_z = read_dataset<double>(f, "frames/wall_top_z", H5T_NATIVE_DOUBLE, nf, path);
   s.origin_z = read_dataset<double>(f, "frames/origin_z", H5T_NATIVE_DOUBLE, nf, path);
+  s.wall_bottom_face_z = read_dataset<double>(f, "frames/wall_bottom_face_z", H5T_NATIVE_DOUBLE, nf, path, true);
+  s.wall_top_face_z = read_dataset<double>(f, "frames/wall_top_face_z", H5T_NATIVE_DOUBLE, nf, path, true);
+  if (s.wall_bottom_face_z.empty() != s.wall_top_face_z.empty())
+    throw core::InputError(path + ": one of frames/wall_bottom_face_z and frames/wall_top_face_z is missing");
   for (int k = 0; k < field_count; ++k)
     s.field[k] = read_dataset<double>(f, std::string("layers/") + field_info[k].name, H5T_NATIVE_DOUBLE,
                                       nf * s.n_layers, path, /*optional=*/true);
@@ -214,6 +223,10 @@ void LayerSeries::append_frame(const LayerSeries& from, std::size_t i) {
   wall_bottom_z.push_back(from.wall_bottom_z[i]);
   wall_top_z.push_back(from.wall_top_z[i]);
   origin_z.push_back(from.origin_z[i]);
+  if (from.has_wall_faces()) {
+    wall_bottom_face_z.push_back(from.wall_bottom_face_z[i]);
+    wall_top_face_z.push_back(from.wall_top_face_z[i]);
+  }
   const std::size_t L = static_cast<std::size_t>(from.n_layers);
   for (std::size_t f = 0; f < from.field.size(); ++f)
     if (!from.field[f].empty())
@@ -239,6 +252,8 @@ LayerSeries merge_layer_series(std::vector<LayerSeries> parts) {
         !same(b, "grid_origin") || !same(b, "weighting"))
       throw core::InputError(b.source + ": layer grid (" + std::to_string(b.n_layers) + " layers of " +
                              std::to_string(b.layer_width) + " m, origin and weighting) differs from " + a.source);
+    if (b.has_wall_faces() != a.has_wall_faces())
+      throw core::InputError(b.source + ": wall faces present in one part only (layer data of another ngf-bin version)");
     for (int f = 0; f < field_count; ++f)
       if (b.has(static_cast<binning::Field>(f)) != a.has(static_cast<binning::Field>(f)))
         throw core::InputError(b.source + ": field " + field_info[f].name + " present in one part only");

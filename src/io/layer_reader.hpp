@@ -18,6 +18,9 @@ struct LayerSeries {
   int n_layers = 0;
   std::vector<std::int64_t> timestep, flow_grains;
   std::vector<double> time, wall_bottom_z, wall_top_z, origin_z;  // per frame
+  // per frame, the wall faces the flow touches (binning::LayerFrame); empty in files from before them
+  std::vector<double> wall_bottom_face_z, wall_top_face_z;
+  bool has_wall_faces() const { return !wall_bottom_face_z.empty(); }
   // frame-major: field[f][frame * n_layers + k]; a field absent from the input (older files) is empty
   std::array<std::vector<double>, binning::field_count> field;
 

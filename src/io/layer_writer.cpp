@@ -37,7 +37,8 @@ class TsvWriter final : public LayerWriter {
     std::string s = h.provenance.header();
     s += "# format = ngf-layers-tsv 1\n";
     for (const auto& [k, v] : h.attributes) s += "# " + k + " = " + v + "\n";
-    s += "#frame\ttimestep\ttime[s]\twall_bottom_z[m]\twall_top_z[m]\tflow_grains\tlayer\tz[m]";
+    s += "#frame\ttimestep\ttime[s]\twall_bottom_z[m]\twall_top_z[m]\twall_bottom_face_z[m]\twall_top_face_z[m]"
+         "\tflow_grains\tlayer\tz[m]";
     for (const auto& f : field_info) s += std::string("\t") + f.name + "[" + f.unit + "]";
     s += "\n";
     put(s);
@@ -54,6 +55,8 @@ class TsvWriter final : public LayerWriter {
       num(fr.time);
       num(fr.wall_bottom_z);
       num(fr.wall_top_z);
+      num(fr.wall_bottom_face_z);
+      num(fr.wall_top_face_z);
       num(fr.flow_grains);
       num(static_cast<std::int64_t>(k));
       num((k + 0.5) * header_.layer_width);
@@ -159,6 +162,8 @@ class Hdf5Writer final : public LayerWriter {
     frame_ds_.push_back(make(gf, "wall_bottom_z", 1, H5T_NATIVE_DOUBLE, "m"));
     frame_ds_.push_back(make(gf, "wall_top_z", 1, H5T_NATIVE_DOUBLE, "m"));
     frame_ds_.push_back(make(gf, "origin_z", 1, H5T_NATIVE_DOUBLE, "m"));
+    frame_ds_.push_back(make(gf, "wall_bottom_face_z", 1, H5T_NATIVE_DOUBLE, "m"));
+    frame_ds_.push_back(make(gf, "wall_top_face_z", 1, H5T_NATIVE_DOUBLE, "m"));
     for (const auto& fi : field_info) field_ds_.push_back(make(gl, fi.name, 2, H5T_NATIVE_DOUBLE, fi.unit));
     buf_fields_.resize(field_count);
   }
@@ -170,6 +175,8 @@ class Hdf5Writer final : public LayerWriter {
     buf_zb_.push_back(fr.wall_bottom_z);
     buf_zt_.push_back(fr.wall_top_z);
     buf_z0_.push_back(fr.origin_z);
+    buf_fb_.push_back(fr.wall_bottom_face_z);
+    buf_ft_.push_back(fr.wall_top_face_z);
     for (int f = 0; f < field_count; ++f)
       buf_fields_[f].insert(buf_fields_[f].end(), fr.field[f].begin(), fr.field[f].end());
     if (buf_ts_.size() == kChunkFrames) flush();
@@ -221,6 +228,8 @@ class Hdf5Writer final : public LayerWriter {
     append(frame_ds_[3], 1, H5T_NATIVE_DOUBLE, buf_zb_.data(), m);
     append(frame_ds_[4], 1, H5T_NATIVE_DOUBLE, buf_zt_.data(), m);
     append(frame_ds_[5], 1, H5T_NATIVE_DOUBLE, buf_z0_.data(), m);
+    append(frame_ds_[6], 1, H5T_NATIVE_DOUBLE, buf_fb_.data(), m);
+    append(frame_ds_[7], 1, H5T_NATIVE_DOUBLE, buf_ft_.data(), m);
     for (int f = 0; f < field_count; ++f) {
       append(field_ds_[f], 2, H5T_NATIVE_DOUBLE, buf_fields_[f].data(), m);
       buf_fields_[f].clear();
@@ -232,6 +241,8 @@ class Hdf5Writer final : public LayerWriter {
     buf_zb_.clear();
     buf_zt_.clear();
     buf_z0_.clear();
+    buf_fb_.clear();
+    buf_ft_.clear();
   }
 
   LayerFileHeader header_;
@@ -240,7 +251,7 @@ class Hdf5Writer final : public LayerWriter {
   std::vector<H5Handle> frame_ds_, field_ds_;
   hsize_t written_ = 0;
   std::vector<std::int64_t> buf_ts_, buf_ng_;
-  std::vector<double> buf_time_, buf_zb_, buf_zt_, buf_z0_;
+  std::vector<double> buf_time_, buf_zb_, buf_zt_, buf_z0_, buf_fb_, buf_ft_;
   std::vector<std::vector<double>> buf_fields_;
 };
 

@@ -1,5 +1,6 @@
 // ngf-bin's command-line behaviour as a table: arguments, expected exit code, expected text on
 // stdout/stderr; plus end-to-end physics on the bundled samples and atomic output on failure.
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <sys/wait.h>
@@ -51,7 +52,9 @@ Table parse(const std::string& text) {
       t.names = cells;
       continue;
     }
-    const int layer = std::stoi(cells[6]);
+    const auto layer_col = std::find(t.names.begin(), t.names.end(), "layer");
+    if (layer_col == t.names.end()) throw std::runtime_error("no layer column in the TSV stream");
+    const int layer = std::stoi(cells[static_cast<std::size_t>(layer_col - t.names.begin())]);
     auto& m = t.mean[layer];
     m.resize(cells.size(), 0.0);
     for (std::size_t i = 0; i < cells.size(); ++i) m[i] += std::stod(cells[i]);

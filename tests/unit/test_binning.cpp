@@ -128,3 +128,40 @@ TEST(Binning, ContactStressDistributesThePerAtomVirial) {
   }
   EXPECT_NEAR(total, Szz * 20000, 1e-9 * std::fabs(Szz * 20000));
 }
+
+// A two-layer rough wall: its mean surface mean(z + R) lies half a grain below the face the flow
+// touches (the mean z + R of its top layer); a wall grain one diameter below the top layer does not
+// count towards the face, one within a diameter does.
+TEST(Binning, WallFaceIsTheTopLayerOfTheWallGrains) {
+  ngf::dump::Frame f;
+  f.header.box.lo = {0, 0, -2 * d};
+  f.header.box.hi = {10 * d, 10 * d, 10 * d};
+  f.header.has_time = true;
+  auto add = [&](int type, double z) {
+    f.id.push_back(static_cast<std::int64_t>(f.id.size()) + 1);
+    f.type.push_back(type);
+    f.diameter.push_back(d);
+    f.z.push_back(z);
+    f.vx.push_back(0);
+    f.vy.push_back(0);
+    f.vz.push_back(0);
+  };
+  for (int i = 0; i < 10; ++i) add(2, -1.5 * d);                  // lower layer: z + R = -d
+  for (int i = 0; i < 10; ++i) add(2, -0.5 * d + 0.1 * d * (i % 2));  // top layer: z + R = 0 or 0.1 d
+  for (int i = 0; i < 10; ++i) add(3, 8.5 * d);                    // top wall, one layer: z - R = 8 d
+  add(1, 4 * d);
+  f.mass.assign(f.id.size(), rho * sphere_volume(d));
+  BinSettings s = settings(Weighting::cross_section);
+  s.classes.wall_types.clear();
+  s.classes.flow_types = {1};
+  s.classes.bottom_wall_types = {2};
+  s.classes.top_wall_types = {3};
+  const auto w = LayerBinner(s).wall_heights(f);
+  EXPECT_NEAR(w.bottom, -0.475 * d, 1e-15);      // mean of -d (10) and 0, 0.1 d (5 each)
+  EXPECT_NEAR(w.bottom_face, 0.05 * d, 1e-15);   // within d of the highest (0.1 d): the top layer only
+  EXPECT_NEAR(w.top, 8 * d, 1e-15);
+  EXPECT_NEAR(w.top_face, 8 * d, 1e-15);
+  const LayerFrame out = LayerBinner(s).bin(f);
+  EXPECT_EQ(out.wall_bottom_face_z, w.bottom_face);
+  EXPECT_EQ(out.wall_top_face_z, w.top_face);
+}
