@@ -27,6 +27,10 @@ main() {
   IFS=$'\t' read -r name family vf pf gf theta topbc <<<"$row"
   mkdir -p "$out/chain" "$out/parts"
   out=$(cd "$out" && pwd)
+  # one leg at a time in a run directory (two would write the same checkpoints and parts); lmp inherits
+  # the lock, so it is held until the leg's LAMMPS has ended
+  exec 9> "$out/chain/lock"
+  flock -n 9 || die "another leg is running in $out (chain/lock)"
 
   # the checkpoint to go on from: the newest whose state file (written after its restart) exists
   latest_checkpoint() {
@@ -83,7 +87,10 @@ main() {
   fi
 
   lmp_cmd=(lmp)
-  [ "$np" -gt 1 ] && lmp_cmd=(mpirun --allow-run-as-root -np "$np" lmp)
+  # NGF_MPIRUN replaces the MPI launcher (e.g. "srun" inside a Slurm job)
+  if [ "$np" -gt 1 ]; then
+    if [ -n "${NGF_MPIRUN:-}" ]; then read -r -a lmp_cmd <<<"$NGF_MPIRUN"; lmp_cmd+=(lmp); else lmp_cmd=(mpirun --allow-run-as-root -np "$np" lmp); fi
+  fi
   legs=("$out"/log.leg-*.lammps)
   [ -e "${legs[0]}" ] || legs=()
   leg=$(( ${#legs[@]} + 1 ))

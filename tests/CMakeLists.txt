@@ -50,6 +50,12 @@ if(LMP)
   add_test(NAME lammps.chain-resume
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/chain-resume.sh ${PROJECT_SOURCE_DIR}/lammps-inputs
                    ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/lammps)
+  # the batch-cluster route: a single-node Slurm cluster started by the test runs a ci flow as a chain
+  # of one-minute legs; skipped (77) where the daemons cannot be started; RUN_SERIAL: it needs a core
+  add_test(NAME lammps.slurm-chain
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/slurm-chain.sh ${PROJECT_SOURCE_DIR}/lammps-inputs
+                   ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/lammps)
+  set_tests_properties(lammps.slurm-chain PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
 
 if(NGF_BUILD_BENCH)
