@@ -101,31 +101,42 @@ samples: build
 	done
 
 # ---- reproduction: LAMMPS runs of the 20 flows, then the chain, one directory per flow.
-#   make reproduce SCALE=ci|small|paper [NP=2]; incremental (finished steps are not redone), -j safe.
+#   make reproduce SCALE=ci|small|long|paper [NP=2]; incremental (finished steps are not redone), -j safe.
+#   The LAMMPS runs are chains (lammps-inputs/run-flow.sh): a stopped make resumes them. The long
+#   scale's runs live in data-samples/long (kept in the repository: checkpoints, layer data, ledgers);
+#   the others in results/SCALE.
 SCALE ?= small
 NP    ?= 1
 RUN   := results/$(SCALE)
+LRUN_long := data-samples/long
+LRUN  := $(or $(LRUN_$(SCALE)),$(RUN))
 FLOWS := $(shell awk -F'\t' '!/^\#/ && $$1 != "name" {print $$1}' lammps-inputs/flows.tsv)
 # the ci runs are short (strain ~4 over the window): their layers are not held to the paper's 25
 MIN_STRAIN_ci    := 1
 MIN_STRAIN_small := 25
+MIN_STRAIN_long  := 25
 MIN_STRAIN_paper := 25
 MIN_STRAIN ?= $(MIN_STRAIN_$(SCALE))
 
-$(RUN)/%/.done:
-	$(MAKE) -C lammps-inputs SCALE=$(SCALE) NP=$(NP) FLOW=$* OUT=../$(RUN)
+# the long scale's parts become layer data as they finish (the tools must be built first)
+$(LRUN)/%/.done: | $(if $(filter long,$(SCALE)),build)
+	$(MAKE) -C lammps-inputs SCALE=$(SCALE) NP=$(NP) FLOW=$* OUT=$(abspath $(LRUN))
 
 # a flow that takes its wall pressure from another waits for it here too (else make -j would start
 # the source flow twice: once here, once inside the sub-make)
 FROM := $(shell awk -F'\t' '$$4 ~ /^from:/ {sub("from:", "", $$4); print $$1 ":" $$4}' lammps-inputs/flows.tsv)
-$(foreach p,$(FROM),$(eval $(RUN)/$(word 1,$(subst :, ,$(p)))/.done: $(RUN)/$(word 2,$(subst :, ,$(p)))/.done))
+$(foreach p,$(FROM),$(eval $(LRUN)/$(word 1,$(subst :, ,$(p)))/.done: $(LRUN)/$(word 2,$(subst :, ,$(p)))/.done))
 
-$(RUN)/%/bins.h5: $(RUN)/%/.done | build
-	$(BUILD)/ngf-bin --quiet --meta $(RUN)/$*/meta.$*.txt $(RUN)/$*/dump.$*.txt.zst -o $@
+# layer data: the run's parts (chains with NGF_BIN: parts/part-*.bins.h5), else one file from its dump
+$(RUN)/%/bins.list: $(LRUN)/%/.done | build
+	@mkdir -p $(RUN)/$*
+	@if ls $(LRUN)/$*/parts/part-*.bins.h5 > /dev/null 2>&1; then ls $(LRUN)/$*/parts/part-*.bins.h5 > $@; \
+	else $(BUILD)/ngf-bin --quiet --meta $(LRUN)/$*/meta.$*.txt $(LRUN)/$*/dump.$*.txt.zst -o $(RUN)/$*/bins.h5 && \
+	  echo $(RUN)/$*/bins.h5 > $@; fi
 
 # the equilibrium report goes next to the profile; a failed check (exit 3) does not stop the chain
-$(RUN)/%/profile.tsv: $(RUN)/%/bins.h5
-	@{ $(BUILD)/ngf-average --check-equilibrium --min-strain $(MIN_STRAIN) $< -o $@ 2> $(RUN)/$*/equilibrium.txt \
+$(RUN)/%/profile.tsv: $(RUN)/%/bins.list
+	@{ $(BUILD)/ngf-average --check-equilibrium --min-strain $(MIN_STRAIN) $$(cat $<) -o $@ 2> $(RUN)/$*/equilibrium.txt \
 	   || [ $$? -eq 3 ]; } || { cat $(RUN)/$*/equilibrium.txt; exit 1; }
 	@head -1 $(RUN)/$*/equilibrium.txt
 
@@ -151,10 +162,10 @@ $(RUN)/compare/summary.tsv: $(foreach f,$(FLOWS),$(RUN)/$(f)/pde.done)
 reproduce: $(RUN)/compare/summary.tsv
 	@echo "reproduce: $(RUN)/compare/report.md, $(RUN)/fit/report.md"
 
-# the bundled small-scale profiles (data-samples/profiles-small) from a finished SCALE=small reproduction
-bundle-profiles: $(foreach f,$(FLOWS),results/small/$(f)/profile.tsv)
-	@mkdir -p data-samples/profiles-small
-	@for f in $(FLOWS); do cp results/small/$$f/profile.tsv data-samples/profiles-small/$$f.profile.tsv; done
+# the bundled profiles (data-samples/profiles-SCALE) from a finished reproduction (small, long)
+bundle-profiles: $(foreach f,$(FLOWS),$(RUN)/$(f)/profile.tsv)
+	@mkdir -p data-samples/profiles-$(SCALE)
+	@for f in $(FLOWS); do cp $(RUN)/$$f/profile.tsv data-samples/profiles-$(SCALE)/$$f.profile.tsv; done
 
 clean:
 	rm -rf $(BUILD) results

@@ -17,19 +17,20 @@ export NGF_BIN ?= $(NGF_BIN_$(SCALE))
 # keep the part dumps too (NGF_KEEP_DUMPS=1: in OUTDIR/parts/kept/, never committed)
 export NGF_KEEP_DUMPS
 
+.PHONY: all list slurm
+all: $(foreach f,$(FLOW),$(OUT)/$(f)/.done)
+
+list:
+	@echo $(FLOWS)
+
 # the batch-cluster route: per flow a chain of wall-time-limited legs and a finishing job (slurm-chain.sh)
 #   make -C lammps-inputs slurm SCALE=paper [FLOW=...] [NP=16] [WALLTIME=120] [LEGS=8] [SBATCH="--partition=x"]
 WALLTIME ?= 120
 LEGS     ?= 8
 SBATCH   ?=
-.PHONY: all list slurm
 slurm:
 	./slurm-chain.sh --np $(NP) --walltime $(WALLTIME) --legs $(LEGS) --sbatch "$(SBATCH)" $(SCALE) $(OUT) $(FLOW)
 
-all: $(foreach f,$(FLOW),$(OUT)/$(f)/.done)
-
-list:
-	@echo $(FLOWS)
 
 # flows whose P_wall comes from another flow's measured wall pressure wait for it (pairs FLOW:SOURCE)
 FROM := $(shell awk -F'\t' '$$4 ~ /^from:/ {sub("from:", "", $$4); print $$1 ":" $$4}' flows.tsv)

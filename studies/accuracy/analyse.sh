@@ -42,7 +42,7 @@ if [ ! -s "$params" ]; then
 fi
 
 # ---- every run: layer data and profile (full window, default settings), with our tools' CPU time
-runs=$(awk -F'\t' '!/^#/ && $1 != "id" {print $1}' "$here/runs.tsv")
+runs=$(awk -F'\t' '!/^#/ && $1 != "id" && $3 != "kappa-highP" {print $1}' "$here/runs.tsv")  # kappa-highP: stiffness-highP.sh
 for r in $runs; do
   d=$out/runs/$r
   [ -f "$d/.done" ] || { say "run $r missing (make -C studies/accuracy runs)"; exit 1; }
@@ -248,6 +248,9 @@ plot "frames-stride.dat" u 1:2 w lp pt 7 t "frames: interval (same window)", \
      "pde-transient.dat" u 1:2 w lp pt 8 t "PDE grid, transient"
 EOF
 (cd "$pd" && gnuplot accuracy-cost.gp) && cp "$pd/accuracy-cost.png" "$out/accuracy-cost.png"
+
+say "stiffness where the pressure is high"
+"$here/stiffness-highP.sh" "$out" "$build" > /dev/null
 
 "$here/report.sh" "$out" > "$out/README.md.tmp" && mv "$out/README.md.tmp" "$out/README.md"
 say "done: $out/README.md"

@@ -80,6 +80,18 @@ for flow in planar-V1 gravity-P1-V1; do
   echo
 done
 cat <<EOF
+### Stiffness where the pressure is high (issue 14)
+The chutes run at ~4-7 P0 and the gravity flows reach ~4 P0 at the bottom wall, so κ = 10⁴ at P0
+leaves kn/(P d) at 1400-3000 there. Each flow at κ = 10⁴ (the bundled small profile: same deck, seed
+and window) and at κ = 7·10⁴ (kn/(P d) ≥ 10⁴ in every layer), steps scaled by sqrt(κ/10⁴); laws fitted
+on the 20 bundled profiles (\`stiffness-highP.sh\`). Core: the third of the non-wall layers with the
+lowest shear rate at κ = 10⁴; dense: layers with Φs > 0.6; PDE: RMS |ln g_pde/g_op| over the
+unflagged layers as ngf-compare reports it (end nodes included); micro: RMS |ln g_micro/g_op|.
+
+| flow | κ | LAMMPS CPU s | min kn/(P d) | core layers | core Φs | dense layers | mean ln(g d/δv), dense | PDE RMS | micro RMS |
+|---|---|---|---|---|---|---|---|---|---|
+$(awk -F'\t' '!/^#/ {printf "| %s | %s | %s | %s | %s | %.4f ± %.4f | %s | %+.3f ± %.3f | %.3f (%s layers) | %.3f |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $12, $11, $13}' "$t/stiffness-highP.tsv")
+
 ## System size
 Box height (grain count, and with it the gap: at the same V_f the shear rate halves as the gap
 doubles) and box width (x), at the small scale's other settings. Reference: the largest of each. At
