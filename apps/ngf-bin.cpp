@@ -12,7 +12,7 @@
 int main(int argc, char** argv) {
   CLI::App app;
   ngf::binning::BinOptions o;
-  std::string wall_types, flow_types, binary_columns;
+  std::string wall_types, bottom_wall_types, top_wall_types, flow_types, binary_columns;
   bool quiet = false;
   o.threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
   app.description(
@@ -23,7 +23,18 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", o.output, "output: FILE.h5 (HDF5), - (TSV on stdout) or FILE (TSV)")
       ->capture_default_str();
   app.add_option("--meta", o.meta, "flow metadata file written by the lammps-inputs decks");
-  app.add_option("--wall-types", wall_types, "atom types of wall grains, e.g. 2,3 (bottom/top by height)");
+  app.add_option("--wall-types", wall_types,
+                 "atom types of wall grains, e.g. 2,3; each type is the bottom or the top wall by where its grains lie "
+                 "against the flowing grains' centre of mass in the first frame (a type on both sides is an error)");
+  app.add_option("--bottom-wall-types", bottom_wall_types, "atom types of the bottom wall's grains, e.g. 2,4");
+  app.add_option("--top-wall-types", top_wall_types, "atom types of the top wall's grains");
+  app.add_option("--walls", o.flat_walls,
+                 "flat walls (fix wall/gran planes, no wall grains) at fixed heights Z_LO,Z_HI, m; a wall that moves "
+                 "(its height in another file) is not supported: use wall grains")
+      ->delimiter(',')
+      ->expected(2)
+      ->excludes(app.get_option("--wall-types"), app.get_option("--bottom-wall-types"),
+                 app.get_option("--top-wall-types"));
   app.add_option("--flow-types", flow_types, "atom types of flowing grains (default: all non-wall types)");
   app.add_option("--layer-width", o.layer_width_d, "layer width in mean diameters d")->capture_default_str();
   app.add_option("--weight", o.weighting, "cross-section (the paper) or slab (exact volume in the slab)")
@@ -41,6 +52,8 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "no progress on stderr");
   return ngf::apps::run_tool(app, "ngf-bin", argc, argv, [&](const ngf::core::Provenance& prov) {
     o.wall_types = ngf::io::parse_int_list(wall_types, "--wall-types");
+    o.bottom_wall_types = ngf::io::parse_int_list(bottom_wall_types, "--bottom-wall-types");
+    o.top_wall_types = ngf::io::parse_int_list(top_wall_types, "--top-wall-types");
     o.flow_types = ngf::io::parse_int_list(flow_types, "--flow-types");
     o.binary_columns = ngf::io::parse_word_list(binary_columns);
     auto progress = ngf::apps::progress_printer("ngf-bin", quiet);

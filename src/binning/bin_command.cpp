@@ -29,6 +29,7 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
 
   void begin(const dump::Frame& first) override {
     BinSettings s = base_;
+    s.classes = resolve_wall_types(s.classes, first);
     double d = opt_.d;
     if (d <= 0 && meta_ && meta_->has("d_m")) d = meta_->number("d_m");
     if (d <= 0) {  // mean diameter of the first frame's grains (walls are of the same material)
@@ -57,7 +58,18 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     a.emplace_back("layer_width_d", core::shortest(opt_.layer_width_d));
     a.emplace_back("n_layers", std::to_string(s.n_layers));
     a.emplace_back("weighting", to_string(s.weighting));
-    a.emplace_back("grid_origin", s.origin == Origin::bottom_wall ? "bottom wall surface, mean(z+R)" : "box bottom");
+    a.emplace_back("grid_origin", s.origin == Origin::box_bottom ? "box bottom"
+                                  : s.flat_walls         ? "bottom wall plane"
+                                                         : "bottom wall surface, mean(z+R)");
+    a.emplace_back("wall_faces", s.flat_walls ? "the wall planes"
+                                              : "mean z+R of the bottom wall's grains within one diameter of its highest, "
+                                                "mean z-R of the top wall's within one of its lowest");
+    if (s.flat_walls) {
+      a.emplace_back("flat_walls_m", core::shortest(s.flat_walls->at(0)) + " " + core::shortest(s.flat_walls->at(1)));
+    } else {
+      a.emplace_back("bottom_wall_types", s.classes.bottom_wall_types.empty() ? "none" : join(s.classes.bottom_wall_types));
+      a.emplace_back("top_wall_types", s.classes.top_wall_types.empty() ? "none" : join(s.classes.top_wall_types));
+    }
     a.emplace_back("d_m", core::shortest(d));
     a.emplace_back("rho_s_kg_per_m3", core::shortest(s.rho_s));
     a.emplace_back("box_x_m", core::shortest(first.header.box.length(0)));
@@ -112,9 +124,17 @@ BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
   s.stress = !opt.no_stress;
   s.classes.flow_types = opt.flow_types;
   s.classes.wall_types = opt.wall_types;
+  s.classes.bottom_wall_types = opt.bottom_wall_types;
+  s.classes.top_wall_types = opt.top_wall_types;
+  const bool walls_given = !opt.wall_types.empty() || !opt.bottom_wall_types.empty() || !opt.top_wall_types.empty();
+  if (!opt.flat_walls.empty()) {
+    if (opt.flat_walls.size() != 2) throw core::UsageError("flat walls need two heights, Z_LO,Z_HI");
+    if (walls_given) throw core::UsageError("flat walls and wall grain types exclude each other");
+    s.flat_walls = std::array<double, 2>{opt.flat_walls[0], opt.flat_walls[1]};
+  }
   if (meta) {
     if (s.classes.flow_types.empty() && meta->has("flow_types")) s.classes.flow_types = meta->integers("flow_types");
-    if (opt.wall_types.empty()) {
+    if (!walls_given && !s.flat_walls) {
       if (meta->has("bottom_wall_types")) s.classes.bottom_wall_types = meta->integers("bottom_wall_types");
       if (meta->has("top_wall_types")) s.classes.top_wall_types = meta->integers("top_wall_types");
     }

@@ -13,7 +13,9 @@ struct BinOptions {
   std::vector<std::string> inputs;
   std::string output = "-";
   std::string meta;                 // flow metadata file from lammps-inputs (optional)
-  std::vector<int> wall_types;      // bottom/top told apart by height
+  std::vector<int> wall_types;      // bottom/top told apart from the data (binning::resolve_wall_types)
+  std::vector<int> bottom_wall_types, top_wall_types;  // explicitly
+  std::vector<double> flat_walls;   // {z_lo, z_hi}: flat walls at fixed heights, m (no wall grains)
   std::vector<int> flow_types;      // empty: all non-wall types
   double layer_width_d = 0.5;       // in mean diameters
   std::string weighting = "cross-section";

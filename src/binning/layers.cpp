@@ -5,6 +5,7 @@
 
 #include "binning/geometry.hpp"
 #include "core/error.hpp"
+#include "core/format.hpp"
 
 namespace ngf::binning {
 
@@ -40,40 +41,88 @@ const char* to_string(Weighting w) { return w == Weighting::slab ? "slab" : "cro
 
 namespace {
 bool contains(const std::vector<int>& v, int t) { return std::find(v.begin(), v.end(), t) != v.end(); }
-constexpr unsigned char kWallByHeight = 254;
-}  // namespace
+bool is_wall(const GrainClasses& c, int t) {
+  return contains(c.bottom_wall_types, t) || contains(c.top_wall_types, t) || contains(c.wall_types, t);
+}
+bool is_flow(const GrainClasses& c, int t) {
+  return !is_wall(c, t) && (c.flow_types.empty() || contains(c.flow_types, t));
+}
 
-namespace {
 unsigned char classify_type(const GrainClasses& c, int t, unsigned char flow_role, unsigned char bottom_role,
                             unsigned char top_role, unsigned char ignore_role) {
   if (contains(c.bottom_wall_types, t)) return bottom_role;
   if (contains(c.top_wall_types, t)) return top_role;
-  if (contains(c.wall_types, t)) return kWallByHeight;
   if (c.flow_types.empty() || contains(c.flow_types, t)) return flow_role;
   return ignore_role;
 }
 }  // namespace
 
+GrainClasses resolve_wall_types(const GrainClasses& c, const dump::Frame& f) {
+  GrainClasses out = c;
+  out.wall_types.clear();
+  double zflow = 0;
+  std::size_t nflow = 0;
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (is_flow(c, f.type[i])) {
+      zflow += f.z[i];
+      ++nflow;
+    }
+  if (nflow == 0) throw core::InputError(f.header.where() + ": no flowing grains in this frame (check the wall and flow types)");
+  zflow /= static_cast<double>(nflow);
+  // every wall type, whether given as bottom, top or either, is checked against the flow's centre
+  enum Side { below_flow, above_flow };
+  auto side_of = [&](int t) {
+    std::size_t below = 0, above = 0;
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (f.type[i] == t) (f.z[i] < zflow ? below : above)++;
+    if (below + above == 0)
+      throw core::InputError(f.header.where() + ": wall type " + std::to_string(t) + " has no grains in this frame");
+    if (below && above)
+      throw core::InputError(f.header.where() + ": wall type " + std::to_string(t) + " straddles the flowing packing (" +
+                             std::to_string(below) + " grains below its centre of mass at z = " + core::shortest(zflow) +
+                             " m, " + std::to_string(above) + " above): give each wall its own atom type");
+    return below ? below_flow : above_flow;
+  };
+  for (int t : c.wall_types) (side_of(t) == below_flow ? out.bottom_wall_types : out.top_wall_types).push_back(t);
+  for (int t : c.bottom_wall_types)
+    if (side_of(t) != below_flow)
+      throw core::InputError(f.header.where() + ": bottom-wall type " + std::to_string(t) +
+                             " lies above the flowing grains' centre of mass at z = " + core::shortest(zflow) +
+                             " m: the walls are swapped");
+  for (int t : c.top_wall_types)
+    if (side_of(t) != above_flow)
+      throw core::InputError(f.header.where() + ": top-wall type " + std::to_string(t) +
+                             " lies below the flowing grains' centre of mass at z = " + core::shortest(zflow) +
+                             " m: the walls are swapped");
+  return out;
+}
+
 LayerBinner::LayerBinner(BinSettings s) : s_(std::move(s)) {
   if (!(s_.layer_width > 0)) throw core::UsageError("layer width must be positive");
   if (s_.n_layers <= 0) throw core::UsageError("number of layers must be positive");
+  if (!s_.classes.wall_types.empty())
+    throw core::UsageError("wall types not yet told apart into bottom and top (resolve_wall_types)");
+  if (s_.flat_walls && !(s_.flat_walls->at(0) < s_.flat_walls->at(1)))
+    throw core::UsageError("flat walls: the bottom wall must lie below the top wall");
   for (int t = 0; t < 256; ++t) type_role_[t] = classify_type(s_.classes, t, flow, bottom, top, ignore);
 }
 
-LayerBinner::Role LayerBinner::role(const dump::Frame& f, std::size_t i, double zmid) const {
+LayerBinner::Role LayerBinner::role(const dump::Frame& f, std::size_t i) const {
   const int t = f.type[i];
   const unsigned char r = (t >= 0 && t < 256) ? type_role_[t] : classify_type(s_.classes, t, flow, bottom, top, ignore);
-  if (r == kWallByHeight) return f.z[i] < zmid ? bottom : top;
   return static_cast<Role>(r);
 }
 
 LayerBinner::WallHeights LayerBinner::wall_heights(const dump::Frame& f) const {
-  const double zmid = 0.5 * (f.header.box.lo[2] + f.header.box.hi[2]);
+  if (s_.flat_walls) {
+    const auto [lo, hi] = *s_.flat_walls;
+    return WallHeights{lo, hi, lo, hi};
+  }
   // the grains' surface heights facing the flow (bottom: z + R, top: R - z, so that larger is nearer)
   std::vector<double> eb, et;
   double db = 0, dt = 0;
   for (std::size_t i = 0; i < f.size(); ++i) {
-    const Role r = role(f, i, zmid);
+    const Role r = role(f, i);
     if (r == bottom) {
       eb.push_back(f.z[i] + 0.5 * f.diameter[i]);
       db += f.diameter[i];
@@ -147,7 +196,6 @@ LayerFrame LayerBinner::bin(const dump::Frame& f) const {
   auto& Vy = out.field[velocity_y];
   auto& Vz = out.field[velocity_z];
   auto& V2 = out.field[velocity_square_mean];
-  const double zmid = 0.5 * (h.box.lo[2] + h.box.hi[2]);
   const bool cross = s_.weighting == Weighting::cross_section;
   const bool stress = s_.stress && !f.stress[0].empty();
   if (s_.stress && !stress) throw core::InputError(h.where() + ": the dump has no per-atom stress columns");
@@ -170,10 +218,23 @@ LayerFrame LayerBinner::bin(const dump::Frame& f) const {
     }
   };
 
-  std::int64_t nflow = 0;
+  if (wh.bottom_face >= wh.top_face)
+    throw core::InputError(h.where() + ": the bottom wall's face (z = " + core::shortest(wh.bottom_face) +
+                           " m) is not below the top wall's (z = " + core::shortest(wh.top_face) + " m): walls swapped?");
+  // flowing grains more than their own diameter beyond a wall's face: wrong wall types, or a leak
+  const bool has_bottom = s_.flat_walls || !s_.classes.bottom_wall_types.empty();
+  const bool has_top = s_.flat_walls || !s_.classes.top_wall_types.empty();
+  std::int64_t nflow = 0, outside = 0, example = -1;
+  double example_z = 0;
   for (std::size_t i = 0; i < f.size(); ++i) {
-    if (role(f, i, zmid) != flow) continue;
+    if (role(f, i) != flow) continue;
     ++nflow;
+    if ((has_bottom && f.z[i] < wh.bottom_face - f.diameter[i]) || (has_top && f.z[i] > wh.top_face + f.diameter[i])) {
+      if (outside++ == 0) {
+        example = f.id[i];
+        example_z = f.z[i];
+      }
+    }
     const double R = 0.5 * f.diameter[i];
     const double d = f.diameter[i];
     const double vxi = f.vx[i], vyi = f.vy[i], vzi = f.vz[i];
@@ -194,6 +255,13 @@ LayerFrame LayerBinner::bin(const dump::Frame& f) const {
     });
   }
   out.flow_grains = nflow;
+  // a grain or two that slipped through a wall is tolerated (our decks reflect them at the box bounds)
+  if (outside > std::max<std::int64_t>(2, nflow / 200))
+    throw core::InputError(h.where() + ": " + std::to_string(outside) + " of " + std::to_string(nflow) +
+                           " flowing grains lie more than a diameter outside the walls (faces at z = " +
+                           core::shortest(wh.bottom_face) + " and " + core::shortest(wh.top_face) + " m; e.g. id " +
+                           std::to_string(example) + " at z = " + core::shortest(example_z) +
+                           " m): wrong wall or flow types, or walls at other heights");
   for (int k = 0; k < n; ++k) {
     if (W[k] > 0) {
       Wd[k] /= W[k];
@@ -241,7 +309,7 @@ LayerFrame LayerBinner::bin(const dump::Frame& f) const {
 
   auto& T = out.field[granular_temperature];
   for (std::size_t i = 0; i < f.size(); ++i) {
-    if (role(f, i, zmid) != flow) continue;
+    if (role(f, i) != flow) continue;
     const double zc = f.z[i];
     const double d = f.diameter[i];
     const auto vmean = mean_velocity_at(zc);

@@ -5,6 +5,7 @@
 // fluctuations about the interpolated instantaneous layer mean).
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,8 +30,14 @@ struct GrainClasses {
   std::vector<int> flow_types;         // empty: every type that is not a wall type
   std::vector<int> bottom_wall_types;  // explicitly bottom
   std::vector<int> top_wall_types;     // explicitly top
-  std::vector<int> wall_types;         // bottom or top by height (below / above the box's mid-height)
+  std::vector<int> wall_types;         // bottom or top, found from the data by resolve_wall_types()
 };
+
+// The wall types of c assigned to the bottom or the top wall from the first frame: a type whose grains
+// all lie below the flowing grains' centre of mass is bottom, all above it top. Throws InputError
+// naming the frame for a wall type without grains, one whose grains lie on both sides (it straddles
+// the flowing packing: give each wall its own type), or a frame without flowing grains.
+GrainClasses resolve_wall_types(const GrainClasses& c, const dump::Frame& first);
 
 enum Field : int {
   packing_fraction,
@@ -69,7 +76,9 @@ struct BinSettings {
   Origin origin = Origin::bottom_wall;
   double rho_s = 2500;  // kg/m^3, for masses when the dump has none
   double dt = 0;        // s per step, for the time when the dump has no ITEM: TIME
-  GrainClasses classes;
+  GrainClasses classes;  // wall_types resolved (resolve_wall_types): LayerBinner takes bottom/top types only
+  // flat walls (fix wall/gran planes, no wall grains): the bottom and top wall heights, m, every frame
+  std::optional<std::array<double, 2>> flat_walls;
   bool stress = true;
 };
 
@@ -98,7 +107,7 @@ class LayerBinner {
 
  private:
   enum Role : unsigned char { ignore, flow, bottom, top };
-  Role role(const dump::Frame& f, std::size_t i, double zmid) const;
+  Role role(const dump::Frame& f, std::size_t i) const;
   BinSettings s_;
   std::array<unsigned char, 256> type_role_{};  // per atom type (types >= 256 are looked up in lists)
 };

@@ -86,6 +86,13 @@ TEST(Cli, Table) {
   write(d / "tiny.txt", good);
   write(d / "short.txt", good.substr(0, good.size() - 6) + "\n");
   write(d / "notime.txt", good);
+  // walls: type 2 below and above the flow (straddles); 2 bottom / 3 top; five flowing grains
+  const std::string head = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n7\nITEM: BOX BOUNDS pp pp ff\n0 0.01\n0 0.01\n0 0.02\n"
+                           "ITEM: ATOMS id type diameter z vx vy vz\n";
+  const std::string flow5 = "3 1 0.001 0.003 0 0 0\n4 1 0.001 0.004 0 0 0\n5 1 0.001 0.005 0 0 0\n"
+                            "6 1 0.001 0.006 0 0 0\n7 1 0.001 0.007 0 0 0\n";
+  write(d / "straddle.txt", head + "1 2 0.001 0.0005 0 0 0\n2 2 0.001 0.0095 0 0 0\n" + flow5);
+  write(d / "twowalls.txt", head + "1 2 0.001 0.0005 0 0 0\n2 3 0.001 0.0095 0 0 0\n" + flow5);
   const std::vector<CliCase> cases = {
       {"help", "--help", 0, "Bin LAMMPS dump frames"},
       {"version", "--version", 0, "ngf-bin 0.1.0"},
@@ -100,6 +107,20 @@ TEST(Cli, Table) {
       {"no walls", "--no-stress --dt 1 " + (d / "tiny.txt").string(), 1, "no bottom-wall grains"},
       {"tiny ok", "--no-stress --dt 1 --wall-types 2 " + (d / "tiny.txt").string(), 0, "# ngf-bin 0.1.0\n# command: "},
       {"bad list", "--wall-types 2,x " + (d / "tiny.txt").string(), 1, "--wall-types: expected a list of integers"},
+      {"wall type straddles", "--no-stress --dt 1 --wall-types 2 " + (d / "straddle.txt").string(), 1,
+       "wall type 2 straddles the flowing packing (1 grains below its centre of mass"},
+      {"walls swapped", "--no-stress --dt 1 --bottom-wall-types 3 --top-wall-types 2 " + (d / "twowalls.txt").string(), 1,
+       "bottom-wall type 3 lies above the flowing grains' centre of mass at z = 0.005 m: the walls are swapped"},
+      {"walls found by height", "--no-stress --dt 1 --wall-types 3,2 " + (d / "twowalls.txt").string(), 0,
+       "# bottom_wall_types = 2\n"},
+      {"flow outside flat walls", "--no-stress --dt 1 --walls 0,0.002 " + (d / "twowalls.txt").string(), 1,
+       (d / "twowalls.txt").string() + ":1: 5 of 7 flowing grains lie more than a diameter outside the walls"},
+      {"flat walls", "--no-stress --dt 1 --walls 0.001,0.009 --flow-types 1 " + (d / "twowalls.txt").string(), 0,
+       "# flat_walls_m = 0.001 0.009\n"},
+      {"flat walls need two heights", "--no-stress --dt 1 --walls 0.001 " + (d / "twowalls.txt").string(), 2,
+       "--walls"},
+      {"flat walls exclude wall types", "--no-stress --dt 1 --walls 0,0.01 --wall-types 2 " + (d / "twowalls.txt").string(),
+       2, "--wall-types excludes --walls"},
   };
   for (const auto& c : cases) {
     RunResult r = run(c.args);
@@ -110,6 +131,27 @@ TEST(Cli, Table) {
       EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.name << ": error is not one line: " << r.err;
     }
   }
+}
+
+// The new user's case (issue 16): a deck whose box is twice as tall as the packing puts the top wall
+// below the box's mid-plane; --wall-types must still find it, and give the layer data --meta gives.
+TEST(Cli, WallTypesFoundFromTheDataNotTheBox) {
+  const std::string meta = samples + "/planar-V1/meta.planar-V1.txt";
+  const std::string dump = samples + "/planar-V1/dump.planar-V1.txt.zst";
+  const fs::path tall = tmp() / "tall.txt";
+  // the box's z bound doubled in every frame
+  sh("zstd -dc " + dump + " | awk '/^ITEM: BOX BOUNDS/ {print; getline; print; getline; print; getline; "
+     "print $1, 2 * $2; next} {print}' > " + tall.string());
+  RunResult a = run("--meta " + meta + " --layers 60 " + dump + " -o -");
+  RunResult b = run("--meta " + meta + " --wall-types 2,3 --layers 60 " + tall.string() + " -o -");
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  Table ta = parse(a.out), tb = parse(b.out);
+  const int top = col(ta, "wall_top_z");
+  EXPECT_LT(tb.mean.at(0)[top], 0.018) << "the top wall must be found at its grains, not at the box top";
+  EXPECT_NEAR(tb.mean.at(0)[top], ta.mean.at(0)[top], 1e-15);
+  auto body = [](const std::string& s) { return s.substr(s.find("\n#frame")); };
+  EXPECT_EQ(body(a.out), body(b.out)) << "layer data differ from the run with --meta";
 }
 
 TEST(Cli, StdinMatchesFileAndThreadsAgree) {

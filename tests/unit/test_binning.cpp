@@ -58,7 +58,7 @@ BinSettings settings(Weighting w) {
   s.layer_width = 0.5 * d;
   s.n_layers = 40;
   s.weighting = w;
-  s.classes.wall_types = {2};
+  s.classes.bottom_wall_types = {2};
   s.stress = false;
   s.rho_s = rho;
   return s;

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The CPU ledger of the long chains: per flow the legs, CPU hours, the stage it stands at and the
+# sampled parts; and the total. Reads every RUNROOT/FLOW/ledger.tsv (run-flow.sh writes one line per
+# leg) and the flow's latest checkpoint state. Markdown on stdout.
+#   scripts/ledger.sh [RUNROOT]     (default data-samples/long)
+set -euo pipefail
+root=${1:-data-samples/long}
+echo "| flow | legs | CPU h | wall h | stage now | parts sampled |"
+echo "|---|---|---|---|---|---|"
+total=0 wall_total=0
+for l in "$root"/*/ledger.tsv; do
+  [ -e "$l" ] || continue
+  d=$(dirname "$l") flow=$(basename "$(dirname "$l")")
+  st=$(ls -r "$d"/chain/ckpt_*.state.lmp 2> /dev/null | head -1)
+  stage=$( [ -n "$st" ] && awk '$2 == "chain_stage" {print $4}' "$st" || echo 0)
+  case $stage in 1) s="packing" ;; 2) s="pressurise" ;; 3) s="set volume" ;; 4) s="pre-shear" ;; 5) s="sampling" ;; 6) s="done" ;; *) s="not started" ;; esac
+  parts=$(find "$d/parts" -name "part-*.bins.h5" 2> /dev/null | wc -l)
+  n_parts=$( [ -n "$st" ] && awk '$2 == "n_parts" {print $4}' "$st" || echo 0)
+  read -r legs cpu wall < <(awk -F'\t' '!/^#/ {n++; c += $10; w += $9} END {printf "%d %.3f %.3f\n", n, c / 3600, w / 3600}' "$l")
+  printf "| %s | %d | %.2f | %.2f | %s | %d of %s |\n" "$flow" "$legs" "$cpu" "$wall" "$s" "$parts" "$n_parts"
+  total=$(awk -v a="$total" -v b="$cpu" 'BEGIN {print a + b}')
+  wall_total=$(awk -v a="$wall_total" -v b="$wall" 'BEGIN {print a + b}')
+done
+printf "| **total** | | **%.2f** | %.2f | | |\n" "$total" "$wall_total"
