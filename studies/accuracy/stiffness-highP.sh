@@ -29,7 +29,7 @@ stats() {  # stats PROFILE CORE_Z_FILE
     /^#/ {next}
     $(c["flags"]) % 2 == 1 {next}  # within the wall exclusion
     {
-      p = -$(c["pressure"]); if (p > 0) {r = m["kn_N_per_m"] / (p * m["d_m"]); if (minr == "" || r < minr) minr = r}
+      p = $(c["pressure"]); if (p < 0) p = -p; if (p > 0) {r = m["kn_N_per_m"] / (p * m["d_m"]); if (minr == "" || r < minr) minr = r}
       z = sprintf("%.2f", $(c["z_over_d"]))
       if (z in core) {nc++; sp += $(c["packing_fraction_smoothed"]); ep += $(c["packing_fraction_smoothed_se"])}
       if ($(c["packing_fraction_smoothed"]) > 0.6 && $(c["normalized_fluidity"]) > 0) {
