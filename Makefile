@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO    := results/demo
 SAMPLES := planar-V1 gravity-P1-V1 chute-fv-60
 
-.PHONY: all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study bundle-accuracy
+.PHONY: ledger all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study bundle-accuracy
 # the chain's intermediate files (LAMMPS stamps, layer data) are results, not temporaries: keep them
 .SECONDARY:
 
@@ -166,6 +166,13 @@ reproduce: $(RUN)/compare/summary.tsv
 bundle-profiles: $(foreach f,$(FLOWS),$(RUN)/$(f)/profile.tsv)
 	@mkdir -p data-samples/profiles-$(SCALE)
 	@for f in $(FLOWS); do cp $(RUN)/$$f/profile.tsv data-samples/profiles-$(SCALE)/$$f.profile.tsv; done
+
+# the long chains' CPU ledger into data-samples/README.md (between the ledger markers)
+ledger:
+	@scripts/ledger.sh data-samples/long > data-samples/.ledger.md
+	@awk 'FNR == NR {t = t $$0 "\n"; next} /^<!-- ledger/ {print; printf "%s", t; skip = 1; next} /^<!-- \/ledger/ {skip = 0} !skip' \
+	  data-samples/.ledger.md data-samples/README.md > data-samples/README.md.tmp && mv data-samples/README.md.tmp data-samples/README.md
+	@rm -f data-samples/.ledger.md
 
 clean:
 	rm -rf $(BUILD) results
