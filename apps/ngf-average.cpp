@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
   app.add_option("--block-frames", ps.block_frames, "frames per block for the errors (default: from the data)");
   app.add_option("--d", ps.d, "mean diameter, m (default: the input's d_m)");
   app.add_option("--rho-s", ps.rho_s, "solid density, kg/m^3 (default: the input's rho_s_kg_per_m3)");
-  app.add_option("--gravity", o.gravity, "body force gx,gy,gz in m/s^2 (default: the input's gravity_m_per_s2)");
+  app.add_option("--gravity", o.gravity, "body force gx,gy,gz in m/s^2, in the dump's frame (default: the input's gravity_m_per_s2)");
   app.add_option("--wall-pressure", o.wall_pressure, "top-wall pressure, Pa (default: the input's P_wall_Pa)");
   app.add_flag("--check-equilibrium", o.check_equilibrium,
                "print the equilibrium report and exit 3 if a check exceeds the tolerance");

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <map>
 #include <thread>
 
 #include "app_common.hpp"
@@ -40,6 +41,11 @@ int main(int argc, char** argv) {
   app.add_option("--weight", o.weighting, "cross-section (the paper) or slab (exact volume in the slab)")
       ->capture_default_str();
   app.add_option("--origin", o.origin, "grid origin: wall (bottom wall surface) or box")->capture_default_str();
+  app.add_option("--axis", o.normal_axis,
+                 "the dump's axis the layers are normal to (the gradient direction): x, y or z; it becomes z of the "
+                 "layer data, by swapping it with z (velocities, stresses, box and the metadata's gravity follow)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, int>{{"x", 0}, {"y", 1}, {"z", 2}}))
+      ->default_str("z");
   app.add_option("--layers", o.n_layers, "number of layers (default: up to the box top)");
   app.add_option("--rho-s", o.rho_s, "solid density, kg/m^3 (default: --meta, else 2500)");
   app.add_option("--d", o.d, "mean diameter d, m (default: --meta, else mean of the first frame)");

@@ -7,6 +7,7 @@
 #include "averaging/selection.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "dump/frame.hpp"
 #include "io/layer_reader.hpp"
 #include "io/metadata.hpp"
 #include "io/table.hpp"
@@ -62,8 +63,12 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
 
   // forcing, for the equilibrium check
   Forcing f;
-  if (!opt.gravity.empty())
+  if (!opt.gravity.empty()) {
+    // given in the dump's frame: into the layers' (ngf-bin --axis)
     f.gravity = io::parse_vector3(opt.gravity, "--gravity");
+    if (const std::string* ax = s.attribute("gradient_axis"); ax && (*ax == "x" || *ax == "y"))
+      f.gravity = dump::to_layer_frame(f.gravity, *ax == "x" ? 0 : 1);
+  }
   else if (s.attribute("gravity_m_per_s2"))
     f.gravity = io::parse_vector3(*s.attribute("gravity_m_per_s2"), s.source + ": gravity_m_per_s2");
   const std::string* top = s.attribute("top_bc");

@@ -81,6 +81,19 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     a.emplace_back("stress_contact", s.stress ? "per-atom virial (LAMMPS stress/atom), xy xz yz = dx*fy dx*fz dy*fz"
                                               : "not computed (--no-stress)");
     a.emplace_back("stress_sign", "Cauchy (compression negative)");
+    // the layers' frame: x, y, z are the dump's axes in this order (z the layers' normal); vectors in
+    // the flow metadata are given in the layers' frame from here on, the dump's kept beside
+    static const char* const axis_name[3] = {"x", "y", "z"};
+    const auto p = dump::axis_permutation(opt_.normal_axis);
+    a.emplace_back("gradient_axis", axis_name[opt_.normal_axis]);
+    a.emplace_back("layer_frame_axes", std::string("x y z = the dump's ") + axis_name[p[0]] + " " + axis_name[p[1]] + " " +
+                                           axis_name[p[2]]);
+    if (meta_ && meta_->has("gravity_m_per_s2") && opt_.normal_axis != 2) {
+      const auto g = io::parse_vector3(meta_->text("gravity_m_per_s2"), opt_.meta + ": gravity_m_per_s2");
+      const auto gl = dump::to_layer_frame(g, opt_.normal_axis);
+      a.emplace_back("gravity_m_per_s2", core::shortest(gl[0]) + " " + core::shortest(gl[1]) + " " + core::shortest(gl[2]));
+      a.emplace_back("gravity_dump_frame_m_per_s2", meta_->text("gravity_m_per_s2"));
+    }
     if (meta_)  // the flow's metadata, carried forward for later tools (keys set above win)
       for (const auto& entry : meta_->entries())
         if (std::none_of(a.begin(), a.end(), [&](const auto& kv) { return kv.first == entry.first; })) a.push_back(entry);
@@ -143,6 +156,7 @@ BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
   ro.stress_prefix = opt.stress_prefix;
   ro.require_stress = !opt.no_stress;
   ro.binary_columns = opt.binary_columns;
+  ro.normal_axis = opt.normal_axis;
   dump::DumpSeries series(opt.inputs, ro);
   BinAnalysis an(opt, prov, s, std::move(meta));
   analysis::LoopOptions lo;

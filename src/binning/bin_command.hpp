@@ -28,6 +28,7 @@ struct BinOptions {
   bool no_stress = false;
   std::vector<std::string> binary_columns;
   int threads = 1;
+  int normal_axis = 2;              // the dump's axis the layers are normal to (0 x, 1 y, 2 z)
 };
 
 struct BinSummary {

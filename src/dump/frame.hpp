@@ -59,9 +59,17 @@ struct Frame {
   } cache;
 };
 
+// The layers' frame against the dump's: the layers are normal to the dump's axis normal_axis (0, 1, 2
+// for x, y, z), which becomes z; the swap of two axes does it (y: x z y; x: z y x; z: unchanged).
+// Internal axis i is the dump's axis_permutation(a)[i] (a swap: its own inverse).
+std::array<int, 3> axis_permutation(int normal_axis);
+// A vector in the layers' frame from the dump's (and back: the permutation is a swap).
+std::array<double, 3> to_layer_frame(const std::array<double, 3>& v, int normal_axis);
+
 struct ReaderOptions {
   std::string stress_prefix;               // e.g. "c_stress" for c_stress[1..6]; empty: first c_*[1] set
   bool require_stress = true;
+  int normal_axis = 2;                     // the dump's axis the layers are normal to (0 x, 1 y, 2 z)
   std::vector<std::string> binary_columns;  // column names for binary dumps without a column header
   std::int64_t max_atoms = 1'000'000'000;   // refuse larger headers before allocating
 };

@@ -2,7 +2,10 @@
 
 #include <fast_float/fast_float.h>
 
+#include <algorithm>
 #include <charconv>
+#include <iterator>
+#include <sstream>
 #include <cmath>
 #include <cstring>
 #include <string_view>
@@ -371,8 +374,23 @@ bool ends_with(const std::string& s, const std::string& suf) {
 
 }  // namespace
 
+std::array<int, 3> axis_permutation(int a) {
+  if (a == 2) return {0, 1, 2};
+  if (a == 1) return {0, 2, 1};
+  if (a == 0) return {2, 1, 0};
+  throw core::UsageError("the layers' normal must be axis x, y or z");
+}
+
+std::array<double, 3> to_layer_frame(const std::array<double, 3>& v, int a) {
+  const auto p = axis_permutation(a);
+  return {v[p[0]], v[p[1]], v[p[2]]};
+}
+
 ColumnMap map_columns(const std::vector<std::string>& cols, const ReaderOptions& opt, const std::string& where) {
   ColumnMap m;
+  const auto p = axis_permutation(opt.normal_axis);
+  static const char* const axis_name[3] = {"x", "y", "z"};
+  const std::string h = axis_name[opt.normal_axis];  // the layers' normal: the height column
   auto find = [&](const std::string& name) {
     for (std::size_t i = 0; i < cols.size(); ++i)
       if (cols[i] == name) return static_cast<int>(i);
@@ -383,16 +401,16 @@ ColumnMap map_columns(const std::vector<std::string>& cols, const ReaderOptions&
   m.diameter = find("diameter");
   m.radius = find("radius");
   m.mass = find("mass");
-  if ((m.z = find("z")) >= 0) {
+  if ((m.z = find(h)) >= 0) {
     m.height = ColumnMap::Height::plain;
-  } else if ((m.z = find("zu")) >= 0) {
+  } else if ((m.z = find(h + "u")) >= 0) {
     m.height = ColumnMap::Height::unwrapped;
-  } else if ((m.z = find("zs")) >= 0) {
+  } else if ((m.z = find(h + "s")) >= 0) {
     m.height = ColumnMap::Height::scaled;
   }
-  m.vx = find("vx");
-  m.vy = find("vy");
-  m.vz = find("vz");
+  m.vx = find(std::string("v") + axis_name[p[0]]);
+  m.vy = find(std::string("v") + axis_name[p[1]]);
+  m.vz = find(std::string("v") + axis_name[p[2]]);
   std::string missing;
   auto need = [&](int idx, const char* name) {
     if (idx < 0) missing += std::string(missing.empty() ? "" : ", ") + name;
@@ -400,10 +418,10 @@ ColumnMap map_columns(const std::vector<std::string>& cols, const ReaderOptions&
   need(m.id, "id");
   need(m.type, "type");
   if (m.diameter < 0 && m.radius < 0) need(-1, "diameter or radius");
-  need(m.z, "z (or zu, zs)");
-  need(m.vx, "vx");
-  need(m.vy, "vy");
-  need(m.vz, "vz");
+  need(m.z, (h + " (or " + h + "u, " + h + "s)").c_str());
+  need(m.vx, ("v" + std::string(axis_name[p[0]])).c_str());
+  need(m.vy, ("v" + std::string(axis_name[p[1]])).c_str());
+  need(m.vz, ("v" + std::string(axis_name[p[2]])).c_str());
   std::string prefix = opt.stress_prefix;
   if (prefix.empty()) {
     for (const auto& c : cols)
@@ -413,7 +431,16 @@ ColumnMap map_columns(const std::vector<std::string>& cols, const ReaderOptions&
       }
   }
   if (!prefix.empty()) {
-    for (int k = 0; k < 6; ++k) m.stress[k] = find(prefix + "[" + std::to_string(k + 1) + "]");
+    // LAMMPS order xx yy zz xy xz yz; component (i, j) of the layers' frame is the dump's (p[i], p[j]).
+    // The off-diagonals are taken as symmetric: LAMMPS stores dx*fy, dx*fz, dy*fz only.
+    auto lammps_index = [](int i, int j) {
+      if (i == j) return i;
+      const int lo = std::min(i, j), hi = std::max(i, j);
+      return lo == 0 ? (hi == 1 ? 3 : 4) : 5;
+    };
+    static const int comp[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+    for (int k = 0; k < 6; ++k)
+      m.stress[k] = find(prefix + "[" + std::to_string(lammps_index(p[comp[k][0]], p[comp[k][1]]) + 1) + "]");
     bool all = true;
     for (int k = 0; k < 6; ++k) all = all && m.stress[k] >= 0;
     if (!all) {
@@ -447,6 +474,16 @@ void parse_frame(const RawFrame& raw, const ReaderOptions& opt, Frame& f) {
   const std::size_t n = static_cast<std::size_t>(h.natoms);
   const std::size_t ncol = h.columns.size();
   f.header = h;
+  if (opt.normal_axis != 2) {  // the box in the layers' frame
+    const auto p = axis_permutation(opt.normal_axis);
+    std::istringstream words(h.box.boundary);
+    std::vector<std::string> b((std::istream_iterator<std::string>(words)), std::istream_iterator<std::string>());
+    for (int i = 0; i < 3; ++i) {
+      f.header.box.lo[i] = h.box.lo[p[i]];
+      f.header.box.hi[i] = h.box.hi[p[i]];
+    }
+    if (b.size() == 3) f.header.box.boundary = b[p[0]] + " " + b[p[1]] + " " + b[p[2]];
+  }
   pc.id.resize(n);
   pc.type.resize(n);
   f.id.resize(n);
@@ -534,7 +571,7 @@ void parse_frame(const RawFrame& raw, const ReaderOptions& opt, Frame& f) {
       ++p;
     }
   }
-  const double zlo = h.box.lo[2], lz = h.box.length(2);
+  const double zlo = f.header.box.lo[2], lz = f.header.box.length(2);
   for (std::size_t i = 0; i < n; ++i) {
     // range first: casting an out-of-range double to an integer is undefined
     const bool ok = std::fabs(pc.id[i]) < 9e15 && std::fabs(pc.type[i]) < 2e9 && pc.id[i] == std::trunc(pc.id[i]) &&

@@ -154,6 +154,53 @@ TEST(Cli, WallTypesFoundFromTheDataNotTheBox) {
   EXPECT_EQ(body(a.out), body(b.out)) << "layer data differ from the run with --meta";
 }
 
+// --axis (issue 16): the gravity sample with its z axis swapped with y (or x) in every column, the box
+// and the six stress components, binned with --axis y (x), gives the same profile and equilibrium check,
+// to the last digit, through ngf-bin | ngf-average.
+TEST(Cli, AxisExchangeGivesTheSameProfile) {
+  const std::string dir = samples + "/gravity-P1-V1/";
+  const std::string meta = dir + "meta.gravity-P1-V1.txt", dump = dir + "dump.gravity-P1-V1.txt.zst";
+  const std::string average = NGF_AVERAGE;
+  auto sh_out = [](const std::string& cmd) {
+    RunResult r = sh(cmd);
+    EXPECT_EQ(r.code, 0) << cmd << "\n" << r.err;
+    return r.out;
+  };
+  RunResult ref = run("--meta " + meta + " " + dump + " -o " + (tmp() / "axis-z.h5").string());
+  ASSERT_EQ(ref.code, 0) << ref.err;
+  const std::string zp = sh_out(average + " -q --check-equilibrium --min-strain 1 " + (tmp() / "axis-z.h5").string() + " -o -");
+  struct Swap {
+    const char* axis;
+    int a, b;                  // the dump's axes swapped with z (0-based: x 0, y 1, z 2)
+    const char* cols;          // awk swaps of the atom columns: position, velocity, stress
+    const char* bounds;
+    const char* gravity;
+  };
+  const Swap swaps[] = {
+      {"y", 1, 2, "t = $6; $6 = $7; $7 = t; t = $9; $9 = $10; $10 = t; t = $12; $12 = $13; $13 = t; t = $14; $14 = $15; $15 = t;",
+       "pp ff pp", "0 -5.968310366 0"},
+      {"x", 0, 2, "t = $5; $5 = $7; $7 = t; t = $8; $8 = $10; $10 = t; t = $11; $11 = $13; $13 = t; t = $14; $14 = $16; $16 = t;",
+       "ff pp pp", "-5.968310366 0 0"},
+  };
+  for (const auto& w : swaps) {
+    const fs::path sd = tmp() / (std::string("axis-") + w.axis + ".txt"), sm = tmp() / (std::string("axis-") + w.axis + ".meta");
+    // box lines: the three bounds after BOX BOUNDS, a and b exchanged
+    sh("zstd -dc " + dump + " | awk -v a=" + std::to_string(w.a + 1) + " -v b=" + std::to_string(w.b + 1) +
+       " '/^ITEM: BOX BOUNDS/ {print \"ITEM: BOX BOUNDS " + w.bounds + "\"; for (i = 1; i <= 3; i++) {getline; l[i] = $0};"
+       " t = l[a]; l[a] = l[b]; l[b] = t; for (i = 1; i <= 3; i++) print l[i]; next}"
+       " /^ITEM: ATOMS/ {atoms = 1; print; next} /^ITEM:/ {atoms = 0} atoms {" + w.cols + " print; next} {print}' > " + sd.string());
+    sh("sed 's/^gravity_m_per_s2 = .*/gravity_m_per_s2 = " + std::string(w.gravity) + "/' " + meta + " > " + sm.string());
+    const fs::path h5 = tmp() / (std::string("axis-") + w.axis + ".h5");
+    RunResult r = run(std::string("--axis ") + w.axis + " --meta " + sm.string() + " " + sd.string() + " -o " + h5.string());
+    ASSERT_EQ(r.code, 0) << w.axis << ": " << r.err;
+    const std::string p = sh_out(average + " -q --check-equilibrium --min-strain 1 " + h5.string() + " -o -");
+    auto body = [](const std::string& t) { return t.substr(t.find("\n#layer")); };
+    EXPECT_EQ(body(p), body(zp)) << "--axis " << w.axis << ": the profile differs from the unswapped dump's";
+    EXPECT_NE(p.find("# gradient_axis = " + std::string(w.axis) + "\n"), std::string::npos);
+    EXPECT_NE(p.find("# gravity_m_per_s2 = 0 0 -5.968310366\n"), std::string::npos) << "gravity not in the layers' frame";
+  }
+}
+
 TEST(Cli, StdinMatchesFileAndThreadsAgree) {
   const std::string meta = samples + "/planar-V1/meta.planar-V1.txt";
   const std::string dump = samples + "/planar-V1/dump.planar-V1.txt.zst";
