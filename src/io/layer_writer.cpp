@@ -126,8 +126,11 @@ class Hdf5Writer final : public LayerWriter {
 
   Hdf5Writer(const std::string& path, const LayerFileHeader& h) : header_(h), file_(path) {
     h5::silence_errors();
-    f_ = H5Handle(check(H5Fcreate(file_.temp_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
-                        "create " + path),
+    // the HDF5 1.10 file format: compact chunk indexes and attribute storage (a 23-frame part of a long
+    // chain: 269 KB with the default, 1.8 format; readers need HDF5 >= 1.10)
+    H5Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "file access plist"), H5Pclose);
+    check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V110, H5F_LIBVER_V110), "file format version");
+    f_ = H5Handle(check(H5Fcreate(file_.temp_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "create " + path),
                   H5Fclose);
     attr_text(f_, "format", "ngf-layers");
     attr_number(f_, "format_version", 1);
@@ -199,9 +202,9 @@ class Hdf5Writer final : public LayerWriter {
     H5Handle sp(check(H5Screate_simple(rank, dims, maxd), "space"), H5Sclose);
     H5Handle pl(check(H5Pcreate(H5P_DATASET_CREATE), "plist"), H5Pclose);
     H5Pset_chunk(pl, rank, chunk);
-    // byte shuffle + deflate: layer data of long chains are kept in the repository (~2x smaller)
+    // byte shuffle + deflate: layer data of long chains are kept in the repository (1.6x smaller)
     H5Pset_shuffle(pl);
-    H5Pset_deflate(pl, 4);
+    H5Pset_deflate(pl, 6);
     H5Handle ds(check(H5Dcreate2(group, name, type, sp, H5P_DEFAULT, pl, H5P_DEFAULT), std::string("dataset ") + name),
                 H5Dclose);
     attr_text(ds, "unit", unit);
