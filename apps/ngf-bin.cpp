@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <sstream>
 #include <map>
 #include <thread>
 
@@ -13,7 +14,7 @@
 int main(int argc, char** argv) {
   CLI::App app;
   ngf::binning::BinOptions o;
-  std::string wall_types, bottom_wall_types, top_wall_types, flow_types, binary_columns;
+  std::string wall_types, bottom_wall_types, top_wall_types, flat_walls, flow_types, binary_columns;
   bool quiet = false;
   o.threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
   app.description(
@@ -29,11 +30,27 @@ int main(int argc, char** argv) {
                  "against the flowing grains' centre of mass in the first frame (a type on both sides is an error)");
   app.add_option("--bottom-wall-types", bottom_wall_types, "atom types of the bottom wall's grains, e.g. 2,4");
   app.add_option("--top-wall-types", top_wall_types, "atom types of the top wall's grains");
-  app.add_option("--walls", o.flat_walls,
+  // Z_LO,Z_HI as one argument (a CLI11 vector option would take the next argument, a dump, as well)
+  auto two_heights = [](const std::string& text, std::vector<double>& z) {
+    z.clear();
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      double v;
+      if (!CLI::detail::lexical_cast(item, v)) return std::string("'" + item + "' is not a number");
+      z.push_back(v);
+    }
+    return z.size() == 2 ? std::string() : std::string("expected two heights Z_LO,Z_HI");
+  };
+  app.add_option("--walls", flat_walls,
                  "flat walls (fix wall/gran planes, no wall grains) at fixed heights Z_LO,Z_HI, m; a wall that moves "
                  "(its height in another file) is not supported: use wall grains")
-      ->delimiter(',')
-      ->expected(2)
+      ->check(CLI::Validator(
+          [two_heights](std::string& t) {
+            std::vector<double> z;
+            return two_heights(t, z);
+          },
+          "Z_LO,Z_HI"))
       ->excludes(app.get_option("--wall-types"), app.get_option("--bottom-wall-types"),
                  app.get_option("--top-wall-types"));
   app.add_option("--flow-types", flow_types, "atom types of flowing grains (default: all non-wall types)");
@@ -60,6 +77,7 @@ int main(int argc, char** argv) {
     o.wall_types = ngf::io::parse_int_list(wall_types, "--wall-types");
     o.bottom_wall_types = ngf::io::parse_int_list(bottom_wall_types, "--bottom-wall-types");
     o.top_wall_types = ngf::io::parse_int_list(top_wall_types, "--top-wall-types");
+    if (!flat_walls.empty()) two_heights(flat_walls, o.flat_walls);
     o.flow_types = ngf::io::parse_int_list(flow_types, "--flow-types");
     o.binary_columns = ngf::io::parse_word_list(binary_columns);
     auto progress = ngf::apps::progress_printer("ngf-bin", quiet);
