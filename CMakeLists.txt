@@ -34,6 +34,7 @@ find_package(FastFloat REQUIRED)
 configure_file(src/core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.hpp @ONLY)
 
 add_library(ngf
+  src/core/progress.cpp
   src/core/provenance.cpp
   src/io/byte_source.cpp
   src/dump/reader.cpp

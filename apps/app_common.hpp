@@ -3,12 +3,13 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <functional>
 
-#include "analysis/frame_loop.hpp"
 #include "core/error.hpp"
+#include "core/progress.hpp"
 #include "core/provenance.hpp"
 #include "core/version.hpp"
 #include "io/atomic_file.hpp"
@@ -37,15 +38,24 @@ int run_tool(CLI::App& app, const char* tool, int argc, char** argv, Action&& ac
     action(prov);
     return 0;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", tool, e.what());
+    // on a terminal, the error replaces a progress line instead of running on after it
+    std::fprintf(stderr, "%s%s: %s\n", ::isatty(2) ? "\r\033[K" : "", tool, e.what());
     return 1;
   }
 }
 
-inline std::function<void(const analysis::Progress&)> progress_printer(const char* tool, bool quiet) {
+// A progress line on stderr when it is a terminal (not with --quiet): fraction of the input read, rate,
+// time left; rewritten in place about four times a second.
+inline std::function<void(const core::Progress&)> progress_printer(const char* tool, bool quiet) {
   if (quiet || !::isatty(2)) return {};
-  return [tool](const analysis::Progress& p) {
-    if (p.frames % 10 == 0) std::fprintf(stderr, "\r%s: %lld frames", tool, static_cast<long long>(p.frames));
+  const auto start = std::chrono::steady_clock::now();
+  auto last = start - std::chrono::seconds(1);
+  return [tool, start, last](const core::Progress& p) mutable {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last < std::chrono::milliseconds(250)) return;
+    last = now;
+    const std::string line = core::progress_line(p, std::chrono::duration<double>(now - start).count());
+    std::fprintf(stderr, "\r%s: %s\033[K", tool, line.c_str());
   };
 }
 inline void progress_done(bool quiet) {

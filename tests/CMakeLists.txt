@@ -11,7 +11,8 @@ add_executable(ngf_unit_tests
   unit/test_accuracy.cpp
 )
 target_link_libraries(ngf_unit_tests PRIVATE ngf GTest::gtest_main ZLIB::ZLIB zstd::libzstd_shared)
-target_compile_definitions(ngf_unit_tests PRIVATE NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+target_compile_definitions(ngf_unit_tests PRIVATE NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+  NGF_SAMPLES="${PROJECT_SOURCE_DIR}/data-samples")
 gtest_discover_tests(ngf_unit_tests DISCOVERY_TIMEOUT 30)
 
 # CLI tests run the built tools: every test binary knows every tool and the bundled data

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/progress.hpp"
 #include "dump/series.hpp"
 
 namespace ngf::analysis {
@@ -30,9 +31,7 @@ class FrameAnalysis {
   virtual void finish() = 0;
 };
 
-struct Progress {
-  std::int64_t frames = 0;
-};
+using core::Progress;
 
 struct LoopOptions {
   int threads = 1;
@@ -48,9 +47,12 @@ void run_frame_loop(dump::DumpSeries& series, FrameAnalysis<Result>& analysis, c
   dump::parse_frame(raw, ropt, frame);
   analysis.begin(frame);
   Progress prog;
+  prog.bytes_total = series.bytes_total();
   auto report = [&] {
     ++prog.frames;
-    if (opt.progress) opt.progress(prog);
+    if (!opt.progress) return;
+    prog.bytes_done = series.bytes_done();
+    opt.progress(prog);
   };
   analysis.collect(analysis.analyse(frame));
   report();

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 
+#include "analysis/frame_loop.hpp"
 #include "binning/layers.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
@@ -118,7 +119,7 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
 }  // namespace
 
 BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
-                   std::function<void(const analysis::Progress&)> progress) {
+                   std::function<void(const core::Progress&)> progress) {
   if (opt.inputs.empty()) throw core::UsageError("no input dump files given");
   if (!(opt.layer_width_d > 0)) throw core::UsageError("--layer-width must be positive");
   std::optional<io::Metadata> meta;

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/frame_loop.hpp"
+#include "core/progress.hpp"
 #include "core/provenance.hpp"
 
 namespace ngf::binning {
@@ -37,6 +37,6 @@ struct BinSummary {
 };
 
 BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
-                   std::function<void(const analysis::Progress&)> progress = {});
+                   std::function<void(const core::Progress&)> progress = {});
 
 }  // namespace ngf::binning

@@ -62,6 +62,7 @@ class TextScanner final : public Scanner {
   TextScanner(std::unique_ptr<io::ByteSource> src, const ReaderOptions& opt) : src_(std::move(src)), opt_(opt) {
     buf_.resize(kBlock);
   }
+  std::uint64_t bytes_in() const override { return src_->bytes_in(); }
 
   bool next(RawFrame& raw) override {
     raw.kind = RawFrame::Kind::text;
@@ -249,6 +250,7 @@ class TextScanner final : public Scanner {
 class BinaryScanner final : public Scanner {
  public:
   BinaryScanner(std::unique_ptr<io::ByteSource> src, const ReaderOptions& opt) : src_(std::move(src)), opt_(opt) {}
+  std::uint64_t bytes_in() const override { return src_->bytes_in(); }
 
   bool next(RawFrame& raw) override {
     raw.kind = RawFrame::Kind::binary;

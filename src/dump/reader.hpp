@@ -23,6 +23,7 @@ class Scanner {
   virtual ~Scanner() = default;
   // Fills raw with the next frame; false at a clean end of the stream.
   virtual bool next(RawFrame& raw) = 0;
+  virtual std::uint64_t bytes_in() const = 0;  // of the input file, for progress
 };
 
 // Text (plain, gz, zst, stdin) or binary, from the first bytes / extension of path.

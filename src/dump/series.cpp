@@ -1,5 +1,7 @@
 #include "dump/series.hpp"
 
+#include <filesystem>
+
 #include <glob.h>
 #include <sys/stat.h>
 
@@ -47,6 +49,14 @@ std::vector<std::string> expand_inputs(const std::vector<std::string>& paths) {
 DumpSeries::DumpSeries(std::vector<std::string> paths, ReaderOptions opt)
     : paths_(expand_inputs(paths)), opt_(std::move(opt)) {
   if (paths_.empty()) throw core::UsageError("no input dump files given");
+  std::error_code ec;
+  for (const auto& p : paths_) {
+    if (p == "-" || !std::filesystem::is_regular_file(p, ec)) {
+      total_bytes_ = 0;
+      break;
+    }
+    total_bytes_ += std::filesystem::file_size(p, ec);
+  }
 }
 
 bool DumpSeries::next(RawFrame& raw) {
@@ -58,6 +68,7 @@ bool DumpSeries::next(RawFrame& raw) {
     }
     if (!scanner_->next(raw)) {
       if (first_in_file_) throw core::InputError(paths_[file_] + ": no frames in this file");
+      done_bytes_ += scanner_->bytes_in();
       scanner_.reset();
       ++file_;
       continue;

@@ -21,6 +21,9 @@ class DumpSeries {
   const ReaderOptions& options() const { return opt_; }
   std::int64_t frames_read() const { return count_; }
   std::int64_t frames_skipped() const { return skipped_; }
+  // input bytes consumed so far, and the files' total (0 when an input is stdin or not a regular file)
+  std::uint64_t bytes_done() const { return done_bytes_ + (scanner_ ? scanner_->bytes_in() : 0); }
+  std::uint64_t bytes_total() const { return total_bytes_; }
 
  private:
   std::vector<std::string> paths_;
@@ -31,6 +34,7 @@ class DumpSeries {
   bool have_last_ = false;
   std::int64_t last_timestep_ = 0;
   std::int64_t count_ = 0, skipped_ = 0;
+  std::uint64_t done_bytes_ = 0, total_bytes_ = 0;
 };
 
 }  // namespace ngf::dump

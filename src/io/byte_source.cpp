@@ -51,6 +51,7 @@ class FdReader {
         if (errno == EINTR) continue;
         throw IoError(path_ + ": read error: " + std::strerror(errno));
       }
+      consumed_ += static_cast<std::uint64_t>(r);
       return got + static_cast<std::size_t>(r);
     }
   }
@@ -61,12 +62,15 @@ class FdReader {
       ssize_t r = ::read(fd_, tmp, std::min<std::size_t>(sizeof tmp, n - peek_.size()));
       if (r < 0 && errno == EINTR) continue;
       if (r <= 0) break;
+      consumed_ += static_cast<std::uint64_t>(r);
       peek_.insert(peek_.end(), tmp, tmp + r);
     }
     return peek_;
   }
+  std::uint64_t consumed() const { return consumed_; }
 
  private:
+  std::uint64_t consumed_ = 0;
   std::string path_;
   int fd_ = -1;
   std::vector<unsigned char> peek_;
@@ -77,6 +81,7 @@ class PlainSource final : public ByteSource {
  public:
   PlainSource(std::unique_ptr<FdReader> fd, std::string name) : fd_(std::move(fd)) { name_ = std::move(name); }
   std::size_t read(char* buf, std::size_t n) override { return fd_->read(buf, n); }
+  std::uint64_t bytes_in() const override { return fd_->consumed(); }
 
  private:
   std::unique_ptr<FdReader> fd_;
@@ -93,6 +98,7 @@ class GzipSource final : public ByteSource {
     if (inflateInit2(&zs_, 15 + 32) != Z_OK) throw core::Error(name_ + ": zlib initialisation failed");
   }
   ~GzipSource() override { inflateEnd(&zs_); }
+  std::uint64_t bytes_in() const override { return fd_->consumed(); }
 
   std::size_t read(char* buf, std::size_t n) override {
     if (done_) return 0;
@@ -141,6 +147,7 @@ class ZstdSource final : public ByteSource {
     ZSTD_initDStream(ds_);
   }
   ~ZstdSource() override { ZSTD_freeDStream(ds_); }
+  std::uint64_t bytes_in() const override { return fd_->consumed(); }
 
   std::size_t read(char* buf, std::size_t n) override {
     ZSTD_outBuffer out{buf, n, 0};

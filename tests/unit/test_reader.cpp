@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/progress.hpp"
 #include "dump/series.hpp"
 
 namespace fs = std::filesystem;
@@ -216,4 +217,37 @@ TEST(Reader, BinaryDumpMatchesText) {
   // truncated binary
   const std::string err = error_of({write("cut.bin", b.substr(0, b.size() - 20))}, o);
   EXPECT_NE(err.find("truncated binary frame"), std::string::npos) << err;
+}
+
+// The progress line: fraction of the input, rate and time left; frames and bytes for a pipe.
+TEST(Progress, LineSaysFractionRateAndTimeLeft) {
+  ngf::core::Progress p;
+  p.frames = 1234;
+  p.bytes_done = 250'000'000;
+  p.bytes_total = 1'000'000'000;
+  EXPECT_EQ(ngf::core::progress_line(p, 2.0), "25.0 % of 1.00 GB, 125 MB/s, 6 s left, 1234 frames");
+  p.bytes_done = 10'000'000;
+  EXPECT_EQ(ngf::core::progress_line(p, 1.0), "1.0 % of 1.00 GB, 10 MB/s, 1 min 39 s left, 1234 frames");
+  p.bytes_total = 0;
+  EXPECT_EQ(ngf::core::progress_line(p, 1.0), "1234 frames, 10 MB, 10 MB/s");
+}
+
+// A series reports the bytes it has read of its files' total (for the progress line).
+TEST(Progress, SeriesCountsBytesOfItsFiles) {
+  const std::string dump = std::string(NGF_SAMPLES) + "/planar-V1/dump.planar-V1.txt.zst";
+  ngf::dump::ReaderOptions o;
+  ngf::dump::DumpSeries s({dump}, o);
+  const auto total = s.bytes_total();
+  EXPECT_EQ(total, std::filesystem::file_size(dump));
+  ngf::dump::RawFrame raw;
+  std::uint64_t last = 0;
+  int frames = 0;
+  while (s.next(raw)) {
+    EXPECT_GE(s.bytes_done(), last);
+    EXPECT_LE(s.bytes_done(), total);
+    last = s.bytes_done();
+    ++frames;
+  }
+  EXPECT_EQ(frames, 31);
+  EXPECT_EQ(s.bytes_done(), total);  // the compressed file, read to its end
 }
