@@ -11,9 +11,9 @@ total=0 wall_total=0
 for l in "$root"/*/ledger.tsv; do
   [ -e "$l" ] || continue
   d=$(dirname "$l") flow=$(basename "$(dirname "$l")")
-  st=$(ls -r "$d"/chain/ckpt_*.state.lmp 2> /dev/null | head -1)
+  st=$(ls -r "$d"/chain/ckpt_*.state.lmp 2> /dev/null | head -1 || true)
   stage=$( [ -n "$st" ] && awk '$2 == "chain_stage" {print $4}' "$st" || echo 0)
-  case $stage in 1) s="packing" ;; 2) s="pressurise" ;; 3) s="set volume" ;; 4) s="pre-shear" ;; 5) s="sampling" ;; 6) s="done" ;; *) s="not started" ;; esac
+  case $stage in 1) s="packing" ;; 2) s="pressurise" ;; 3) s="set volume" ;; 4) s="pre-shear" ;; 5) s="sampling" ;; 6) s="done" ;; *) s="before its first checkpoint" ;; esac
   parts=$(find "$d/parts" -name "part-*.bins.h5" 2> /dev/null | wc -l)
   n_parts=$( [ -n "$st" ] && awk '$2 == "n_parts" {print $4}' "$st" || echo 0)
   read -r legs cpu wall < <(awk -F'\t' '!/^#/ {n++; c += $10; w += $9} END {printf "%d %.3f %.3f\n", n, c / 3600, w / 3600}' "$l")
