@@ -37,6 +37,10 @@ int run_tool(CLI::App& app, const char* tool, int argc, char** argv, Action&& ac
   try {
     action(prov);
     return 0;
+  } catch (const core::UsageError& e) {
+    // a bad option value the library found (a CLI11 check would have caught it here): exit 2 as well
+    std::fprintf(stderr, "%s%s: %s (see %s --help)\n", ::isatty(2) ? "\r\033[K" : "", tool, e.what(), tool);
+    return 2;
   } catch (const std::exception& e) {
     // on a terminal, the error replaces a progress line instead of running on after it
     std::fprintf(stderr, "%s%s: %s\n", ::isatty(2) ? "\r\033[K" : "", tool, e.what());
