@@ -40,7 +40,13 @@ main() {
     done
     echo none
   }
+  # a finished chain needs no checkpoint (its restart files may be gone): nothing to do
+  if grep -q '^CHAIN_DONE' "$out/log.lammps" 2> /dev/null && grep -q '^MEAN_TOP_WALL_PRESSURE' "$out/log.lammps"; then exit 0; fi
   resume=$(latest_checkpoint "$out")
+  # data without a checkpoint to go on from: never start over on top of them
+  if [ "$resume" = none ] && [ -n "$(ls -A "$out/parts" 2> /dev/null)" ]; then
+    die "$out has sampled parts but no checkpoint to resume from: remove the directory to start over"
+  fi
   state_value() { awk -v k="$1" '$1 == "variable" && $2 == k {print $4}' "$out/chain/$resume.state.lmp"; }
   if [ "$resume" = none ]; then
     # nothing to go on from (new, or stopped before the first checkpoint): start from the beginning
