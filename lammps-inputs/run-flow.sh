@@ -177,5 +177,5 @@ main() {
     parts/wall-pressure.txt >> log.lammps
   grep -q MEAN_TOP_WALL_PRESSURE log.lammps || { echo "run-flow.sh: $flow: no wall pressure of the sampled parts" >&2; exit 1; }
 }
-main "$@"
-exit $?
+# on one line: bash reads a script as it runs, and the file may change before main returns
+main "$@"; exit $?

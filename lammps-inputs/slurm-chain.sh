@@ -133,5 +133,5 @@ EOF
     finish_job[$f]=$id
   done
 }
-main "$@"
-exit $?
+# on one line: bash reads a script as it runs, and the file may change before main returns
+main "$@"; exit $?
