@@ -64,7 +64,6 @@ main() {
     if [ $# -gt 0 ] && [ "$(printf '%s\n' "$@")" != "$(cat "$out/chain/args")" ]; then
       die "a resumed chain keeps the arguments it started with ($(tr '\n' ' ' < "$out/chain/args")), not: $*"
     fi
-    if [ "$(state_value chain_stage)" = 6 ] && [ -s "$out/log.lammps" ]; then exit 0; fi
   fi
   mapfile -t extra < "$out/chain/args"
   if [ -f "$out/deck/scale-$scale.flows.tsv" ]; then

@@ -118,51 +118,50 @@ LayerBinner::WallHeights LayerBinner::wall_heights(const dump::Frame& f) const {
     const auto [lo, hi] = *s_.flat_walls;
     return WallHeights{lo, hi, lo, hi};
   }
-  // the grains' surface heights facing the flow (bottom: z + R, top: R - z, so that larger is nearer)
-  std::vector<double> eb, et;
-  double db = 0, dt = 0;
+  // the grains' surface heights facing the flow (bottom: z + R, top: R - z, so that larger is nearer);
+  // two passes over the frame, no per-frame storage: sums, counts and the outermost, then the face
+  struct Side {
+    double sum = 0, diam = 0, outer = -1e300, face_sum = 0;
+    std::size_t n = 0, face_n = 0;
+  } b, t;
+  auto height = [&](std::size_t i, Role r) {
+    return r == bottom ? f.z[i] + 0.5 * f.diameter[i] : 0.5 * f.diameter[i] - f.z[i];
+  };
   for (std::size_t i = 0; i < f.size(); ++i) {
     const Role r = role(f, i);
-    if (r == bottom) {
-      eb.push_back(f.z[i] + 0.5 * f.diameter[i]);
-      db += f.diameter[i];
-    } else if (r == top) {
-      et.push_back(0.5 * f.diameter[i] - f.z[i]);
-      dt += f.diameter[i];
-    }
+    if (r != bottom && r != top) continue;
+    Side& w = r == bottom ? b : t;
+    const double e = height(i, r);
+    w.sum += e;
+    w.diam += f.diameter[i];
+    w.outer = std::max(w.outer, e);
+    ++w.n;
   }
-  if (s_.origin == Origin::bottom_wall && eb.empty())
+  if (s_.origin == Origin::bottom_wall && b.n == 0)
     throw core::InputError(f.header.where() +
                            ": no bottom-wall grains in this frame (set the wall types with --wall-types or --meta, "
                            "or use --origin box)");
-  auto mean = [](const std::vector<double>& e) {
-    double s = 0;
-    for (double x : e) s += x;
-    return s / static_cast<double>(e.size());
-  };
   // the face: the mean over the grains within one mean wall-grain diameter of the outermost one
-  auto face = [](const std::vector<double>& e, double d) {
-    double emax = e.front();
-    for (double x : e) emax = std::max(emax, x);
-    double s = 0;
-    std::size_t n = 0;
-    for (double x : e)
-      if (x >= emax - d) {
-        s += x;
-        ++n;
-      }
-    return s / static_cast<double>(n);
-  };
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const Role r = role(f, i);
+    if (r != bottom && r != top) continue;
+    Side& w = r == bottom ? b : t;
+    const double e = height(i, r);
+    if (e >= w.outer - w.diam / static_cast<double>(w.n)) {
+      w.face_sum += e;
+      ++w.face_n;
+    }
+  }
   WallHeights w;
   w.bottom = w.bottom_face = f.header.box.lo[2];
   w.top = w.top_face = f.header.box.hi[2];
-  if (!eb.empty()) {
-    w.bottom = mean(eb);
-    w.bottom_face = face(eb, db / static_cast<double>(eb.size()));
+  if (b.n) {
+    w.bottom = b.sum / static_cast<double>(b.n);
+    w.bottom_face = b.face_sum / static_cast<double>(b.face_n);
   }
-  if (!et.empty()) {
-    w.top = -mean(et);
-    w.top_face = -face(et, dt / static_cast<double>(et.size()));
+  if (t.n) {
+    w.top = -t.sum / static_cast<double>(t.n);
+    w.top_face = -t.face_sum / static_cast<double>(t.face_n);
   }
   return w;
 }
