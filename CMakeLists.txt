@@ -45,6 +45,7 @@ add_library(ngf
   src/io/atomic_file.cpp
   src/io/layer_writer.cpp
   src/io/layer_reader.cpp
+  src/io/layer_schema.cpp
   src/io/table.cpp
   src/averaging/blocking.cpp
   src/averaging/profile.cpp

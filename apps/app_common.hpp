@@ -49,11 +49,12 @@ int run_tool(CLI::App& app, const char* tool, int argc, char** argv, Action&& ac
 }
 
 // A progress line on stderr when it is a terminal (not with --quiet): fraction of the input read, rate,
-// time left; rewritten in place about four times a second.
+// time left; rewritten in place about four times a second, from one second on (a job that ends sooner
+// prints none).
 inline std::function<void(const core::Progress&)> progress_printer(const char* tool, bool quiet) {
   if (quiet || !::isatty(2)) return {};
   const auto start = std::chrono::steady_clock::now();
-  auto last = start - std::chrono::seconds(1);
+  auto last = start + std::chrono::milliseconds(750);
   return [tool, start, last](const core::Progress& p) mutable {
     const auto now = std::chrono::steady_clock::now();
     if (now - last < std::chrono::milliseconds(250)) return;
@@ -62,8 +63,9 @@ inline std::function<void(const core::Progress&)> progress_printer(const char* t
     std::fprintf(stderr, "\r%s: %s\033[K", tool, line.c_str());
   };
 }
+// Clears the progress line, if the printer wrote one (its first comes after a second).
 inline void progress_done(bool quiet) {
-  if (!quiet && ::isatty(2)) std::fprintf(stderr, "\n");
+  if (!quiet && ::isatty(2)) std::fprintf(stderr, "\r\033[K");
 }
 
 }  // namespace ngf::apps

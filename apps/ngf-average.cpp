@@ -43,10 +43,11 @@ int main(int argc, char** argv) {
                "print the equilibrium report and exit 3 if a check exceeds the tolerance");
   app.add_option("--tolerance", o.tolerance, "equilibrium tolerance, relative to the largest predicted stress")
       ->capture_default_str();
-  app.add_flag("-q,--quiet", quiet, "no report on stderr");
+  app.add_flag("-q,--quiet", quiet, "no report or progress on stderr");
   int status = 0;
   const int rc = ngf::apps::run_tool(app, "ngf-average", argc, argv, [&](const ngf::core::Provenance& prov) {
-    const auto res = ngf::averaging::run_average(o, prov);
+    const auto res = ngf::averaging::run_average(o, prov, ngf::apps::progress_printer("ngf-average", quiet));
+    ngf::apps::progress_done(quiet);
     if (o.check_equilibrium || (!quiet && ::isatty(2))) std::fputs(("ngf-average: " + res.report).c_str(), stderr);
     if (o.check_equilibrium && !res.check.pass) status = 3;
   });

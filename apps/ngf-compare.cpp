@@ -22,10 +22,11 @@ int main(int argc, char** argv) {
   app.add_option("--report", o.report, "Markdown report file");
   app.add_option("--figures", o.figures, "directory for the PNG figures (with their data and gnuplot script)");
   app.add_option("--max-log-error", o.max_log_error, "exit 3 if an overall RMS |ln(g_a/g_b)| exceeds this");
-  app.add_flag("-q,--quiet", quiet, "no report on stderr");
+  app.add_flag("-q,--quiet", quiet, "no report or progress on stderr");
   int status = 0;
   const int rc = ngf::apps::run_tool(app, "ngf-compare", argc, argv, [&](const ngf::core::Provenance& prov) {
-    const auto s = ngf::compare::run_compare(o, prov);
+    const auto s = ngf::compare::run_compare(o, prov, ngf::apps::progress_printer("ngf-compare", quiet));
+    ngf::apps::progress_done(quiet);
     if (!quiet) std::fputs(s.report.c_str(), stderr);
     if (!s.pass) {
       std::fprintf(stderr, "ngf-compare: agreement not met: %s\n", s.failure.c_str());

@@ -37,6 +37,13 @@ target_include_directories(ngf_cli_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 ngf_cli_test(ngf_cli_average_tests cli/test_cli_average.cpp)
 ngf_cli_test(ngf_cli_chain_tests cli/test_cli_chain.cpp)
 
+# the library's layers (README, Layout): no include runs up them; and the check refuses a tree where one does
+set(NGF_LAYERING ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh)
+add_test(NAME layering COMMAND ${NGF_LAYERING} ${PROJECT_SOURCE_DIR})
+add_test(NAME layering.violation-refused
+         COMMAND sh -c "! '${NGF_LAYERING}' \"$0\" >/dev/null && '${NGF_LAYERING}' \"$0\" | grep -qx 'src/io/schema.hpp:2: io includes binning (a higher or parallel layer)'"
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/layering-violation)
+
 find_program(LMP lmp)
 if(LMP)
   add_test(NAME lammps.restitution
@@ -51,6 +58,13 @@ if(LMP)
   add_test(NAME lammps.chain-resume
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/chain-resume.sh ${PROJECT_SOURCE_DIR}/lammps-inputs
                    ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/lammps)
+  # ngf-bin on dumps of decks that are not ours: flat planes with the gradient along y, and grain walls
+  # with the top wall below the box's mid-plane; profiles checked against the decks' own wall forces
+  foreach(case couette-y tall-box)
+    add_test(NAME lammps.foreign.${case}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/foreign.sh ${CMAKE_CURRENT_SOURCE_DIR}/lammps/foreign
+                     ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/lammps ${case})
+  endforeach()
   # the batch-cluster route: a single-node Slurm cluster started by the test runs a ci flow as a chain
   # of one-minute legs; skipped (77) where the daemons cannot be started; RUN_SERIAL: it needs a core
   add_test(NAME lammps.slurm-chain

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "averaging/selection.hpp"
 #include "core/error.hpp"
@@ -18,10 +19,24 @@ namespace {
 
 }  // namespace
 
-AverageResult run_average(const AverageOptions& opt, const core::Provenance& prov) {
+AverageResult run_average(const AverageOptions& opt, const core::Provenance& prov,
+                          const core::ProgressFn& progress) {
   if (opt.inputs.empty()) throw core::UsageError("no input given");
   std::vector<io::LayerSeries> parts;
-  for (const auto& in : opt.inputs) parts.push_back(io::read_layer_series(in));
+  core::Progress pr;
+  std::vector<std::uint64_t> sizes;
+  for (const auto& in : opt.inputs) {  // the inputs' sizes (0 for stdin) for the fraction read
+    std::error_code ec;
+    const auto n = in == "-" ? 0 : std::filesystem::file_size(in, ec);
+    sizes.push_back(ec ? 0 : n);
+    pr.bytes_total += sizes.back();
+  }
+  for (std::size_t k = 0; k < opt.inputs.size(); ++k) {
+    parts.push_back(io::read_layer_series(opt.inputs[k]));
+    pr.frames += parts.back().frames();
+    pr.bytes_done += sizes[k];
+    if (progress) progress(pr);
+  }
   io::LayerSeries merged = io::merge_layer_series(std::move(parts));
   if (merged.frames() == 0) throw core::InputError(merged.source + ": no frames");
   const io::LayerSeries* series = &merged;

@@ -6,6 +6,7 @@
 
 #include "averaging/equilibrium.hpp"
 #include "averaging/profile.hpp"
+#include "core/progress.hpp"
 #include "core/provenance.hpp"
 
 namespace ngf::averaging {
@@ -34,6 +35,8 @@ struct AverageResult {
 
 // Reads, averages, checks, writes. Throws on bad input; a failed check is reported in the result
 // (the tool decides the exit status).
-AverageResult run_average(const AverageOptions& opt, const core::Provenance& prov);
+// progress: after each input read (bytes of the input files, frames so far).
+AverageResult run_average(const AverageOptions& opt, const core::Provenance& prov,
+                          const core::ProgressFn& progress = {});
 
 }  // namespace ngf::averaging

@@ -8,7 +8,7 @@
 
 namespace ngf::averaging {
 
-using namespace binning;  // Field names of the input
+using namespace io;  // the layer data's field names (io/layer_schema.hpp)
 
 const std::array<QuantityInfo, quantity_count> quantity_info = {{
     {"packing_fraction", "1"},

@@ -121,9 +121,9 @@ FrameRange detect_steady(const io::LayerSeries& s, std::size_t first, std::size_
     for (int k = 0; k < s.n_layers; ++k) {
       const double h = s.origin_z[f] + (k + 0.5) * s.layer_width - s.wall_bottom_z[f];
       if (h <= 0 || h >= gap[i]) continue;
-      const double phi = s.at(binning::packing_fraction, f, k);
-      a += s.at(binning::stress_contact_zz, f, k) + s.at(binning::stress_kinetic_zz, f, k);
-      b += phi * s.at(binning::velocity_x, f, k);
+      const double phi = s.at(io::packing_fraction, f, k);
+      a += s.at(io::stress_contact_zz, f, k) + s.at(io::stress_kinetic_zz, f, k);
+      b += phi * s.at(io::velocity_x, f, k);
       wsum += phi;
     }
     szz[i] = a;

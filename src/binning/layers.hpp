@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dump/frame.hpp"
+#include "io/layer_schema.hpp"
 
 namespace ngf::binning {
 
@@ -39,35 +40,12 @@ struct GrainClasses {
 // the flowing packing: give each wall its own type), or a frame without flowing grains.
 GrainClasses resolve_wall_types(const GrainClasses& c, const dump::Frame& first);
 
-enum Field : int {
-  packing_fraction,
-  mean_diameter,
-  grain_count,  // grains with non-zero weight in the layer
-  velocity_x,
-  velocity_y,
-  velocity_z,
-  velocity_square_mean,  // weighted mean of |v|^2 (for temperatures about other mean velocities)
-  granular_temperature,  // weighted mean of |v - v_mean(z_j)|^2 (the paper's T, not divided by 3)
-  stress_contact_xx,
-  stress_contact_yy,
-  stress_contact_zz,
-  stress_contact_xy,
-  stress_contact_xz,
-  stress_contact_yz,
-  stress_kinetic_xx,
-  stress_kinetic_yy,
-  stress_kinetic_zz,
-  stress_kinetic_xy,
-  stress_kinetic_xz,
-  stress_kinetic_yz,
-  field_count
-};
-
-struct FieldInfo {
-  const char* name;
-  const char* unit;
-};
-extern const std::array<FieldInfo, field_count> field_info;
+// the fields and the frame of the layer data (io/layer_schema.hpp), under the binning's names
+using io::Field;
+using enum io::Field;
+using io::FieldInfo;
+using io::field_info;
+using io::LayerFrame;
 
 struct BinSettings {
   double layer_width = 0;  // m
@@ -82,17 +60,7 @@ struct BinSettings {
   bool stress = true;
 };
 
-struct LayerFrame {
-  std::int64_t timestep = 0;
-  double time = 0;
-  double wall_bottom_z = 0, wall_top_z = 0;  // m: mean(z + R) / mean(z - R) of the wall's grains (box bounds if none)
-  // m: the faces the flowing grains touch: mean(z + R) of the bottom wall's grains within one wall-grain
-  // diameter of its highest z + R, mean(z - R) of the top wall's within one of its lowest (box bounds if none)
-  double wall_bottom_face_z = 0, wall_top_face_z = 0;
-  double origin_z = 0;                       // m, height of the grid's lower edge
-  std::int64_t flow_grains = 0;
-  std::array<std::vector<double>, field_count> field;  // each n_layers long
-};
+
 
 class LayerBinner {
  public:

@@ -88,7 +88,8 @@ void write_file(const fs::path& p, const std::string& s) { io::write_text_output
 
 }  // namespace
 
-CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& prov) {
+CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& prov,
+                           const core::ProgressFn& progress) {
   if (opt.profiles.empty()) throw core::UsageError("no profiles given");
   if (opt.parameters.empty()) throw core::UsageError("--params is required (ngf-fit's parameter file)");
   const io::ParameterFile pf = io::read_parameters(opt.parameters);
@@ -106,7 +107,12 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   }
 
   std::vector<FlowResult> flows;
+  core::Progress pr;
+  pr.items_total = static_cast<std::int64_t>(opt.profiles.size());
+  pr.unit = "flows";
   for (const auto& path : opt.profiles) {
+    if (progress) progress(pr);
+    ++pr.items_done;
     const io::Table t = io::read_table(path);
     if (!t.find_meta("profile_format")) throw core::InputError(t.source + ": not an ngf-average profile");
     FlowResult fr;

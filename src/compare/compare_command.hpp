@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/progress.hpp"
 #include "core/provenance.hpp"
 
 namespace ngf::compare {
@@ -28,6 +29,8 @@ struct CompareSummary {
   std::vector<std::string> figures;  // PNG files written
 };
 
-CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& prov);
+// progress: as each flow starts (items: the flows done so far).
+CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& prov,
+                           const core::ProgressFn& progress = {});
 
 }  // namespace ngf::compare

@@ -27,6 +27,15 @@ std::string time_text(double s) {
 }  // namespace
 
 std::string progress_line(const Progress& p, double seconds) {
+  if (p.items_total > 0) {
+    const double f = std::min(1.0, static_cast<double>(p.items_done) / static_cast<double>(p.items_total));
+    char b[96];
+    std::snprintf(b, sizeof b, "%.1f %% (%lld of %lld %s), ", 100 * f, static_cast<long long>(p.items_done),
+                  static_cast<long long>(p.items_total), p.unit);
+    std::string line(b);
+    line += f > 0 ? time_text(seconds * (1 - f) / f) + " left" : std::string("time left unknown");
+    return line;
+  }
   const double rate = seconds > 0 ? static_cast<double>(p.bytes_done) / seconds : 0;
   char r[32];
   std::snprintf(r, sizeof r, "%.0f MB/s", rate / 1e6);

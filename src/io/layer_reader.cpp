@@ -16,8 +16,6 @@
 
 namespace ngf::io {
 
-using binning::field_count;
-using binning::field_info;
 
 const std::string* LayerSeries::attribute(const std::string& key) const {
   for (const auto& [k, v] : attributes)
@@ -255,7 +253,7 @@ LayerSeries merge_layer_series(std::vector<LayerSeries> parts) {
     if (b.has_wall_faces() != a.has_wall_faces())
       throw core::InputError(b.source + ": wall faces present in one part only (layer data of another ngf-bin version)");
     for (int f = 0; f < field_count; ++f)
-      if (b.has(static_cast<binning::Field>(f)) != a.has(static_cast<binning::Field>(f)))
+      if (b.has(static_cast<Field>(f)) != a.has(static_cast<Field>(f)))
         throw core::InputError(b.source + ": field " + field_info[f].name + " present in one part only");
   }
   std::sort(parts.begin(), parts.end(), [](const LayerSeries& x, const LayerSeries& y) {

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "binning/layers.hpp"
+#include "io/layer_schema.hpp"
 
 namespace ngf::io {
 
@@ -18,15 +18,15 @@ struct LayerSeries {
   int n_layers = 0;
   std::vector<std::int64_t> timestep, flow_grains;
   std::vector<double> time, wall_bottom_z, wall_top_z, origin_z;  // per frame
-  // per frame, the wall faces the flow touches (binning::LayerFrame); empty in files from before them
+  // per frame, the wall faces the flow touches (LayerFrame); empty in files from before them
   std::vector<double> wall_bottom_face_z, wall_top_face_z;
   bool has_wall_faces() const { return !wall_bottom_face_z.empty(); }
   // frame-major: field[f][frame * n_layers + k]; a field absent from the input (older files) is empty
-  std::array<std::vector<double>, binning::field_count> field;
+  std::array<std::vector<double>, field_count> field;
 
   std::size_t frames() const { return timestep.size(); }
-  bool has(binning::Field f) const { return !field[f].empty(); }
-  double at(binning::Field f, std::size_t frame, int k) const { return field[f][frame * n_layers + k]; }
+  bool has(Field f) const { return !field[f].empty(); }
+  double at(Field f, std::size_t frame, int k) const { return field[f][frame * n_layers + k]; }
   // appends frame i of from (same layer grid) to this series
   void append_frame(const LayerSeries& from, std::size_t i);
   const std::string* attribute(const std::string& key) const;

@@ -15,9 +15,6 @@ namespace ngf::io {
 
 namespace {
 
-using binning::field_count;
-using binning::field_info;
-using binning::LayerFrame;
 
 bool ends_with(const std::string& s, const std::string& suf) {
   return s.size() >= suf.size() && s.compare(s.size() - suf.size(), suf.size(), suf) == 0;

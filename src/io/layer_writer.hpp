@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "binning/layers.hpp"
+#include "io/layer_schema.hpp"
 #include "core/provenance.hpp"
 
 namespace ngf::io {
@@ -21,7 +21,7 @@ struct LayerFileHeader {
 class LayerWriter {
  public:
   virtual ~LayerWriter() = default;
-  virtual void write(const binning::LayerFrame& frame) = 0;
+  virtual void write(const LayerFrame& frame) = 0;
   // Completes the output (renames a file into place); without it nothing is left behind.
   virtual void close() = 0;
 };

@@ -20,7 +20,7 @@
 
 using namespace ngf::averaging;
 using ngf::io::LayerSeries;
-namespace B = ngf::binning;
+namespace B = ngf::io;  // the layer data's fields
 
 namespace {
 
@@ -451,6 +451,6 @@ TEST(Selection, ThinningKeepsEveryStrideThFrameWhole) {
   ASSERT_EQ(t.frames(), 3u);
   EXPECT_EQ(t.timestep[1], 500);
   EXPECT_DOUBLE_EQ(t.wall_top_z[2], 9);
-  EXPECT_DOUBLE_EQ(t.at(ngf::binning::Field(0), 2, 1), 91);
+  EXPECT_DOUBLE_EQ(t.at(ngf::io::Field(0), 2, 1), 91);
   EXPECT_TRUE(t.field[1].empty());  // absent fields stay absent
 }

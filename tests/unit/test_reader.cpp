@@ -232,6 +232,16 @@ TEST(Progress, LineSaysFractionRateAndTimeLeft) {
   EXPECT_EQ(ngf::core::progress_line(p, 1.0), "1234 frames, 10 MB, 10 MB/s");
 }
 
+// Work counted in items (ngf-compare's flows): the fraction done and the time left at the rate so far.
+TEST(Progress, LineCountsItems) {
+  ngf::core::Progress p;
+  p.items_total = 20;
+  p.unit = "flows";
+  EXPECT_EQ(ngf::core::progress_line(p, 1.0), "0.0 % (0 of 20 flows), time left unknown");
+  p.items_done = 5;
+  EXPECT_EQ(ngf::core::progress_line(p, 2.0), "25.0 % (5 of 20 flows), 6 s left");
+}
+
 // A series reports the bytes it has read of its files' total (for the progress line).
 TEST(Progress, SeriesCountsBytesOfItsFiles) {
   const std::string dump = std::string(NGF_SAMPLES) + "/planar-V1/dump.planar-V1.txt.zst";

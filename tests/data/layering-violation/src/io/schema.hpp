@@ -1,0 +1,2 @@
+#pragma once
+#include "binning/layers.hpp"  // a format including the physics: must be refused

@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# ngf-bin and ngf-average on dumps from decks that are not ours (tests/lammps/foreign/), each checked
+# against what the deck imposes or measures on its own, independently of ngf-tools:
+#   couette-y  flat planes (fix wall/gran and wall/gran/region), the gradient along y, a load-controlled
+#              top plane: ngf-bin --axis y --walls 0,GAP. The profile's sigma_zz equals -P and its
+#              sigma_xz the top plane's shear force per area (both the planes' own contact forces,
+#              wall/gran's per-atom output), the equilibrium check passes, and the velocity stays
+#              between the two walls' velocities (flat walls slip: no more is known).
+#   tall-box   grain walls of types 2 and 3 in a box three times as tall as the packing, so the
+#              top wall lies below the box's mid-plane (the case that once gave a wrong wall
+#              silently): ngf-bin --wall-types 2,3 puts the walls where the deck says they are, and
+#              the profile's sigma_zz equals minus the flow's mean force on the wall per area (the
+#              load, plus the damping of the wall's mean velocity as it still rises).
+# Usage: foreign.sh FOREIGN_DECK_DIR BUILD_DIR WORKDIR [couette-y|tall-box ...]
+# (NGF_FOREIGN_REUSE=1 reuses a finished LAMMPS run in WORKDIR instead of running the deck again)
+set -euo pipefail
+fail() { echo "foreign $name: $*"; exit 1; }
+# key=value of the deck's WALLS line: the log line "WALLS k1 v1 k2 v2 ..." (first pair: 0 GAP for couette)
+walls() { awk -v k="$1" '$1 == "WALLS" {for (i = 2; i < NF; i += 2) if ($i == k) print $(i + 1)}' log.lammps | tail -1; }
+meta() { awk -v k="$1" '$1 == "#" && $2 == k && $3 == "=" {print $4}' "$2"; }
+# the named columns of a profile, by the names in its '#layer' header line (unit suffixes dropped)
+cols() {
+  awk -F'\t' -v cols="$1" 'BEGIN {n = split(cols, want, ",")}
+    /^#layer/ {sub(/^#/, ""); for (i = 1; i <= NF; i++) {h = $i; sub(/\[.*/, "", h); idx[h] = i}; next}
+    /^#/ {next}
+    {for (k = 1; k <= n; k++) printf "%s%s", $(idx[want[k]]), (k < n ? "\t" : "\n")}' "$2"
+}
+# mean over the unflagged layers of a column, and its relative deviation from a reference
+unflagged_mean() { cols "flags,$1" "$2" | awk '$1 == 0 {s += $2; n++} END {if (n) printf "%.6g\n", s / n}'; }
+h5attr() { h5dump -a "/$2" "$1" | awk '/\(0\):/ {sub(/.*\(0\): */, ""); gsub(/"/, ""); print}'; }
+within() { awk -v a="$1" -v b="$2" -v r="$3" 'BEGIN {d = a / b - 1; exit !(d < r && d > -r)}'; }
+
+# the whole run in a function, called on one line: bash reads a script as it runs it, so an edit of
+# this file during a run would otherwise change what the rest of the run does
+main() {
+  decks=$(cd "$1" && pwd) build=$(cd "$2" && pwd) work=$3
+  shift 3
+  local cases=("$@")
+  [ ${#cases[@]} -gt 0 ] || cases=(couette-y tall-box)
+  mkdir -p "$work"
+  work=$(cd "$work" && pwd)
+  for name in "${cases[@]}"; do
+    dir=$work/foreign-$name
+    if [ "${NGF_FOREIGN_REUSE:-0}" = 1 ] && grep -q "^WALLS" "$dir/log.lammps" 2>/dev/null; then
+      cd "$dir"  # a finished run of the same deck, kept (for work on the checks)
+    else
+      rm -rf "$dir" && mkdir -p "$dir" && cd "$dir"
+      lmp -in "$decks/in.$name" -log log.lammps -screen none >/dev/null || { tail -5 log.lammps; fail "lmp failed"; }
+    fi
+    case $name in
+    couette-y)
+      gap=$(awk '$1 == "WALLS" {print $3}' log.lammps | tail -1)
+      v_top=$(walls V_TOP) fx=$(walls TOP_FX_PER_A) fy=$(walls TOP_FY_PER_A) fxb=$(walls BOTTOM_FX_PER_A) fyb=$(walls BOTTOM_FY_PER_A)
+      [ -n "$gap" ] && [ -n "$fx" ] || fail "no WALLS line in log.lammps"
+      # the stresses the planes put on the packing, from their own contact forces (the piston's load P
+      # differs from them by its damping while the packing still compacts); in a steady flow the two
+      # planes' forces are equal and opposite: a deck that is not yet steady is no test
+      p=$(awk -v t="$fy" -v b="$fyb" 'BEGIN {printf "%.6g", (b - t) / 2}')
+      tau=$(awk -v t="$fx" -v b="$fxb" 'BEGIN {printf "%.6g", (t - b) / 2}')
+      within "$fyb" "$(awk -v f="$fy" 'BEGIN {print -f}')" 0.02 && within "$fx" "$(awk -v f="$fxb" 'BEGIN {print -f}')" 0.1 ||
+        fail "the planes' forces per area (bottom $fxb, $fyb; top $fx, $fy Pa) do not balance: the deck is not steady"
+      "$build/ngf-bin" -q --axis y --walls "0,$gap" --rho-s 2000 dump.couette.txt.zst -o bins.h5
+      [ "$(h5attr bins.h5 gradient_axis)" = y ] || fail "gradient_axis attribute is '$(h5attr bins.h5 gradient_axis)', not y"
+      "$build/ngf-average" -q --gravity 0,0,0 --wall-pressure "$p" --min-strain 0 --check-equilibrium bins.h5 -o profile.tsv ||
+        fail "equilibrium check failed (rc $?): $(sed -n '/equilibrium_pass/p' profile.tsv)"
+      szz=$(unflagged_mean stress_zz profile.tsv) sxz=$(unflagged_mean stress_xz profile.tsv)
+      within "$szz" "-$p" 0.03 || fail "bulk sigma_zz $szz Pa, the planes' -P = -$p Pa"
+      within "$sxz" "$tau" 0.05 || fail "bulk sigma_xz $sxz Pa, the planes' shear force per area $tau Pa"
+      cols flags,velocity_x profile.tsv | awk -v v="$v_top" '$1 == 0 && ($2 <= 0 || $2 >= v) {bad++} END {exit bad > 0}' ||
+        fail "a bulk layer moves faster than the top plane or backwards"
+      echo "foreign $name: sigma_zz $szz Pa (planes: -$p), sigma_xz $sxz Pa (planes: $tau), equilibrium passed"
+      ;;
+    tall-box)
+      p=$(walls P_WALL_MEAN) v=$(walls V) ztop=$(walls ZTOP) zhi=$(walls BOXTOP)
+      [ -n "$ztop" ] || fail "no WALLS line in log.lammps"
+      awk -v z="$ztop" -v h="$zhi" 'BEGIN {exit !(z < 0.5 * h)}' || fail "the top wall ($ztop m) is not below the box's mid-plane ($zhi m): not the case tested"
+      "$build/ngf-bin" -q --wall-types 2,3 --rho-s 2500 dump.tall.txt.zst -o bins.h5
+      [ "$(h5attr bins.h5 bottom_wall_types)" = 2 ] && [ "$(h5attr bins.h5 top_wall_types)" = 3 ] ||
+        fail "walls: bottom type $(h5attr bins.h5 bottom_wall_types), top $(h5attr bins.h5 top_wall_types); the deck's are 2 and 3"
+      # the walls in the last frame: ngf-bin's wall_top_z = mean z - R of the top wall's grains and
+      # wall_bottom_z = mean z + R of the bottom wall's, against the same means taken by LAMMPS
+      last() { h5dump -m %.12g -y -w 0 -A 0 -d "/frames/$1" bins.h5 | sed -n '/DATA {/,/}/p' | sed '1d;$d' | tr ',' '\n' | awk 'NF {z = $1} END {print z}'; }
+      got=$(last wall_top_z) gotb=$(last wall_bottom_z)
+      within "$got" "$(walls ZTOP_MEAN_Z_MINUS_R)" 1e-6 || fail "ngf-bin's top wall at $got m, the deck's at $(walls ZTOP_MEAN_Z_MINUS_R) m"
+      within "$gotb" "$(walls ZBOTTOM_MEAN_Z_PLUS_R)" 1e-6 || fail "ngf-bin's bottom wall at $gotb m, the deck's at $(walls ZBOTTOM_MEAN_Z_PLUS_R) m"
+      "$build/ngf-average" -q --gravity 0,0,0 --wall-pressure "$p" --min-strain 0 --check-equilibrium bins.h5 -o profile.tsv ||
+        fail "equilibrium check failed (rc $?)"
+      szz=$(unflagged_mean stress_zz profile.tsv)
+      within "$szz" "-$p" 0.05 || fail "bulk sigma_zz $szz Pa, the wall's load -$p Pa"
+      cols flags,velocity_x profile.tsv | awk -v v="$v" '$1 == 0 && ($2 <= 0 || $2 >= v) {bad++} END {exit bad > 0}' ||
+        fail "a bulk layer moves faster than the top wall or backwards"
+      echo "foreign $name: walls found at the deck's heights (bottom $gotb m, top $got m, below the box's mid-plane $zhi/2 m), sigma_zz $szz Pa (load -$p)"
+      ;;
+    *) fail "unknown case" ;;
+    esac
+  done
+}
+main "$@"; exit $?
