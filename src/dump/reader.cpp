@@ -61,8 +61,16 @@ class TextScanner final : public Scanner {
  public:
   TextScanner(std::unique_ptr<io::ByteSource> src, const ReaderOptions& opt) : src_(std::move(src)), opt_(opt) {
     buf_.resize(kBlock);
+    base_ = buf_.data();
   }
-  std::uint64_t bytes_in() const override { return src_->bytes_in(); }
+  // the whole file in memory: frames are handed on in place (RawFrame::rows)
+  TextScanner(std::unique_ptr<io::ByteSource> src, std::shared_ptr<const io::MappedFile> map, const ReaderOptions& opt)
+      : src_(std::move(src)), opt_(opt), map_(std::move(map)) {
+    base_ = map_->data();
+    end_ = map_->size();
+    eof_ = true;
+  }
+  std::uint64_t bytes_in() const override { return map_ ? pos_ : src_->bytes_in(); }
 
   bool next(RawFrame& raw) override {
     raw.kind = RawFrame::Kind::text;
@@ -161,6 +169,7 @@ class TextScanner final : public Scanner {
       pos_ = 0;
     }
     if (end_ == buf_.size()) buf_.resize(buf_.size() * 2);
+    base_ = buf_.data();
     std::size_t got = src_->read(buf_.data() + end_, buf_.size() - end_);
     if (got == 0) {
       eof_ = true;
@@ -173,8 +182,8 @@ class TextScanner final : public Scanner {
   // Next line without its '\n'; a final line without '\n' counts.
   bool getline(std::string_view& out) {
     for (;;) {
-      const char* b = buf_.data() + pos_;
-      const void* nl = std::memchr(b, '\n', end_ - pos_);
+      const char* b = base_ + pos_;
+      const void* nl = std::memchr(b, '\n', std::min(end_ - pos_, kMaxHeaderLine + 1));
       if (nl) {
         std::size_t len = static_cast<const char*>(nl) - b;
         out = std::string_view(b, len);
@@ -187,7 +196,7 @@ class TextScanner final : public Scanner {
                          std::to_string(kMaxHeaderLine) + " bytes");
       if (!fill()) {
         if (end_ > pos_) {
-          out = std::string_view(buf_.data() + pos_, end_ - pos_);
+          out = std::string_view(base_ + pos_, end_ - pos_);
           pos_ = end_;
           ++line_;
           return true;
@@ -201,11 +210,14 @@ class TextScanner final : public Scanner {
   void read_rows(RawFrame& raw) {
     const FrameHeader& h = raw.header;
     raw.body.clear();
+    raw.mapping.reset();
+    raw.rows = nullptr;
+    raw.rows_size = 0;
     std::int64_t remaining = h.natoms;
     while (remaining > 0) {
       if (pos_ == end_ && !fill()) break;
-      const char* b = buf_.data() + pos_;
-      const char* e = buf_.data() + end_;
+      const char* b = base_ + pos_;
+      const char* e = base_ + end_;
       const char* p = b;
       while (remaining > 0) {
         const void* nl = std::memchr(p, '\n', e - p);
@@ -213,13 +225,19 @@ class TextScanner final : public Scanner {
         p = static_cast<const char*>(nl) + 1;
         --remaining;
       }
-      raw.body.insert(raw.body.end(), b, p);
+      if (map_ && remaining == 0 && raw.body.empty()) {  // all rows in the mapping: hand them on in place
+        raw.mapping = map_;
+        raw.rows = b;
+        raw.rows_size = static_cast<std::size_t>(p - b);
+      } else {
+        raw.body.insert(raw.body.end(), b, p);
+      }
       pos_ += p - b;
       if (remaining > 0 && pos_ < end_) {
         // an incomplete last row stays in the buffer until more bytes arrive
         if (!fill()) {
           // final row without a newline
-          raw.body.insert(raw.body.end(), buf_.data() + pos_, buf_.data() + end_);
+          raw.body.insert(raw.body.end(), base_ + pos_, base_ + end_);
           raw.body.push_back('\n');
           pos_ = end_;
           --remaining;
@@ -234,7 +252,9 @@ class TextScanner final : public Scanner {
 
   std::unique_ptr<io::ByteSource> src_;
   ReaderOptions opt_;
+  std::shared_ptr<const io::MappedFile> map_;  // set: the bytes are the mapping's, buf_ unused
   std::vector<char> buf_;
+  const char* base_ = nullptr;  // buf_.data() or the mapping
   std::size_t pos_ = 0, end_ = 0;
   std::int64_t line_ = 0;
   bool eof_ = false;
@@ -460,6 +480,8 @@ std::unique_ptr<Scanner> open_scanner(const std::string& path, const ReaderOptio
   auto src = io::open_source(path);
   if (src->compression() == io::Compression::none && ends_with(path, ".bin"))
     return std::make_unique<BinaryScanner>(std::move(src), opt);
+  if (src->compression() == io::Compression::none)
+    if (auto map = io::MappedFile::open(path)) return std::make_unique<TextScanner>(std::move(src), std::move(map), opt);
   return std::make_unique<TextScanner>(std::move(src), opt);
 }
 
@@ -530,8 +552,9 @@ void parse_frame(const RawFrame& raw, const ReaderOptions& opt, Frame& f) {
         if (dest[c]) dest[c][i] = x;
       }
   } else {
-    const char* p = raw.body.data();
-    const char* e = p + raw.body.size();
+    const std::string_view text = raw.text();
+    const char* p = text.data();
+    const char* e = p + text.size();
     for (std::size_t i = 0; i < n; ++i) {
       const std::int64_t line = h.body_line + static_cast<std::int64_t>(i);
       if (e - p >= 5 && std::memcmp(p, "ITEM:", 5) == 0)

@@ -4,6 +4,7 @@
 // turns a raw frame into a Frame. Memory is O(one frame) per frame in flight.
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "io/byte_source.hpp"
@@ -16,6 +17,13 @@ struct RawFrame {
   FrameHeader header;
   Kind kind = Kind::text;
   std::vector<char> body;  // text: natoms rows; binary: natoms*ncols doubles
+  // text from a mapped file: the rows in place (body unused), and the mapping kept alive with them
+  std::shared_ptr<const io::MappedFile> mapping;
+  const char* rows = nullptr;
+  std::size_t rows_size = 0;
+  std::string_view text() const {
+    return rows ? std::string_view(rows, rows_size) : std::string_view(body.data(), body.size());
+  }
 };
 
 class Scanner {

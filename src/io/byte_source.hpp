@@ -28,4 +28,23 @@ class ByteSource {
 // Opens path ("-" for stdin) and detects gzip/zstd by magic bytes.
 std::unique_ptr<ByteSource> open_source(const std::string& path);
 
+// A regular file mapped read-only into memory, so that the threads that parse its frames read the
+// page cache directly (no copy of each frame through the reading thread: with two threads that copy
+// and the cache traffic after it cost a fifth more CPU time than one thread).
+class MappedFile {
+ public:
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  ~MappedFile();
+  const char* data() const { return data_; }
+  std::size_t size() const { return size_; }
+  // Maps path if it is a non-empty regular file; nullptr otherwise (stdin, a pipe, an empty file).
+  static std::shared_ptr<const MappedFile> open(const std::string& path);
+
+ private:
+  MappedFile(const char* data, std::size_t size) : data_(data), size_(size) {}
+  const char* data_;
+  std::size_t size_;
+};
+
 }  // namespace ngf::io

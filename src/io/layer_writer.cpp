@@ -3,7 +3,13 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <array>
 #include <charconv>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <utility>
 #include <cstdio>
 #include <cstring>
 
@@ -165,25 +171,27 @@ class Hdf5Writer final : public LayerWriter {
     frame_ds_.push_back(make(gf, "wall_bottom_face_z", 1, H5T_NATIVE_DOUBLE, "m"));
     frame_ds_.push_back(make(gf, "wall_top_face_z", 1, H5T_NATIVE_DOUBLE, "m"));
     for (const auto& fi : field_info) field_ds_.push_back(make(gl, fi.name, 2, H5T_NATIVE_DOUBLE, fi.unit));
-    buf_fields_.resize(field_count);
   }
 
   void write(const LayerFrame& fr) override {
-    buf_ts_.push_back(fr.timestep);
-    buf_ng_.push_back(fr.flow_grains);
-    buf_time_.push_back(fr.time);
-    buf_zb_.push_back(fr.wall_bottom_z);
-    buf_zt_.push_back(fr.wall_top_z);
-    buf_z0_.push_back(fr.origin_z);
-    buf_fb_.push_back(fr.wall_bottom_face_z);
-    buf_ft_.push_back(fr.wall_top_face_z);
-    for (int f = 0; f < field_count; ++f)
-      buf_fields_[f].insert(buf_fields_[f].end(), fr.field[f].begin(), fr.field[f].end());
-    if (buf_ts_.size() == kChunkFrames) flush();
+    Batch& n = next_;
+    n.ts.push_back(fr.timestep);
+    n.ng.push_back(fr.flow_grains);
+    n.time.push_back(fr.time);
+    n.zb.push_back(fr.wall_bottom_z);
+    n.zt.push_back(fr.wall_top_z);
+    n.z0.push_back(fr.origin_z);
+    n.fb.push_back(fr.wall_bottom_face_z);
+    n.ft.push_back(fr.wall_top_face_z);
+    for (int f = 0; f < field_count; ++f) n.fields[f].insert(n.fields[f].end(), fr.field[f].begin(), fr.field[f].end());
+    if (n.ts.size() == kChunkFrames) hand_to_flusher();
   }
 
+  ~Hdf5Writer() override { stop_flusher(false); }  // an unfinished file (error path): no HDF5 call in flight
+
   void close() override {
-    flush();
+    stop_flusher(true);
+    write_batch(next_);
     frame_ds_.clear();
     field_ds_.clear();
     if (H5Fclose(f_.id) < 0) throw core::IoError(file_.final_path() + ": HDF5 close failed");
@@ -201,7 +209,7 @@ class Hdf5Writer final : public LayerWriter {
     H5Pset_chunk(pl, rank, chunk);
     // byte shuffle + deflate: layer data of long chains are kept in the repository (1.6x smaller)
     H5Pset_shuffle(pl);
-    H5Pset_deflate(pl, 6);
+    H5Pset_deflate(pl, 1);
     H5Handle ds(check(H5Dcreate2(group, name, type, sp, H5P_DEFAULT, pl, H5P_DEFAULT), std::string("dataset ") + name),
                 H5Dclose);
     attr_text(ds, "unit", unit);
@@ -219,30 +227,76 @@ class Hdf5Writer final : public LayerWriter {
     check(H5Dwrite(ds, type, ms, fs, H5P_DEFAULT, data), "write");
   }
 
-  void flush() {
-    const hsize_t m = buf_ts_.size();
-    if (m == 0) return;
-    append(frame_ds_[0], 1, H5T_NATIVE_INT64, buf_ts_.data(), m);
-    append(frame_ds_[1], 1, H5T_NATIVE_INT64, buf_ng_.data(), m);
-    append(frame_ds_[2], 1, H5T_NATIVE_DOUBLE, buf_time_.data(), m);
-    append(frame_ds_[3], 1, H5T_NATIVE_DOUBLE, buf_zb_.data(), m);
-    append(frame_ds_[4], 1, H5T_NATIVE_DOUBLE, buf_zt_.data(), m);
-    append(frame_ds_[5], 1, H5T_NATIVE_DOUBLE, buf_z0_.data(), m);
-    append(frame_ds_[6], 1, H5T_NATIVE_DOUBLE, buf_fb_.data(), m);
-    append(frame_ds_[7], 1, H5T_NATIVE_DOUBLE, buf_ft_.data(), m);
-    for (int f = 0; f < field_count; ++f) {
-      append(field_ds_[f], 2, H5T_NATIVE_DOUBLE, buf_fields_[f].data(), m);
-      buf_fields_[f].clear();
+  // The frames of one chunk, buffered until written.
+  struct Batch {
+    std::vector<std::int64_t> ts, ng;
+    std::vector<double> time, zb, zt, z0, fb, ft;
+    std::array<std::vector<double>, field_count> fields;
+    void clear() {
+      for (auto* v : {&ts, &ng}) v->clear();
+      for (auto* v : {&time, &zb, &zt, &z0, &fb, &ft}) v->clear();
+      for (auto& v : fields) v.clear();
     }
+  };
+
+  void write_batch(Batch& b) {
+    const hsize_t m = b.ts.size();
+    if (m == 0) return;
+    append(frame_ds_[0], 1, H5T_NATIVE_INT64, b.ts.data(), m);
+    append(frame_ds_[1], 1, H5T_NATIVE_INT64, b.ng.data(), m);
+    append(frame_ds_[2], 1, H5T_NATIVE_DOUBLE, b.time.data(), m);
+    append(frame_ds_[3], 1, H5T_NATIVE_DOUBLE, b.zb.data(), m);
+    append(frame_ds_[4], 1, H5T_NATIVE_DOUBLE, b.zt.data(), m);
+    append(frame_ds_[5], 1, H5T_NATIVE_DOUBLE, b.z0.data(), m);
+    append(frame_ds_[6], 1, H5T_NATIVE_DOUBLE, b.fb.data(), m);
+    append(frame_ds_[7], 1, H5T_NATIVE_DOUBLE, b.ft.data(), m);
+    for (int f = 0; f < field_count; ++f) append(field_ds_[f], 2, H5T_NATIVE_DOUBLE, b.fields[f].data(), m);
     written_ += m;
-    buf_ts_.clear();
-    buf_ng_.clear();
-    buf_time_.clear();
-    buf_zb_.clear();
-    buf_zt_.clear();
-    buf_z0_.clear();
-    buf_fb_.clear();
-    buf_ft_.clear();
+    b.clear();
+  }
+
+  // Full chunks are written (and compressed by HDF5) on a thread of their own, one at a time, so that
+  // the frame loop's thread goes on reading meanwhile. HDF5 is called by one thread at a time: this one
+  // while a chunk is in flight, the caller before the first chunk and after stop_flusher().
+  void hand_to_flusher() {
+    std::unique_lock lk(mu_);
+    cv_.wait(lk, [&] { return !busy_; });
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+    std::swap(next_, in_flight_);
+    busy_ = true;
+    if (!flusher_.joinable()) flusher_ = std::thread([this] { flusher_loop(); });
+    lk.unlock();
+    cv_.notify_all();
+  }
+  void flusher_loop() {
+    std::unique_lock lk(mu_);
+    for (;;) {
+      cv_.wait(lk, [&] { return busy_ || stopping_; });
+      if (!busy_) return;
+      lk.unlock();
+      std::exception_ptr e;
+      try {
+        write_batch(in_flight_);
+      } catch (...) {
+        e = std::current_exception();
+        in_flight_.clear();
+      }
+      lk.lock();
+      error_ = e;
+      busy_ = false;
+      cv_.notify_all();
+    }
+  }
+  // Waits for the chunk in flight and ends the thread; rethrows its error if asked (not in the destructor).
+  void stop_flusher(bool rethrow) {
+    {
+      std::unique_lock lk(mu_);
+      cv_.wait(lk, [&] { return !busy_; });
+      stopping_ = true;
+    }
+    cv_.notify_all();
+    if (flusher_.joinable()) flusher_.join();
+    if (error_ && rethrow) std::rethrow_exception(std::exchange(error_, nullptr));
   }
 
   LayerFileHeader header_;
@@ -250,9 +304,12 @@ class Hdf5Writer final : public LayerWriter {
   H5Handle f_;
   std::vector<H5Handle> frame_ds_, field_ds_;
   hsize_t written_ = 0;
-  std::vector<std::int64_t> buf_ts_, buf_ng_;
-  std::vector<double> buf_time_, buf_zb_, buf_zt_, buf_z0_, buf_fb_, buf_ft_;
-  std::vector<std::vector<double>> buf_fields_;
+  Batch next_, in_flight_;
+  std::mutex mu_;
+  std::condition_variable cv_;
+  bool busy_ = false, stopping_ = false;
+  std::exception_ptr error_;
+  std::thread flusher_;  // started on the first full chunk; joined before the HDF5 handles close
 };
 
 }  // namespace
