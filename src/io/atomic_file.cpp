@@ -6,7 +6,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
-#include <cerrno>
+#include <cerrno>  // program_invocation_short_name (GNU)
 #include <cstring>
 
 #include "core/error.hpp"
@@ -23,7 +23,26 @@ extern "C" void on_signal(int sig) {
   std::signal(sig, SIG_DFL);
   std::raise(sig);
 }
+
+// A mapped input that another process truncates while it is read raises SIGBUS on the next access:
+// one line naming the file, no output left behind, exit 1 (not a crash).
+char g_mapped[4096] = "an input file";
+extern "C" void on_bus_error(int) {
+  if (g_has_pending.load()) ::unlink(g_pending);
+  static const char a[] = ": ", b[] = ": the file shrank while it was read (another process truncated or rewrote it)\n";
+  [[maybe_unused]] ssize_t w = ::write(2, "\r", 1);
+  w = ::write(2, program_invocation_short_name, std::strlen(program_invocation_short_name));
+  w = ::write(2, a, sizeof a - 1);
+  w = ::write(2, g_mapped, std::strlen(g_mapped));
+  w = ::write(2, b, sizeof b - 1);
+  ::_exit(1);
+}
 }  // namespace
+
+void note_mapped_input(const std::string& path) {
+  if (path.size() < sizeof g_mapped) std::memcpy(g_mapped, path.c_str(), path.size() + 1);
+  std::signal(SIGBUS, on_bus_error);
+}
 
 void install_cleanup_handlers() {
   for (int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, on_signal);

@@ -28,4 +28,8 @@ void write_text_output(const std::string& path, const std::string& text);
 // Removes registered temporary files if the process is killed by SIGINT/SIGTERM/SIGHUP.
 void install_cleanup_handlers();
 
+// path is read through a memory mapping (MappedFile): if it shrinks meanwhile, the SIGBUS that follows
+// ends the process with one line naming it and exit 1, the temporary output removed.
+void note_mapped_input(const std::string& path);
+
 }  // namespace ngf::io

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "io/atomic_file.hpp"
 
 namespace ngf::io {
 namespace {
@@ -193,6 +194,7 @@ std::shared_ptr<const MappedFile> MappedFile::open(const std::string& path) {
   void* p = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
   ::close(fd);
   if (p == MAP_FAILED) return nullptr;
+  note_mapped_input(path);
   ::madvise(p, static_cast<std::size_t>(st.st_size), MADV_SEQUENTIAL);
   return std::shared_ptr<const MappedFile>(new MappedFile(static_cast<const char*>(p), static_cast<std::size_t>(st.st_size)));
 }
