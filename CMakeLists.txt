@@ -46,6 +46,8 @@ add_library(ngf
   src/io/layer_writer.cpp
   src/io/layer_reader.cpp
   src/io/layer_schema.cpp
+  src/io/profile_format.cpp
+  src/io/pde_format.cpp
   src/io/table.cpp
   src/averaging/blocking.cpp
   src/averaging/profile.cpp

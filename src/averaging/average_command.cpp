@@ -11,6 +11,7 @@
 #include "dump/frame.hpp"
 #include "io/layer_reader.hpp"
 #include "io/metadata.hpp"
+#include "io/profile_format.hpp"
 #include "io/table.hpp"
 
 namespace ngf::averaging {
@@ -108,7 +109,7 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
   for (const auto& kv : s.attributes)
     if (kv.first != "n_layers") t.meta.push_back(kv);
   auto meta = [&](const std::string& k, const std::string& v) { t.meta.emplace_back(k, v); };
-  meta("profile_format", "ngf-profile 1");
+  meta(io::profile_format_key, io::profile_format_tag);
   meta("input", s.source);
   meta("frame_selection", r.reason);
   meta("averaged_frames", std::to_string(p.frames_used));
@@ -149,22 +150,17 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
   }
   t.comments.push_back("# flags: 1 = within the wall exclusion, 2 = strain below min_strain, 4 = fewer grains than "
                        "min_grains; columns *_se are standard errors");
-  t.columns = {{"layer", "1"}, {"z", "m"}, {"z_over_d", "1"}, {"flags", "1"}};
   const std::size_t L = p.layer.size();
-  std::vector<double> col_layer(L), col_z(L), col_zd(L), col_flags(L);
+  io::ProfileColumns cols;
   for (std::size_t j = 0; j < L; ++j) {
-    col_layer[j] = p.layer[j];
-    col_z[j] = p.height[j];
-    col_zd[j] = p.height[j] / ps.d;
-    col_flags[j] = p.flags[j];
+    cols.layer.push_back(p.layer[j]);
+    cols.z.push_back(p.height[j]);
+    cols.z_over_d.push_back(p.height[j] / ps.d);
+    cols.flags.push_back(p.flags[j]);
   }
-  t.data = {col_layer, col_z, col_zd, col_flags};
-  for (int q = 0; q < quantity_count; ++q) {
-    t.columns.push_back({quantity_info[q].name, quantity_info[q].unit});
-    t.data.push_back(p.value[q]);
-    t.columns.push_back({std::string(quantity_info[q].name) + "_se", quantity_info[q].unit});
-    t.data.push_back(p.error[q]);
-  }
+  cols.value = p.value;
+  cols.error = p.error;
+  io::set_profile_columns(t, std::move(cols));
   io::write_table(opt.output, t, prov);
   return res;
 }

@@ -10,31 +10,6 @@ namespace ngf::averaging {
 
 using namespace io;  // the layer data's field names (io/layer_schema.hpp)
 
-const std::array<QuantityInfo, quantity_count> quantity_info = {{
-    {"packing_fraction", "1"},
-    {"packing_fraction_smoothed", "1"},
-    {"mean_diameter", "m"},
-    {"grain_count", "1"},
-    {"velocity_x", "m/s"},
-    {"velocity_y", "m/s"},
-    {"velocity_z", "m/s"},
-    {"granular_temperature", "m^2/s^2"},
-    {"velocity_fluctuation", "m/s"},
-    {"stress_xx", "Pa"},
-    {"stress_yy", "Pa"},
-    {"stress_zz", "Pa"},
-    {"stress_xy", "Pa"},
-    {"stress_xz", "Pa"},
-    {"stress_yz", "Pa"},
-    {"pressure", "Pa"},
-    {"shear_stress", "Pa"},
-    {"friction_coefficient", "1"},
-    {"shear_rate", "1/s"},
-    {"inertial_number", "1"},
-    {"fluidity", "1/s"},
-    {"normalized_fluidity", "1"},
-    {"strain", "1"},
-}};
 
 MeanVelocity parse_mean_velocity(const std::string& s) {
   if (s == "interpolated") return MeanVelocity::interpolated;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "io/layer_reader.hpp"
+#include "io/profile_format.hpp"
 
 namespace ngf::averaging {
 
@@ -20,44 +21,15 @@ enum class MeanVelocity {
 MeanVelocity parse_mean_velocity(const std::string& s);
 const char* to_string(MeanVelocity m);
 
-enum LayerFlag : unsigned {
-  flag_wall = 1,    // centre within the wall exclusion of either wall
-  flag_strain = 2,  // accumulated strain over the sampling window below the minimum
-  flag_grains = 4,  // too few grains (mean count of grains touching the layer)
-};
+using io::LayerFlag;  // the profile's layer flags (io/profile_format.hpp)
+using enum io::LayerFlag;
 
 // The fields of a profile, each with a value and a standard error per layer.
-enum Quantity : int {
-  q_packing_fraction,
-  q_packing_fraction_smoothed,
-  q_mean_diameter,
-  q_grain_count,
-  q_velocity_x,
-  q_velocity_y,
-  q_velocity_z,
-  q_granular_temperature,
-  q_velocity_fluctuation,
-  q_stress_xx,
-  q_stress_yy,
-  q_stress_zz,
-  q_stress_xy,
-  q_stress_xz,
-  q_stress_yz,
-  q_pressure,
-  q_shear_stress,
-  q_friction_coefficient,
-  q_shear_rate,
-  q_inertial_number,
-  q_fluidity,
-  q_normalized_fluidity,
-  q_strain,
-  quantity_count
-};
-struct QuantityInfo {
-  const char* name;
-  const char* unit;
-};
-extern const std::array<QuantityInfo, quantity_count> quantity_info;
+// the profile's quantities (io/profile_format.hpp), under the averaging's names
+using io::Quantity;
+using enum io::Quantity;
+using io::QuantityInfo;
+using io::quantity_info;
 
 struct ProfileSettings {
   double d = 0;                       // m, the flow's mean diameter (z/d, band widths)

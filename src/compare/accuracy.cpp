@@ -9,6 +9,8 @@
 #include "core/interpolate.hpp"
 #include "io/atomic_file.hpp"
 #include "io/parameters.hpp"
+#include "io/pde_format.hpp"
+#include "io/profile_format.hpp"
 #include "rheology/laws.hpp"
 
 namespace ngf::compare {
@@ -17,9 +19,16 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-const std::vector<std::string> default_fields = {
-    "packing_fraction", "packing_fraction_smoothed", "velocity_x", "velocity_fluctuation", "pressure",
-    "friction_coefficient", "shear_rate", "inertial_number", "fluidity", "normalized_fluidity", "fluidity_pde"};
+// the profile's quantities that the study compares, and the PDE's g
+const std::vector<std::string> default_fields = [] {
+  using namespace io;
+  std::vector<std::string> f;
+  for (Quantity q : {q_packing_fraction, q_packing_fraction_smoothed, q_velocity_x, q_velocity_fluctuation, q_pressure,
+                     q_friction_coefficient, q_shear_rate, q_inertial_number, q_fluidity, q_normalized_fluidity})
+    f.push_back(quantity_info[q].name);
+  f.push_back(pde_columns[pde_fluidity].name);
+  return f;
+}();
 
 // z and the rows that count (flags == 0, or every row without a flags column)
 struct Rows {
@@ -27,8 +36,8 @@ struct Rows {
   std::vector<std::size_t> row;
 };
 Rows usable(const io::Table& t) {
-  const std::vector<double>& z = t.column("z");
-  const int f = t.find_column("flags");
+  const std::vector<double>& z = t.column(io::profile_z_column);
+  const int f = t.find_column(io::profile_flags_column);
   Rows r;
   for (std::size_t i = 0; i < t.rows(); ++i)
     if (f < 0 || t.data[static_cast<std::size_t>(f)][i] == 0) {

@@ -16,6 +16,8 @@
 #include "averaging/equilibrium.hpp"
 #include "io/metadata.hpp"
 #include "io/parameters.hpp"
+#include "io/pde_format.hpp"
+#include "io/profile_format.hpp"
 #include "io/table.hpp"
 #include "pde/pde_command.hpp"
 #include "rheology/laws.hpp"
@@ -97,13 +99,11 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   const rheology::Hyperbola Fp = rheology::paper_hyperbola;
 
   // PDE solutions given as files, by flow
-  std::map<std::string, io::Table> given;
+  std::map<std::string, io::PdeFile> given;
   for (const auto& p : opt.pde) {
-    io::Table t = io::read_table(p);
-    if (!t.find_meta("pde_format")) throw core::InputError(t.source + ": not ngf-pde-solve output");
-    const std::string* f = t.find_meta("flow");
-    if (!f) throw core::InputError(t.source + ": no flow name in the header");
-    given.emplace(*f, std::move(t));
+    io::PdeFile t = io::read_pde(p);
+    const std::string flow = t.flow();
+    given.emplace(flow, std::move(t));
   }
 
   std::vector<FlowResult> flows;
@@ -113,16 +113,17 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   for (const auto& path : opt.profiles) {
     if (progress) progress(pr);
     ++pr.items_done;
-    const io::Table t = io::read_table(path);
-    if (!t.find_meta("profile_format")) throw core::InputError(t.source + ": not an ngf-average profile");
+    const io::ProfileFile pf = io::read_profile(path);
+    const io::Table& t = pf.table;
     FlowResult fr;
     fr.source = t.source;
-    fr.name = t.find_meta("flow") ? *t.find_meta("flow") : path;
-    fr.family = io::parse_family(t.find_meta("family") ? *t.find_meta("family") : "");
-    const double d = t.meta_number("d_m"), rho_s = t.meta_number("rho_s_kg_per_m3");
-    const auto &z = t.column("z"), &flags = t.column("flags"), &g = t.column("fluidity"),
-               &phis = t.column("packing_fraction_smoothed"), &dv = t.column("velocity_fluctuation"),
-               &dd = t.column("mean_diameter"), &gn = t.column("normalized_fluidity");
+    fr.name = pf.flow();
+    fr.family = pf.family();
+    const double d = pf.d(), rho_s = pf.rho_s();
+    using namespace io;
+    const auto &z = pf.z(), &flags = pf.flags(), &g = pf.value(q_fluidity), &phis = pf.value(q_packing_fraction_smoothed),
+               &dv = pf.value(q_velocity_fluctuation), &dd = pf.value(q_mean_diameter),
+               &gn = pf.value(q_normalized_fluidity);
     // the PDE: from a file, or solved here with the fitted mu(I); a flow without 3 unflagged layers
     // (too little strain, say) has nothing to compare
     std::vector<double> nz, ng;
@@ -133,16 +134,16 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       continue;
     }
     if (auto it = given.find(fr.name); it != given.end()) {
-      nz = it->second.column("z");
-      ng = it->second.column("fluidity_pde");
-      fr.v_pde = it->second.column("velocity_pde");
-      fr.v_dem = it->second.column("velocity_dem");
-      fr.pde_source = it->second.source;
+      nz = it->second.column(io::pde_z);
+      ng = it->second.column(io::pde_fluidity);
+      fr.v_pde = it->second.column(io::pde_velocity);
+      fr.v_dem = it->second.column(io::pde_velocity_dem);
+      fr.pde_source = it->second.source();
     } else {
       pde::PdeOptions po;
       po.parameters = opt.parameters;
       po.A = opt.A;
-      const pde::ProfileSolution ps = pde::solve_profile(t, po);
+      const pde::ProfileSolution ps = pde::solve_profile(pf, po);
       nz = ps.problem.z;
       ng = ps.solution.g;
       fr.v_pde = ps.velocity_pde;
@@ -172,10 +173,10 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     // figure data: stresses with the equilibrium predictions, mu(I), the alternative collapses
     const std::string* gs = t.find_meta("gravity_m_per_s2");
     const auto G = gs ? io::parse_vector3(*gs, t.source + ": gravity_m_per_s2") : std::array<double, 3>{0, 0, 0};
-    const double w = t.meta_number("layer_width_m");
-    const auto &phi = t.column("packing_fraction"), &szz = t.column("stress_zz"), &sxz = t.column("stress_xz"),
-               &mu = t.column("friction_coefficient"), &I = t.column("inertial_number"), &P = t.column("pressure"),
-               &tau = t.column("shear_stress"), &gd = t.column("shear_rate");
+    const double w = pf.layer_width();
+    const auto &phi = pf.value(q_packing_fraction), &szz = pf.value(q_stress_zz), &sxz = pf.value(q_stress_xz),
+               &mu = pf.value(q_friction_coefficient), &I = pf.value(q_inertial_number), &P = pf.value(q_pressure),
+               &tau = pf.value(q_shear_stress), &gd = pf.value(q_shear_rate);
     const double Czz = t.find_meta("equilibrium_zz_constant_Pa") ? t.meta_number("equilibrium_zz_constant_Pa") : 0;
     const double Cxz = t.find_meta("equilibrium_xz_constant_Pa") ? t.meta_number("equilibrium_xz_constant_Pa") : 0;
     const std::vector<double> intphi = averaging::integrated_packing(phi, w);

@@ -9,6 +9,7 @@
 #include "core/format.hpp"
 #include "core/interpolate.hpp"
 #include "io/parameters.hpp"
+#include "io/pde_format.hpp"
 #include "io/table.hpp"
 #include "rheology/laws.hpp"
 
@@ -22,15 +23,15 @@ Boundary::Kind kind(const std::string& s, const char* which) {
 }
 }  // namespace
 
-ProfileSolution solve_profile(const io::Table& t, const PdeOptions& opt) {
+ProfileSolution solve_profile(const io::ProfileFile& pf, const PdeOptions& opt) {
   if (opt.refine < 1 || opt.refine > 100000) throw core::UsageError("--refine must be between 1 and 100000");
-  if (!t.find_meta("profile_format")) throw core::InputError(t.source + ": not an ngf-average profile");
-  const double d_flow = t.meta_number("d_m");
+  const io::Table& t = pf.table;
+  const double d_flow = pf.d();
 
   // material: flags, else the parameter file, else the paper's values
   Material m;
   m.A = opt.A;
-  m.rho_s = t.meta_number("rho_s_kg_per_m3");
+  m.rho_s = pf.rho_s();
   const rheology::MuI paper = rheology::paper_mu_i;
   m.mu_s = paper.mu_s;
   m.mu_2 = paper.mu_2();
@@ -50,10 +51,11 @@ ProfileSolution solve_profile(const io::Table& t, const PdeOptions& opt) {
   if (opt.I0 > 0) m.b = (m.mu_2 - m.mu_s) / opt.I0;
 
   // the interval
-  const auto &z = t.column("z"), &flags = t.column("flags"), &mu = t.column("friction_coefficient"),
-             &P = t.column("pressure"), &dd = t.column("mean_diameter"), &g = t.column("fluidity"),
-             &vx = t.column("velocity_x"), &sxz = t.column("stress_xz");
-  const auto& layer = t.column("layer");
+  using namespace io;
+  const auto &z = pf.z(), &flags = pf.flags(), &mu = pf.value(q_friction_coefficient), &P = pf.value(q_pressure),
+             &dd = pf.value(q_mean_diameter), &g = pf.value(q_fluidity), &vx = pf.value(q_velocity_x),
+             &sxz = pf.value(q_stress_xz);
+  const auto& layer = pf.layer();
   std::size_t lo = t.rows(), hi = 0;
   if (!opt.z_range.empty()) {
     const auto c = opt.z_range.find(':');
@@ -144,8 +146,9 @@ ProfileSolution solve_profile(const io::Table& t, const PdeOptions& opt) {
 }
 
 PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
-  const io::Table t = io::read_table(opt.profile);
-  ProfileSolution ps = solve_profile(t, opt);
+  const io::ProfileFile pf = io::read_profile(opt.profile);
+  const io::Table& t = pf.table;
+  ProfileSolution ps = solve_profile(pf, opt);
   const Problem& pr = ps.problem;
   const Material& m = ps.material;
   const Solution& s = ps.solution;
@@ -161,7 +164,7 @@ PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
                         "gravity_m_per_s2", "scale"})
     if (t.find_meta(k)) out.meta.emplace_back(k, *t.find_meta(k));
   auto meta = [&](const std::string& k, const std::string& v2) { out.meta.emplace_back(k, v2); };
-  meta("pde_format", "ngf-pde 1");
+  meta(io::pde_format_key, io::pde_format_tag);
   meta("profile", t.source);
   meta("equation", "0 = A^2 d^2 g'' - delta_mu (mu_s - mu)/(mu_2 - mu) g - b sqrt(rho_s d^2/P) mu g^2");
   meta("A", core::shortest(m.A));
@@ -181,19 +184,13 @@ PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
   meta("continuation", s.continuation ? "yes" : "no");
   meta("convergence", s.log);
   meta("solve_seconds", core::shortest(seconds));
-  out.columns = {{"z", "m"},           {"z_over_d", "1"},       {"friction_coefficient", "1"},
-                 {"pressure", "Pa"},   {"mean_diameter", "m"},  {"fluidity_pde", "1/s"},
-                 {"fluidity_local", "1/s"}, {"fluidity_dem", "1/s"}, {"residual", "1/s"},
-                 {"shear_rate_pde", "1/s"}, {"velocity_pde", "m/s"}, {"velocity_dem", "m/s"}};
-  std::vector<double> zd(n), res(n);
+  std::vector<double> zd(n);
   for (std::size_t i = 0; i < n; ++i) zd[i] = pr.z[i] / d_flow;
-  out.data = {pr.z, zd, pr.mu, pr.P, pr.d, s.g, s.g_local, gdem, s.residual, rate, v, vdem};
   bool finite_log = true;
   for (double x : s.log_g) finite_log = finite_log && std::isfinite(x);
-  if (finite_log) {  // ln g stays representable where g itself would underflow
-    out.columns.push_back({"ln_fluidity_pde", "ln(1/s)"});
-    out.data.push_back(s.log_g);
-  }
+  // ln g stays representable where g itself would underflow
+  io::set_pde_columns(out, {pr.z, zd, pr.mu, pr.P, pr.d, s.g, s.g_local, gdem, s.residual, rate, v, vdem},
+                      finite_log ? s.log_g : std::vector<double>{});
   io::write_table(opt.output, out, prov);
   PdeSummary sum;
   sum.solution = s;

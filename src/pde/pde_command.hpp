@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/provenance.hpp"
+#include "io/profile_format.hpp"
 #include "io/table.hpp"
 #include "pde/fluidity_pde.hpp"
 
@@ -36,7 +37,7 @@ struct ProfileSolution {
 };
 
 // Builds the problem from an ngf-average profile (interval, refinement, boundary values) and solves it.
-ProfileSolution solve_profile(const io::Table& profile, const PdeOptions& opt);
+ProfileSolution solve_profile(const io::ProfileFile& profile, const PdeOptions& opt);
 
 struct PdeSummary {
   Solution solution;

@@ -14,6 +14,7 @@
 #include "io/atomic_file.hpp"
 #include "io/metadata.hpp"
 #include "io/parameters.hpp"
+#include "io/profile_format.hpp"
 #include "io/table.hpp"
 #include "rheology/laws.hpp"
 
@@ -38,23 +39,23 @@ struct Flow {
 };
 
 Flow read_flow(const std::string& path, int index) {
-  const io::Table t = io::read_table(path);
+  const io::ProfileFile pf = io::read_profile(path);
+  const io::Table& t = pf.table;
   Flow f;
   f.source = t.source;
-  const std::string* fmt_line = t.find_meta("profile_format");
-  if (!fmt_line) throw core::InputError(t.source + ": not an ngf-average profile (no profile_format line)");
-  f.name = t.find_meta("flow") ? *t.find_meta("flow") : path;
-  f.family = io::parse_family(t.find_meta("family") ? *t.find_meta("family") : "");
-  f.equilibrium = t.find_meta("equilibrium_pass") ? *t.find_meta("equilibrium_pass") : "not checked";
-  const double rho_s = t.meta_number("rho_s_kg_per_m3");
-  const double d_flow = t.meta_number("d_m");
-  const double w = t.meta_number("layer_width_m");
-  auto col = [&](const char* n) -> const std::vector<double>& { return t.column(n); };
-  const auto &flags = col("flags"), &phi = col("packing_fraction_smoothed"), &phi_se = col("packing_fraction_smoothed_se"),
-             &gn = col("normalized_fluidity"), &gn_se = col("normalized_fluidity_se"), &mu = col("friction_coefficient"),
-             &mu_se = col("friction_coefficient_se"), &I = col("inertial_number"), &I_se = col("inertial_number_se"),
-             &dv = col("velocity_fluctuation"), &P = col("pressure"), &tau = col("shear_stress"),
-             &gdot = col("shear_rate"), &g = col("fluidity"), &d = col("mean_diameter");
+  f.name = pf.flow();
+  f.family = pf.family();
+  f.equilibrium = pf.equilibrium();
+  const double rho_s = pf.rho_s();
+  const double d_flow = pf.d();
+  const double w = pf.layer_width();
+  using namespace io;
+  const auto &flags = pf.flags(), &phi = pf.value(q_packing_fraction_smoothed),
+             &phi_se = pf.error(q_packing_fraction_smoothed), &gn = pf.value(q_normalized_fluidity),
+             &gn_se = pf.error(q_normalized_fluidity), &mu = pf.value(q_friction_coefficient),
+             &mu_se = pf.error(q_friction_coefficient), &I = pf.value(q_inertial_number), &I_se = pf.error(q_inertial_number),
+             &dv = pf.value(q_velocity_fluctuation), &P = pf.value(q_pressure), &tau = pf.value(q_shear_stress),
+             &gdot = pf.value(q_shear_rate), &g = pf.value(q_fluidity), &d = pf.value(q_mean_diameter);
   for (std::size_t r = 0; r < t.rows(); ++r) {
     if (flags[r] != 0) continue;
     for (const auto* c : {&phi, &gn, &mu, &I, &dv, &P, &g, &gn_se, &mu_se, &I_se, &phi_se})

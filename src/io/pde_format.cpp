@@ -1,0 +1,49 @@
+#include "io/pde_format.hpp"
+
+#include "core/error.hpp"
+
+namespace ngf::io {
+
+const std::array<Column, pde_column_count> pde_columns = {{
+    {"z", "m"},
+    {"z_over_d", "1"},
+    {"friction_coefficient", "1"},
+    {"pressure", "Pa"},
+    {"mean_diameter", "m"},
+    {"fluidity_pde", "1/s"},
+    {"fluidity_local", "1/s"},
+    {"fluidity_dem", "1/s"},
+    {"residual", "1/s"},
+    {"shear_rate_pde", "1/s"},
+    {"velocity_pde", "m/s"},
+    {"velocity_dem", "m/s"},
+}};
+
+void set_pde_columns(Table& t, std::array<std::vector<double>, pde_column_count> cols, std::vector<double> ln_g) {
+  t.columns.assign(pde_columns.begin(), pde_columns.end());
+  t.data.clear();
+  for (auto& c : cols) t.data.push_back(std::move(c));
+  if (!ln_g.empty()) {
+    t.columns.push_back({pde_ln_fluidity_column, "ln(1/s)"});
+    t.data.push_back(std::move(ln_g));
+  }
+}
+
+PdeFile read_pde(const std::string& path) {
+  PdeFile p;
+  p.table = read_table(path);
+  const Table& t = p.table;
+  const std::string* fmt = t.find_meta(pde_format_key);
+  if (!fmt) throw core::InputError(t.source + ": not ngf-pde-solve output (no pde_format line)");
+  if (*fmt != pde_format_tag)
+    throw core::InputError(t.source + ": pde_format '" + *fmt + "', expected '" + pde_format_tag + "'");
+  if (!t.find_meta("flow")) throw core::InputError(t.source + ": no flow name in the header");
+  for (std::size_t k = 0; k < pde_columns.size(); ++k)
+    if (k >= t.columns.size() || t.columns[k].name != pde_columns[k].name)
+      throw core::InputError(t.source + ": column " + std::to_string(k + 1) + " is '" +
+                             (k < t.columns.size() ? t.columns[k].name : std::string("missing")) + "', expected '" +
+                             pde_columns[k].name + "' (" + pde_format_tag + ")");
+  return p;
+}
+
+}  // namespace ngf::io

@@ -1,0 +1,47 @@
+#pragma once
+// The output format of ngf-pde-solve (read back by ngf-compare and the accuracy study): per node its
+// height, the DEM's mu, P and d it was solved with, the three fluidities, the residual, the PDE's shear
+// rate and velocity beside the DEM's, and ln g where it is representable. The format's one owner.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "io/table.hpp"
+
+namespace ngf::io {
+
+enum PdeColumn : int {
+  pde_z,
+  pde_z_over_d,
+  pde_friction_coefficient,
+  pde_pressure,
+  pde_mean_diameter,
+  pde_fluidity,        // g of the PDE
+  pde_fluidity_local,  // the local solution g_loc
+  pde_fluidity_dem,    // g = shear rate / mu of the DEM, at the nodes
+  pde_residual,
+  pde_shear_rate,
+  pde_velocity,
+  pde_velocity_dem,
+  pde_column_count
+};
+extern const std::array<Column, pde_column_count> pde_columns;  // names and units, in file order
+inline constexpr const char* pde_ln_fluidity_column = "ln_fluidity_pde";  // optional last column, ln(1/s)
+inline constexpr const char* pde_format_key = "pde_format";  // the metadata line naming the format
+inline constexpr const char* pde_format_tag = "ngf-pde 1";
+
+// The writer's side: the columns in order (ln_g empty: no ln g column).
+void set_pde_columns(Table& t, std::array<std::vector<double>, pde_column_count> cols, std::vector<double> ln_g);
+
+// An ngf-pde-solve output as read back.
+class PdeFile {
+ public:
+  Table table;
+  const std::string& source() const { return table.source; }
+  const std::vector<double>& column(PdeColumn c) const { return table.data[c]; }
+  const std::string& flow() const { return table.meta_text("flow"); }
+};
+// Throws InputError naming the file if it is not ngf-pde-solve output of this version.
+PdeFile read_pde(const std::string& path);
+
+}  // namespace ngf::io

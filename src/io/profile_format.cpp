@@ -1,0 +1,87 @@
+#include "io/profile_format.hpp"
+
+#include "core/error.hpp"
+
+namespace ngf::io {
+
+const std::array<QuantityInfo, quantity_count> quantity_info = {{
+    {"packing_fraction", "1"},
+    {"packing_fraction_smoothed", "1"},
+    {"mean_diameter", "m"},
+    {"grain_count", "1"},
+    {"velocity_x", "m/s"},
+    {"velocity_y", "m/s"},
+    {"velocity_z", "m/s"},
+    {"granular_temperature", "m^2/s^2"},
+    {"velocity_fluctuation", "m/s"},
+    {"stress_xx", "Pa"},
+    {"stress_yy", "Pa"},
+    {"stress_zz", "Pa"},
+    {"stress_xy", "Pa"},
+    {"stress_xz", "Pa"},
+    {"stress_yz", "Pa"},
+    {"pressure", "Pa"},
+    {"shear_stress", "Pa"},
+    {"friction_coefficient", "1"},
+    {"shear_rate", "1/s"},
+    {"inertial_number", "1"},
+    {"fluidity", "1/s"},
+    {"normalized_fluidity", "1"},
+    {"strain", "1"},
+}};
+
+namespace {
+const std::array<Column, 4> kLayerColumns = {{{"layer", "1"}, {profile_z_column, "m"}, {"z_over_d", "1"}, {profile_flags_column, "1"}}};
+}  // namespace
+
+void set_profile_columns(Table& t, ProfileColumns c) {
+  t.columns.assign(kLayerColumns.begin(), kLayerColumns.end());
+  t.data = {std::move(c.layer), std::move(c.z), std::move(c.z_over_d), std::move(c.flags)};
+  for (int q = 0; q < quantity_count; ++q) {
+    t.columns.push_back({quantity_info[q].name, quantity_info[q].unit});
+    t.data.push_back(std::move(c.value[q]));
+    t.columns.push_back({std::string(quantity_info[q].name) + "_se", quantity_info[q].unit});
+    t.data.push_back(std::move(c.error[q]));
+  }
+}
+
+ProfileFile read_profile(const std::string& path) {
+  ProfileFile p;
+  p.table = read_table(path);
+  const Table& t = p.table;
+  const std::string* fmt = t.find_meta(profile_format_key);
+  if (!fmt) throw core::InputError(t.source + ": not an ngf-average profile (no profile_format line)");
+  if (*fmt != profile_format_tag)
+    throw core::InputError(t.source + ": profile_format '" + *fmt + "', expected '" + profile_format_tag + "'");
+  p.layer_col_ = t.find_column(kLayerColumns[0].name);
+  p.z_col_ = t.find_column(profile_z_column);
+  p.flags_col_ = t.find_column(profile_flags_column);
+  for (int q = 0; q < quantity_count; ++q) {
+    p.value_col_[q] = t.find_column(quantity_info[q].name);
+    p.error_col_[q] = t.find_column(std::string(quantity_info[q].name) + "_se");
+  }
+  return p;
+}
+
+const std::vector<double>& ProfileFile::at(int col, const char* name, const char* suffix) const {
+  if (col < 0) throw core::InputError(table.source + ": no column '" + name + suffix + "' (" + profile_format_tag + ")");
+  return table.data[static_cast<std::size_t>(col)];
+}
+
+std::string ProfileFile::flow() const {
+  const std::string* f = table.find_meta("flow");
+  return f ? *f : table.source;
+}
+FlowFamily ProfileFile::family() const {
+  const std::string* f = table.find_meta("family");
+  return parse_family(f ? *f : "");
+}
+double ProfileFile::d() const { return table.meta_number("d_m"); }
+double ProfileFile::rho_s() const { return table.meta_number("rho_s_kg_per_m3"); }
+double ProfileFile::layer_width() const { return table.meta_number("layer_width_m"); }
+std::string ProfileFile::equilibrium() const {
+  const std::string* e = table.find_meta("equilibrium_pass");
+  return e ? *e : "not checked";
+}
+
+}  // namespace ngf::io

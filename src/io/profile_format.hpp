@@ -1,0 +1,98 @@
+#pragma once
+// The steady profile's format (ngf-average writes it; ngf-fit, ngf-pde-solve, ngf-compare and the
+// accuracy study read it): per layer its index, height, z/d, flags, and each quantity with its
+// standard error (QUANTITY and QUANTITY_se columns), under metadata lines. The format's one owner: the
+// writer builds its columns here and the readers get typed columns, never names.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "io/metadata.hpp"
+#include "io/table.hpp"
+
+namespace ngf::io {
+
+enum Quantity : int {
+  q_packing_fraction,
+  q_packing_fraction_smoothed,
+  q_mean_diameter,
+  q_grain_count,
+  q_velocity_x,
+  q_velocity_y,
+  q_velocity_z,
+  q_granular_temperature,
+  q_velocity_fluctuation,
+  q_stress_xx,
+  q_stress_yy,
+  q_stress_zz,
+  q_stress_xy,
+  q_stress_xz,
+  q_stress_yz,
+  q_pressure,
+  q_shear_stress,
+  q_friction_coefficient,
+  q_shear_rate,
+  q_inertial_number,
+  q_fluidity,
+  q_normalized_fluidity,
+  q_strain,
+  quantity_count
+};
+struct QuantityInfo {
+  const char* name;
+  const char* unit;
+};
+extern const std::array<QuantityInfo, quantity_count> quantity_info;
+
+inline constexpr const char* profile_format_key = "profile_format";  // the metadata line naming the format
+inline constexpr const char* profile_format_tag = "ngf-profile 1";
+// the layer columns' names (for tools that read profiles and PDE outputs alike, by name)
+inline constexpr const char* profile_z_column = "z";
+inline constexpr const char* profile_flags_column = "flags";
+// the flags column: why a layer is left out of the comparisons (0: it is not)
+enum LayerFlag : unsigned {
+  flag_wall = 1,    // centre within the wall exclusion of either wall
+  flag_strain = 2,  // accumulated strain over the sampling window below the minimum
+  flag_grains = 4,  // too few grains (mean count of grains touching the layer)
+};
+
+// The layer columns of a profile table (the writer's side): layer index, height (m), z/d, flags, then
+// each quantity and its standard error.
+struct ProfileColumns {
+  std::vector<double> layer, z, z_over_d, flags;
+  std::array<std::vector<double>, quantity_count> value, error;
+};
+void set_profile_columns(Table& t, ProfileColumns c);
+
+// A profile as read back: typed columns and the metadata the readers need.
+class ProfileFile {
+ public:
+  Table table;  // the metadata and rows (for messages: table.where(row))
+  std::size_t rows() const { return table.rows(); }
+  const std::string& source() const { return table.source; }
+  // the columns; each throws InputError naming the file if the profile lacks it (a profile made by
+  // hand, or cut down, needs only the columns its reader uses, in any order)
+  const std::vector<double>& layer() const { return at(layer_col_, "layer"); }
+  const std::vector<double>& z() const { return at(z_col_, profile_z_column); }
+  const std::vector<double>& flags() const { return at(flags_col_, profile_flags_column); }
+  const std::vector<double>& value(Quantity q) const { return at(value_col_[q], quantity_info[q].name); }
+  const std::vector<double>& error(Quantity q) const { return at(error_col_[q], quantity_info[q].name, "_se"); }
+  std::string flow() const;        // the metadata's flow name, else the file name
+  FlowFamily family() const;       // the metadata's family (family_other if none)
+  double d() const;                // d_m: the flow's mean diameter, m
+  double rho_s() const;            // rho_s_kg_per_m3
+  double layer_width() const;      // layer_width_m
+  std::string equilibrium() const; // equilibrium_pass: yes, no, or "not checked"
+
+ private:
+  friend ProfileFile read_profile(const std::string& path);
+  const std::vector<double>& at(int col, const char* name, const char* suffix = "") const;
+  int layer_col_ = -1, z_col_ = -1, flags_col_ = -1;
+  std::array<int, quantity_count> value_col_{}, error_col_{};
+};
+
+// Reads an ngf-average profile (path or "-"); throws InputError naming the file if it is not one
+// (no profile_format line, or another version).
+ProfileFile read_profile(const std::string& path);
+
+}  // namespace ngf::io
