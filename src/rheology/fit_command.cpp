@@ -124,44 +124,6 @@ std::vector<double> parse_start(const std::string& s, std::size_t n, const std::
   return v;
 }
 
-// The fit with an intrinsic relative scatter eps added to every point's error, eps chosen so that
-// chi^2/dof = 1 (0 if the standard errors alone already explain the residuals).
-struct ScatterFit {
-  FitResult r;
-  double eps = 0;
-};
-ScatterFit fit_with_scatter(const Model& m, const Dataset& data, const std::vector<double>& start) {
-  auto with = [&](double eps, const std::vector<double>& p0) {
-    Dataset d = data;
-    for (std::size_t i = 0; i < d.size(); ++i)
-      d.sigma_y[i] = std::sqrt(d.sigma_y[i] * d.sigma_y[i] + eps * eps * d.y[i] * d.y[i]);
-    return fit(m, d, p0);
-  };
-  ScatterFit out;
-  out.r = with(0, start);
-  if (out.r.chi2_per_dof() <= 1) return out;
-  double lo = 0, hi = 1e-3;
-  FitResult rh = with(hi, out.r.p);
-  while (rh.chi2_per_dof() > 1 && hi < 100) {
-    lo = hi;
-    hi *= 4;
-    rh = with(hi, rh.p);
-  }
-  for (int it = 0; it < 40 && hi - lo > 1e-4 * hi; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    FitResult rm = with(mid, rh.p);
-    if (rm.chi2_per_dof() > 1)
-      lo = mid;
-    else {
-      hi = mid;
-      rh = rm;
-    }
-  }
-  out.r = rh;
-  out.eps = hi;
-  return out;
-}
-
 double scaled_cov(const FitResult& r, std::size_t a, std::size_t b) {
   return r.covariance[a][b] * std::max(1.0, r.chi2_per_dof());
 }
@@ -363,32 +325,9 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
     }
     const Hyperbola ph = paper_hyperbola;
     const auto start = parse_start(opt.f_start, 4, {ph.F0, ph.phi_star, ph.w, ph.c}, "--f-start");
-    struct Branch {
-      int sign;
-      std::unique_ptr<ScatterFit> fit;
-      std::string error;
-    };
-    std::vector<Branch> br;
-    if (opt.branch != "plus") br.push_back({-1, nullptr, ""});
-    if (opt.branch != "minus") br.push_back({+1, nullptr, ""});
-    for (auto& b : br) {
-      try {
-        b.fit = std::make_unique<ScatterFit>(fit_with_scatter(hyperbola_model(b.sign), F, start));
-      } catch (const FitError& e) {
-        b.error = e.what();
-      }
-    }
-    const Branch* best = nullptr;
-    for (const auto& b : br)
-      if (b.fit && (!best || b.fit->eps < best->fit->eps ||
-                    (b.fit->eps == best->fit->eps && b.fit->r.chi2 < best->fit->r.chi2)))
-        best = &b;
-    if (!best) {
-      std::string why;
-      for (const auto& b : br) why += (why.empty() ? "" : "; ") + b.error;
-      throw FitError("F(Phi): no branch could be fitted: " + why);
-    }
-    const FitResult& r = best->fit->r;
+    const HyperbolaBranches hb = fit_hyperbola_branches(F, start, opt.branch != "plus", opt.branch != "minus");
+    const HyperbolaBranches::Branch* best = hb.best();
+    const FitResult& r = best->fit.r;
     const Hyperbola h{r.p[0], r.p[1], std::abs(r.p[2]), r.p[3], best->sign};
     const double zero = h.zero();
     const double zero_se = std::isfinite(zero) ? propagate(r, [&](const std::vector<double>& p) {
@@ -409,15 +348,15 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
     pf.meta.emplace_back("F_branch_chosen", best->sign < 0 ? "minus (-sqrt)" : "plus (+sqrt)");
     pf.meta.emplace_back("F_points", std::to_string(r.points));
     pf.meta.emplace_back("F_chi2_per_dof", core::shortest(r.chi2_per_dof()));
-    pf.meta.emplace_back("F_scatter_rel", core::shortest(best->fit->eps));
+    pf.meta.emplace_back("F_scatter_rel", core::shortest(best->fit.eps));
     pf.meta.emplace_back("F_paper", "F0 = 2.0, phi_star = 0.58, w^2 = 1.54e-4, c = 0.048, branch minus");
     rep += "## F(Φ) = F0 + [−(Φ−Φ*) ± sqrt((Φ−Φ*)² + w²)]/c\n\n" + std::to_string(r.points) +
            " points (planar flows: one bulk point each; other flows: every unflagged layer). ";
-    for (const auto& b : br) {
+    for (const auto& b : hb.branches) {
       rep += std::string(b.sign < 0 ? "−sqrt" : "+sqrt") + " branch: ";
-      if (b.fit)
-        rep += "χ²/dof " + core::format("%.3g", b.fit->r.chi2_per_dof()) + " with intrinsic scatter " +
-               core::format("%.3g", 100 * b.fit->eps) + " %. ";
+      if (b.ok)
+        rep += "χ²/dof " + core::format("%.3g", b.fit.r.chi2_per_dof()) + " with intrinsic scatter " +
+               core::format("%.3g", 100 * b.fit.eps) + " %. ";
       else
         rep += "failed (" + b.error + "). ";
     }

@@ -80,4 +80,33 @@ Hyperbola hyperbola_from(const io::ParameterFile& pf) {
   return {pf.value("F0"), pf.value("F_phi_star"), pf.value("F_w"), pf.value("F_c"), pf.value("F_branch") < 0 ? -1 : 1};
 }
 
+HyperbolaBranches fit_hyperbola_branches(const Dataset& F, const std::vector<double>& start, bool minus, bool plus) {
+  HyperbolaBranches out;
+  for (int sign : {-1, +1}) {
+    if ((sign < 0 && !minus) || (sign > 0 && !plus)) continue;
+    HyperbolaBranches::Branch b{sign, false, {}, ""};
+    try {
+      b.fit = fit_with_scatter(hyperbola_model(sign), F, start);
+      b.ok = true;
+    } catch (const FitError& e) {
+      b.error = e.what();
+    }
+    out.branches.push_back(std::move(b));
+  }
+  return out;
+}
+
+const HyperbolaBranches::Branch* HyperbolaBranches::best() const {
+  const Branch* best = nullptr;
+  for (const auto& b : branches)
+    if (b.ok && (!best || b.fit.eps < best->fit.eps || (b.fit.eps == best->fit.eps && b.fit.r.chi2 < best->fit.r.chi2)))
+      best = &b;
+  if (!best) {
+    std::string why;
+    for (const auto& b : branches) why += (why.empty() ? "" : "; ") + b.error;
+    throw FitError("F(Phi): no branch could be fitted: " + why);
+  }
+  return best;
+}
+
 }  // namespace ngf::rheology

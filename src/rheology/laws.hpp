@@ -45,4 +45,19 @@ constexpr double power_law_phi_c = 0.63, power_law_exponent = 0.75;
 MuI mu_i_from(const io::ParameterFile& pf);
 Hyperbola hyperbola_from(const io::ParameterFile& pf);
 
+// F(Phi) fitted on each branch asked for (with intrinsic scatter); the data choose the branch: the one
+// with the smaller intrinsic scatter eps, on a tie the smaller chi^2. A branch whose fit fails keeps
+// its error text.
+struct HyperbolaBranches {
+  struct Branch {
+    int sign;
+    bool ok = false;
+    ScatterFit fit;
+    std::string error;
+  };
+  std::vector<Branch> branches;
+  const Branch* best() const;  // throws FitError naming each branch's failure if none was fitted
+};
+HyperbolaBranches fit_hyperbola_branches(const Dataset& F, const std::vector<double>& start, bool minus, bool plus);
+
 }  // namespace ngf::rheology

@@ -151,4 +151,36 @@ FitResult fit(const Model& model, const Dataset& data, const std::vector<double>
   return r;
 }
 
+ScatterFit fit_with_scatter(const Model& m, const Dataset& data, const std::vector<double>& start) {
+  auto with = [&](double eps, const std::vector<double>& p0) {
+    Dataset d = data;
+    for (std::size_t i = 0; i < d.size(); ++i)
+      d.sigma_y[i] = std::sqrt(d.sigma_y[i] * d.sigma_y[i] + eps * eps * d.y[i] * d.y[i]);
+    return fit(m, d, p0);
+  };
+  ScatterFit out;
+  out.r = with(0, start);
+  if (out.r.chi2_per_dof() <= 1) return out;
+  double lo = 0, hi = 1e-3;
+  FitResult rh = with(hi, out.r.p);
+  while (rh.chi2_per_dof() > 1 && hi < 100) {
+    lo = hi;
+    hi *= 4;
+    rh = with(hi, rh.p);
+  }
+  for (int it = 0; it < 40 && hi - lo > 1e-4 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    FitResult rm = with(mid, rh.p);
+    if (rm.chi2_per_dof() > 1)
+      lo = mid;
+    else {
+      hi = mid;
+      rh = rm;
+    }
+  }
+  out.r = rh;
+  out.eps = hi;
+  return out;
+}
+
 }  // namespace ngf::rheology

@@ -41,4 +41,12 @@ struct FitResult {
 // sigma_y^2 + (df/dx sigma_x)^2 at the fitted parameters (two passes). Throws FitError.
 FitResult fit(const Model& model, const Dataset& data, const std::vector<double>& start);
 
+// The fit with an intrinsic relative scatter eps added to every point's error, eps chosen so that
+// chi^2/dof = 1 (0 if the standard errors alone already explain the residuals).
+struct ScatterFit {
+  FitResult r;
+  double eps = 0;
+};
+ScatterFit fit_with_scatter(const Model& m, const Dataset& data, const std::vector<double>& start);
+
 }  // namespace ngf::rheology

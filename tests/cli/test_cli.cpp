@@ -231,14 +231,15 @@ TEST(Cli, SplitDumpGivesTheSameOutput) {
 }
 
 TEST(Cli, KilledRunLeavesNoOutput) {
-  // a run killed halfway (SIGTERM while it reads a slow stdin) leaves neither the output nor its
-  // temporary file
+  // a run killed halfway (SIGTERM while it reads a slow stdin, once its temporary file exists: polled,
+  // not a fixed wait) leaves neither the output nor its temporary file
   const fs::path out = tmp() / "killed.h5";
   fs::remove(out);
   const std::string dump = samples + "/planar-V1/dump.planar-V1.txt.zst";
   const std::string cmd = "{ zstd -dc " + dump + "; sleep 3; zstd -dc " + dump + "; } | " + std::string(NGF_BIN) +
                           " --meta " + samples + "/planar-V1/meta.planar-V1.txt - -o " + out.string() +
-                          " & pid=$!; sleep 1.5; ls " + tmp().string() + " | grep -c 'killed.h5.tmp'; kill -TERM $pid; wait $pid; echo rc=$?";
+                          " & pid=$!; for i in $(seq 200); do ls " + tmp().string() + " | grep -q 'killed.h5.tmp' && break; sleep 0.05; done; ls " +
+                          tmp().string() + " | grep -c 'killed.h5.tmp'; kill -TERM $pid; wait $pid; echo rc=$?";
   RunResult r = sh(cmd);
   EXPECT_NE(r.out.find("1\n"), std::string::npos) << "no temporary file while running: " << r.out;
   EXPECT_NE(r.out.find("rc=143"), std::string::npos) << r.out << r.err;  // died of SIGTERM

@@ -285,9 +285,9 @@ TEST(CliCompare, ChainOnTheTwentyBundledFlows) {
     EXPECT_GT(fs::exists(dir / "figures" / png) ? fs::file_size(dir / "figures" / png) : 0, 10000u) << png;
   const std::string rep = slurp(dir / "report.md");
   EXPECT_NE(rep.find("| **all** |"), std::string::npos);
-  // the agreement reached on these 20 small-scale flows (see data-samples/README.md): overall RMS
-  // |ln(g_op/g_micro)| and |ln(g_op/g_pde)| below 0.35 (a factor 1.4)
+  // the agreement reached on these 20 small-scale flows (make demo's summary: overall RMS |ln| 0.049
+  // for g_op against g_micro, 0.081 against g_pde): a regression to twice that fails
   const auto h = header(slurp(dir / "summary.tsv"));
-  EXPECT_LT(std::stod(h.at("overall_rms_ln_op_micro")), 0.35);
-  EXPECT_LT(std::stod(h.at("overall_rms_ln_op_pde")), 0.35);
+  EXPECT_LT(std::stod(h.at("overall_rms_ln_op_micro")), 0.098);
+  EXPECT_LT(std::stod(h.at("overall_rms_ln_op_pde")), 0.16);
 }

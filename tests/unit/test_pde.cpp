@@ -192,18 +192,50 @@ TEST(Pde, DeepCreepingZoneMatchesTheLinearisedSolution) {
   }
 }
 
-TEST(Pde, TinyPressureAtAFreeSurface) {
-  Material m;
-  auto p = uniform(201, 20 * kD, 0.45, 100);
+// P falls to 1e-12 Pa at the top (a free surface): the g^2 term's coefficient grows as P^-1/2 by six
+// orders there, and the Neumann condition at the top meets a local solution (sqrt P) that goes to zero:
+// a boundary layer one node thick on every grid. Known answers: the two methods agree; g falls to the
+// surface; below 0.9 of the height the grids converge to the same answer (measured against 1601 nodes:
+// max |ln| 2.05e-3, 1.58e-3, 7.9e-4 for 201, 401, 801 nodes). The top node itself converges slowly
+// (|ln| 1.03, 0.69, 0.34): the boundary layer is not resolved, which is why the comparisons end their
+// PDE interval at the edge of the accepted span with Dirichlet values, never at a free surface.
+Problem tiny_pressure(std::size_t n, const Material& m) {
+  auto p = uniform(n, 20 * kD, 0.45, 100);
   for (std::size_t i = 0; i < p.z.size(); ++i) p.P[i] = 100 * std::pow(1 - p.z[i] / p.z.back(), 2) + 1e-12;
   p.bottom = {Boundary::dirichlet, g_local(m, 0.45, 100, kD)};
   p.top = {Boundary::neumann, 0};
-  solve_both(p, m, [](const Solution& s, Method) { EXPECT_LT(s.residual_norm, 1e-10); });
+  return p;
+}
+TEST(Pde, TinyPressureAtAFreeSurface) {
+  Material m;
+  const auto p = tiny_pressure(201, m);
+  std::vector<double> newton;
+  solve_both(p, m, [&](const Solution& s, Method meth) {
+    if (meth == Method::newton)
+      newton = s.g;
+    else
+      for (std::size_t i = 0; i < s.g.size(); ++i) EXPECT_NEAR(std::log(s.g[i] / newton[i]), 0, 1e-6) << i;
+  });
+  for (std::size_t i = 100; i + 1 < newton.size(); ++i) EXPECT_LT(newton[i + 1], newton[i]) << "node " << i;
+  EXPECT_LT(newton.back() / newton.front(), 1e-3);
+  // refinement: the 201-node grid's nodes are every 2nd, 4th, 8th node of the finer ones
+  std::vector<std::vector<double>> g;
+  for (std::size_t n : {201, 401, 801, 1601}) g.push_back(solve(tiny_pressure(n, m), m, SolveOptions{}).g);
+  auto diff = [&](std::size_t k, std::size_t last) {  // max |ln| between grid k and the finest, coarse nodes 0..last
+    double e = 0;
+    for (std::size_t i = 0; i <= last; ++i) e = std::max(e, std::abs(std::log(g[k][i << k] / g[3][i << 3])));
+    return e;
+  };
+  const double e0 = diff(0, 180), e1 = diff(1, 180), e2 = diff(2, 180);
+  EXPECT_LT(e0, 2.5e-3);
+  EXPECT_LT(e1, 0.85 * e0);
+  EXPECT_LT(e2, 0.6 * e1);
 }
 
 TEST(Pde, GridsFrom10To1e5Nodes) {
   Material m;
-  for (std::size_t n : {10, 100, 1000, 10000, 100000}) {
+  std::vector<double> ln_quarter;
+  for (std::size_t n : {11, 101, 1001, 10001, 100001}) {  // n - 1 divisible by 4: a node at L/4
     auto p = uniform(n, 30 * kD, 0, 62.5);
     for (std::size_t i = 0; i < n; ++i) {
       const double x = p.z[i] / p.z.back();
@@ -213,9 +245,16 @@ TEST(Pde, GridsFrom10To1e5Nodes) {
     p.bottom = {Boundary::dirichlet, g_local(m, p.mu.front(), p.P.front(), kD)};
     p.top = {Boundary::dirichlet, g_local(m, p.mu.back(), p.P.back(), kD)};
     const auto s = solve(p, m, SolveOptions{});
-    EXPECT_LT(s.residual_norm, 1e-10) << n;
     for (double g : s.g) ASSERT_GT(g, 0) << n;
+    ln_quarter.push_back(std::log(s.g[(n - 1) / 4]));  // a quarter of the height: the flowing layer's creeping side
   }
+  // second order: from 101 to 1001 to 10001 nodes, ln g(L/4) changes 100 times less each time
+  // (measured 1.283e-4, then 1.29e-6); at 100001 nodes rounding takes over (eps N^2 ~ 2e-6: measured
+  // 9.5e-7 off the 10001-node value, where second order would give 1.3e-8)
+  const double d1 = std::abs(ln_quarter[2] - ln_quarter[1]), d2 = std::abs(ln_quarter[3] - ln_quarter[2]);
+  EXPECT_GT(d1 / d2, 70);
+  EXPECT_LT(d1 / d2, 130);
+  EXPECT_LT(std::abs(ln_quarter[4] - ln_quarter[3]), 2e-6);
 }
 
 TEST(Pde, LocalLimitAZero) {

@@ -99,17 +99,54 @@ TEST(HyperbolaFit, CoverageOfTheReportedErrors) {
   }
 }
 
+// The branch rule ngf-fit uses (fit_hyperbola_branches): on data drawn from either branch the data's
+// own branch is chosen. (The other branch's fit fails there: it can only bend the other way, and w
+// runs to zero, a singular Jacobian; the scatter comparison below decides when both fit.)
 TEST(HyperbolaFit, TheDataChooseTheirBranch) {
   const Hyperbola p = paper_hyperbola;
-  const auto d = f_data(p, 7);
-  const auto minus = fit(hyperbola_model(-1), d, {p.F0, p.phi_star, p.w, p.c});
-  double chi2_plus = std::numeric_limits<double>::infinity();
-  try {
-    chi2_plus = fit(hyperbola_model(+1), d, {p.F0, p.phi_star, p.w, p.c}).chi2;
-  } catch (const FitError&) {
+  const std::vector<double> start{p.F0, p.phi_star, p.w, p.c};
+  for (int truth : {-1, +1}) {
+    const Hyperbola t{p.F0, p.phi_star, p.w, p.c, truth};
+    for (unsigned seed : {7u, 8u, 9u}) {
+      const auto hb = fit_hyperbola_branches(f_data(t, seed), start, true, true);
+      ASSERT_EQ(hb.branches.size(), 2u);
+      const auto* best = hb.best();
+      EXPECT_EQ(best->sign, truth) << "seed " << seed;
+      // 5 % errors on the data: at most a small intrinsic scatter (measured 0-2.5 %), chi^2/dof ~ 1
+      EXPECT_LT(best->fit.eps, 0.035) << "seed " << seed;
+      EXPECT_NEAR(best->fit.r.chi2_per_dof(), 1.0, 0.3);
+      for (int k = 0; k < 4; ++k) EXPECT_LT(std::abs(std::abs(best->fit.r.p[k]) - start[k]), 4 * best->fit.r.se[k] + 1e-12) << k;
+    }
   }
-  EXPECT_LT(minus.chi2, chi2_plus);
-  EXPECT_NEAR(minus.chi2_per_dof(), 1.0, 0.3);
+  // asked for one branch only, the rule has that one
+  const auto only = fit_hyperbola_branches(f_data(Hyperbola{p.F0, p.phi_star, p.w, p.c, +1}, 7), start, false, true);
+  ASSERT_EQ(only.branches.size(), 1u);
+  EXPECT_EQ(only.best()->sign, +1);
+}
+
+// The choice itself: the smaller intrinsic scatter wins, on a tie the smaller chi^2; a failed branch
+// never wins; none fitted is an error naming each branch's failure.
+TEST(HyperbolaFit, BranchRuleComparesScatterThenChi2) {
+  auto branch = [](int sign, bool ok, double eps, double chi2) {
+    HyperbolaBranches::Branch b{sign, ok, {}, ok ? "" : "failed " + std::to_string(sign)};
+    b.fit.eps = eps;
+    b.fit.r.chi2 = chi2;
+    return b;
+  };
+  HyperbolaBranches h;
+  h.branches = {branch(-1, true, 0.05, 10), branch(+1, true, 0.02, 90)};
+  EXPECT_EQ(h.best()->sign, +1);
+  h.branches = {branch(-1, true, 0.02, 10), branch(+1, true, 0.02, 90)};
+  EXPECT_EQ(h.best()->sign, -1);
+  h.branches = {branch(-1, false, 0, 0), branch(+1, true, 0.5, 900)};
+  EXPECT_EQ(h.best()->sign, +1);
+  h.branches = {branch(-1, false, 0, 0), branch(+1, false, 0, 0)};
+  try {
+    h.best();
+    ADD_FAILURE() << "no branch fitted, yet one was chosen";
+  } catch (const FitError& e) {
+    EXPECT_NE(std::string(e.what()).find("failed -1; failed 1"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Fits, FailuresAreClearErrors) {
