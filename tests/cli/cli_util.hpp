@@ -6,7 +6,10 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <vector>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -42,4 +45,55 @@ inline RunResult sh(const std::string& cmd, const std::string& stdin_file = "/de
   fs::remove(o);
   fs::remove(e);
   return r;
+}
+
+// A tool's TSV output as the CLI tests read it: the "# key = value" lines, the last "#name[unit]..."
+// header's column names (units dropped), and the data rows as numbers (text cells as NaN). One parser for every CLI test.
+struct Tsv {
+  std::map<std::string, std::string> meta;
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  // index of a column by name; -1 if absent
+  int find(const std::string& name) const {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) return static_cast<int>(i);
+    return -1;
+  }
+  std::vector<double> column(const std::string& name) const {
+    std::vector<double> c;
+    const int k = find(name);
+    if (k < 0) return c;
+    for (const auto& r : rows) c.push_back(r[static_cast<std::size_t>(k)]);
+    return c;
+  }
+};
+inline Tsv parse_tsv(const std::string& text) {
+  Tsv t;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (line.rfind("# ", 0) == 0) {
+      const auto eq = line.find(" = ");
+      if (eq != std::string::npos) t.meta[line.substr(2, eq - 2)] = line.substr(eq + 3);
+      continue;
+    }
+    std::istringstream ls(line.substr(line[0] == '#' ? 1 : 0));
+    std::vector<std::string> cells;
+    std::string c;
+    while (std::getline(ls, c, '\t')) cells.push_back(c);
+    if (line[0] == '#') {
+      t.names.clear();
+      for (auto& n : cells) t.names.push_back(n.substr(0, n.find('[')));
+      continue;
+    }
+    std::vector<double> row;
+    for (auto& x : cells) {  // a text cell (a parameter's name) reads as NaN
+      char* end = nullptr;
+      const double v = std::strtod(x.c_str(), &end);
+      row.push_back(end != x.c_str() && *end == '\0' ? v : std::numeric_limits<double>::quiet_NaN());
+    }
+    t.rows.push_back(std::move(row));
+  }
+  return t;
 }

@@ -27,37 +27,23 @@ std::string sample(const std::string& flow) {
 
 void write(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
 
-// Parses the TSV stream: per layer, the mean of each column over frames.
+// The TSV stream (the shared TSV reading): per layer, the mean of each column over frames.
 struct Table {
   std::vector<std::string> names;
   std::map<int, std::vector<double>> mean;  // layer -> column means
   std::map<std::string, std::string> attrs;
 };
 Table parse(const std::string& text) {
-  Table t;
-  std::istringstream in(text);
-  std::string line;
+  const Tsv tsv = parse_tsv(text);
+  Table t{tsv.names, {}, tsv.meta};
+  const int layer_col = tsv.find("layer");
+  if (layer_col < 0) throw std::runtime_error("no layer column in the TSV stream");
   std::map<int, int> count;
-  while (std::getline(in, line)) {
-    if (line.rfind("# ", 0) == 0) {
-      auto eq = line.find(" = ");
-      if (eq != std::string::npos) t.attrs[line.substr(2, eq - 2)] = line.substr(eq + 3);
-      continue;
-    }
-    std::istringstream ls(line.substr(line[0] == '#' ? 1 : 0));
-    std::vector<std::string> cells;
-    std::string c;
-    while (std::getline(ls, c, '\t')) cells.push_back(c);
-    if (line[0] == '#') {
-      t.names = cells;
-      continue;
-    }
-    const auto layer_col = std::find(t.names.begin(), t.names.end(), "layer");
-    if (layer_col == t.names.end()) throw std::runtime_error("no layer column in the TSV stream");
-    const int layer = std::stoi(cells[static_cast<std::size_t>(layer_col - t.names.begin())]);
+  for (const auto& row : tsv.rows) {
+    const int layer = static_cast<int>(row[static_cast<std::size_t>(layer_col)]);
     auto& m = t.mean[layer];
-    m.resize(cells.size(), 0.0);
-    for (std::size_t i = 0; i < cells.size(); ++i) m[i] += std::stod(cells[i]);
+    m.resize(row.size(), 0.0);
+    for (std::size_t i = 0; i < row.size(); ++i) m[i] += row[i];
     ++count[layer];
   }
   for (auto& [k, m] : t.mean)
@@ -66,7 +52,7 @@ Table parse(const std::string& text) {
 }
 int col(const Table& t, const std::string& name) {
   for (std::size_t i = 0; i < t.names.size(); ++i)
-    if (t.names[i].rfind(name + "[", 0) == 0) return static_cast<int>(i);
+    if (t.names[i] == name) return static_cast<int>(i);
   ADD_FAILURE() << "no column " << name;
   return 0;
 }

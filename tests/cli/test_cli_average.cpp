@@ -29,42 +29,15 @@ std::string bins(const std::string& flow, const std::string& ext) {
   return made[key];
 }
 
-struct Profile {
-  std::map<std::string, std::string> meta;
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> rows;
+// a profile: the shared TSV reading, with a column index that must exist
+struct Profile : Tsv {
   int col(const std::string& n) const {
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i] == n) return static_cast<int>(i);
-    ADD_FAILURE() << "no column " << n;
-    return 0;
+    const int k = find(n);
+    if (k < 0) ADD_FAILURE() << "no column " << n;
+    return k < 0 ? 0 : k;
   }
 };
-Profile parse(const std::string& text) {
-  Profile p;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("# ", 0) == 0) {
-      const auto eq = line.find(" = ");
-      if (eq != std::string::npos) p.meta[line.substr(2, eq - 2)] = line.substr(eq + 3);
-      continue;
-    }
-    std::istringstream ls(line.substr(line[0] == '#' ? 1 : 0));
-    std::string c;
-    std::vector<std::string> cells;
-    while (std::getline(ls, c, '\t')) cells.push_back(c);
-    if (line[0] == '#') {
-      p.names.clear();
-      for (auto& n : cells) p.names.push_back(n.substr(0, n.find('[')));
-      continue;
-    }
-    std::vector<double> row;
-    for (auto& x : cells) row.push_back(std::stod(x));
-    p.rows.push_back(row);
-  }
-  return p;
-}
+Profile parse(const std::string& text) { return Profile{parse_tsv(text)}; }
 
 struct Case {
   const char* name;

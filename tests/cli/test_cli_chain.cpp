@@ -31,38 +31,13 @@ std::map<std::string, double> parameters(const std::string& text) {
   return p;
 }
 
-std::map<std::string, std::string> header(const std::string& text) {
-  std::map<std::string, std::string> m;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto eq = line.find(" = ");
-    if (line.rfind("# ", 0) == 0 && eq != std::string::npos) m[line.substr(2, eq - 2)] = line.substr(eq + 3);
-  }
-  return m;
-}
+std::map<std::string, std::string> header(const std::string& text) { return parse_tsv(text).meta; }
 
 // columns of a TSV table by name
 std::map<std::string, std::vector<double>> columns(const std::string& text) {
+  const Tsv t = parse_tsv(text);
   std::map<std::string, std::vector<double>> c;
-  std::vector<std::string> names;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    if (line[0] == '#') {
-      if (line.find('\t') != std::string::npos && line[1] != ' ') {
-        names.clear();
-        std::istringstream ls(line.substr(1));
-        std::string n;
-        while (std::getline(ls, n, '\t')) names.push_back(n.substr(0, n.find('[')));
-      }
-      continue;
-    }
-    std::istringstream ls(line);
-    std::string x;
-    for (std::size_t i = 0; std::getline(ls, x, '\t') && i < names.size(); ++i) c[names[i]].push_back(std::stod(x));
-  }
+  for (const auto& n : t.names) c[n] = t.column(n);
   return c;
 }
 
