@@ -29,13 +29,18 @@ std::vector<double> integrated_packing(const std::vector<double>& phi, double w)
   return out;
 }
 
+std::vector<double> predicted_stress(const std::vector<double>& phi, double w, double rho_s, double G, double constant) {
+  std::vector<double> out = integrated_packing(phi, w);
+  for (double& x : out) x = constant - rho_s * G * x;
+  return out;
+}
+
 EquilibriumCheck check_equilibrium(const Profile& p, const Forcing& f, double tolerance, unsigned excluded_flags) {
   EquilibriumCheck out;
   out.tolerance = tolerance;
   out.excluded_flags = excluded_flags;
   const std::size_t L = p.layer.size();
   const double rho_s = p.settings.rho_s;
-  const std::vector<double> intphi = integrated_packing(p.value[q_packing_fraction], p.layer_width);
   std::vector<std::size_t> use;
   for (std::size_t j = 0; j < L; ++j)
     if (!(p.flags[j] & excluded_flags)) use.push_back(j);
@@ -59,8 +64,7 @@ EquilibriumCheck check_equilibrium(const Profile& p, const Forcing& f, double to
     c.layers = use.size();
     const bool has_g = sp.G != 0;
     // predicted shape without the constant
-    std::vector<double> shape(L);
-    for (std::size_t j = 0; j < L; ++j) shape[j] = -rho_s * sp.G * intphi[j];
+    const std::vector<double> shape = predicted_stress(p.value[q_packing_fraction], p.layer_width, rho_s, sp.G, 0);
     if (c.name == "zz" && !has_g && f.top_pressure) {
       c.constant = -f.wall_pressure;
       c.fitted = false;

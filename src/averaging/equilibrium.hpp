@@ -42,8 +42,13 @@ struct EquilibriumCheck {
 };
 
 // int_0^z Phi dz' at each layer centre, from the first layer's lower edge (midpoint rule): the shape of
-// the predicted stress; shared with ngf-compare's figure.
+// the predicted stress (predicted_stress).
 std::vector<double> integrated_packing(const std::vector<double>& phi, double layer_width);
+// The stress momentum balance predicts from the packing: constant - rho_s G int_0^z Phi dz' per layer,
+// for the component whose body force is G (sigma_zz: G_z; sigma_xz: G_x). One formula for the check
+// and the figures.
+std::vector<double> predicted_stress(const std::vector<double>& phi, double layer_width, double rho_s, double G,
+                                     double constant);
 
 EquilibriumCheck check_equilibrium(const Profile& p, const Forcing& f, double tolerance,
                                    unsigned excluded_flags = flag_wall | flag_strain | flag_grains);

@@ -67,7 +67,7 @@ struct Layer {
 
 struct FlowResult {
   std::string name, source;
-  int family = 3;
+  io::FlowFamily family = io::family_other;
   std::vector<Layer> layers;  // unflagged layers inside the PDE interval
   std::vector<double> node_z_d, node_g, v_dem, v_pde;
   std::vector<Layer> interval;  // every layer inside the PDE interval (flagged ones too), for the figures
@@ -113,17 +113,17 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   for (const auto& path : opt.profiles) {
     if (progress) progress(pr);
     ++pr.items_done;
-    const io::ProfileFile pf = io::read_profile(path);
-    const io::Table& t = pf.table;
+    const io::ProfileFile prof = io::read_profile(path);
+    const io::Table& t = prof.table;
     FlowResult fr;
     fr.source = t.source;
-    fr.name = pf.flow();
-    fr.family = pf.family();
-    const double d = pf.d(), rho_s = pf.rho_s();
+    fr.name = prof.flow();
+    fr.family = prof.family();
+    const double d = prof.d(), rho_s = prof.rho_s();
     using namespace io;
-    const auto &z = pf.z(), &flags = pf.flags(), &g = pf.value(q_fluidity), &phis = pf.value(q_packing_fraction_smoothed),
-               &dv = pf.value(q_velocity_fluctuation), &dd = pf.value(q_mean_diameter),
-               &gn = pf.value(q_normalized_fluidity);
+    const auto &z = prof.z(), &flags = prof.flags(), &g = prof.value(q_fluidity), &phis = prof.value(q_packing_fraction_smoothed),
+               &dv = prof.value(q_velocity_fluctuation), &dd = prof.value(q_mean_diameter),
+               &gn = prof.value(q_normalized_fluidity);
     // the PDE: from a file, or solved here with the fitted mu(I); a flow without 3 unflagged layers
     // (too little strain, say) has nothing to compare
     std::vector<double> nz, ng;
@@ -143,7 +143,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       pde::PdeOptions po;
       po.parameters = opt.parameters;
       po.A = opt.A;
-      const pde::ProfileSolution ps = pde::solve_profile(pf, po);
+      const pde::ProfileSolution ps = pde::solve_profile(prof, po);
       nz = ps.problem.z;
       ng = ps.solution.g;
       fr.v_pde = ps.velocity_pde;
@@ -173,29 +173,27 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     // figure data: stresses with the equilibrium predictions, mu(I), the alternative collapses
     const std::string* gs = t.find_meta("gravity_m_per_s2");
     const auto G = gs ? io::parse_vector3(*gs, t.source + ": gravity_m_per_s2") : std::array<double, 3>{0, 0, 0};
-    const double w = pf.layer_width();
-    const auto &phi = pf.value(q_packing_fraction), &szz = pf.value(q_stress_zz), &sxz = pf.value(q_stress_xz),
-               &mu = pf.value(q_friction_coefficient), &I = pf.value(q_inertial_number), &P = pf.value(q_pressure),
-               &tau = pf.value(q_shear_stress), &gd = pf.value(q_shear_rate);
+    const double w = prof.layer_width();
+    const auto &phi = prof.value(q_packing_fraction), &szz = prof.value(q_stress_zz), &sxz = prof.value(q_stress_xz),
+               &mu = prof.value(q_friction_coefficient), &I = prof.value(q_inertial_number), &P = prof.value(q_pressure),
+               &tau = prof.value(q_shear_stress), &gd = prof.value(q_shear_rate);
     const double Czz = t.find_meta("equilibrium_zz_constant_Pa") ? t.meta_number("equilibrium_zz_constant_Pa") : 0;
     const double Cxz = t.find_meta("equilibrium_xz_constant_Pa") ? t.meta_number("equilibrium_xz_constant_Pa") : 0;
-    const std::vector<double> intphi = averaging::integrated_packing(phi, w);
+    fr.szz_pred = averaging::predicted_stress(phi, w, rho_s, G[2], Czz);
+    fr.sxz_pred = averaging::predicted_stress(phi, w, rho_s, G[0], Cxz);
     for (std::size_t r = 0; r < t.rows(); ++r) {
-      const double ip = intphi[r];
       fr.all_z_d.push_back(z[r] / d);
       fr.flags.push_back(static_cast<int>(flags[r]));
       fr.szz.push_back(szz[r]);
       fr.sxz.push_back(sxz[r]);
-      fr.szz_pred.push_back(Czz - rho_s * G[2] * ip);
-      fr.sxz_pred.push_back(Cxz - rho_s * G[0] * ip);
       fr.mu.push_back(mu[r]);
       fr.I.push_back(I[r]);
       fr.phi_all.push_back(phis[r]);
       fr.gn_all.push_back(gn[r]);
-      fr.dvn.push_back(P[r] > 0 ? dv[r] / std::sqrt(P[r] / rho_s) : 0);
-      fr.gP.push_back(P[r] > 0 ? g[r] * d * std::sqrt(rho_s / P[r]) : 0);
-      fr.eos.push_back(dv[r] > 0 ? P[r] / (rho_s * dv[r] * dv[r]) : 0);
-      fr.kin.push_back(tau[r] > 0 ? d * rho_s * dv[r] * gd[r] / tau[r] : 0);
+      fr.dvn.push_back(rheology::normalized_velocity_fluctuation(dv[r], P[r], rho_s));
+      fr.gP.push_back(rheology::pressure_scaled_fluidity(g[r], d, rho_s, P[r]));
+      fr.eos.push_back(rheology::equation_of_state_ratio(P[r], rho_s, dv[r]));
+      fr.kin.push_back(rheology::kinetic_viscosity_ratio(d, rho_s, dv[r], gd[r], tau[r]));
     }
     flows.push_back(std::move(fr));
   }
@@ -274,7 +272,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
         alt += std::to_string(f.family) + " " + core::shortest(phi) + " " + core::shortest(gnv) + " " + core::shortest(dvn) + " " + core::shortest(gP) + " " +
                core::shortest(eos) + " " + core::shortest(kin) + "\n";
       };
-      if (f.family == 0) {  // homogeneous: the bulk mean
+      if (f.family == io::family_planar) {  // homogeneous: the bulk mean
         double a[8] = {};
         for (std::size_t r : ok) {
           const double v[8] = {f.phi_all[r], f.gn_all[r], f.I[r], f.mu[r], f.dvn[r], f.gP[r], f.eos[r], f.kin[r]};

@@ -428,13 +428,17 @@ Solution transient(const System& sys, const Problem& p, const Coefficients& c, c
 
 }  // namespace
 
-std::vector<double> local_solution(const Problem& p, const Material& m) {
-  const Coefficients c = coefficients(p, m);
-  std::vector<double> g(p.z.size(), 0.0);
+namespace {
+// g_loc = -c1/c2 where mu > mu_s (c1 < 0), 0 where the local rheology has no flow
+std::vector<double> local_from(const Coefficients& c) {
+  std::vector<double> g(c.c1.size(), 0.0);
   for (std::size_t i = 0; i < g.size(); ++i)
     if (c.c1[i] < 0) g[i] = -c.c1[i] / c.c2[i];
   return g;
 }
+}  // namespace
+
+std::vector<double> local_solution(const Problem& p, const Material& m) { return local_from(coefficients(p, m)); }
 
 Solution solve(const Problem& p, const Material& m, const SolveOptions& opt) {
   const Coefficients c = coefficients(p, m);
@@ -442,9 +446,7 @@ Solution solve(const Problem& p, const Material& m, const SolveOptions& opt) {
     if (b->kind == Boundary::dirichlet && !(b->g > 0 && std::isfinite(b->g)))
       throw core::InputError("a Dirichlet boundary value must be a fluidity > 0 (got " + std::to_string(b->g) +
                              "); use a Neumann end where the flow stops");
-  std::vector<double> gl(p.z.size(), 0.0);
-  for (std::size_t i = 0; i < gl.size(); ++i)
-    if (c.c1[i] < 0) gl[i] = -c.c1[i] / c.c2[i];
+  std::vector<double> gl = local_from(c);
   Solution s;
   const System sys(p, c);
   if (m.A == 0) {

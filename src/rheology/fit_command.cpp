@@ -26,14 +26,14 @@ namespace {
 struct Point {
   double phi, phi_se, gn, gn_se, mu, mu_se, I, I_se;
   double dv, P, tau, gdot, g, d, rho_s;
-  int family;  // 0 planar, 1 gravity, 2 chute, 3 other
+  io::FlowFamily family;
   int flow;
 };
 
 
 struct Flow {
   std::string name, source, equilibrium;  // equilibrium: the profile's equilibrium_pass
-  int family;
+  io::FlowFamily family = io::family_other;
   std::vector<Point> layers;  // unflagged
   Point bulk{};               // mean over the unflagged layers (homogeneous planar flows)
 };
@@ -161,7 +161,7 @@ LogRms log_rms(const std::vector<Point>& pts, const std::vector<double>& y, cons
       continue;
     }
     const double r = std::log(y[i] / model[i]);
-    for (int k : {pts[i].family, 4}) {
+    for (int k : {static_cast<int>(pts[i].family), 4}) {  // its family and "all"
       s[k] += r * r;
       ++o.n[k];
     }
@@ -295,22 +295,23 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
     pf.meta.emplace_back("mu_points", std::to_string(r.points) + " (" + opt.mu_points + ", families " + opt.mu_families + ")");
     pf.meta.emplace_back("mu_chi2_per_dof", core::shortest(r.chi2_per_dof()));
     pf.meta.emplace_back("mu_scatter_rel", core::shortest(sf.eps));
-    pf.meta.emplace_back("mu_paper", "mu_s = 0.3704, mu_2 = 0.95, b = 1.041, I0 = 0.557");
+    pf.meta.emplace_back("mu_paper", "mu_s = " + core::format("%.4g", pm.mu_s) + ", mu_2 = " + core::format("%.3g", pm.mu_2()) +
+                                         ", b = " + core::format("%.4g", pm.b()) + ", I0 = " + core::format("%.3g", pm.I0));
     rep += "## μ(I) = μs + Δμ/(I0/I + 1)\n\n" + std::to_string(r.points) + " points (" + opt.mu_points +
            ", families " + opt.mu_families + "), " + std::to_string(r.iterations) +
            " iterations, χ²/dof = " + core::format("%.3g", r.chi2_per_dof()) + " with an intrinsic scatter of " +
            core::format("%.3g", 100 * sf.eps) + " % of μ added to the standard errors.\n\n| parameter | fit | paper |\n|---|---|---|\n";
-    rep += "| μs | " + core::format("%.4f", r.p[0]) + " ± " + core::format("%.4f", r.se[0]) + " | 0.3704 |\n";
-    rep += "| μ2 | " + core::format("%.4f", r.p[0] + r.p[1]) + " ± " + core::format("%.4f", mu2_se) + " | 0.95 |\n";
-    rep += "| I0 | " + core::format("%.4f", r.p[2]) + " ± " + core::format("%.4f", r.se[2]) + " | 0.557 |\n";
-    rep += "| b = Δμ/I0 | " + core::format("%.4f", r.p[1] / r.p[2]) + " ± " + core::format("%.4f", b_se) + " | 1.041 |\n\n";
+    rep += "| μs | " + core::format("%.4f", r.p[0]) + " ± " + core::format("%.4f", r.se[0]) + " | " + core::format("%.4g", pm.mu_s) + " |\n";
+    rep += "| μ2 | " + core::format("%.4f", r.p[0] + r.p[1]) + " ± " + core::format("%.4f", mu2_se) + " | " + core::format("%.3g", pm.mu_2()) + " |\n";
+    rep += "| I0 | " + core::format("%.4f", r.p[2]) + " ± " + core::format("%.4f", r.se[2]) + " | " + core::format("%.3g", pm.I0) + " |\n";
+    rep += "| b = Δμ/I0 | " + core::format("%.4f", r.p[1] / r.p[2]) + " ± " + core::format("%.4f", b_se) + " | " + core::format("%.4g", pm.b()) + " |\n\n";
   }
 
   // ------------------------------------------------------------ F(Phi) and the alternatives
   std::vector<Point> pts;  // planar: one point per flow (homogeneous); others: every unflagged layer
   for (const auto& f : flows) {
     if (f.layers.empty()) continue;
-    if (f.family == 0)
+    if (f.family == io::family_planar)
       pts.push_back(f.bulk);
     else
       pts.insert(pts.end(), f.layers.begin(), f.layers.end());
@@ -349,7 +350,9 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
     pf.meta.emplace_back("F_points", std::to_string(r.points));
     pf.meta.emplace_back("F_chi2_per_dof", core::shortest(r.chi2_per_dof()));
     pf.meta.emplace_back("F_scatter_rel", core::shortest(best->fit.eps));
-    pf.meta.emplace_back("F_paper", "F0 = 2.0, phi_star = 0.58, w^2 = 1.54e-4, c = 0.048, branch minus");
+    pf.meta.emplace_back("F_paper", "F0 = " + core::format("%.1f", ph.F0) + ", phi_star = " + core::format("%.2f", ph.phi_star) +
+                                        ", w^2 = " + core::format("%.3g", ph.w * ph.w) + ", c = " + core::format("%.3g", ph.c) +
+                                        ", branch minus");
     rep += "## F(Φ) = F0 + [−(Φ−Φ*) ± sqrt((Φ−Φ*)² + w²)]/c\n\n" + std::to_string(r.points) +
            " points (planar flows: one bulk point each; other flows: every unflagged layer). ";
     for (const auto& b : hb.branches) {
@@ -362,10 +365,10 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
     }
     rep += "The data choose the **" + std::string(best->sign < 0 ? "−sqrt" : "+sqrt") +
            "** branch (smaller intrinsic scatter).\n\n| parameter | fit | paper (−sqrt) |\n|---|---|---|\n";
-    rep += "| F0 | " + core::format("%.3f", h.F0) + " ± " + core::format("%.3f", r.se[0]) + " | 2.0 |\n";
-    rep += "| Φ* | " + core::format("%.4f", h.phi_star) + " ± " + core::format("%.4f", r.se[1]) + " | 0.58 |\n";
-    rep += "| w | " + core::format("%.4f", h.w) + " ± " + core::format("%.4f", r.se[2]) + " | 0.0124 |\n";
-    rep += "| c | " + core::format("%.4f", h.c) + " ± " + core::format("%.4f", r.se[3]) + " | 0.048 |\n";
+    rep += "| F0 | " + core::format("%.3f", h.F0) + " ± " + core::format("%.3f", r.se[0]) + " | " + core::format("%.1f", ph.F0) + " |\n";
+    rep += "| Φ* | " + core::format("%.4f", h.phi_star) + " ± " + core::format("%.4f", r.se[1]) + " | " + core::format("%.2f", ph.phi_star) + " |\n";
+    rep += "| w | " + core::format("%.4f", h.w) + " ± " + core::format("%.4f", r.se[2]) + " | " + core::format("%.4f", ph.w) + " |\n";
+    rep += "| c | " + core::format("%.4f", h.c) + " ± " + core::format("%.4f", r.se[3]) + " | " + core::format("%.3g", ph.c) + " |\n";
     rep += "| Φ where F = 0 | " + (std::isfinite(zero) ? core::format("%.4f", zero) + " ± " + core::format("%.4f", zero_se) : "none") +
            " | " + core::format("%.4f", ph.zero()) + " |\n\n";
 
@@ -392,10 +395,10 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const auto& p = pts[i];
       x_phi[i] = p.phi;
-      x_dvn[i] = std::log(p.dv / std::sqrt(p.P / p.rho_s));
-      y_gP[i] = p.g * p.d * std::sqrt(p.rho_s / p.P);
-      y_eos[i] = p.P / (p.rho_s * p.dv * p.dv);
-      y_kin[i] = p.gdot > 0 ? p.d * p.rho_s * p.dv * p.gdot / p.tau : 0.0;  // d rho_s dv / eta, eta = tau / gdot
+      x_dvn[i] = std::log(normalized_velocity_fluctuation(p.dv, p.P, p.rho_s));
+      y_gP[i] = pressure_scaled_fluidity(p.g, p.d, p.rho_s, p.P);
+      y_eos[i] = equation_of_state_ratio(p.P, p.rho_s, p.dv);
+      y_kin[i] = kinetic_viscosity_ratio(p.d, p.rho_s, p.dv, p.gdot, p.tau);
     }
     rep += "## Collapses compared (RMS of ln residuals; points in brackets)\n\n";
     rep += "| model or collapse | all | planar | gravity | chute |\n|---|---|---|---|---|\n";

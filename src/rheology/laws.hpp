@@ -2,6 +2,7 @@
 // The constitutive laws fitted by ngf-fit: mu(I) (Jop et al.) and the hyperbola F(Phi) of Zhang &
 // Kamrin, plus the supplement's alternatives.
 #include <array>
+#include <cmath>
 #include <string>
 
 #include "rheology/nlfit.hpp"
@@ -36,6 +37,22 @@ struct Hyperbola {
 };
 // The paper's numbers, on the branch its text describes.
 constexpr Hyperbola paper_hyperbola{2.0, 0.58, 0.012409673645990857 /* sqrt(1.54e-4) */, 0.048, -1};
+
+// The supplement's alternative collapses (each against Phi), one formula each; 0 where undefined:
+// g d sqrt(rho_s/P) (g as a function of Phi and P), P/(rho_s dv^2) (an equation of state),
+// d rho_s dv / eta with eta = tau / shear rate (locally Newtonian), and dv / sqrt(P/rho_s).
+inline double pressure_scaled_fluidity(double g, double d, double rho_s, double P) {
+  return P > 0 ? g * d * std::sqrt(rho_s / P) : 0;
+}
+inline double equation_of_state_ratio(double P, double rho_s, double dv) {
+  return dv > 0 ? P / (rho_s * dv * dv) : 0;
+}
+inline double kinetic_viscosity_ratio(double d, double rho_s, double dv, double shear_rate, double tau) {
+  return tau > 0 && shear_rate > 0 ? d * rho_s * dv * shear_rate / tau : 0;
+}
+inline double normalized_velocity_fluctuation(double dv, double P, double rho_s) {
+  return P > 0 ? dv / std::sqrt(P / rho_s) : 0;
+}
 
 // The locally Newtonian power law of the supplement, g d/dv = A (1 - Phi/Phi_c)^0.75, Phi_c = 0.63.
 constexpr double power_law_phi_c = 0.63, power_law_exponent = 0.75;
