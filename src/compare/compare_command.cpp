@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include "core/error.hpp"
 #include "core/format.hpp"
@@ -29,35 +30,88 @@ namespace {
 namespace fs = std::filesystem;
 
 
-// |ln(a/b)| statistics over the points where both are positive.
+// ln(a/b) statistics over the points where both are positive: RMS and max of |ln|, and the mean signed
+// ln (the bias: < 0 when a is below b on average).
 struct LogStats {
-  double sum2 = 0, max = 0;
+  double sum = 0, sum2 = 0, max = 0;
   std::size_t n = 0, skipped = 0;
   void add(double a, double b) {
     if (!(a > 0) || !(b > 0)) {
       ++skipped;
       return;
     }
-    const double r = std::abs(std::log(a / b));
+    add_log(std::log(a / b));
+  }
+  void add_log(double r) {
+    sum += r;
     sum2 += r * r;
-    max = std::max(max, r);
+    max = std::max(max, std::abs(r));
     ++n;
   }
   void merge(const LogStats& o) {
+    sum += o.sum;
     sum2 += o.sum2;
     max = std::max(max, o.max);
     n += o.n;
     skipped += o.skipped;
   }
   double rms() const { return n ? std::sqrt(sum2 / n) : 0.0; }
+  double bias() const { return n ? sum / n : 0.0; }
 };
 
+// The baselines the PDE must beat (issue 15): the local mu(I) solution (A -> 0: zero where mu <= mu_s,
+// counted apart and floored at kLocalFloor of the flow's median g_op for the log error), and the
+// straight line in ln g between the PDE's two boundary values.
+constexpr double kLocalFloor = 1e-2;
+// the PDE tests the nonlocal model in a family where its RMS |ln| is below both baselines' by this factor
+constexpr double kBeats = 2;
+
 struct Pairs {
-  LogStats op_pde, op_micro, pde_micro;
+  LogStats op_pde, op_micro, pde_micro, op_local, op_line;
+  std::size_t local_zero = 0;  // layers where the local solution is zero (mu <= mu_s)
   void merge(const Pairs& o) {
     op_pde.merge(o.op_pde);
     op_micro.merge(o.op_micro);
     pde_micro.merge(o.pde_micro);
+    op_local.merge(o.op_local);
+    op_line.merge(o.op_line);
+    local_zero += o.local_zero;
+  }
+};
+
+// The nonlocal amplitude the data prefer: S(A) = sum of ln^2(g_op/g_pde(A)) over the interior layers,
+// on a grid of A; the minimum by a parabola through the lowest three, its standard error from the
+// curvature, sigma^2 = S_min/(n - 1) and n counted as one independent layer per 2 d (Phi is smoothed
+// over +-2 d).
+struct AProfile {
+  std::vector<double> A, S;
+  std::size_t layers = 0;
+  double layers_per_independent = 1;
+  double best = NAN, se = NAN, S_min = NAN;
+  void add(const AProfile& o) {
+    if (A.empty()) {
+      *this = o;
+      return;
+    }
+    for (std::size_t k = 0; k < S.size(); ++k) S[k] += o.S[k];
+    layers += o.layers;
+  }
+  void finish() {
+    if (A.size() < 3 || layers < 3) return;
+    const std::size_t k = static_cast<std::size_t>(std::min_element(S.begin(), S.end()) - S.begin());
+    if (k == 0 || k + 1 == S.size()) {  // at the grid's edge: no interior minimum
+      best = A[k];
+      S_min = S[k];
+      return;
+    }
+    const double h = A[k + 1] - A[k], c = (S[k + 1] - 2 * S[k] + S[k - 1]) / (h * h);
+    const double b = (S[k + 1] - S[k - 1]) / (2 * h);
+    best = A[k] - b / c;
+    S_min = S[k] - b * b / (2 * c);
+    const double n_eff = std::max(2.0, layers / layers_per_independent);
+    // per layer, inflated for the correlation; an exact fit (S_min at round-off) has no error
+    const double sigma2 = std::max(0.0, S_min) / (n_eff - 1) * layers_per_independent;
+    se = c > 0 ? std::sqrt(2 * sigma2 / c) : NAN;
   }
 };
 
@@ -73,6 +127,9 @@ struct FlowResult {
   std::vector<Layer> interval;  // every layer inside the PDE interval (flagged ones too), for the figures
   std::vector<int> interval_flags;
   Pairs pairs;
+  AProfile a_profile;
+  std::string a_profile_failure;
+  LogStats op_pde_fitted_A;  // g_op against the PDE at the overall best-fit A
   double velocity_rel_rms = 0;
   std::string pde_source;
   // for the figures
@@ -107,6 +164,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   }
 
   std::vector<FlowResult> flows;
+  std::vector<std::optional<io::ProfileFile>> kept;  // per flow with an A profile: to solve again at the fitted A
   core::Progress pr;
   pr.items_total = static_cast<std::int64_t>(opt.profiles.size());
   pr.unit = "flows";
@@ -126,11 +184,12 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
                &gn = prof.value(q_normalized_fluidity);
     // the PDE: from a file, or solved here with the fitted mu(I); a flow without 3 unflagged layers
     // (too little strain, say) has nothing to compare
-    std::vector<double> nz, ng;
+    std::vector<double> nz, ng, nloc;
     const auto unflagged = std::count(flags.begin(), flags.end(), 0.0);
     if (unflagged < 3) {
       fr.pde_source = "none: " + std::to_string(unflagged) + " unflagged layers";
       flows.push_back(std::move(fr));
+      kept.emplace_back();
       continue;
     }
     if (auto it = given.find(fr.name); it != given.end()) {
@@ -138,6 +197,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       ng = it->second.column(io::pde_fluidity);
       fr.v_pde = it->second.column(io::pde_velocity);
       fr.v_dem = it->second.column(io::pde_velocity_dem);
+      nloc = it->second.column(io::pde_fluidity_local);
       fr.pde_source = it->second.source();
     } else {
       pde::PdeOptions po;
@@ -148,7 +208,49 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       ng = ps.solution.g;
       fr.v_pde = ps.velocity_pde;
       fr.v_dem = ps.velocity_dem;
+      nloc = ps.solution.g_local;
       fr.pde_source = "solved here (A = " + core::shortest(opt.A) + ", " + ps.solution.log + ")";
+    }
+    // the straight line in ln g between the PDE's boundary values (its Dirichlet ends)
+    const double z0 = nz.front(), z1 = nz.back(), lg0 = std::log(ng.front()), lg1 = std::log(ng.back());
+    auto g_line = [&](double zz) { return std::exp(lg0 + (lg1 - lg0) * (zz - z0) / (z1 - z0)); };
+    std::vector<double> gops;
+    for (std::size_t r = 0; r < t.rows(); ++r)
+      if (flags[r] == 0 && g[r] > 0) gops.push_back(g[r]);
+    std::nth_element(gops.begin(), gops.begin() + gops.size() / 2, gops.end());
+    const double local_floor = gops.empty() ? 0 : kLocalFloor * gops[gops.size() / 2];
+    // interior: a layer at the interval's ends carries the boundary value itself (no error by construction)
+    auto interior = [&](double zz) { return zz > z0 + 1e-12 && zz < z1 - 1e-12; };
+    // the A profile (always solved here, from the profile and the fitted mu(I))
+    if (opt.a_profile) {
+      fr.a_profile.layers_per_independent = std::max(1.0, 2 * d / prof.layer_width());
+      for (double A = opt.a_min; A <= opt.a_max + 1e-9; A += opt.a_step) {
+        pde::PdeOptions po;
+        po.parameters = opt.parameters;
+        po.A = A;
+        pde::ProfileSolution ps;
+        try {
+          ps = pde::solve_profile(prof, po);
+        } catch (const core::Error& e) {  // this flow has no A profile (named in the report)
+          fr.a_profile = AProfile{};
+          fr.a_profile_failure = "A = " + core::shortest(A) + ": " + e.what();
+          break;
+        }
+        double S = 0;
+        std::size_t nl = 0;
+        for (std::size_t r = 0; r < t.rows(); ++r) {
+          if (flags[r] != 0 || !interior(z[r]) || !(g[r] > 0)) continue;
+          const double gp = core::interpolate(ps.problem.z, ps.solution.g, z[r]);
+          if (!(gp > 0)) continue;
+          const double lr = std::log(g[r] / gp);
+          S += lr * lr;
+          ++nl;
+        }
+        fr.a_profile.A.push_back(A);
+        fr.a_profile.S.push_back(S);
+        fr.a_profile.layers = nl;
+      }
+      if (fr.a_profile_failure.empty()) fr.a_profile.finish();
     }
     for (double x : nz) fr.node_z_d.push_back(x / d);
     fr.node_g = ng;
@@ -164,11 +266,15 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       Layer L{z[r] / d, g[r], core::interpolate(nz, ng, z[r]), F(phis[r]) * dv[r] / dl, phis[r], gn[r]};
       fr.interval.push_back(L);
       fr.interval_flags.push_back(static_cast<int>(flags[r]));
-      if (flags[r] != 0) continue;
+      if (flags[r] != 0 || !interior(z[r])) continue;
       fr.layers.push_back(L);
       fr.pairs.op_pde.add(L.g_op, L.g_pde);
       fr.pairs.op_micro.add(L.g_op, L.g_micro);
       fr.pairs.pde_micro.add(L.g_pde, L.g_micro);
+      const double gl = nloc.empty() ? 0 : core::interpolate(nz, nloc, z[r]);
+      if (!(gl > 0)) ++fr.pairs.local_zero;
+      if (L.g_op > 0) fr.pairs.op_local.add_log(std::log(L.g_op / std::max(gl, local_floor)));
+      fr.pairs.op_line.add(L.g_op, g_line(z[r]));
     }
     // figure data: stresses with the equilibrium predictions, mu(I), the alternative collapses
     const std::string* gs = t.find_meta("gravity_m_per_s2");
@@ -195,38 +301,101 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       fr.eos.push_back(rheology::equation_of_state_ratio(P[r], rho_s, dv[r]));
       fr.kin.push_back(rheology::kinetic_viscosity_ratio(d, rho_s, dv[r], gd[r], tau[r]));
     }
+    kept.emplace_back(opt.a_profile && fr.a_profile_failure.empty() ? std::optional<io::ProfileFile>(prof) : std::nullopt);
     flows.push_back(std::move(fr));
   }
 
   // ---------------------------------------------------------------- summary and report
   std::array<Pairs, 4> fam;
   Pairs all;
+  std::array<AProfile, 4> fam_A;
+  AProfile all_A;
   for (const auto& f : flows) {
     fam[f.family].merge(f.pairs);
     all.merge(f.pairs);
+    if (!f.a_profile.A.empty() && f.a_profile.layers > 0) {
+      fam_A[f.family].add(f.a_profile);
+      all_A.add(f.a_profile);
+    }
   }
+  for (auto& a : fam_A) a.finish();
+  all_A.finish();
+  // the comparison again at the overall best-fit A
+  std::array<LogStats, 4> fam_fitted;
+  LogStats all_fitted;
+  if (std::isfinite(all_A.best))
+    for (std::size_t i = 0; i < flows.size(); ++i) {
+      if (!kept[i]) continue;
+      const io::ProfileFile& prof = *kept[i];
+      pde::PdeOptions po;
+      po.parameters = opt.parameters;
+      po.A = all_A.best;
+      const pde::ProfileSolution ps = pde::solve_profile(prof, po);
+      const auto &z = prof.z(), &flags = prof.flags(), &g = prof.value(io::q_fluidity);
+      const double z0 = ps.problem.z.front(), z1 = ps.problem.z.back();
+      for (std::size_t r = 0; r < prof.rows(); ++r)
+        if (flags[r] == 0 && z[r] > z0 + 1e-12 && z[r] < z1 - 1e-12)
+          flows[i].op_pde_fitted_A.add(g[r], core::interpolate(ps.problem.z, ps.solution.g, z[r]));
+      fam_fitted[flows[i].family].merge(flows[i].op_pde_fitted_A);
+      all_fitted.merge(flows[i].op_pde_fitted_A);
+    }
+  // a family tests the nonlocal model only where the PDE beats both baselines
+  // (by a factor kBeats in RMS |ln|: a PDE that matches a straight line to a few per cent tests nothing)
+  auto beats = [](const Pairs& p) {
+    return p.op_pde.n && kBeats * p.op_pde.rms() < p.op_local.rms() && kBeats * p.op_pde.rms() < p.op_line.rms();
+  };
   CompareSummary sum;
   io::Table st;
   st.meta.emplace_back("parameters", pf.source);
   st.meta.emplace_back("F", "F0 = " + core::shortest(F.F0) + ", phi_star = " + core::shortest(F.phi_star) + ", w = " + core::shortest(F.w) +
                                 ", c = " + core::shortest(F.c) + ", branch " + (F.branch < 0 ? "minus" : "plus"));
-  st.comments.push_back("# errors are |ln(g_a/g_b)| over each flow's unflagged layers inside its PDE interval; "
-                        "family: 0 planar, 1 gravity, 2 chute, 3 other");
+  st.comments.push_back("# errors are ln(g_a/g_b) over each flow's unflagged layers strictly inside its PDE interval "
+                        "(the two end layers carry the PDE's Dirichlet values and are left out); bias = mean signed ln; "
+                        "baselines: local = the local mu(I) solution (A -> 0; zero where mu <= mu_s, floored at " +
+                        core::shortest(kLocalFloor) + " of the flow's median g_op), line = straight line in ln g between "
+                        "the PDE's boundary values; family: 0 planar, 1 gravity, 2 chute, 3 other");
   st.columns = {{"flow", "1"},          {"family", "1"},       {"layers", "1"},       {"rms_ln_op_pde", "1"},
                 {"max_ln_op_pde", "1"}, {"rms_ln_op_micro", "1"}, {"max_ln_op_micro", "1"}, {"rms_ln_pde_micro", "1"},
-                {"max_ln_pde_micro", "1"}, {"velocity_rel_rms", "1"}};
+                {"max_ln_pde_micro", "1"}, {"velocity_rel_rms", "1"}, {"bias_ln_op_pde", "1"}, {"bias_ln_op_micro", "1"},
+                {"rms_ln_op_local", "1"}, {"local_zero_layers", "1"}, {"rms_ln_op_line", "1"}};
   st.data.assign(st.columns.size(), {});
   for (std::size_t i = 0; i < flows.size(); ++i) {
     const auto& f = flows[i];
     st.meta.emplace_back("flow_" + std::to_string(i), f.name + " (" + io::family_name(f.family) + ")");
+    if (std::isfinite(f.a_profile.best) && std::isfinite(f.a_profile.se))
+      st.meta.emplace_back("flow_" + std::to_string(i) + "_best_A", core::shortest(f.a_profile.best) + " +- " + core::shortest(f.a_profile.se));
     const double rowv[] = {static_cast<double>(i), static_cast<double>(f.family), static_cast<double>(f.layers.size()),
                            f.pairs.op_pde.rms(), f.pairs.op_pde.max, f.pairs.op_micro.rms(), f.pairs.op_micro.max,
-                           f.pairs.pde_micro.rms(), f.pairs.pde_micro.max, f.velocity_rel_rms};
+                           f.pairs.pde_micro.rms(), f.pairs.pde_micro.max, f.velocity_rel_rms, f.pairs.op_pde.bias(),
+                           f.pairs.op_micro.bias(), f.pairs.op_local.rms(), static_cast<double>(f.pairs.local_zero),
+                           f.pairs.op_line.rms()};
     for (std::size_t c = 0; c < st.columns.size(); ++c) st.data[c].push_back(rowv[c]);
   }
   st.meta.emplace_back("overall_rms_ln_op_pde", core::shortest(all.op_pde.rms()));
   st.meta.emplace_back("overall_rms_ln_op_micro", core::shortest(all.op_micro.rms()));
   st.meta.emplace_back("overall_rms_ln_pde_micro", core::shortest(all.pde_micro.rms()));
+  st.meta.emplace_back("overall_bias_ln_op_pde", core::shortest(all.op_pde.bias()));
+  st.meta.emplace_back("overall_rms_ln_op_local", core::shortest(all.op_local.rms()));
+  st.meta.emplace_back("overall_rms_ln_op_line", core::shortest(all.op_line.rms()));
+  for (int k = 0; k < 4; ++k) {
+    if (!fam[k].op_pde.n) continue;
+    const std::string pre = std::string("family_") + io::family_name(k) + "_";
+    st.meta.emplace_back(pre + "rms_ln_op_pde", core::shortest(fam[k].op_pde.rms()));
+    st.meta.emplace_back(pre + "bias_ln_op_pde", core::shortest(fam[k].op_pde.bias()));
+    st.meta.emplace_back(pre + "rms_ln_op_local", core::shortest(fam[k].op_local.rms()));
+    st.meta.emplace_back(pre + "rms_ln_op_line", core::shortest(fam[k].op_line.rms()));
+    st.meta.emplace_back(pre + "tests_nonlocal", beats(fam[k]) ? "yes" : "no");
+    if (std::isfinite(fam_A[k].best) && std::isfinite(fam_A[k].se)) {
+      st.meta.emplace_back(pre + "best_A", core::shortest(fam_A[k].best));
+      st.meta.emplace_back(pre + "best_A_se", core::shortest(fam_A[k].se));
+    }
+  }
+  if (std::isfinite(all_A.best) && std::isfinite(all_A.se)) {
+    st.meta.emplace_back("overall_best_A", core::shortest(all_A.best));
+    st.meta.emplace_back("overall_best_A_se", core::shortest(all_A.se));
+    st.meta.emplace_back("overall_rms_ln_op_pde_at_best_A", core::shortest(all_fitted.rms()));
+    st.meta.emplace_back("overall_bias_ln_op_pde_at_best_A", core::shortest(all_fitted.bias()));
+  }
 
   std::string rep = "# ngf-compare: the three definitions of the granular fluidity\n\n";
   rep += "g_op = γ̇/μ from the DEM profile; g_pde from the steady NGF equation with the fitted μ(I) (Dirichlet "
@@ -241,6 +410,35 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   for (int k = 0; k < 4; ++k)
     if (fam[k].op_micro.n || fam[k].op_pde.n) rep += row(io::family_name(k), fam[k]);
   rep += row("**all**", all);
+  rep += "\nInterior layers only: the two layers at the ends of each PDE interval carry the PDE's boundary values "
+         "(g_op itself) and are left out of every statistic.\n\n### Does the PDE beat the baselines?\n\n"
+         "Local: the local μ(I) solution (A → 0), zero where μ ≤ μs (those layers floored at " +
+         core::shortest(kLocalFloor) + " × the flow's median g_op). Line: a straight line in ln g between the PDE's "
+         "two boundary values. Bias: mean signed ln(g_op/g_pde) (> 0: the PDE is below the DEM).\n\n"
+         "| family | layers | PDE RMS / bias | PDE at the fitted A: RMS / bias | local RMS (layers at 0) | line RMS | best-fit A ± SE | tests the nonlocal model? |\n"
+         "|---|---|---|---|---|---|---|---|\n";
+  auto base_row = [&](const std::string& name, const Pairs& p, const LogStats& fitted, const AProfile& a) {
+    return "| " + name + " | " + std::to_string(p.op_pde.n) + " | " + core::format("%.3f", p.op_pde.rms()) + " / " +
+           core::format("%+.3f", p.op_pde.bias()) + " | " +
+           (fitted.n ? core::format("%.3f", fitted.rms()) + " / " + core::format("%+.3f", fitted.bias()) : std::string("—")) +
+           " | " + core::format("%.3f", p.op_local.rms()) + " (" +
+           std::to_string(p.local_zero) + ") | " + core::format("%.3f", p.op_line.rms()) + " | " +
+           (std::isfinite(a.best) ? core::format("%.3f", a.best) + (std::isfinite(a.se) ? " ± " + core::format("%.3f", a.se) : " (grid edge)")
+                                  : std::string("—")) +
+           " | " + (beats(p) ? "yes" : "**no**: the PDE does not beat both baselines by a factor " + core::shortest(kBeats)) + " |\n";
+  };
+  for (int k = 0; k < 4; ++k)
+    if (fam[k].op_pde.n) rep += base_row(io::family_name(k), fam[k], fam_fitted[k], fam_A[k]);
+  rep += base_row("**all**", all, all_fitted, all_A);
+  if (opt.a_profile)
+    rep += "\nThe fitted-A column is in-sample: A is fitted to the same layers it is then compared on.\n"
+           "\nBest-fit A: the minimum of Σ ln²(g_op/g_pde(A)) over the interior layers, A from " + core::shortest(opt.a_min) +
+           " to " + core::shortest(opt.a_max) + " in steps of " + core::shortest(opt.a_step) +
+           " (every flow solved at each A with the fitted μ(I)); its standard error from the curvature, with one "
+           "independent layer per 2 d. The PDE columns above use A = " + core::shortest(opt.A) +
+           " (the paper's 0.44 unless --A says otherwise).\n";
+  for (const auto& f : flows)
+    if (!f.a_profile_failure.empty()) rep += "- " + f.name + ": no A profile (" + f.a_profile_failure + ")\n";
   if (all.op_micro.skipped)
     rep += "\n" + std::to_string(all.op_micro.skipped) + " layers have g_op or g_micro <= 0 (F(Φ) < 0 above Φ = " +
            core::format("%.4f", F.zero()) + ", or no shear) and are left out of the log errors.\n";

@@ -16,6 +16,8 @@ struct CompareOptions {
   std::string parameters;             // ngf-fit output (mu(I) and F(Phi))
   std::vector<std::string> pde;       // ngf-pde-solve outputs (matched by flow); missing flows are solved here
   double A = 0.44;                    // for the flows solved here
+  bool a_profile = true;              // the best-fit A per family and overall (solves every flow per A)
+  double a_min = 0.1, a_max = 1.5, a_step = 0.02;
   std::string output = "-";           // summary TSV
   std::string report;                 // Markdown
   std::string figures;                // directory for PNGs, data and gnuplot scripts ("" = none)

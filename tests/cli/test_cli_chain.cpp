@@ -266,3 +266,69 @@ TEST(CliCompare, ChainOnTheTwentyBundledFlows) {
   EXPECT_LT(std::stod(h.at("overall_rms_ln_op_micro")), 0.098);
   EXPECT_LT(std::stod(h.at("overall_rms_ln_op_pde")), 0.16);
 }
+
+namespace {
+// A chute-like profile (flowing at both walls, creeping between: mu from 0.55 down to 0 and back) whose
+// g_op is given per layer; the rest of its columns consistent with it.
+std::string chute_profile(const std::vector<double>& g) {
+  const std::size_t n = g.size();
+  std::string s =
+      "# ngf-average 0.1.0\n# command: constructed\n# profile_format = ngf-profile 1\n# flow = synthetic-chute\n"
+      "# family = chute\n# d_m = 0.0008\n# rho_s_kg_per_m3 = 2500\n# layer_width_m = 0.0004\n"
+      "#layer[1]\tz[m]\tflags[1]\tpacking_fraction[1]\tpacking_fraction_smoothed[1]\tmean_diameter[m]\t"
+      "velocity_x[m/s]\tvelocity_fluctuation[m/s]\tstress_zz[Pa]\tstress_xz[Pa]\tpressure[Pa]\tshear_stress[Pa]\t"
+      "friction_coefficient[1]\tshear_rate[1/s]\tinertial_number[1]\tfluidity[1/s]\tnormalized_fluidity[1]\n";
+  char b[512];
+  double v = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double x = (k + 0.5) / n, z = (k + 0.5) * 4e-4, mu = 0.55 * std::abs(2 * x - 1) + 0.01, P = 300 + 100 * x;
+    const double gd = g[k] * mu, dv = 0.01;
+    v += gd * 4e-4;
+    std::snprintf(b, sizeof b, "%zu\t%.17g\t0\t0.6\t0.6\t8e-4\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n",
+                  k, z, v, dv, -P, mu * P, P, mu * P, mu, gd, gd * 8e-4 / std::sqrt(P / 2500), g[k], g[k] * 8e-4 / dv);
+    s += b;
+  }
+  return s;
+}
+}  // namespace
+
+// Synthetic profiles built from the NGF equation at A = 0.6 (ngf-pde-solve on a chute-like profile):
+// ngf-compare's best-fit A is 0.6, exactly without noise and within its standard error with a 3 %
+// deterministic scatter on g_op; the local and straight-line baselines are far worse there.
+TEST(CliCompare, SyntheticNgfProfileGivesItsA) {
+  Constructed c;
+  const auto dir = tmp() / "synthetic-A";
+  fs::create_directories(dir);
+  const std::string params = (dir / "params.tsv").string(), start = (dir / "start.tsv").string(),
+                    sol = (dir / "pde.tsv").string();
+  std::ofstream(params) << c.params();
+  std::vector<double> g(40, 50.0);  // only the two ends matter: the PDE's Dirichlet values
+  g.front() = 120;
+  g.back() = 150;
+  std::ofstream(start) << chute_profile(g);
+  auto r = sh(pde + " -q --params " + params + " --A 0.6 " + start + " -o " + sol);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto gp = parse_tsv(slurp(sol)).column("fluidity_pde");
+  ASSERT_EQ(gp.size(), g.size());
+  for (double noise : {0.0, 0.03}) {
+    std::vector<double> gs = gp;
+    for (std::size_t k = 1; k + 1 < gs.size(); ++k) gs[k] *= 1 + noise * std::sin(7.3 * k);
+    const std::string prof = (dir / ("synthetic-" + std::to_string(noise) + ".tsv")).string();
+    std::ofstream(prof) << chute_profile(gs);
+    r = sh(cmp + " -q --params " + params + " " + prof + " -o -");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto h = header(r.out);
+    const double A = std::stod(h.at("overall_best_A")), se = std::stod(h.at("overall_best_A_se"));
+    if (noise == 0) {
+      EXPECT_NEAR(A, 0.6, 2e-3);
+    } else {
+      EXPECT_NEAR(A, 0.6, 2 * se) << "A " << A << " +- " << se;
+      EXPECT_LT(se, 0.1);
+    }
+    EXPECT_EQ(h.at("family_chute_tests_nonlocal"), "yes");
+    EXPECT_GT(std::stod(h.at("family_chute_rms_ln_op_line")), 3 * std::stod(h.at("family_chute_rms_ln_op_pde")));
+    std::printf("noise %.2f: best A %.4f +- %.4f, PDE %.4f, line %s, local %s\n", noise, A, se,
+                std::stod(h.at("family_chute_rms_ln_op_pde")), h.at("family_chute_rms_ln_op_line").c_str(),
+                h.at("family_chute_rms_ln_op_local").c_str());
+  }
+}
