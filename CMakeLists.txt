@@ -56,6 +56,7 @@ add_library(ngf
   src/averaging/average_command.cpp
   src/io/parameters.cpp
   src/rheology/nlfit.cpp
+  src/rheology/points.cpp
   src/rheology/laws.cpp
   src/rheology/fit_command.cpp
   src/pde/fluidity_pde.cpp

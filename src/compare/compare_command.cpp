@@ -22,6 +22,7 @@
 #include "io/table.hpp"
 #include "pde/pde_command.hpp"
 #include "rheology/laws.hpp"
+#include "rheology/points.hpp"
 
 namespace ngf::compare {
 
@@ -116,7 +117,7 @@ struct AProfile {
 };
 
 struct Layer {
-  double z_d, g_op, g_pde, g_micro, phi, gn;
+  double z_d, g_op, g_pde, g_micro, phi, gn, dv_over_d;
 };
 
 struct FlowResult {
@@ -165,6 +166,8 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
 
   std::vector<FlowResult> flows;
   std::vector<std::optional<io::ProfileFile>> kept;  // per flow with an A profile: to solve again at the fitted A
+  std::vector<rheology::Flow> points;                 // per flow: the fit's points (for the cross-validated F)
+  std::string points_problem;
   core::Progress pr;
   pr.items_total = static_cast<std::int64_t>(opt.profiles.size());
   pr.unit = "flows";
@@ -173,6 +176,12 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     ++pr.items_done;
     const io::ProfileFile prof = io::read_profile(path);
     const io::Table& t = prof.table;
+    try {
+      points.push_back(rheology::flow_points(prof, static_cast<int>(points.size())));
+    } catch (const core::InputError& e) {  // this flow gives no points to the cross-validation
+      points.push_back(rheology::Flow{});
+      points_problem += std::string(points_problem.empty() ? "" : "; ") + e.what();
+    }
     FlowResult fr;
     fr.source = t.source;
     fr.name = prof.flow();
@@ -263,7 +272,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     for (std::size_t r = 0; r < t.rows(); ++r) {
       if (z[r] < nz.front() - 1e-12 || z[r] > nz.back() + 1e-12) continue;
       const double dl = dd[r] > 0 ? dd[r] : d;
-      Layer L{z[r] / d, g[r], core::interpolate(nz, ng, z[r]), F(phis[r]) * dv[r] / dl, phis[r], gn[r]};
+      Layer L{z[r] / d, g[r], core::interpolate(nz, ng, z[r]), F(phis[r]) * dv[r] / dl, phis[r], gn[r], dv[r] / dl};
       fr.interval.push_back(L);
       fr.interval_flags.push_back(static_cast<int>(flags[r]));
       if (flags[r] != 0 || !interior(z[r])) continue;
@@ -339,6 +348,50 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       fam_fitted[flows[i].family].merge(flows[i].op_pde_fitted_A);
       all_fitted.merge(flows[i].op_pde_fitted_A);
     }
+  // cross-validated F: fitted as ngf-fit does (both branches, intrinsic scatter, the data choose) without
+  // one family, or without one flow, and g_micro predicted for the layers left out
+  std::array<LogStats, 4> fam_cv_family, fam_cv_flow;
+  LogStats all_cv_family, all_cv_flow;
+  std::string cv_notes;
+  {
+    const rheology::Hyperbola ph = rheology::paper_hyperbola;
+    const std::vector<double> start{ph.F0, ph.phi_star, ph.w, ph.c};
+    auto fit_without = [&](auto&& leave_out) -> std::optional<rheology::Hyperbola> {
+      std::vector<rheology::Flow> keep;
+      for (std::size_t i = 0; i < points.size(); ++i)
+        if (!leave_out(i)) keep.push_back(points[i]);
+      const auto pts = rheology::collapse_points(keep);
+      try {
+        const auto hb = rheology::fit_hyperbola_branches(rheology::collapse_dataset(pts), start, true, true);
+        const auto* b = hb.best();
+        return rheology::Hyperbola{b->fit.r.p[0], b->fit.r.p[1], std::abs(b->fit.r.p[2]), b->fit.r.p[3], b->sign};
+      } catch (const core::Error& e) {
+        cv_notes += std::string("- ") + e.what() + "\n";
+        return std::nullopt;
+      }
+    };
+    for (int k = 0; k < 4; ++k) {
+      bool any = false;
+      for (const auto& f : flows) any = any || (f.family == k && !f.layers.empty());
+      if (!any) continue;
+      const auto Fk = fit_without([&](std::size_t i) { return flows[i].family == k; });
+      if (!Fk) continue;
+      for (const auto& f : flows)
+        if (f.family == k)
+          for (const auto& L : f.layers) fam_cv_family[k].add(L.g_op, (*Fk)(L.phi) * L.dv_over_d);
+      all_cv_family.merge(fam_cv_family[k]);
+    }
+    for (std::size_t j = 0; j < flows.size(); ++j) {
+      if (flows[j].layers.empty()) continue;
+      const auto Fj = fit_without([&](std::size_t i) { return i == j; });
+      if (!Fj) continue;
+      LogStats st;
+      for (const auto& L : flows[j].layers) st.add(L.g_op, (*Fj)(L.phi) * L.dv_over_d);
+      fam_cv_flow[flows[j].family].merge(st);
+      all_cv_flow.merge(st);
+    }
+  }
+
   // a family tests the nonlocal model only where the PDE beats both baselines
   // (by a factor kBeats in RMS |ln|: a PDE that matches a straight line to a few per cent tests nothing)
   auto beats = [](const Pairs& p) {
@@ -377,6 +430,8 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   st.meta.emplace_back("overall_bias_ln_op_pde", core::shortest(all.op_pde.bias()));
   st.meta.emplace_back("overall_rms_ln_op_local", core::shortest(all.op_local.rms()));
   st.meta.emplace_back("overall_rms_ln_op_line", core::shortest(all.op_line.rms()));
+  st.meta.emplace_back("overall_rms_ln_op_micro_without_family", core::shortest(all_cv_family.rms()));
+  st.meta.emplace_back("overall_rms_ln_op_micro_without_flow", core::shortest(all_cv_flow.rms()));
   for (int k = 0; k < 4; ++k) {
     if (!fam[k].op_pde.n) continue;
     const std::string pre = std::string("family_") + io::family_name(k) + "_";
@@ -385,6 +440,9 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     st.meta.emplace_back(pre + "rms_ln_op_local", core::shortest(fam[k].op_local.rms()));
     st.meta.emplace_back(pre + "rms_ln_op_line", core::shortest(fam[k].op_line.rms()));
     st.meta.emplace_back(pre + "tests_nonlocal", beats(fam[k]) ? "yes" : "no");
+    st.meta.emplace_back(pre + "rms_ln_op_micro", core::shortest(fam[k].op_micro.rms()));
+    if (fam_cv_family[k].n) st.meta.emplace_back(pre + "rms_ln_op_micro_without_family", core::shortest(fam_cv_family[k].rms()));
+    if (fam_cv_flow[k].n) st.meta.emplace_back(pre + "rms_ln_op_micro_without_flow", core::shortest(fam_cv_flow[k].rms()));
     if (std::isfinite(fam_A[k].best) && std::isfinite(fam_A[k].se)) {
       st.meta.emplace_back(pre + "best_A", core::shortest(fam_A[k].best));
       st.meta.emplace_back(pre + "best_A_se", core::shortest(fam_A[k].se));
@@ -439,6 +497,21 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
            " (the paper's 0.44 unless --A says otherwise).\n";
   for (const auto& f : flows)
     if (!f.a_profile_failure.empty()) rep += "- " + f.name + ": no A profile (" + f.a_profile_failure + ")\n";
+  rep += "\n### g = F(Φ)·δv/d out of sample\n\nF fitted as ngf-fit does (both branches, intrinsic scatter; planar "
+         "flows as one bulk point each) on the other families, or on every flow but the one predicted; RMS / bias of "
+         "ln(g_op/g_micro) over the same interior layers as above. In-sample: F from the parameter file (fitted on "
+         "all the flows).\n\n| family | layers | in-sample | without the family | without the flow |\n|---|---|---|---|---|\n";
+  auto cv_cell = [](const LogStats& x) {
+    return x.n ? core::format("%.3f", x.rms()) + " / " + core::format("%+.3f", x.bias()) : std::string("—");
+  };
+  for (int k = 0; k < 4; ++k)
+    if (fam[k].op_micro.n)
+      rep += "| " + std::string(io::family_name(k)) + " | " + std::to_string(fam[k].op_micro.n) + " | " + cv_cell(fam[k].op_micro) +
+             " | " + cv_cell(fam_cv_family[k]) + " | " + cv_cell(fam_cv_flow[k]) + " |\n";
+  rep += "| **all** | " + std::to_string(all.op_micro.n) + " | " + cv_cell(all.op_micro) + " | " + cv_cell(all_cv_family) +
+         " | " + cv_cell(all_cv_flow) + " |\n";
+  if (!cv_notes.empty()) rep += "\nFits that failed:\n" + cv_notes;
+  if (!points_problem.empty()) rep += "\nFlows left out of the cross-validation: " + points_problem + "\n";
   if (all.op_micro.skipped)
     rep += "\n" + std::to_string(all.op_micro.skipped) + " layers have g_op or g_micro <= 0 (F(Φ) < 0 above Φ = " +
            core::format("%.4f", F.zero()) + ", or no shear) and are left out of the log errors.\n";

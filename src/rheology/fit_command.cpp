@@ -1,5 +1,7 @@
 #include "rheology/fit_command.hpp"
 
+#include "rheology/points.hpp"
+
 #include <gsl/gsl_multifit.h>
 
 #include <algorithm>
@@ -22,87 +24,6 @@ namespace ngf::rheology {
 
 namespace {
 
-// One data point: a layer, or the bulk of a homogeneous planar flow.
-struct Point {
-  double phi, phi_se, gn, gn_se, mu, mu_se, I, I_se;
-  double dv, P, tau, gdot, g, d, rho_s;
-  io::FlowFamily family;
-  int flow;
-};
-
-
-struct Flow {
-  std::string name, source, equilibrium;  // equilibrium: the profile's equilibrium_pass
-  io::FlowFamily family = io::family_other;
-  std::vector<Point> layers;  // unflagged
-  Point bulk{};               // mean over the unflagged layers (homogeneous planar flows)
-};
-
-Flow read_flow(const std::string& path, int index) {
-  const io::ProfileFile pf = io::read_profile(path);
-  const io::Table& t = pf.table;
-  Flow f;
-  f.source = t.source;
-  f.name = pf.flow();
-  f.family = pf.family();
-  f.equilibrium = pf.equilibrium();
-  const double rho_s = pf.rho_s();
-  const double d_flow = pf.d();
-  const double w = pf.layer_width();
-  using namespace io;
-  const auto &flags = pf.flags(), &phi = pf.value(q_packing_fraction_smoothed),
-             &phi_se = pf.error(q_packing_fraction_smoothed), &gn = pf.value(q_normalized_fluidity),
-             &gn_se = pf.error(q_normalized_fluidity), &mu = pf.value(q_friction_coefficient),
-             &mu_se = pf.error(q_friction_coefficient), &I = pf.value(q_inertial_number), &I_se = pf.error(q_inertial_number),
-             &dv = pf.value(q_velocity_fluctuation), &P = pf.value(q_pressure), &tau = pf.value(q_shear_stress),
-             &gdot = pf.value(q_shear_rate), &g = pf.value(q_fluidity), &d = pf.value(q_mean_diameter);
-  for (std::size_t r = 0; r < t.rows(); ++r) {
-    if (flags[r] != 0) continue;
-    for (const auto* c : {&phi, &gn, &mu, &I, &dv, &P, &g, &gn_se, &mu_se, &I_se, &phi_se})
-      if (!std::isfinite((*c)[r])) throw core::InputError(t.where(r) + ": a non-finite value in an unflagged layer");
-    if (!(dv[r] > 0))
-      throw core::InputError(t.where(r) + ": velocity fluctuation " + core::shortest(dv[r]) +
-                             " in an unflagged layer: g d/dv undefined (no motion in the layer?)");
-    if (!(P[r] > 0)) throw core::InputError(t.where(r) + ": pressure " + core::shortest(P[r]) + " <= 0 in an unflagged layer");
-    f.layers.push_back({phi[r], phi_se[r], gn[r], gn_se[r], mu[r], mu_se[r], I[r], I_se[r], dv[r], P[r], tau[r],
-                        gdot[r], g[r], d[r] > 0 ? d[r] : d_flow, rho_s, f.family, index});
-  }
-  if (!f.layers.empty()) {
-    // bulk mean; neighbouring layers are correlated (Phi is smoothed over +-2 d), so the error of
-    // the mean counts one independent value per 2 d, and never less than the layers' scatter allows
-    const double n = static_cast<double>(f.layers.size());
-    const double n_indep = std::max(1.0, n * w / (2 * d_flow));
-    Point b{};
-    auto mean_se = [&](double Point::*v, double Point::*se, double& mean, double& err) {
-      double s = 0, s2 = 0, e2 = 0;
-      for (const auto& p : f.layers) {
-        s += p.*v;
-        s2 += (p.*v) * (p.*v);
-        e2 += (p.*se) * (p.*se);
-      }
-      mean = s / n;
-      const double spread = n > 1 ? std::sqrt(std::max(0.0, (s2 / n - mean * mean) * n / (n - 1))) : 0.0;
-      err = std::max(std::sqrt(e2 / n / n_indep), spread / std::sqrt(n_indep));
-    };
-    mean_se(&Point::phi, &Point::phi_se, b.phi, b.phi_se);
-    mean_se(&Point::gn, &Point::gn_se, b.gn, b.gn_se);
-    mean_se(&Point::mu, &Point::mu_se, b.mu, b.mu_se);
-    mean_se(&Point::I, &Point::I_se, b.I, b.I_se);
-    for (const auto& p : f.layers) {
-      b.dv += p.dv / n;
-      b.P += p.P / n;
-      b.tau += p.tau / n;
-      b.gdot += p.gdot / n;
-      b.g += p.g / n;
-      b.d += p.d / n;
-    }
-    b.rho_s = rho_s;
-    b.family = f.family;
-    b.flow = index;
-    f.bulk = b;
-  }
-  return f;
-}
 
 std::vector<double> parse_start(const std::string& s, std::size_t n, const std::vector<double>& dflt,
                                 const char* what) {
@@ -226,7 +147,7 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
   if (opt.branch != "auto" && opt.branch != "minus" && opt.branch != "plus")
     throw core::UsageError("--branch '" + opt.branch + "': expected auto, minus or plus");
   std::vector<Flow> flows;
-  for (std::size_t i = 0; i < opt.profiles.size(); ++i) flows.push_back(read_flow(opt.profiles[i], static_cast<int>(i)));
+  for (std::size_t i = 0; i < opt.profiles.size(); ++i) flows.push_back(flow_points(io::read_profile(opt.profiles[i]), static_cast<int>(i)));
   FitSummary sum;
   io::ParameterFile pf;
   std::string rep = "# ngf-fit report\n\n" + std::to_string(flows.size()) + " profiles.";
@@ -308,22 +229,9 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
   }
 
   // ------------------------------------------------------------ F(Phi) and the alternatives
-  std::vector<Point> pts;  // planar: one point per flow (homogeneous); others: every unflagged layer
-  for (const auto& f : flows) {
-    if (f.layers.empty()) continue;
-    if (f.family == io::family_planar)
-      pts.push_back(f.bulk);
-    else
-      pts.insert(pts.end(), f.layers.begin(), f.layers.end());
-  }
+  const std::vector<Point> pts = collapse_points(flows);
   if (opt.fit_f) {
-    Dataset F;
-    for (const auto& p : pts) {
-      F.x.push_back(p.phi);
-      F.y.push_back(p.gn);
-      F.sigma_x.push_back(p.phi_se);
-      F.sigma_y.push_back(std::max(p.gn_se, 1e-12));
-    }
+    const Dataset F = collapse_dataset(pts);
     const Hyperbola ph = paper_hyperbola;
     const auto start = parse_start(opt.f_start, 4, {ph.F0, ph.phi_star, ph.w, ph.c}, "--f-start");
     const HyperbolaBranches hb = fit_hyperbola_branches(F, start, opt.branch != "plus", opt.branch != "minus");

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <map>
+#include <tuple>
 #include <vector>
 
 #include "cli_util.hpp"
@@ -331,4 +332,72 @@ TEST(CliCompare, SyntheticNgfProfileGivesItsA) {
                 std::stod(h.at("family_chute_rms_ln_op_pde")), h.at("family_chute_rms_ln_op_line").c_str(),
                 h.at("family_chute_rms_ln_op_local").c_str());
   }
+}
+
+namespace {
+struct ngf_test_hyperbola {  // the paper's F(Phi), -sqrt branch (as Constructed's)
+  double F0 = 2.0, phi_star = 0.58, w = 0.0124, c = 0.048;
+  double operator()(double phi) const {
+    const double u = phi - phi_star;
+    return F0 + (-u - std::sqrt(u * u + w * w)) / c;
+  }
+};
+// A profile of n layers where g d/dv = F(Phi) exactly (F the paper's hyperbola), Phi(x) along the
+// height x in (0, 1); mu 0.45 (flowing, below mu_2), P 100 Pa, dv 0.01 m/s; standard errors 1 %.
+std::string known_f_profile(const std::string& flow, const std::string& family, int n, double phi0, double phi1,
+                            double factor = 1) {
+  const ngf_test_hyperbola F;
+  std::string s = "# ngf-average 0.1.0\n# command: constructed\n# profile_format = ngf-profile 1\n# flow = " + flow +
+                  "\n# family = " + family + "\n# d_m = 0.0008\n# rho_s_kg_per_m3 = 2500\n# layer_width_m = 0.0004\n"
+                  "#layer[1]\tz[m]\tflags[1]\tpacking_fraction[1]\tpacking_fraction_smoothed[1]\tpacking_fraction_smoothed_se[1]\t"
+                  "mean_diameter[m]\tvelocity_x[m/s]\tvelocity_fluctuation[m/s]\tstress_zz[Pa]\tstress_xz[Pa]\tpressure[Pa]\t"
+                  "shear_stress[Pa]\tfriction_coefficient[1]\tfriction_coefficient_se[1]\tshear_rate[1/s]\tinertial_number[1]\t"
+                  "inertial_number_se[1]\tfluidity[1/s]\tnormalized_fluidity[1]\tnormalized_fluidity_se[1]\n";
+  char b[640];
+  double v = 0;
+  for (int k = 0; k < n; ++k) {
+    const double x = (k + 0.5) / n, z = (k + 0.5) * 4e-4, phi = phi0 + (phi1 - phi0) * x, mu = 0.45, P = 100, dv = 0.01;
+    const double gn = factor * F(phi), g = gn * dv / 8e-4, gd = g * mu, I = gd * 8e-4 / std::sqrt(P / 2500);
+    v += gd * 4e-4;
+    std::snprintf(b, sizeof b,
+                  "%d\t%.17g\t0\t%.17g\t%.17g\t1e-4\t8e-4\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t0.001\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n",
+                  k, z, phi, phi, v, dv, -P, mu * P, P, mu * P, mu, gd, I, 0.01 * I, g, gn, 0.01 * gn);
+    s += b;
+  }
+  return s;
+}
+}  // namespace
+
+// Three families on a known F (the paper's): the F fitted on two of them predicts the third's
+// g = F(Phi) dv/d (leave-one-family-out RMS |ln| below 1e-3), as it does leaving out one flow.
+TEST(CliCompare, KnownFIsPredictedByTheOtherFamilies) {
+  Constructed c;
+  const auto dir = tmp() / "known-F";
+  fs::create_directories(dir);
+  const std::string params = (dir / "params.tsv").string();
+  std::ofstream(params) << c.params();
+  std::string files;
+  for (const auto& [flow, fam, n, p0, p1] : {std::tuple{"kf-planar", "planar", 30, 0.52, 0.52},
+                                             std::tuple{"kf-gravity", "gravity", 40, 0.45, 0.615},
+                                             std::tuple{"kf-chute", "chute", 40, 0.47, 0.62}}) {
+    const std::string f = (dir / (std::string(flow) + ".tsv")).string();
+    std::ofstream(f) << known_f_profile(flow, fam, n, p0, p1);
+    files += " " + f;
+  }
+  auto r = sh(cmp + " -q --params " + params + files + " -o -");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto h = header(r.out);
+  for (const char* fam : {"gravity", "chute"}) {
+    const std::string pre = std::string("family_") + fam + "_";
+    EXPECT_LT(std::stod(h.at(pre + "rms_ln_op_micro")), 1e-6) << fam;  // in-sample: the very F
+    EXPECT_LT(std::stod(h.at(pre + "rms_ln_op_micro_without_family")), 1e-3) << fam;
+    EXPECT_LT(std::stod(h.at(pre + "rms_ln_op_micro_without_flow")), 1e-3) << fam;
+  }
+  // the control: a chute on 1.3 F is not predicted by the other families (ln 1.3 = 0.26)
+  const std::string off = (dir / "kf-chute-off.tsv").string();
+  std::ofstream(off) << known_f_profile("kf-chute", "chute", 40, 0.47, 0.62, 1.3);
+  r = sh(cmp + " -q --params " + params + " " + (dir / "kf-planar.tsv").string() + " " + (dir / "kf-gravity.tsv").string() +
+         " " + off + " -o -");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NEAR(std::stod(header(r.out).at("family_chute_rms_ln_op_micro_without_family")), std::log(1.3), 0.01);
 }
