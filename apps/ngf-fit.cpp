@@ -22,6 +22,11 @@ int main(int argc, char** argv) {
   app.add_option("--mu-start", o.mu_start, "start mu_s,delta_mu,I0 (default: the paper's)");
   app.add_option("--f-start", o.f_start, "start F0,phi_star,w,c (default: the paper's)");
   app.add_option("--branch", o.branch, "hyperbola branch: auto (the data choose), minus, plus")->capture_default_str();
+  app.add_option("--mu-max-I", o.mu_max_I, "leave mu(I) points with a larger I out (the paper's range); 0: keep all")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_flag("--include-failed-equilibrium", o.include_failed_equilibrium,
+               "also fit the flows whose profile failed its equilibrium check (left out by default)");
   app.add_flag("--no-mu", no_mu, "skip the mu(I) fit");
   app.add_flag("--no-f", no_f, "skip the F(Phi) fit");
   app.add_flag("-q,--quiet", quiet, "no report on stderr");

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <filesystem>
 #include <csignal>
 #include <cstdio>
 #include <cerrno>  // program_invocation_short_name (GNU)
@@ -48,16 +49,28 @@ void install_cleanup_handlers() {
   for (int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, on_signal);
 }
 
-AtomicFile::AtomicFile(std::string final_path) : final_(std::move(final_path)) {
+AtomicFile::AtomicFile(std::string final_path) : final_(std::move(final_path)), target_(final_) {
+  // a symbolic link is followed: the temporary file goes next to the file it names, which the rename
+  // then replaces (-o /dev/stdout with stdout a file: /dev/stdout itself, a link, stays; renaming over it
+  // replaced it with a regular file, seen as root)
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path p = final_;
+  for (int hops = 0; hops < 40 && fs::is_symlink(fs::symlink_status(p, ec)); ++hops) {  // a link may name a file yet to be made
+    const fs::path t = fs::read_symlink(p, ec);
+    if (ec) break;
+    p = t.is_absolute() ? t : p.parent_path() / t;
+  }
+  target_ = p.string();
   struct stat st;
-  if (::stat(final_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-    // a device, FIFO or socket (-o /dev/null, -o /dev/stdout): written in place. Renaming a
+  if (::stat(target_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    // a device, FIFO or socket (-o /dev/null, -o /dev/stdout on a pipe): written in place. Renaming a
     // temporary file over it would replace /dev/null with a regular file (seen as root).
     direct_ = true;
     temp_ = final_;
     return;
   }
-  temp_ = final_ + ".tmp." + std::to_string(::getpid());
+  temp_ = target_ + ".tmp." + std::to_string(::getpid());
   if (temp_.size() < sizeof g_pending) {
     std::memcpy(g_pending, temp_.c_str(), temp_.size() + 1);
     g_has_pending = true;
@@ -75,7 +88,7 @@ void AtomicFile::commit() {
     committed_ = true;
     return;
   }
-  if (std::rename(temp_.c_str(), final_.c_str()) != 0)
+  if (std::rename(temp_.c_str(), target_.c_str()) != 0)
     throw core::IoError(final_ + ": cannot rename the finished output into place: " + std::strerror(errno));
   committed_ = true;
   g_has_pending = false;

@@ -17,7 +17,7 @@ class AtomicFile {
   void commit();  // rename temp -> final
 
  private:
-  std::string final_, temp_;
+  std::string final_, target_, temp_;  // target_: final_ with a symbolic link followed
   bool committed_ = false;
   bool direct_ = false;  // not a regular file: written in place
 };

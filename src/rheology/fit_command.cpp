@@ -158,8 +158,14 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
       if (f.equilibrium == "no" && !f.layers.empty()) failed += (failed.empty() ? "" : ", ") + f.name;
     }
     if (!none.empty()) rep += " Without unflagged layers (not used): " + none + ".";
-    if (!failed.empty()) rep += " Failed their equilibrium check (used; see their profiles): " + failed + ".";
+    if (!failed.empty())
+      rep += opt.include_failed_equilibrium ? " Failed their equilibrium check (used, as asked; see their profiles): " + failed + "."
+                                            : " Failed their equilibrium check (not used: their stresses are not trusted): " + failed + ".";
   }
+  // the flows the fits use
+  std::vector<Flow> used;
+  for (const auto& f : flows)
+    if (!f.layers.empty() && (opt.include_failed_equilibrium || f.equilibrium != "no")) used.push_back(f);
   rep += "\n\n";
   pf.meta.emplace_back("profiles", std::to_string(flows.size()));
   for (std::size_t i = 0; i < flows.size(); ++i)
@@ -176,9 +182,14 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
   }
   if (opt.fit_mu) {
     Dataset mu;
-    for (const auto& f : flows) {
-      if (std::find(fams.begin(), fams.end(), io::family_name(f.family)) == fams.end() || f.layers.empty()) continue;
+    std::string beyond;  // points left out for I above the paper's range
+    for (const auto& f : used) {
+      if (std::find(fams.begin(), fams.end(), io::family_name(f.family)) == fams.end()) continue;
       auto add = [&](const Point& p) {
+        if (opt.mu_max_I > 0 && p.I > opt.mu_max_I) {
+          beyond += (beyond.empty() ? "" : ", ") + f.name + " (I = " + core::format("%.3g", p.I) + ")";
+          return;
+        }
         mu.x.push_back(p.I);
         mu.y.push_back(p.mu);
         mu.sigma_x.push_back(p.I_se);
@@ -196,6 +207,8 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
     if (mu.size() < 4)
       throw FitError("mu(I): " + std::to_string(mu.size()) + " points (families " + opt.mu_families +
                      "): at least 4 needed for 3 parameters; give more flows or --mu-points layers");
+    if (!beyond.empty())
+      rep += "μ(I) points beyond the paper's range, I > " + core::shortest(opt.mu_max_I) + " (not used): " + beyond + ".\n\n";
     const ScatterFit sf = fit_with_scatter(mu_i_model(), mu, start);
     const FitResult& r = sf.r;
     if (!(r.p[1] > 0) || !(r.p[2] > 0))
@@ -229,7 +242,7 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
   }
 
   // ------------------------------------------------------------ F(Phi) and the alternatives
-  const std::vector<Point> pts = collapse_points(flows);
+  const std::vector<Point> pts = collapse_points(used);
   if (opt.fit_f) {
     const Dataset F = collapse_dataset(pts);
     const Hyperbola ph = paper_hyperbola;

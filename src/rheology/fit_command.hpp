@@ -18,6 +18,8 @@ struct FitOptions {
   std::string mu_start;              // "mu_s,delta_mu,I0" (default: the paper's)
   std::string f_start;               // "F0,phi_star,w,c" (default: the paper's)
   std::string branch = "auto";       // auto | minus | plus
+  bool include_failed_equilibrium = false;  // also fit flows whose equilibrium check failed
+  double mu_max_I = 0.6;             // mu(I) points above this I are left out (the paper's range); <= 0: none
   bool fit_mu = true, fit_f = true;
 };
 

@@ -24,7 +24,8 @@ struct Flow {
   std::string name, source, equilibrium;  // equilibrium: the profile's equilibrium_pass
   io::FlowFamily family = io::family_other;
   std::vector<Point> layers;  // unflagged
-  Point bulk{};               // mean over the unflagged layers (homogeneous planar flows)
+  Point bulk{};               // the flow's mean (homogeneous planar flows: over every non-wall layer)
+  std::size_t bulk_layers = 0;  // layers in that mean
 };
 
 // A profile's points; index numbers the flow. Throws InputError naming the row for a non-finite value,

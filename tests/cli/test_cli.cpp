@@ -313,3 +313,29 @@ TEST(Cli, SamplesArePhysical) {
     EXPECT_LT(sum / n, 0.65) << flow;
   }
 }
+
+// An output path that is a symbolic link: the file it names gets the output and the link stays a link
+// (-o /dev/stdout with stdout a file once replaced /dev/stdout itself with a regular file, as root).
+TEST(Cli, OutputThroughASymlinkKeepsTheLink) {
+  const std::string dump = samples + "/planar-V1/dump.planar-V1.txt.zst", meta = samples + "/planar-V1/meta.planar-V1.txt";
+  const fs::path real = tmp() / "link-target.tsv", link = tmp() / "link.tsv", captured = tmp() / "captured.tsv";
+  fs::remove(real);
+  fs::remove(link);
+  fs::create_symlink(real, link);
+  auto r = sh(std::string(NGF_BIN) + " -q --meta " + meta + " " + dump + " -o " + link.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_GT(fs::file_size(real), 1000u);
+  r = sh(std::string(NGF_BIN) + " -q --meta " + meta + " " + dump + " -o /dev/stdout > " + captured.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink("/dev/stdout")) << "/dev/stdout was replaced";
+  auto data = [](const std::string& text) {  // the rows, without the header lines (the command differs)
+    std::string out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+      if (!line.empty() && line[0] != '#') out += line + "\n";
+    return out;
+  };
+  EXPECT_GT(data(slurp(captured)).size(), 1000u);
+  EXPECT_EQ(data(slurp(captured)), data(slurp(real)));
+}

@@ -262,10 +262,10 @@ TEST(CliCompare, ChainOnTheTwentyBundledFlows) {
   const std::string rep = slurp(dir / "report.md");
   EXPECT_NE(rep.find("| **all** |"), std::string::npos);
   // the agreement reached on these 20 small-scale flows (make demo's summary: overall RMS |ln| 0.049
-  // for g_op against g_micro, 0.081 against g_pde): a regression to twice that fails
+  // for g_op against g_micro, 0.088 against g_pde): a regression to twice that fails
   const auto h = header(slurp(dir / "summary.tsv"));
   EXPECT_LT(std::stod(h.at("overall_rms_ln_op_micro")), 0.098);
-  EXPECT_LT(std::stod(h.at("overall_rms_ln_op_pde")), 0.16);
+  EXPECT_LT(std::stod(h.at("overall_rms_ln_op_pde")), 0.18);
 }
 
 namespace {
@@ -400,4 +400,28 @@ TEST(CliCompare, KnownFIsPredictedByTheOtherFamilies) {
          " " + off + " -o -");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NEAR(std::stod(header(r.out).at("family_chute_rms_ln_op_micro_without_family")), std::log(1.3), 0.01);
+}
+
+// The fits' points: planar-V16 fails its equilibrium check and is left out unless asked; asked, its bulk
+// I = 0.935 lies beyond the paper's range and is left out of mu(I) unless --mu-max-I 0 (then mu(I) has
+// its 7th point); a lower --mu-max-I drops the points above it, naming them.
+TEST(CliFit, FailedEquilibriumAndLargeIAreLeftOut) {
+  auto report = [&](const std::string& args) {
+    const auto rep = tmp() / "fit-points.md";
+    const auto r = sh(fit + " -q " + args + " " + all_profiles() + " -o /dev/null --report " + rep.string());
+    EXPECT_EQ(r.code, 0) << args << ": " << r.err;
+    return slurp(rep);
+  };
+  std::string r = report("");
+  EXPECT_NE(r.find("Failed their equilibrium check (not used: their stresses are not trusted): planar-V16"), std::string::npos);
+  EXPECT_NE(r.find("6 points (flow, families planar)"), std::string::npos);
+  r = report("--include-failed-equilibrium");
+  EXPECT_NE(r.find("I > 0.6 (not used): planar-V16 (I = 0.935)"), std::string::npos) << r.substr(0, 600);
+  EXPECT_NE(r.find("6 points (flow, families planar)"), std::string::npos);
+  r = report("--include-failed-equilibrium --mu-max-I 0");
+  EXPECT_NE(r.find("7 points (flow, families planar)"), std::string::npos);
+  r = report("--mu-max-I 0.3");
+  EXPECT_NE(r.find("I > 0.3 (not used): planar-V9 (I = 0.547)"), std::string::npos) << r.substr(0, 600);
+  EXPECT_NE(r.find("5 points (flow, families planar)"), std::string::npos);
+  EXPECT_EQ(sh(fit + " -q --mu-max-I -1 " + all_profiles() + " -o -").code, 2) << "a negative limit is a usage error";
 }
