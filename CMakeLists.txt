@@ -35,6 +35,7 @@ configure_file(src/core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cor
 
 add_library(ngf
   src/core/progress.cpp
+  src/core/process.cpp
   src/core/provenance.cpp
   src/io/byte_source.cpp
   src/dump/reader.cpp

@@ -9,6 +9,7 @@ add_executable(ngf_unit_tests
   unit/test_rheology.cpp
   unit/test_pde.cpp
   unit/test_accuracy.cpp
+  unit/test_core.cpp
 )
 target_link_libraries(ngf_unit_tests PRIVATE ngf GTest::gtest_main ZLIB::ZLIB zstd::libzstd_shared)
 target_compile_definitions(ngf_unit_tests PRIVATE NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"

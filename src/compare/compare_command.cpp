@@ -5,7 +5,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -13,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/interpolate.hpp"
+#include "core/process.hpp"
 #include "io/atomic_file.hpp"
 #include "averaging/equilibrium.hpp"
 #include "io/metadata.hpp"
@@ -671,9 +671,9 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       pngs.push_back("equilibrium.png");
     }
     write_file(dir / "figures.gp", gp);
-    const std::string cmd = "cd '" + dir.string() + "' && gnuplot figures.gp > gnuplot.log 2>&1";
-    if (std::system(cmd.c_str()) != 0)
-      throw core::IoError(dir.string() + ": gnuplot failed (see gnuplot.log there; is gnuplot installed?)");
+    const int rc = core::run_program({"gnuplot", "figures.gp"}, dir.string(), (dir / "gnuplot.log").string());
+    if (rc == 127) throw core::IoError(dir.string() + ": gnuplot could not be started (is it installed?)");
+    if (rc != 0) throw core::IoError(dir.string() + ": gnuplot failed with status " + std::to_string(rc) + " (see gnuplot.log there)");
     for (const auto& p : pngs) {
       if (!fs::exists(dir / p) || fs::file_size(dir / p) == 0) throw core::IoError((dir / p).string() + ": not written by gnuplot");
       sum.figures.push_back((dir / p).string());
