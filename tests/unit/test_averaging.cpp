@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -136,6 +137,7 @@ struct Column {
   int layers = 60;
   std::size_t frames = 512;
   double Gx = 0, Gz = 0, P_top = 100, tau_top = 30, shear = 10, noise = 0.01, phi_ar = 0.8;
+  std::function<double(double)> velocity;  // vx(z) instead of shear * z
   double phi(double z) const { return 0.58 + 0.03 * std::sin(z / (7 * kD)); }
 };
 
@@ -176,7 +178,7 @@ LayerSeries make_series(const Column& c, unsigned seed) {
       s.field[B::packing_fraction][j] = c.phi(z) * (1 + 0.1 * noise * state[4 * k]);
       s.field[B::mean_diameter][j] = kD;
       s.field[B::grain_count][j] = 50;
-      const double vx = c.shear * z * (1 + noise * state[4 * k + 1]);
+      const double vx = (c.velocity ? c.velocity(z) : c.shear * z) * (1 + noise * state[4 * k + 1]);
       s.field[B::velocity_x][j] = vx;
       s.field[B::granular_temperature][j] = 1e-4;
       s.field[B::velocity_square_mean][j] = vx * vx + 1e-4;
@@ -453,4 +455,31 @@ TEST(Selection, ThinningKeepsEveryStrideThFrameWhole) {
   EXPECT_DOUBLE_EQ(t.wall_top_z[2], 9);
   EXPECT_DOUBLE_EQ(t.at(ngf::io::Field(0), 2, 1), 91);
   EXPECT_TRUE(t.field[1].empty());  // absent fields stay absent
+}
+
+// The shear-rate stencil's bias where ln g curves (the edges of creeping zones): on a velocity whose
+// rate falls exponentially, gdot = g0 exp(-z/l), central differences over +-D give exactly
+// gdot sinh(D/l)/(D/l). With l = 1.5 d: +7.6 % for the +-1 d default, +1.9 % for +-0.5 d (the narrower
+// stencil, --gradient-half-width 0.5); l = 1 d: +17.5 % and +4.2 %.
+TEST(Profile, ShearRateStencilBiasOnAnExponentialProfile) {
+  for (double l : {1.5 * kD, 1.0 * kD}) {
+    Column c;
+    c.noise = 0;
+    const double g0 = 50;
+    c.velocity = [&](double z) { return -g0 * l * std::exp(-z / l); };
+    const auto s = make_series(c, 5);
+    for (double half : {1.0, 0.5}) {
+      auto ps = settings();
+      ps.gradient_half_width_d = half;
+      const Profile p = compute_profile(s, 0, s.frames(), ps);
+      const double x = half * kD / l, expected = std::sinh(x) / x;
+      int checked = 0;
+      for (std::size_t k = 4; k + 4 < p.layer.size(); ++k) {
+        const double exact = g0 * std::exp(-p.height[k] / l);
+        EXPECT_NEAR(p.value[q_shear_rate][k] / exact, expected, 1e-9) << "l/d " << l / kD << " half " << half << " layer " << k;
+        ++checked;
+      }
+      EXPECT_GT(checked, 40);
+    }
+  }
 }
