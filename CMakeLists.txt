@@ -62,6 +62,7 @@ add_library(ngf
   src/rheology/fit_command.cpp
   src/pde/fluidity_pde.cpp
   src/pde/pde_command.cpp
+  src/pde/profile_problem.cpp
   src/compare/compare_command.cpp
   src/compare/accuracy.cpp
 )

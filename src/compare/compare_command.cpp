@@ -20,7 +20,7 @@
 #include "io/pde_format.hpp"
 #include "io/profile_format.hpp"
 #include "io/table.hpp"
-#include "pde/pde_command.hpp"
+#include "pde/profile_problem.hpp"
 #include "rheology/laws.hpp"
 #include "rheology/points.hpp"
 
@@ -155,6 +155,12 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   const io::ParameterFile pf = io::read_parameters(opt.parameters);
   const rheology::Hyperbola F = rheology::hyperbola_from(pf);
   const rheology::Hyperbola Fp = rheology::paper_hyperbola;
+  // the PDE of a profile with the fitted mu(I) at amplitude A: the default interval (the unflagged
+  // span, Dirichlet g_op at its ends) and solver
+  const rheology::MuI mu_fit = rheology::mu_i_from(pf);
+  auto solve_at = [&](const io::ProfileFile& prof, double A) {
+    return pde::solve_profile(prof, pde::material_from(mu_fit, A, prof.rho_s()), pde::Interval{}, pde::SolveOptions{});
+  };
 
   // PDE solutions given as files, by flow
   std::map<std::string, io::PdeFile> given;
@@ -209,10 +215,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       nloc = it->second.column(io::pde_fluidity_local);
       fr.pde_source = it->second.source();
     } else {
-      pde::PdeOptions po;
-      po.parameters = opt.parameters;
-      po.A = opt.A;
-      const pde::ProfileSolution ps = pde::solve_profile(prof, po);
+      const pde::ProfileSolution ps = solve_at(prof, opt.A);
       nz = ps.problem.z;
       ng = ps.solution.g;
       fr.v_pde = ps.velocity_pde;
@@ -234,12 +237,9 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     if (opt.a_profile) {
       fr.a_profile.layers_per_independent = std::max(1.0, 2 * d / prof.layer_width());
       for (double A = opt.a_min; A <= opt.a_max + 1e-9; A += opt.a_step) {
-        pde::PdeOptions po;
-        po.parameters = opt.parameters;
-        po.A = A;
         pde::ProfileSolution ps;
         try {
-          ps = pde::solve_profile(prof, po);
+          ps = solve_at(prof, A);
         } catch (const core::Error& e) {  // this flow has no A profile (named in the report)
           fr.a_profile = AProfile{};
           fr.a_profile_failure = "A = " + core::shortest(A) + ": " + e.what();
@@ -336,10 +336,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     for (std::size_t i = 0; i < flows.size(); ++i) {
       if (!kept[i]) continue;
       const io::ProfileFile& prof = *kept[i];
-      pde::PdeOptions po;
-      po.parameters = opt.parameters;
-      po.A = all_A.best;
-      const pde::ProfileSolution ps = pde::solve_profile(prof, po);
+      const pde::ProfileSolution ps = solve_at(prof, all_A.best);
       const auto &z = prof.z(), &flags = prof.flags(), &g = prof.value(io::q_fluidity);
       const double z0 = ps.problem.z.front(), z1 = ps.problem.z.back();
       for (std::size_t r = 0; r < prof.rows(); ++r)

@@ -7,6 +7,7 @@
 #include "io/profile_format.hpp"
 #include "io/table.hpp"
 #include "pde/fluidity_pde.hpp"
+#include "pde/profile_problem.hpp"
 
 namespace ngf::pde {
 
@@ -25,18 +26,7 @@ struct PdeOptions {
   double tolerance = 1e-10;
 };
 
-// A profile's PDE solution at the nodes, with what the tools print next to it.
-struct ProfileSolution {
-  Problem problem;
-  Material material;
-  std::string material_source;
-  Solution solution;
-  std::vector<double> velocity_pde, velocity_dem, fluidity_dem, shear_rate_pde;
-  double seconds = 0;
-  double d = 0;  // the flow's d_m
-};
-
-// Builds the problem from an ngf-average profile (interval, refinement, boundary values) and solves it.
+// The tool's options as the library's values (pde/profile_problem.hpp), then solve_profile.
 ProfileSolution solve_profile(const io::ProfileFile& profile, const PdeOptions& opt);
 
 struct PdeSummary {

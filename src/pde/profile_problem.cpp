@@ -1,0 +1,107 @@
+#include "pde/profile_problem.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "core/error.hpp"
+#include "core/interpolate.hpp"
+
+namespace ngf::pde {
+
+Material material_from(const rheology::MuI& mu, double A, double rho_s) {
+  Material m;
+  m.mu_s = mu.mu_s;
+  m.mu_2 = mu.mu_2();
+  m.b = mu.b();
+  m.A = A;
+  m.rho_s = rho_s;
+  return m;
+}
+
+ProfileSolution solve_profile(const io::ProfileFile& pf, const Material& m, const Interval& iv, const SolveOptions& so) {
+  if (iv.refine < 1 || iv.refine > 100000) throw core::UsageError("refinement must be between 1 and 100000 nodes per layer");
+  const io::Table& t = pf.table;
+  const double d_flow = pf.d();
+
+  // the interval
+  using namespace io;
+  const auto &z = pf.z(), &flags = pf.flags(), &mu = pf.value(q_friction_coefficient), &P = pf.value(q_pressure),
+             &dd = pf.value(q_mean_diameter), &g = pf.value(q_fluidity), &vx = pf.value(q_velocity_x),
+             &sxz = pf.value(q_stress_xz);
+  const auto& layer = pf.layer();
+  std::size_t lo = t.rows(), hi = 0;
+  if (iv.by_height) {
+    for (std::size_t r = 0; r < t.rows(); ++r)
+      if (z[r] / d_flow >= iv.z0_d && z[r] / d_flow <= iv.z1_d) {
+        lo = std::min(lo, r);
+        hi = r;
+      }
+  } else {
+    for (std::size_t r = 0; r < t.rows(); ++r)
+      if ((static_cast<unsigned>(flags[r]) & iv.exclude_flags) == 0) {
+        lo = std::min(lo, r);
+        hi = r;
+      }
+  }
+  if (lo >= t.rows() || hi < lo + 2)
+    throw core::InputError(t.source + ": the interval holds fewer than 3 layers (all flagged? give --z-range)");
+
+  // nodes: the layers, or k nodes per layer interval with mu, P, d interpolated linearly
+  Problem pr;
+  const std::vector<double> zl(z.begin() + lo, z.begin() + hi + 1);
+  auto sub = [&](const std::vector<double>& v) { return std::vector<double>(v.begin() + lo, v.begin() + hi + 1); };
+  const auto mul = sub(mu), Pl = sub(P), dl = sub(dd);
+  for (std::size_t r = 0; r + 1 < zl.size(); ++r)
+    for (int k = 0; k < iv.refine; ++k) pr.z.push_back(zl[r] + (zl[r + 1] - zl[r]) * k / iv.refine);
+  pr.z.push_back(zl.back());
+  for (double zz : pr.z) {
+    pr.mu.push_back(core::interpolate(zl, mul, zz));
+    pr.P.push_back(core::interpolate(zl, Pl, zz));
+    pr.d.push_back(std::max(core::interpolate(zl, dl, zz), 0.0));
+  }
+  for (std::size_t i = 0; i < pr.z.size(); ++i) {
+    if (!(pr.d[i] > 0)) pr.d[i] = d_flow;
+    char b[96];
+    const std::size_t r = lo + i / iv.refine;
+    std::snprintf(b, sizeof b, "%s:%lld: layer %.0f (z = %.4g d)", t.source.c_str(),
+                  static_cast<long long>(t.row_line[std::min(r, hi)]), layer[std::min(r, hi)], pr.z[i] / d_flow);
+    pr.label.push_back(b);
+  }
+  pr.bottom = {iv.bottom, g[lo]};
+  pr.top = {iv.top, g[hi]};
+  const auto t0 = std::chrono::steady_clock::now();
+  Solution s = solve(pr, m, so);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // the velocity the model predicts: dv/dz = sign(sigma_xz) g mu from the bottom of the interval
+  const std::size_t n = pr.z.size();
+  std::vector<double> v(n), vdem(n), gdem(n), sx(n), rate(n);
+  const auto vl = sub(vx), gl = sub(g), sl = sub(sxz);
+  for (std::size_t i = 0; i < n; ++i) {
+    vdem[i] = core::interpolate(zl, vl, pr.z[i]);
+    gdem[i] = core::interpolate(zl, gl, pr.z[i]);
+    sx[i] = core::interpolate(zl, sl, pr.z[i]);
+    rate[i] = s.g[i] * pr.mu[i];
+  }
+  v[0] = vdem[0];
+  for (std::size_t i = 1; i < n; ++i) {
+    const double r0 = std::copysign(rate[i - 1], sx[i - 1]), r1 = std::copysign(rate[i], sx[i]);
+    v[i] = v[i - 1] + 0.5 * (r0 + r1) * (pr.z[i] - pr.z[i - 1]);
+  }
+
+  ProfileSolution ps;
+  ps.problem = std::move(pr);
+  ps.material = m;
+  ps.solution = std::move(s);
+  ps.velocity_pde = std::move(v);
+  ps.velocity_dem = std::move(vdem);
+  ps.fluidity_dem = std::move(gdem);
+  ps.shear_rate_pde = std::move(rate);
+  ps.seconds = seconds;
+  ps.d = d_flow;
+  return ps;
+}
+
+}  // namespace ngf::pde
