@@ -41,7 +41,7 @@ add_library(ngf
   src/dump/reader.cpp
   src/dump/series.cpp
   src/binning/layers.cpp
-  src/binning/bin_command.cpp
+  src/tools/bin_command.cpp
   src/io/metadata.cpp
   src/io/atomic_file.cpp
   src/io/layer_writer.cpp
@@ -54,17 +54,17 @@ add_library(ngf
   src/averaging/profile.cpp
   src/averaging/equilibrium.cpp
   src/averaging/selection.cpp
-  src/averaging/average_command.cpp
+  src/tools/average_command.cpp
   src/io/parameters.cpp
   src/rheology/nlfit.cpp
   src/rheology/points.cpp
   src/rheology/laws.cpp
-  src/rheology/fit_command.cpp
+  src/tools/fit_command.cpp
   src/pde/fluidity_pde.cpp
-  src/pde/pde_command.cpp
+  src/tools/pde_command.cpp
   src/pde/profile_problem.cpp
-  src/compare/compare_command.cpp
-  src/compare/accuracy.cpp
+  src/tools/compare_command.cpp
+  src/tools/accuracy.cpp
 )
 target_include_directories(ngf PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(ngf PRIVATE ${HDF5_INCLUDE_DIRS})

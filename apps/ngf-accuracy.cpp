@@ -2,11 +2,11 @@
 #include <CLI/CLI.hpp>
 
 #include "app_common.hpp"
-#include "compare/accuracy.hpp"
+#include "tools/accuracy.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app;
-  ngf::compare::AccuracyOptions o;
+  ngf::tools::AccuracyOptions o;
   app.description(
       "Accuracy of a profile (or an ngf-pde-solve output): per field the layers' relative standard errors and, "
       "against a reference run of the same flow, the bias, RMS and max difference and the RMS in standard errors; "
@@ -18,5 +18,5 @@ int main(int argc, char** argv) {
   app.add_option("--fields", o.fields, "columns to assess (default: the study's fields present)")->delimiter(',');
   app.add_option("-o,--output", o.output, "accuracy TSV (- for stdout)")->capture_default_str();
   return ngf::apps::run_tool(app, "ngf-accuracy", argc, argv,
-                             [&](const ngf::core::Provenance& prov) { ngf::compare::run_accuracy(o, prov); });
+                             [&](const ngf::core::Provenance& prov) { ngf::tools::run_accuracy(o, prov); });
 }

@@ -3,11 +3,11 @@
 #include <cstdio>
 
 #include "app_common.hpp"
-#include "averaging/average_command.hpp"
+#include "tools/average_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app;
-  ngf::averaging::AverageOptions o;
+  ngf::tools::AverageOptions o;
   bool quiet = false;
   auto& ps = o.profile;
   app.description(
@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "no report or progress on stderr");
   int status = 0;
   const int rc = ngf::apps::run_tool(app, "ngf-average", argc, argv, [&](const ngf::core::Provenance& prov) {
-    const auto res = ngf::averaging::run_average(o, prov, ngf::apps::progress_printer("ngf-average", quiet));
+    const auto res = ngf::tools::run_average(o, prov, ngf::apps::progress_printer("ngf-average", quiet));
     ngf::apps::progress_done(quiet);
     if (o.check_equilibrium || (!quiet && ::isatty(2))) std::fputs(("ngf-average: " + res.report).c_str(), stderr);
     if (o.check_equilibrium && !res.check.pass) status = 3;

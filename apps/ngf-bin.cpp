@@ -8,12 +8,12 @@
 #include <thread>
 
 #include "app_common.hpp"
-#include "binning/bin_command.hpp"
+#include "tools/bin_command.hpp"
 #include "io/metadata.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app;
-  ngf::binning::BinOptions o;
+  ngf::tools::BinOptions o;
   std::string wall_types, bottom_wall_types, top_wall_types, flat_walls, flow_types, binary_columns;
   bool quiet = false;
   o.threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
     o.flow_types = ngf::io::parse_int_list(flow_types, "--flow-types");
     o.binary_columns = ngf::io::parse_word_list(binary_columns);
     auto progress = ngf::apps::progress_printer("ngf-bin", quiet);
-    auto sum = ngf::binning::run_bin(o, prov, progress);
+    auto sum = ngf::tools::run_bin(o, prov, progress);
     ngf::apps::progress_done(quiet);
     if (!quiet && ::isatty(2))
       std::fprintf(stderr, "ngf-bin: %lld frames, %d layers%s\n", static_cast<long long>(sum.frames), sum.n_layers,

@@ -3,11 +3,11 @@
 #include <cstdio>
 
 #include "app_common.hpp"
-#include "compare/compare_command.hpp"
+#include "tools/compare_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app;
-  ngf::compare::CompareOptions o;
+  ngf::tools::CompareOptions o;
   bool quiet = false;
   app.description(
       "Compare the three definitions of the granular fluidity per flow and family: g = shear rate/mu (DEM), the "
@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "no report or progress on stderr");
   int status = 0;
   const int rc = ngf::apps::run_tool(app, "ngf-compare", argc, argv, [&](const ngf::core::Provenance& prov) {
-    const auto s = ngf::compare::run_compare(o, prov, ngf::apps::progress_printer("ngf-compare", quiet));
+    const auto s = ngf::tools::run_compare(o, prov, ngf::apps::progress_printer("ngf-compare", quiet));
     ngf::apps::progress_done(quiet);
     if (!quiet) std::fputs(s.report.c_str(), stderr);
     if (!s.pass) {

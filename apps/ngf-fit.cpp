@@ -3,11 +3,11 @@
 #include <cstdio>
 
 #include "app_common.hpp"
-#include "rheology/fit_command.hpp"
+#include "tools/fit_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app;
-  ngf::rheology::FitOptions o;
+  ngf::tools::FitOptions o;
   bool quiet = false, no_mu = false, no_f = false;
   app.description(
       "Fit the mu(I) law to the planar-shear profiles and the hyperbola F(Phi) = g d/dv to every flow (GSL "
@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   return ngf::apps::run_tool(app, "ngf-fit", argc, argv, [&](const ngf::core::Provenance& prov) {
     o.fit_mu = !no_mu;
     o.fit_f = !no_f;
-    const auto s = ngf::rheology::run_fit(o, prov);
+    const auto s = ngf::tools::run_fit(o, prov);
     if (!quiet) std::fputs(s.report.c_str(), stderr);
   });
 }

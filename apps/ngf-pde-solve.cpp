@@ -3,11 +3,11 @@
 #include <cstdio>
 
 #include "app_common.hpp"
-#include "pde/pde_command.hpp"
+#include "tools/pde_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app;
-  ngf::pde::PdeOptions o;
+  ngf::tools::PdeOptions o;
   bool quiet = false;
   app.description(
       "Solve the steady NGF equation 0 = A^2 d^2 g'' - delta_mu (mu_s - mu)/(mu_2 - mu) g - b sqrt(rho_s d^2/P) mu g^2 "
@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   app.add_option("--tolerance", o.tolerance, "max scaled residual")->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "no convergence line on stderr");
   return ngf::apps::run_tool(app, "ngf-pde-solve", argc, argv, [&](const ngf::core::Provenance& prov) {
-    const auto s = ngf::pde::run_pde(o, prov);
+    const auto s = ngf::tools::run_pde(o, prov);
     if (!quiet) std::fputs(("ngf-pde-solve: " + s.report).c_str(), stderr);
   });
 }

@@ -9,7 +9,7 @@
 #include "core/progress.hpp"
 #include "core/provenance.hpp"
 
-namespace ngf::averaging {
+namespace ngf::tools {
 
 struct AverageOptions {
   std::vector<std::string> inputs;  // ngf-bin outputs (HDF5 or TSV, "-" for stdin): parts of one run
@@ -18,7 +18,7 @@ struct AverageOptions {
   std::string time_window;          // "T0:T1" (s)
   std::string steady = "all";       // all | auto
   std::string mean_velocity = "interpolated";
-  ProfileSettings profile;          // d, rho_s: 0 = from the input's metadata
+  averaging::ProfileSettings profile;          // d, rho_s: 0 = from the input's metadata
   std::string gravity;              // "gx,gy,gz" m/s^2, overrides the metadata
   double wall_pressure = -1;        // Pa, overrides the metadata (< 0: from it)
   bool check_equilibrium = false;   // make a failed check an error
@@ -26,8 +26,8 @@ struct AverageOptions {
 };
 
 struct AverageResult {
-  Profile profile;
-  EquilibriumCheck check;
+  averaging::Profile profile;
+  averaging::EquilibriumCheck check;
   bool stress_checked = false;
   std::string report;  // the equilibrium report (text for stderr)
   std::string flow;
@@ -39,4 +39,4 @@ struct AverageResult {
 AverageResult run_average(const AverageOptions& opt, const core::Provenance& prov,
                           const core::ProgressFn& progress = {});
 
-}  // namespace ngf::averaging
+}  // namespace ngf::tools

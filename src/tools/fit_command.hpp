@@ -6,7 +6,7 @@
 
 #include "core/provenance.hpp"
 
-namespace ngf::rheology {
+namespace ngf::tools {
 
 struct FitOptions {
   std::vector<std::string> profiles;
@@ -29,4 +29,4 @@ struct FitSummary {
 
 FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov);
 
-}  // namespace ngf::rheology
+}  // namespace ngf::tools

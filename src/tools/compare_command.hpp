@@ -9,7 +9,7 @@
 #include "core/progress.hpp"
 #include "core/provenance.hpp"
 
-namespace ngf::compare {
+namespace ngf::tools {
 
 struct CompareOptions {
   std::vector<std::string> profiles;  // ngf-average outputs
@@ -35,4 +35,4 @@ struct CompareSummary {
 CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& prov,
                            const core::ProgressFn& progress = {});
 
-}  // namespace ngf::compare
+}  // namespace ngf::tools

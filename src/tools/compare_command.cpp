@@ -1,4 +1,4 @@
-#include "compare/compare_command.hpp"
+#include "tools/compare_command.hpp"
 
 #include <algorithm>
 #include <array>
@@ -24,7 +24,8 @@
 #include "rheology/laws.hpp"
 #include "rheology/points.hpp"
 
-namespace ngf::compare {
+namespace ngf::tools {
+
 
 namespace {
 
@@ -684,4 +685,4 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   return sum;
 }
 
-}  // namespace ngf::compare
+}  // namespace ngf::tools

@@ -1,4 +1,4 @@
-#include "averaging/average_command.hpp"
+#include "tools/average_command.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -14,7 +14,9 @@
 #include "io/profile_format.hpp"
 #include "io/table.hpp"
 
-namespace ngf::averaging {
+namespace ngf::tools {
+
+using namespace ngf::averaging;  // the tool of this part of the library
 
 namespace {
 
@@ -165,4 +167,4 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
   return res;
 }
 
-}  // namespace ngf::averaging
+}  // namespace ngf::tools

@@ -1,4 +1,4 @@
-#include "compare/accuracy.hpp"
+#include "tools/accuracy.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,8 @@
 #include "io/profile_format.hpp"
 #include "rheology/laws.hpp"
 
-namespace ngf::compare {
+namespace ngf::tools {
+
 
 namespace {
 
@@ -215,4 +216,4 @@ void run_accuracy(const AccuracyOptions& opt, const core::Provenance& prov) {
   io::write_text_output(opt.output, format_accuracy(assess(t, rp, opt.parameters, opt.fields), t, rp, prov));
 }
 
-}  // namespace ngf::compare
+}  // namespace ngf::tools

@@ -9,7 +9,7 @@
 #include "pde/fluidity_pde.hpp"
 #include "pde/profile_problem.hpp"
 
-namespace ngf::pde {
+namespace ngf::tools {
 
 struct PdeOptions {
   std::string profile = "-";
@@ -27,13 +27,13 @@ struct PdeOptions {
 };
 
 // The tool's options as the library's values (pde/profile_problem.hpp), then solve_profile.
-ProfileSolution solve_profile(const io::ProfileFile& profile, const PdeOptions& opt);
+pde::ProfileSolution solve_profile(const io::ProfileFile& profile, const PdeOptions& opt);
 
 struct PdeSummary {
-  Solution solution;
+  pde::Solution solution;
   std::string report;  // convergence, for stderr
 };
 
 PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov);
 
-}  // namespace ngf::pde
+}  // namespace ngf::tools

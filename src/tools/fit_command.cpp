@@ -1,4 +1,4 @@
-#include "rheology/fit_command.hpp"
+#include "tools/fit_command.hpp"
 
 #include "rheology/points.hpp"
 
@@ -20,7 +20,9 @@
 #include "io/table.hpp"
 #include "rheology/laws.hpp"
 
-namespace ngf::rheology {
+namespace ngf::tools {
+
+using namespace ngf::rheology;  // the tool of this part of the library
 
 namespace {
 
@@ -372,4 +374,4 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
   return sum;
 }
 
-}  // namespace ngf::rheology
+}  // namespace ngf::tools

@@ -13,7 +13,7 @@
 #include "core/provenance.hpp"
 #include "io/table.hpp"
 
-namespace ngf::compare {
+namespace ngf::tools {
 
 struct AccuracyOptions {
   std::string table;                // profile (or pde output) to assess
@@ -43,4 +43,4 @@ std::string format_accuracy(const std::vector<Accuracy>& a, const io::Table& t, 
 
 void run_accuracy(const AccuracyOptions& opt, const core::Provenance& prov);
 
-}  // namespace ngf::compare
+}  // namespace ngf::tools

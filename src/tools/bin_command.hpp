@@ -7,7 +7,7 @@
 #include "core/progress.hpp"
 #include "core/provenance.hpp"
 
-namespace ngf::binning {
+namespace ngf::tools {
 
 struct BinOptions {
   std::vector<std::string> inputs;
@@ -39,4 +39,4 @@ struct BinSummary {
 BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
                    std::function<void(const core::Progress&)> progress = {});
 
-}  // namespace ngf::binning
+}  // namespace ngf::tools

@@ -1,4 +1,4 @@
-#include "pde/pde_command.hpp"
+#include "tools/pde_command.hpp"
 
 #include "pde/profile_problem.hpp"
 
@@ -15,7 +15,9 @@
 #include "io/table.hpp"
 #include "rheology/laws.hpp"
 
-namespace ngf::pde {
+namespace ngf::tools {
+
+using namespace ngf::pde;  // the tool of this part of the library
 
 namespace {
 Boundary::Kind kind(const std::string& s, const char* which) {
@@ -119,4 +121,4 @@ PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
   return sum;
 }
 
-}  // namespace ngf::pde
+}  // namespace ngf::tools

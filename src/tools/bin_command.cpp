@@ -1,4 +1,4 @@
-#include "binning/bin_command.hpp"
+#include "tools/bin_command.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -12,7 +12,9 @@
 #include "io/layer_writer.hpp"
 #include "io/metadata.hpp"
 
-namespace ngf::binning {
+namespace ngf::tools {
+
+using namespace ngf::binning;  // the tool of this part of the library
 
 namespace {
 
@@ -167,4 +169,4 @@ BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
   return BinSummary{series.frames_read(), series.frames_skipped(), an.n_layers()};
 }
 
-}  // namespace ngf::binning
+}  // namespace ngf::tools
