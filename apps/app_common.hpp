@@ -7,12 +7,15 @@
 #include <cstdio>
 #include <exception>
 #include <functional>
+#include <map>
+#include <string>
 
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "core/provenance.hpp"
 #include "core/version.hpp"
 #include "io/atomic_file.hpp"
+#include "io/profile_format.hpp"
 
 namespace ngf::apps {
 
@@ -63,6 +66,13 @@ inline std::function<void(const core::Progress&)> progress_printer(const char* t
     std::fprintf(stderr, "\r%s: %s\033[K", tool, line.c_str());
   };
 }
+// --grain-size, declared once for the tools that take it: the d in I and g d/dv (io::GrainSize).
+inline const std::map<std::string, io::GrainSize> grain_size_names{{"flow", io::GrainSize::flow}, {"layer", io::GrainSize::layer}};
+template <class T>
+CLI::Option* add_grain_size(CLI::App& app, T& target, const std::string& what) {
+  return app.add_option("--grain-size", target, what)->transform(CLI::CheckedTransformer(grain_size_names, CLI::ignore_case));
+}
+
 // Clears the progress line, if the printer wrote one (its first comes after a second).
 inline void progress_done(bool quiet) {
   if (!quiet && ::isatty(2)) std::fprintf(stderr, "\r\033[K");

@@ -43,6 +43,10 @@ int main(int argc, char** argv) {
                "print the equilibrium report and exit 3 if a check exceeds the tolerance");
   app.add_option("--tolerance", o.tolerance, "equilibrium tolerance, relative to the largest predicted stress")
       ->capture_default_str();
+  ngf::apps::add_grain_size(app, ps.grain_size,
+                            "d in I and g d/dv: flow (the flow's mean diameter d_m, the paper's) or layer (each layer's "
+                            "cross-section-weighted mean)")
+      ->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "no report or progress on stderr");
   int status = 0;
   const int rc = ngf::apps::run_tool(app, "ngf-average", argc, argv, [&](const ngf::core::Provenance& prov) {

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   app.add_option("--report", o.report, "Markdown report file");
   app.add_option("--figures", o.figures, "directory for the PNG figures (with their data and gnuplot script)");
   app.add_option("--max-log-error", o.max_log_error, "exit 3 if an overall RMS |ln(g_a/g_b)| exceeds this");
+  ngf::apps::add_grain_size(app, o.grain_size, "re-express the profiles' I and g d/dv with this d: flow (d_m) or layer (default: as averaged)");
   app.add_flag("-q,--quiet", quiet, "no report or progress on stderr");
   int status = 0;
   const int rc = ngf::apps::run_tool(app, "ngf-compare", argc, argv, [&](const ngf::core::Provenance& prov) {

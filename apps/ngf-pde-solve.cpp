@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--flat-start", o.flat_start, "start from a constant g instead of the local solution");
   app.add_option("--tolerance", o.tolerance, "max scaled residual")->capture_default_str();
+  ngf::apps::add_grain_size(app, o.grain_size, "re-express the profiles' I and g d/dv with this d: flow (d_m) or layer (default: as averaged)");
   app.add_flag("-q,--quiet", quiet, "no convergence line on stderr");
   return ngf::apps::run_tool(app, "ngf-pde-solve", argc, argv, [&](const ngf::core::Provenance& prov) {
     const auto s = ngf::tools::run_pde(o, prov);

@@ -113,7 +113,7 @@ class Deriver {
       }
       q[q_shear_rate][k] = gdot;
       q[q_strain][k] = gdot * window_;
-      const double d = M[p_diameter][k] > 0 ? M[p_diameter][k] : ps_.d;  // the layer's own mean size (paper)
+      const double d = ps_.grain_size == io::GrainSize::layer && M[p_diameter][k] > 0 ? M[p_diameter][k] : ps_.d;
       if (P > 0) {
         const double mu = tau / P;
         q[q_friction_coefficient][k] = mu;

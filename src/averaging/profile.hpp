@@ -41,6 +41,7 @@ struct ProfileSettings {
   double min_grains = 10;
   MeanVelocity mean_velocity = MeanVelocity::interpolated;
   std::size_t block_frames = 0;       // 0: chosen from the data
+  io::GrainSize grain_size = io::GrainSize::flow;  // d in I and g d/dv: the flow's d (the paper) or the layer's
 };
 
 struct Profile {

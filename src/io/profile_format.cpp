@@ -68,6 +68,45 @@ const std::vector<double>& ProfileFile::at(int col, const char* name, const char
   return table.data[static_cast<std::size_t>(col)];
 }
 
+const char* to_string(GrainSize g) { return g == GrainSize::flow ? "flow (d_m)" : "layer (mean_diameter)"; }
+
+GrainSize ProfileFile::grain_size() const {
+  const std::string* g = table.find_meta(grain_size_key);
+  if (!g || *g == to_string(GrainSize::layer)) return GrainSize::layer;
+  if (*g == to_string(GrainSize::flow)) return GrainSize::flow;
+  throw core::InputError(table.source + ": grain_size '" + *g + "', expected '" + to_string(GrainSize::flow) + "' or '" +
+                         to_string(GrainSize::layer) + "'");
+}
+
+double ProfileFile::grain_diameter(std::size_t row) const {
+  if (grain_size() == GrainSize::flow) return d();
+  const double dl = value(q_mean_diameter)[row];
+  return dl > 0 ? dl : d();
+}
+
+void ProfileFile::use_grain_size(GrainSize want) {
+  const GrainSize have = grain_size();
+  if (want == have) return;
+  std::vector<double> ratio(rows());  // d_want / d_have per layer
+  const double dm = d();
+  const auto& dl = value(q_mean_diameter);
+  for (std::size_t r = 0; r < rows(); ++r) {
+    const double layer_d = dl[r] > 0 ? dl[r] : dm;
+    ratio[r] = want == GrainSize::flow ? dm / layer_d : layer_d / dm;
+  }
+  for (Quantity q : {q_inertial_number, q_normalized_fluidity})
+    for (int col : {value_col_[q], error_col_[q]})
+      if (col >= 0)  // (a hand-made profile may lack the errors)
+        for (std::size_t r = 0; r < rows(); ++r) table.data[static_cast<std::size_t>(col)][r] *= ratio[r];
+  bool set = false;
+  for (auto& kv : table.meta)
+    if (kv.first == grain_size_key) {
+      kv.second = to_string(want);
+      set = true;
+    }
+  if (!set) table.meta.emplace_back(grain_size_key, to_string(want));
+}
+
 std::string ProfileFile::flow() const {
   const std::string* f = table.find_meta("flow");
   return f ? *f : table.source;

@@ -56,6 +56,14 @@ enum LayerFlag : unsigned {
   flag_grains = 4,  // too few grains (mean count of grains touching the layer)
 };
 
+// The grain size d in I = shear rate d / sqrt(P/rho_s) and g d/dv (and in the PDE): the flow's mean
+// diameter d_m (the paper: "mean diameter d = 0.0008 m"), or each layer's own cross-section-weighted
+// mean (mean_diameter, ~3.5 % above d_m in our flows). Recorded in the metadata line grain_size; a
+// profile without it used the layer's.
+enum class GrainSize { flow, layer };
+inline constexpr const char* grain_size_key = "grain_size";
+const char* to_string(GrainSize g);  // "flow (d_m)" or "layer (mean_diameter)"
+
 // The layer columns of a profile table (the writer's side): layer index, height (m), z/d, flags, then
 // each quantity and its standard error.
 struct ProfileColumns {
@@ -83,6 +91,10 @@ class ProfileFile {
   double rho_s() const;            // rho_s_kg_per_m3
   double layer_width() const;      // layer_width_m
   std::string equilibrium() const; // equilibrium_pass: yes, no, or "not checked"
+  GrainSize grain_size() const;    // the d the profile's I and g d/dv were computed with
+  double grain_diameter(std::size_t row) const;  // that d in a layer, m
+  // Re-expresses I and g d/dv (values and errors, both proportional to d) with the other grain size.
+  void use_grain_size(GrainSize g);
 
  private:
   friend ProfileFile read_profile(const std::string& path);

@@ -28,9 +28,11 @@ ProfileSolution solve_profile(const io::ProfileFile& pf, const Material& m, cons
   // the interval
   using namespace io;
   const auto &z = pf.z(), &flags = pf.flags(), &mu = pf.value(q_friction_coefficient), &P = pf.value(q_pressure),
-             &dd = pf.value(q_mean_diameter), &g = pf.value(q_fluidity), &vx = pf.value(q_velocity_x),
+             &g = pf.value(q_fluidity), &vx = pf.value(q_velocity_x),
              &sxz = pf.value(q_stress_xz);
   const auto& layer = pf.layer();
+  std::vector<double> dd(t.rows());  // the grain size the profile's I and g d/dv use
+  for (std::size_t r = 0; r < t.rows(); ++r) dd[r] = pf.grain_diameter(r);
   std::size_t lo = t.rows(), hi = 0;
   if (iv.by_height) {
     for (std::size_t r = 0; r < t.rows(); ++r)

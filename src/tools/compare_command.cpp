@@ -181,7 +181,8 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   for (const auto& path : opt.profiles) {
     if (progress) progress(pr);
     ++pr.items_done;
-    const io::ProfileFile prof = io::read_profile(path);
+    io::ProfileFile prof = io::read_profile(path);
+    if (opt.grain_size) prof.use_grain_size(*opt.grain_size);
     const io::Table& t = prof.table;
     try {
       points.push_back(rheology::flow_points(prof, static_cast<int>(points.size())));
@@ -196,7 +197,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     const double d = prof.d(), rho_s = prof.rho_s();
     using namespace io;
     const auto &z = prof.z(), &flags = prof.flags(), &g = prof.value(q_fluidity), &phis = prof.value(q_packing_fraction_smoothed),
-               &dv = prof.value(q_velocity_fluctuation), &dd = prof.value(q_mean_diameter),
+               &dv = prof.value(q_velocity_fluctuation),
                &gn = prof.value(q_normalized_fluidity);
     // the PDE: from a file, or solved here with the fitted mu(I); a flow without 3 unflagged layers
     // (too little strain, say) has nothing to compare
@@ -272,7 +273,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     fr.velocity_rel_rms = vscale > 0 && !fr.v_dem.empty() ? std::sqrt(vs2 / fr.v_dem.size()) / vscale : 0.0;
     for (std::size_t r = 0; r < t.rows(); ++r) {
       if (z[r] < nz.front() - 1e-12 || z[r] > nz.back() + 1e-12) continue;
-      const double dl = dd[r] > 0 ? dd[r] : d;
+      const double dl = prof.grain_diameter(r);
       Layer L{z[r] / d, g[r], core::interpolate(nz, ng, z[r]), F(phis[r]) * dv[r] / dl, phis[r], gn[r], dv[r] / dl};
       fr.interval.push_back(L);
       fr.interval_flags.push_back(static_cast<int>(flags[r]));

@@ -3,10 +3,12 @@
 // g_op = shear rate / mu (DEM), g_pde (the steady NGF equation), g_micro = F(Phi) dv/d — side by side,
 // with per-flow and per-family log errors, the velocity the PDE predicts, a summary table, a Markdown
 // report and figures (gnuplot).
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/progress.hpp"
+#include "io/profile_format.hpp"
 #include "core/provenance.hpp"
 
 namespace ngf::tools {
@@ -16,6 +18,7 @@ struct CompareOptions {
   std::string parameters;             // ngf-fit output (mu(I) and F(Phi))
   std::vector<std::string> pde;       // ngf-pde-solve outputs (matched by flow); missing flows are solved here
   double A = 0.44;                    // for the flows solved here
+  std::optional<io::GrainSize> grain_size;  // re-express the profiles' I and g d/dv with this d (default: as averaged)
   bool a_profile = true;              // the best-fit A per family and overall (solves every flow per A)
   double a_min = 0.1, a_max = 1.5, a_step = 0.02;
   std::string output = "-";           // summary TSV

@@ -149,7 +149,11 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
   if (opt.branch != "auto" && opt.branch != "minus" && opt.branch != "plus")
     throw core::UsageError("--branch '" + opt.branch + "': expected auto, minus or plus");
   std::vector<Flow> flows;
-  for (std::size_t i = 0; i < opt.profiles.size(); ++i) flows.push_back(flow_points(io::read_profile(opt.profiles[i]), static_cast<int>(i)));
+  for (std::size_t i = 0; i < opt.profiles.size(); ++i) {
+    io::ProfileFile prof = io::read_profile(opt.profiles[i]);
+    if (opt.grain_size) prof.use_grain_size(*opt.grain_size);
+    flows.push_back(flow_points(prof, static_cast<int>(i)));
+  }
   FitSummary sum;
   io::ParameterFile pf;
   std::string rep = "# ngf-fit report\n\n" + std::to_string(flows.size()) + " profiles.";

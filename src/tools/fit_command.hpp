@@ -1,10 +1,12 @@
 #pragma once
 // ngf-fit's job as a library call: steady profiles (ngf-average) of many flows -> the mu(I) law and
 // F(Phi) with errors, the supplement's alternative collapses, a parameter file and a report.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/provenance.hpp"
+#include "io/profile_format.hpp"
 
 namespace ngf::tools {
 
@@ -21,6 +23,7 @@ struct FitOptions {
   bool include_failed_equilibrium = false;  // also fit flows whose equilibrium check failed
   double mu_max_I = 0.6;             // mu(I) points above this I are left out (the paper's range); <= 0: none
   bool fit_mu = true, fit_f = true;
+  std::optional<io::GrainSize> grain_size;  // re-express the profiles' I and g d/dv with this d (default: as averaged)
 };
 
 struct FitSummary {

@@ -66,7 +66,8 @@ ProfileSolution solve_profile(const io::ProfileFile& pf, const PdeOptions& opt) 
 }
 
 PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
-  const io::ProfileFile pf = io::read_profile(opt.profile);
+  io::ProfileFile pf = io::read_profile(opt.profile);
+  if (opt.grain_size) pf.use_grain_size(*opt.grain_size);
   const io::Table& t = pf.table;
   ProfileSolution ps = solve_profile(pf, opt);
   const Problem& pr = ps.problem;

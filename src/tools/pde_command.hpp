@@ -1,6 +1,7 @@
 #pragma once
 // ngf-pde-solve's job as a library call: an ngf-average profile (+ ngf-fit parameters) -> the steady
 // NGF fluidity across the flow, the local solution, and the velocity the model predicts.
+#include <optional>
 #include <string>
 
 #include "core/provenance.hpp"
@@ -24,6 +25,7 @@ struct PdeOptions {
   unsigned exclude_flags = 7;      // layer flags that end the default interval
   bool flat_start = false;
   double tolerance = 1e-10;
+  std::optional<io::GrainSize> grain_size;  // re-express the profile's d (default: as averaged)
 };
 
 // The tool's options as the library's values (pde/profile_problem.hpp), then solve_profile.

@@ -17,11 +17,13 @@
 #include "averaging/selection.hpp"
 #include "core/error.hpp"
 #include "io/layer_reader.hpp"
+#include "io/profile_format.hpp"
 #include "io/table.hpp"
 
 using namespace ngf::averaging;
 using ngf::io::LayerSeries;
 namespace B = ngf::io;  // the layer data's fields
+namespace io = ngf::io;
 
 namespace {
 
@@ -138,6 +140,7 @@ struct Column {
   std::size_t frames = 512;
   double Gx = 0, Gz = 0, P_top = 100, tau_top = 30, shear = 10, noise = 0.01, phi_ar = 0.8;
   std::function<double(double)> velocity;  // vx(z) instead of shear * z
+  std::function<double(double)> diameter;  // the layer's mean diameter (default d everywhere)
   double phi(double z) const { return 0.58 + 0.03 * std::sin(z / (7 * kD)); }
 };
 
@@ -176,7 +179,7 @@ LayerSeries make_series(const Column& c, unsigned seed) {
       const std::size_t j = i * n + k;
       const double noise = c.noise;
       s.field[B::packing_fraction][j] = c.phi(z) * (1 + 0.1 * noise * state[4 * k]);
-      s.field[B::mean_diameter][j] = kD;
+      s.field[B::mean_diameter][j] = c.diameter ? c.diameter(z) : kD;
       s.field[B::grain_count][j] = 50;
       const double vx = (c.velocity ? c.velocity(z) : c.shear * z) * (1 + noise * state[4 * k + 1]);
       s.field[B::velocity_x][j] = vx;
@@ -482,4 +485,52 @@ TEST(Profile, ShearRateStencilBiasOnAnExponentialProfile) {
       EXPECT_GT(checked, 40);
     }
   }
+}
+
+// The grain size in I and g d/dv: averaged with the flow's d (the paper's, the default) or with each
+// layer's mean diameter; a profile made one way and re-expressed the other way (use_grain_size, as
+// ngf-fit, ngf-compare and ngf-pde-solve do with --grain-size) equals the profile made that way.
+TEST(Profile, GrainSizeFlowOrLayerAndTheConversion) {
+  Column c;
+  c.noise = 0.01;
+  c.diameter = [](double z) { return kD * (1.02 + 0.03 * std::sin(z / (5 * kD))); };
+  const auto s = make_series(c, 9);
+  auto write = [&](io::GrainSize g) {
+    auto ps = settings();
+    ps.grain_size = g;
+    const Profile p = compute_profile(s, 0, s.frames(), ps);
+    io::Table t;
+    t.meta = {{"profile_format", io::profile_format_tag}, {"d_m", "0.001"}, {"rho_s_kg_per_m3", "2500"},
+              {"layer_width_m", "0.0005"}, {io::grain_size_key, io::to_string(g)}};
+    io::ProfileColumns cols;
+    for (std::size_t j = 0; j < p.layer.size(); ++j) {
+      cols.layer.push_back(p.layer[j]);
+      cols.z.push_back(p.height[j]);
+      cols.z_over_d.push_back(p.height[j] / kD);
+      cols.flags.push_back(p.flags[j]);
+    }
+    cols.value = p.value;
+    cols.error = p.error;
+    io::set_profile_columns(t, std::move(cols));
+    const auto path = (std::filesystem::path(NGF_TEST_TMP) / (std::string("grain-") + std::string(io::to_string(g)).substr(0, 4) + ".tsv")).string();
+    std::filesystem::create_directories(NGF_TEST_TMP);
+    io::write_table(path, t, ngf::core::Provenance{"test", "test"});
+    return io::read_profile(path);
+  };
+  const io::ProfileFile flow = write(io::GrainSize::flow);
+  io::ProfileFile layer = write(io::GrainSize::layer);
+  EXPECT_EQ(flow.grain_size(), io::GrainSize::flow);
+  EXPECT_EQ(layer.grain_size(), io::GrainSize::layer);
+  // layer d is 1-5 % above d here: I and g d/dv larger by that much
+  const auto &If = flow.value(io::q_inertial_number), &Il = layer.value(io::q_inertial_number);
+  for (std::size_t r = 0; r < flow.rows(); ++r)
+    if (If[r] > 0) EXPECT_NEAR(Il[r] / If[r], layer.value(io::q_mean_diameter)[r] / kD, 1e-12) << r;
+  layer.use_grain_size(io::GrainSize::flow);
+  EXPECT_EQ(layer.grain_size(), io::GrainSize::flow);
+  for (io::Quantity q : {io::q_inertial_number, io::q_normalized_fluidity})
+    for (std::size_t r = 0; r < flow.rows(); ++r) {
+      EXPECT_NEAR(layer.value(q)[r], flow.value(q)[r], 1e-12 * (1 + std::abs(flow.value(q)[r]))) << r;
+      EXPECT_NEAR(layer.error(q)[r], flow.error(q)[r], 1e-12 * (1 + std::abs(flow.error(q)[r]))) << r;
+    }
+  for (std::size_t r = 0; r < flow.rows(); ++r) EXPECT_DOUBLE_EQ(layer.grain_diameter(r), kD);
 }
