@@ -16,6 +16,8 @@ for l in "$root"/*/ledger.tsv; do
   case $stage in 1) s="packing" ;; 2) s="pressurise" ;; 3) s="set volume" ;; 4) s="pre-shear" ;; 5) s="sampling" ;; 6) s="done" ;; *) s="before its first checkpoint" ;; esac
   parts=$(find "$d/parts" -name "part-*.bins.h5" 2> /dev/null | wc -l)
   n_parts=$( [ -n "$st" ] && awk '$2 == "n_parts" {print $4}' "$st" || echo 0)
+  # a finished chain (its .done stamp) may have dropped its checkpoints: done, every part it sampled
+  if [ -f "$d/.done" ]; then s="done" n_parts=$parts; fi
   read -r legs cpu wall < <(awk -F'\t' '!/^#/ {n++; c += $10; w += $9} END {printf "%d %.3f %.3f\n", n, c / 3600, w / 3600}' "$l")
   printf "| %s | %d | %.2f | %.2f | %s | %d of %s |\n" "$flow" "$legs" "$cpu" "$wall" "$s" "$parts" "$n_parts"
   total=$(awk -v a="$total" -v b="$cpu" 'BEGIN {print a + b}')
