@@ -644,6 +644,48 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       pngs.push_back("g_" + fam_name + ".png");
       pngs.push_back("velocity_" + fam_name + ".png");
     }
+    // the residuals, ln(g_pde/g_op) and ln(g_micro/g_op) against z, per family (issue 15)
+    {
+      std::string lists[3];
+      for (const auto& f : flows)
+        if (f.family < 3 && !f.layers.empty()) lists[f.family] += (lists[f.family].empty() ? "" : " ") + f.name;
+      gp += "set output 'residuals.png'\nset terminal pngcairo size 1400,700 font ',10' noenhanced\nset multiplot layout 2,3 "
+            "title 'residuals of the two predictions against g_op = shear rate/mu (unflagged layers; one line per flow)'\n"
+            "set xlabel 'z/d'\nset key off\n";
+      for (int row = 0; row < 2; ++row)
+        for (int k = 0; k < 3; ++k) {
+          gp += std::string("set title '") + io::family_name(k) + "'\nset ylabel '" + (row == 0 ? "ln(g_pde/g_op)" : "ln(g_micro/g_op)") + "'\n";
+          if (lists[k].empty()) {
+            gp += "set xrange [0:1]\nplot 1/0\nset autoscale x\n";
+            continue;
+          }
+          gp += "plot 0 w l lc rgb 'gray50' dt 2, for [f in '" + lists[k] + "'] 'g_'.f.'.dat' u 1:($5==0 && $2 > 0 && $" +
+                (row == 0 ? "3" : "4") + " > 0 ? log($" + (row == 0 ? "3" : "4") + "/$2) : 1/0) w lp pt 7 ps 0.4\n";
+        }
+      gp += "unset multiplot\nset key default\n";
+      pngs.push_back("residuals.png");
+    }
+    // the A profile: sum of ln^2(g_op/g_pde(A)) over the interior layers, relative to its minimum
+    if (opt.a_profile && !all_A.A.empty()) {
+      std::string a = "# A S_planar/S_min S_gravity/S_min S_chute/S_min S_all/S_min (0: family absent)\n";
+      for (std::size_t i = 0; i < all_A.A.size(); ++i) {
+        a += core::shortest(all_A.A[i]);
+        for (const AProfile* p : {&fam_A[0], &fam_A[1], &fam_A[2], &all_A}) {
+          const double mn = p->S.empty() ? 0 : *std::min_element(p->S.begin(), p->S.end());
+          a += " " + core::shortest(p->S.empty() || !(mn > 0) ? 0.0 : p->S[i] / mn);
+        }
+        a += "\n";
+      }
+      write_file(dir / "a_profile.dat", a);
+      gp += "set output 'a_profile.png'\nset terminal pngcairo size 800,560 font ',10' noenhanced\n"
+            "set title 'the nonlocal amplitude the data prefer: sum ln^2(g_op/g_pde(A)) over the interior layers'\n"
+            "set xlabel 'A'\nset ylabel 'S(A) / S_min'\nset logscale y\nset key top center\n"
+            "set arrow from 0.44, graph 0 to 0.44, graph 1 nohead dt 2 lc rgb 'gray40'\n"
+            "plot 'a_profile.dat' u 1:($2 > 0 ? $2 : 1/0) w l lw 2 t 'planar', '' u 1:($3 > 0 ? $3 : 1/0) w l lw 2 t 'gravity', "
+            "'' u 1:($4 > 0 ? $4 : 1/0) w l lw 2 t 'chute', '' u 1:($5 > 0 ? $5 : 1/0) w l lw 3 lc rgb 'black' t 'all (dashed: the paper, 0.44)'\n"
+            "unset arrow\nunset logscale y\nset key default\n";
+      pngs.push_back("a_profile.png");
+    }
     // the supplement's stress figure: one flow per family (the paper's: planar V_f = 9, gravity P2-V1, chute 60)
     std::vector<const FlowResult*> eq;
     for (const char* want : {"planar-V9", "gravity-P2-V1", "chute-fv-60"})
