@@ -43,6 +43,11 @@ int main(int argc, char** argv) {
                "print the equilibrium report and exit 3 if a check exceeds the tolerance");
   app.add_option("--tolerance", o.tolerance, "equilibrium tolerance, relative to the largest predicted stress")
       ->capture_default_str();
+  const std::map<std::string, ngf::averaging::WallSurface> surfaces{{"mean", ngf::averaging::WallSurface::mean},
+                                                                    {"face", ngf::averaging::WallSurface::face}};
+  app.add_option("--wall-surface", ps.wall_surface,
+                 "heights and the wall exclusion from: mean (z+R of the wall's grains) or face (what the flowing grains touch)")
+      ->transform(CLI::CheckedTransformer(surfaces, CLI::ignore_case));
   ngf::apps::add_grain_size(app, ps.grain_size,
                             "d in I and g d/dv: flow (the flow's mean diameter d_m, the paper's) or layer (each layer's "
                             "cross-section-weighted mean)")

@@ -11,6 +11,10 @@ namespace ngf::averaging {
 using namespace io;  // the layer data's field names (io/layer_schema.hpp)
 
 
+const char* to_string(WallSurface w) {
+  return w == WallSurface::face ? "the faces the flowing grains touch (wall_*_face_z)" : "mean z+R / z-R of each wall's grains";
+}
+
 MeanVelocity parse_mean_velocity(const std::string& s) {
   if (s == "interpolated") return MeanVelocity::interpolated;
   if (s == "time-average") return MeanVelocity::time_average;
@@ -155,11 +159,17 @@ Profile compute_profile(const io::LayerSeries& s, std::size_t first, std::size_t
   const int n = s.n_layers;
   const double w = s.layer_width;
 
-  // the gap and each layer centre's height above the bottom wall surface, averaged over the frames
+  // the gap and each layer centre's height above the bottom wall surface, averaged over the frames; the
+  // surface: the mean z + R (z - R) of the wall's grains, or the face the flowing grains touch
+  const bool face = ps.wall_surface == WallSurface::face;
+  if (face && !s.has_wall_faces())
+    throw core::InputError(s.source + ": no wall faces in this layer data (written before them: rerun ngf-bin)");
+  const std::vector<double>& bottom = face ? s.wall_bottom_face_z : s.wall_bottom_z;
+  const std::vector<double>& top = face ? s.wall_top_face_z : s.wall_top_z;
   std::vector<double> gaps(N0);
-  for (std::size_t i = 0; i < N0; ++i) gaps[i] = s.wall_top_z[first + i] - s.wall_bottom_z[first + i];
+  for (std::size_t i = 0; i < N0; ++i) gaps[i] = top[first + i] - bottom[first + i];
   double offset = 0;
-  for (std::size_t i = first; i < last; ++i) offset += s.origin_z[i] - s.wall_bottom_z[i];
+  for (std::size_t i = first; i < last; ++i) offset += s.origin_z[i] - bottom[i];
   offset /= N0;
   for (double gp : gaps) pr.gap_m += gp / N0;
   Grid g;

@@ -21,6 +21,12 @@ enum class MeanVelocity {
 MeanVelocity parse_mean_velocity(const std::string& s);
 const char* to_string(MeanVelocity m);
 
+// The wall surface heights are measured from (and the wall exclusion counted from): the mean z + R of
+// the bottom wall's grains and z - R of the top wall's (as before), or the faces the flowing grains
+// touch (ngf-bin's wall_*_face_z: the grains within one diameter of the wall's edge).
+enum class WallSurface { mean, face };
+const char* to_string(WallSurface w);
+
 using io::LayerFlag;  // the profile's layer flags (io/profile_format.hpp)
 using enum io::LayerFlag;
 
@@ -41,7 +47,8 @@ struct ProfileSettings {
   double min_grains = 10;
   MeanVelocity mean_velocity = MeanVelocity::interpolated;
   std::size_t block_frames = 0;       // 0: chosen from the data
-  io::GrainSize grain_size = io::GrainSize::flow;  // d in I and g d/dv: the flow's d (the paper) or the layer's
+  io::GrainSize grain_size = io::GrainSize::flow;
+  WallSurface wall_surface = WallSurface::mean;  // where heights and the wall exclusion start  // d in I and g d/dv: the flow's d (the paper) or the layer's
 };
 
 struct Profile {

@@ -126,6 +126,7 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
   meta("mean_velocity_for_dv", to_string(ps.mean_velocity));
   meta("phi_band_d", core::shortest(ps.phi_band_d));
   meta(io::grain_size_key, io::to_string(ps.grain_size));
+  meta("wall_surface", averaging::to_string(ps.wall_surface));
   meta("shear_rate_stencil", "central differences of v over +-" + std::to_string(p.gradient_half_layers) +
                                  " layers (width " + core::shortest(2 * p.gradient_half_layers * p.layer_width / ps.d) +
                                  " d), one-sided at the ends; rate = sqrt(vx'^2 + vy'^2)");

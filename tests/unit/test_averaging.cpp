@@ -534,3 +534,33 @@ TEST(Profile, GrainSizeFlowOrLayerAndTheConversion) {
     }
   for (std::size_t r = 0; r < flow.rows(); ++r) EXPECT_DOUBLE_EQ(layer.grain_diameter(r), kD);
 }
+
+// The wall surface: heights and the gap from the walls' mean z +- R (as before) or from the faces the
+// flowing grains touch; here the faces lie 0.5 d above the bottom mean and 1 d below the top mean.
+TEST(Profile, WallSurfaceFromTheFaces) {
+  Column c;
+  c.noise = 0;
+  auto s = make_series(c, 3);
+  const double H = c.layers * kW;
+  s.wall_bottom_face_z.assign(s.frames(), 0.5 * kD);
+  s.wall_top_face_z.assign(s.frames(), H - 1.0 * kD);
+  auto ps = settings();
+  const Profile mean = compute_profile(s, 0, s.frames(), ps);
+  ps.wall_surface = WallSurface::face;
+  const Profile face = compute_profile(s, 0, s.frames(), ps);
+  EXPECT_NEAR(mean.gap_m, H, 1e-15);
+  EXPECT_NEAR(face.gap_m, H - 1.5 * kD, 1e-15);
+  // the same layers, 0.5 d lower above the face; the ones below it dropped
+  ASSERT_EQ(face.layer.front(), mean.layer.front() + 1);
+  EXPECT_NEAR(face.height.front(), mean.height[1] - 0.5 * kD, 1e-15);
+  // the 4 d exclusion counted from the faces: it ends 0.5 d higher at the bottom
+  auto first_unflagged = [](const Profile& p) {
+    for (std::size_t j = 0; j < p.layer.size(); ++j)
+      if (!(p.flags[j] & flag_wall)) return p.layer[j];
+    return -1;
+  };
+  EXPECT_EQ(first_unflagged(face), first_unflagged(mean) + 1);
+  s.wall_bottom_face_z.clear();  // layer data from before the faces
+  s.wall_top_face_z.clear();
+  EXPECT_THROW(compute_profile(s, 0, s.frames(), ps), ngf::core::InputError);
+}
