@@ -134,6 +134,7 @@ struct FlowResult {
   LogStats op_pde_fitted_A;  // g_op against the PDE at the overall best-fit A
   double velocity_rel_rms = 0;
   std::string pde_source;
+  std::string interval_text;  // the PDE interval in z/d and what bounds each end
   // for the figures
   std::vector<double> all_z_d, szz, sxz, szz_pred, sxz_pred, mu, I, phi_all, gn_all, dvn, gP, eos, kin;
   std::vector<int> flags;
@@ -224,6 +225,20 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       fr.v_dem = ps.velocity_dem;
       nloc = ps.solution.g_local;
       fr.pde_source = "solved here (A = " + core::shortest(opt.A) + ", " + ps.solution.log + ")";
+    }
+    // what bounds the PDE interval at each end: the wall exclusion, or the edge of the span the strain
+    // rule (or the grain count) accepts
+    {
+      auto bound = [&](double zz, int step) {
+        std::size_t r = 0;
+        while (r + 1 < t.rows() && z[r] < zz - 1e-12) ++r;
+        const long nb = static_cast<long>(r) + step;
+        if (nb < 0 || nb >= static_cast<long>(t.rows())) return std::string("the last layer");
+        const unsigned fl = static_cast<unsigned>(flags[static_cast<std::size_t>(nb)]);
+        return std::string(fl & io::flag_wall ? "wall" : fl & io::flag_strain ? "strain edge" : fl & io::flag_grains ? "grain-count edge" : "unflagged");
+      };
+      fr.interval_text = core::format("%.2f", nz.front() / d) + "-" + core::format("%.2f", nz.back() / d) + " d (bottom: " +
+                    bound(nz.front(), -1) + ", top: " + bound(nz.back(), +1) + ")";
     }
     // the straight line in ln g between the PDE's boundary values (its Dirichlet ends)
     const double z0 = nz.front(), z1 = nz.back(), lg0 = std::log(ng.front()), lg1 = std::log(ng.back());
@@ -414,6 +429,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   for (std::size_t i = 0; i < flows.size(); ++i) {
     const auto& f = flows[i];
     st.meta.emplace_back("flow_" + std::to_string(i), f.name + " (" + io::family_name(f.family) + ")");
+    if (!f.interval_text.empty()) st.meta.emplace_back("flow_" + std::to_string(i) + "_pde_interval", f.interval_text);
     if (std::isfinite(f.a_profile.best) && std::isfinite(f.a_profile.se))
       st.meta.emplace_back("flow_" + std::to_string(i) + "_best_A", core::shortest(f.a_profile.best) + " +- " + core::shortest(f.a_profile.se));
     const double rowv[] = {static_cast<double>(i), static_cast<double>(f.family), static_cast<double>(f.layers.size()),
@@ -510,6 +526,11 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   rep += "| **all** | " + std::to_string(all.op_micro.n) + " | " + cv_cell(all.op_micro) + " | " + cv_cell(all_cv_family) +
          " | " + cv_cell(all_cv_flow) + " |\n";
   if (!cv_notes.empty()) rep += "\nFits that failed:\n" + cv_notes;
+  rep += "\n### The PDE intervals\n\nEach flow's PDE spans its unflagged layers (Dirichlet g_op at both ends); what bounds each "
+         "end: the wall exclusion (wall), or the edge of the span the strain rule accepts (strain edge: the creeping "
+         "layers beyond have strain < min_strain and are not compared).\n\n";
+  for (const auto& f : flows)
+    if (!f.interval_text.empty()) rep += "- " + f.name + ": z = " + f.interval_text + "\n";
   if (!points_problem.empty()) rep += "\nFlows left out of the cross-validation: " + points_problem + "\n";
   if (all.op_micro.skipped)
     rep += "\n" + std::to_string(all.op_micro.skipped) + " layers have g_op or g_micro <= 0 (F(Φ) < 0 above Φ = " +
