@@ -646,15 +646,36 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       const int cols = members.size() > 4 ? 4 : static_cast<int>(members.size());
       const int rows = static_cast<int>((members.size() + cols - 1) / cols);
       const std::string fam_name = io::family_name(k);
+      // each flow's g(z) panel with its residual panel under it (ln of g_pde/g_op and g_micro/g_op)
       gp += "set output 'g_" + fam_name + ".png'\nset terminal pngcairo size " + std::to_string(300 * cols + 200) + "," +
-            std::to_string(280 * rows + 120) + " font ',9' noenhanced\nset multiplot layout " + std::to_string(rows) + "," +
+            std::to_string(420 * rows + 120) + " font ',9' noenhanced\nset multiplot layout " + std::to_string(2 * rows) + "," +
             std::to_string(cols) + " title 'g(z), " + fam_name +
-            " flows (paper Fig. 3): g_op (filled; grey: flagged layers), g_pde (line), g_micro (open)'\nset logscale y\nset xlabel 'z/d'\nset ylabel 'g [1/s]'\n";
-      for (const auto* f : members)
-        gp += "set title '" + f->name + "'\nplot 'g_" + f->name +
-              ".dat' u 1:($5==0 ? $2 : 1/0) w p pt 7 ps 0.7 lc 1 t 'op', '' u 1:($5!=0 && $2 > 0 ? $2 : 1/0) w p pt 7 ps 0.5 lc rgb 'gray70' notitle, "
-              "'gpde_" + f->name + ".dat' u 1:2 w l lw 2 lc 2 t 'pde', 'g_" + f->name +
-              ".dat' u 1:($5==0 && $4 > 0 ? $4 : 1/0) w p pt 6 ps 0.7 lc 3 t 'micro', '' u 1:($5!=0 && $4 > 0 ? $4 : 1/0) w p pt 6 ps 0.5 lc rgb 'gray70' notitle\n";
+            " flows (paper Fig. 3): g_op (filled; grey: flagged layers), g_pde (line), g_micro (open); under each, ln(g_pde/g_op) "
+            "(line) and ln(g_micro/g_op) (open)'\nset xlabel 'z/d'\n";
+      for (int row = 0; row < rows; ++row) {
+        for (int col = 0; col < cols; ++col) {  // the g panels of this row
+          const std::size_t i = static_cast<std::size_t>(row * cols + col);
+          if (i >= members.size()) {
+            gp += "set multiplot next\n";
+            continue;
+          }
+          const auto* f = members[i];
+          gp += "set logscale y\nset ylabel 'g [1/s]'\nset title '" + f->name + "'\nplot 'g_" + f->name +
+                ".dat' u 1:($5==0 ? $2 : 1/0) w p pt 7 ps 0.7 lc 1 t 'op', '' u 1:($5!=0 && $2 > 0 ? $2 : 1/0) w p pt 7 ps 0.5 lc rgb 'gray70' notitle, "
+                "'gpde_" + f->name + ".dat' u 1:2 w l lw 2 lc 2 t 'pde', 'g_" + f->name +
+                ".dat' u 1:($5==0 && $4 > 0 ? $4 : 1/0) w p pt 6 ps 0.7 lc 3 t 'micro', '' u 1:($5!=0 && $4 > 0 ? $4 : 1/0) w p pt 6 ps 0.5 lc rgb 'gray70' notitle\n";
+        }
+        for (int col = 0; col < cols; ++col) {  // their residual panels
+          const std::size_t i = static_cast<std::size_t>(row * cols + col);
+          if (i >= members.size()) {
+            gp += "set multiplot next\n";
+            continue;
+          }
+          const auto* f = members[i];
+          gp += "unset logscale y\nset ylabel 'ln(g / g_op)'\nset title ''\nplot 0 w l lc rgb 'gray50' dt 2 notitle, 'g_" + f->name +
+                ".dat' u 1:($5==0 && $2 > 0 && $3 > 0 ? log($3/$2) : 1/0) w lp pt 7 ps 0.4 lc 2 t 'pde', '' u 1:($5==0 && $2 > 0 && $4 > 0 ? log($4/$2) : 1/0) w p pt 6 ps 0.6 lc 3 t 'micro'\n";
+        }
+      }
       gp += "unset multiplot\nunset logscale y\n";
       gp += "set output 'velocity_" + fam_name + ".png'\nset multiplot layout " + std::to_string(rows) + "," +
             std::to_string(cols) + " title 'velocity: DEM (points) and predicted by the PDE (line), " + fam_name +
