@@ -53,6 +53,13 @@ ProfileFile read_profile(const std::string& path) {
   if (!fmt) throw core::InputError(t.source + ": not an ngf-average profile (no profile_format line)");
   if (*fmt != profile_format_tag)
     throw core::InputError(t.source + ": profile_format '" + *fmt + "', expected '" + profile_format_tag + "'");
+  if (const std::string* g = t.find_meta(grain_size_key)) {
+    if (*g == to_string(GrainSize::flow))
+      p.grain_size_ = GrainSize::flow;
+    else if (*g != to_string(GrainSize::layer))
+      throw core::InputError(t.source + ": grain_size '" + *g + "', expected '" + to_string(GrainSize::flow) + "' or '" +
+                             to_string(GrainSize::layer) + "'");
+  }
   p.layer_col_ = t.find_column(kLayerColumns[0].name);
   p.z_col_ = t.find_column(profile_z_column);
   p.flags_col_ = t.find_column(profile_flags_column);
@@ -69,14 +76,6 @@ const std::vector<double>& ProfileFile::at(int col, const char* name, const char
 }
 
 const char* to_string(GrainSize g) { return g == GrainSize::flow ? "flow (d_m)" : "layer (mean_diameter)"; }
-
-GrainSize ProfileFile::grain_size() const {
-  const std::string* g = table.find_meta(grain_size_key);
-  if (!g || *g == to_string(GrainSize::layer)) return GrainSize::layer;
-  if (*g == to_string(GrainSize::flow)) return GrainSize::flow;
-  throw core::InputError(table.source + ": grain_size '" + *g + "', expected '" + to_string(GrainSize::flow) + "' or '" +
-                         to_string(GrainSize::layer) + "'");
-}
 
 double ProfileFile::grain_diameter(std::size_t row) const {
   if (grain_size() == GrainSize::flow) return d();
@@ -105,6 +104,7 @@ void ProfileFile::use_grain_size(GrainSize want) {
       set = true;
     }
   if (!set) table.meta.emplace_back(grain_size_key, to_string(want));
+  grain_size_ = want;
 }
 
 std::string ProfileFile::flow() const {

@@ -91,7 +91,7 @@ class ProfileFile {
   double rho_s() const;            // rho_s_kg_per_m3
   double layer_width() const;      // layer_width_m
   std::string equilibrium() const; // equilibrium_pass: yes, no, or "not checked"
-  GrainSize grain_size() const;    // the d the profile's I and g d/dv were computed with
+  GrainSize grain_size() const { return grain_size_; }  // the d the profile's I and g d/dv were computed with
   double grain_diameter(std::size_t row) const;  // that d in a layer, m
   // Re-expresses I and g d/dv (values and errors, both proportional to d) with the other grain size.
   void use_grain_size(GrainSize g);
@@ -100,6 +100,7 @@ class ProfileFile {
   friend ProfileFile read_profile(const std::string& path);
   const std::vector<double>& at(int col, const char* name, const char* suffix = "") const;
   int layer_col_ = -1, z_col_ = -1, flags_col_ = -1;
+  GrainSize grain_size_ = GrainSize::layer;  // read once from the metadata (grain_diameter runs per row)
   std::array<int, quantity_count> value_col_{}, error_col_{};
 };
 

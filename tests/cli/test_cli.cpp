@@ -315,7 +315,9 @@ TEST(Cli, SamplesArePhysical) {
 }
 
 // An output path that is a symbolic link: the file it names gets the output and the link stays a link
-// (-o /dev/stdout with stdout a file once replaced /dev/stdout itself with a regular file, as root).
+// (-o /dev/stdout with stdout a file once replaced /dev/stdout itself with a regular file, as root). The
+// /dev/stdout case is rebuilt in the test's own directory, a link to /proc/self/fd/1, so that a
+// regression replaces that link and not the machine's /dev/stdout.
 TEST(Cli, OutputThroughASymlinkKeepsTheLink) {
   const std::string dump = samples + "/planar-V1/dump.planar-V1.txt.zst", meta = samples + "/planar-V1/meta.planar-V1.txt";
   const fs::path real = tmp() / "link-target.tsv", link = tmp() / "link.tsv", captured = tmp() / "captured.tsv";
@@ -326,9 +328,12 @@ TEST(Cli, OutputThroughASymlinkKeepsTheLink) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::is_symlink(link));
   EXPECT_GT(fs::file_size(real), 1000u);
-  r = sh(std::string(NGF_BIN) + " -q --meta " + meta + " " + dump + " -o /dev/stdout > " + captured.string());
+  const fs::path out = tmp() / "stdout-link";
+  fs::remove(out);
+  fs::create_symlink("/proc/self/fd/1", out);
+  r = sh(std::string(NGF_BIN) + " -q --meta " + meta + " " + dump + " -o " + out.string() + " > " + captured.string());
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_TRUE(fs::is_symlink("/dev/stdout")) << "/dev/stdout was replaced";
+  EXPECT_TRUE(fs::is_symlink(out)) << "the link to /proc/self/fd/1 was replaced";
   auto data = [](const std::string& text) {  // the rows, without the header lines (the command differs)
     std::string out;
     std::istringstream in(text);
