@@ -1,4 +1,5 @@
 // ngf-bin: LAMMPS dumps -> per-frame layer data (HDF5, or a TSV stream with -o -).
+#include <malloc.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -12,6 +13,10 @@
 #include "io/metadata.hpp"
 
 int main(int argc, char** argv) {
+  // zlib frees its 256 KiB state after every HDF5 chunk; glibc would hand it back to the kernel each
+  // time (madvise), and on a multi-threaded run every such call interrupts the other cores (TLB
+  // shootdown): 0.08 s of system time against 0.03 s on the bench dump. Keep freed memory instead.
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   CLI::App app;
   ngf::tools::BinOptions o;
   std::string wall_types, bottom_wall_types, top_wall_types, flat_walls, flow_types, binary_columns;

@@ -80,7 +80,12 @@ void run_frame_loop(dump::DumpSeries& series, FrameAnalysis<Result>& analysis, c
   std::deque<std::unique_ptr<Slot>> window;  // in frame order
   std::vector<std::unique_ptr<Slot>> spare;
   bool closing = false;
-  const std::size_t max_window = static_cast<std::size_t>(2 * workers + 2);
+  // Frames in flight: enough to ride out the scheduler's time slices (with 2 per worker the two cores
+  // sat idle ~10 % of a bench run), but rows copied from a stream (not mapped) are bounded in bytes.
+  const std::size_t max_window = static_cast<std::size_t>(8 * workers + 2);
+  const std::size_t min_window = static_cast<std::size_t>(2 * workers + 2);
+  constexpr std::size_t max_buffered_bytes = std::size_t{256} << 20;
+  std::size_t buffered_bytes = 0;  // of rows copied into the window's frames
 
   std::vector<std::thread> pool;
   for (int w = 0; w < workers; ++w) {
@@ -126,6 +131,7 @@ void run_frame_loop(dump::DumpSeries& series, FrameAnalysis<Result>& analysis, c
       s = std::move(window.front());
       window.pop_front();
     }
+    buffered_bytes -= s->raw.body.size();
     if (s->error) std::rethrow_exception(s->error);
     analysis.collect(std::move(*s->result));
     s->result.reset();
@@ -143,13 +149,15 @@ void run_frame_loop(dump::DumpSeries& series, FrameAnalysis<Result>& analysis, c
         s = std::make_unique<Slot>();
       }
       if (!series.next(s->raw)) break;
+      buffered_bytes += s->raw.body.size();
       {
         std::lock_guard lk(mu);
         todo.push_back(s.get());
         window.push_back(std::move(s));
       }
       cv_work.notify_one();
-      while (window.size() >= max_window) pop_oldest();
+      while (window.size() >= max_window || (window.size() >= min_window && buffered_bytes > max_buffered_bytes))
+        pop_oldest();
     }
     while (!window.empty()) pop_oldest();
   } catch (...) {

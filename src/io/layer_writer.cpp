@@ -127,7 +127,8 @@ class Hdf5Writer final : public LayerWriter {
  public:
   static constexpr hsize_t kChunkFrames = 64;
 
-  Hdf5Writer(const std::string& path, const LayerFileHeader& h) : header_(h), file_(path) {
+  Hdf5Writer(const std::string& path, const LayerFileHeader& h, bool background)
+      : header_(h), file_(path), background_(background) {
     h5::silence_errors();
     // the HDF5 1.10 file format: compact chunk indexes and attribute storage (a 23-frame part of a long
     // chain: 269 KB with the default, 1.8 format; readers need HDF5 >= 1.10)
@@ -184,7 +185,12 @@ class Hdf5Writer final : public LayerWriter {
     n.fb.push_back(fr.wall_bottom_face_z);
     n.ft.push_back(fr.wall_top_face_z);
     for (int f = 0; f < field_count; ++f) n.fields[f].insert(n.fields[f].end(), fr.field[f].begin(), fr.field[f].end());
-    if (n.ts.size() == kChunkFrames) hand_to_flusher();
+    if (n.ts.size() != kChunkFrames) return;
+    if (background_) {
+      hand_to_flusher();
+    } else {
+      write_batch(n);
+    }
   }
 
   ~Hdf5Writer() override { stop_flusher(false); }  // an unfinished file (error path): no HDF5 call in flight
@@ -210,7 +216,12 @@ class Hdf5Writer final : public LayerWriter {
     // byte shuffle + deflate: layer data of long chains are kept in the repository (1.6x smaller)
     H5Pset_shuffle(pl);
     H5Pset_deflate(pl, 1);
-    H5Handle ds(check(H5Dcreate2(group, name, type, sp, H5P_DEFAULT, pl, H5P_DEFAULT), std::string("dataset ") + name),
+    // No chunk cache: a full chunk is compressed and written within the H5Dwrite that fills it, on the
+    // flusher thread. With HDF5's default 1 MiB cache a short file's chunks all stay cached and are
+    // compressed by H5Fclose, serially, at the end (14 % of a two-thread run's CPU).
+    H5Handle ap(check(H5Pcreate(H5P_DATASET_ACCESS), "plist"), H5Pclose);
+    H5Pset_chunk_cache(ap, 0, 0, 1.0);
+    H5Handle ds(check(H5Dcreate2(group, name, type, sp, H5P_DEFAULT, pl, ap), std::string("dataset ") + name),
                 H5Dclose);
     attr_text(ds, "unit", unit);
     return ds;
@@ -309,13 +320,16 @@ class Hdf5Writer final : public LayerWriter {
   std::condition_variable cv_;
   bool busy_ = false, stopping_ = false;
   std::exception_ptr error_;
+  bool background_;
   std::thread flusher_;  // started on the first full chunk; joined before the HDF5 handles close
 };
 
 }  // namespace
 
-std::unique_ptr<LayerWriter> open_layer_writer(const std::string& path, const LayerFileHeader& header) {
-  if (ends_with(path, ".h5") || ends_with(path, ".hdf5")) return std::make_unique<Hdf5Writer>(path, header);
+std::unique_ptr<LayerWriter> open_layer_writer(const std::string& path, const LayerFileHeader& header,
+                                               const WriterOptions& options) {
+  if (ends_with(path, ".h5") || ends_with(path, ".hdf5"))
+    return std::make_unique<Hdf5Writer>(path, header, options.background);
   return std::make_unique<TsvWriter>(path, header);
 }
 

@@ -26,7 +26,14 @@ class LayerWriter {
   virtual void close() = 0;
 };
 
+// How the writer may use the machine. background: HDF5 chunks are compressed and written on a thread
+// of the writer's own, so the caller goes on meanwhile (a second core's work: off for a one-thread run).
+struct WriterOptions {
+  bool background = false;
+};
+
 // path "-": TSV on stdout; *.h5 / *.hdf5: HDF5; anything else: TSV file.
-std::unique_ptr<LayerWriter> open_layer_writer(const std::string& path, const LayerFileHeader& header);
+std::unique_ptr<LayerWriter> open_layer_writer(const std::string& path, const LayerFileHeader& header,
+                                               const WriterOptions& options = {});
 
 }  // namespace ngf::io

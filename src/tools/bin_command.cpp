@@ -100,7 +100,7 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     if (meta_)  // the flow's metadata, carried forward for later tools (keys set above win)
       for (const auto& entry : meta_->entries())
         if (std::none_of(a.begin(), a.end(), [&](const auto& kv) { return kv.first == entry.first; })) a.push_back(entry);
-    writer_ = io::open_layer_writer(opt_.output, h);
+    writer_ = io::open_layer_writer(opt_.output, h, io::WriterOptions{opt_.threads > 1});
   }
 
   LayerFrame analyse(const dump::Frame& f) const override { return binner_->bin(f); }
