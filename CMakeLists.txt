@@ -42,7 +42,8 @@ add_library(ngf
   src/dump/series.cpp
   src/binning/layers.cpp
   src/tools/bin_command.cpp
-  src/io/metadata.cpp
+  src/io/header.cpp
+  src/io/flow_family.cpp
   src/io/atomic_file.cpp
   src/io/layer_writer.cpp
   src/io/layer_reader.cpp

@@ -15,6 +15,7 @@
 #include "core/provenance.hpp"
 #include "core/version.hpp"
 #include "io/atomic_file.hpp"
+#include "io/header.hpp"
 #include "io/profile_format.hpp"
 
 namespace ngf::apps {
@@ -71,6 +72,20 @@ inline const std::map<std::string, io::GrainSize> grain_size_names{{"flow", io::
 template <class T>
 CLI::Option* add_grain_size(CLI::App& app, T& target, const std::string& what) {
   return app.add_option("--grain-size", target, what)->transform(CLI::CheckedTransformer(grain_size_names, CLI::ignore_case));
+}
+
+// A list of integers, "2,3" or "2 3", checked when the options are parsed (a usage error: exit 2).
+inline CLI::Validator integer_list() {
+  return CLI::Validator(
+      [](std::string& s) {
+        try {
+          io::parse_int_list(s, "");
+          return std::string();
+        } catch (const core::InputError&) {
+          return "expected a list of integers, found '" + s + "'";
+        }
+      },
+      "LIST");
 }
 
 // Clears the progress line, if the printer wrote one (its first comes after a second).

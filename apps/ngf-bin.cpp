@@ -10,7 +10,7 @@
 
 #include "app_common.hpp"
 #include "tools/bin_command.hpp"
-#include "io/metadata.hpp"
+#include "io/header.hpp"
 
 int main(int argc, char** argv) {
   // zlib frees its 256 KiB state after every HDF5 chunk; glibc would hand it back to the kernel each
@@ -32,9 +32,12 @@ int main(int argc, char** argv) {
   app.add_option("--meta", o.meta, "flow metadata file written by the lammps-inputs decks");
   app.add_option("--wall-types", wall_types,
                  "atom types of wall grains, e.g. 2,3; each type is the bottom or the top wall by where its grains lie "
-                 "against the flowing grains' centre of mass in the first frame (a type on both sides is an error)");
-  app.add_option("--bottom-wall-types", bottom_wall_types, "atom types of the bottom wall's grains, e.g. 2,4");
-  app.add_option("--top-wall-types", top_wall_types, "atom types of the top wall's grains");
+                 "against the flowing grains' centre of mass in the first frame (a type on both sides is an error)")
+      ->check(ngf::apps::integer_list());
+  app.add_option("--bottom-wall-types", bottom_wall_types, "atom types of the bottom wall's grains, e.g. 2,4")
+      ->check(ngf::apps::integer_list());
+  app.add_option("--top-wall-types", top_wall_types, "atom types of the top wall's grains")
+      ->check(ngf::apps::integer_list());
   // Z_LO,Z_HI as one argument (a CLI11 vector option would take the next argument, a dump, as well)
   auto two_heights = [](const std::string& text, std::vector<double>& z) {
     z.clear();
@@ -58,7 +61,8 @@ int main(int argc, char** argv) {
           "Z_LO,Z_HI"))
       ->excludes(app.get_option("--wall-types"), app.get_option("--bottom-wall-types"),
                  app.get_option("--top-wall-types"));
-  app.add_option("--flow-types", flow_types, "atom types of flowing grains (default: all non-wall types)");
+  app.add_option("--flow-types", flow_types, "atom types of flowing grains (default: all non-wall types)")
+      ->check(ngf::apps::integer_list());
   app.add_option("--layer-width", o.layer_width_d, "layer width in mean diameters d")->capture_default_str();
   app.add_option("--weight", o.weighting, "cross-section (the paper) or slab (exact volume in the slab)")
       ->capture_default_str();

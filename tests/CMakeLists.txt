@@ -10,6 +10,7 @@ add_executable(ngf_unit_tests
   unit/test_pde.cpp
   unit/test_accuracy.cpp
   unit/test_core.cpp
+  unit/test_formats.cpp
 )
 target_link_libraries(ngf_unit_tests PRIVATE ngf GTest::gtest_main ZLIB::ZLIB zstd::libzstd_shared)
 target_compile_definitions(ngf_unit_tests PRIVATE NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
@@ -44,6 +45,14 @@ add_test(NAME layering COMMAND ${NGF_LAYERING} ${PROJECT_SOURCE_DIR})
 add_test(NAME layering.violation-refused
          COMMAND sh -c "! '${NGF_LAYERING}' \"$0\" >/dev/null && '${NGF_LAYERING}' \"$0\" | grep -qx 'src/io/schema.hpp:2: io includes binning (a higher or parallel layer)'"
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/layering-violation)
+
+# the code's contracts (one number parser, no shell in the library, profile columns named by their owner);
+# and the check refuses a tree that breaks each
+set(NGF_CONTRACTS ${PROJECT_SOURCE_DIR}/scripts/check-contracts.sh)
+add_test(NAME contracts COMMAND ${NGF_CONTRACTS} ${PROJECT_SOURCE_DIR})
+add_test(NAME contracts.violations-refused
+         COMMAND sh -c "! '${NGF_CONTRACTS}' \"$0\" >/dev/null && test \"$('${NGF_CONTRACTS}' \"$0\" | cut -d: -f1,2 | sort -u | tr '\\n' ' ')\" = 'src/tools/bad.cpp:6 src/tools/bad.cpp:7 src/tools/bad.cpp:8 '"
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/contract-violation)
 
 find_program(LMP lmp)
 if(LMP)

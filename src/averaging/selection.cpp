@@ -1,22 +1,24 @@
 #include "averaging/selection.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/number.hpp"
 
 namespace ngf::averaging {
 
 namespace {
 bool parse_double(const std::string& s, double& x) {
-  auto r = std::from_chars(s.data(), s.data() + s.size(), x);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(x);
+  const auto v = core::to_number(s);
+  if (v) x = *v;
+  return v.has_value();
 }
 bool parse_long(const std::string& s, long long& x) {
-  auto r = std::from_chars(s.data(), s.data() + s.size(), x);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+  const auto v = core::to_integer<long long>(s);
+  if (v) x = *v;
+  return v.has_value();
 }
 }  // namespace
 

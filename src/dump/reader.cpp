@@ -1,9 +1,6 @@
 #include "dump/reader.hpp"
 
-#include <fast_float/fast_float.h>
-
 #include <algorithm>
-#include <charconv>
 #include <iterator>
 #include <sstream>
 #include <cmath>
@@ -11,6 +8,7 @@
 #include <string_view>
 
 #include "core/error.hpp"
+#include "core/number.hpp"
 
 namespace ngf::dump {
 
@@ -40,17 +38,15 @@ std::vector<std::string> split_words(std::string_view s) {
 
 template <class T>
 bool parse_int(std::string_view s, T& v) {
-  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
-  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
-  auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+  const auto x = core::integer_field<T>(s);
+  if (x) v = *x;
+  return x.has_value();
 }
 
 bool parse_double(std::string_view s, double& v) {
-  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
-  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
-  auto r = fast_float::from_chars(s.data(), s.data() + s.size(), v);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(v);
+  const auto x = core::number_field(s);
+  if (x) v = *x;
+  return x.has_value();
 }
 
 constexpr std::size_t kBlock = 1 << 20;
@@ -476,6 +472,12 @@ ColumnMap map_columns(const std::vector<std::string>& cols, const ReaderOptions&
   return m;
 }
 
+std::unique_ptr<Scanner> open_scanner(std::unique_ptr<io::ByteSource> src, const ReaderOptions& opt, bool binary) {
+  if (binary && src->compression() == io::Compression::none)
+    return std::make_unique<BinaryScanner>(std::move(src), opt);
+  return std::make_unique<TextScanner>(std::move(src), opt);
+}
+
 std::unique_ptr<Scanner> open_scanner(const std::string& path, const ReaderOptions& opt) {
   auto src = io::open_source(path);
   if (src->compression() == io::Compression::none && ends_with(path, ".bin"))
@@ -566,17 +568,13 @@ void parse_frame(const RawFrame& raw, const ReaderOptions& opt, Frame& f) {
           throw InputError(core::at(h.source, line) + ": expected " + std::to_string(ncol) + " columns, found " +
                            std::to_string(c));
         double x;
-        auto r = fast_float::from_chars(p, e, x);
-        const char* q = r.ptr;
-        if (r.ec != std::errc() || (q < e && !(*q == ' ' || *q == '\t' || *q == '\n' || *q == '\r'))) {
+        const char* q = core::scan_number(p, e, x);
+        if (!q || (q < e && !(*q == ' ' || *q == '\t' || *q == '\n' || *q == '\r'))) {
           const char* t = p;
           while (t < e && !(*t == ' ' || *t == '\t' || *t == '\n' || *t == '\r')) ++t;
           throw InputError(core::at(h.source, line) + ": column " + std::to_string(c + 1) + " (" + h.columns[c] +
-                           "): '" + std::string(p, std::min<std::ptrdiff_t>(t - p, 40)) + "' is not a number");
+                           "): '" + std::string(p, std::min<std::ptrdiff_t>(t - p, 40)) + "' is not a finite number");
         }
-        if (!std::isfinite(x))
-          throw InputError(core::at(h.source, line) + ": column " + std::to_string(c + 1) + " (" + h.columns[c] +
-                           "): value is not finite");
         if (dest[c]) dest[c][i] = x;
         p = q;
       }

@@ -36,6 +36,8 @@ class Scanner {
 
 // Text (plain, gz, zst, stdin) or binary, from the first bytes / extension of path.
 std::unique_ptr<Scanner> open_scanner(const std::string& path, const ReaderOptions& opt);
+// The same over any byte source (io::bytes_source for tests and fuzzers): text, or LAMMPS binary if asked.
+std::unique_ptr<Scanner> open_scanner(std::unique_ptr<io::ByteSource> src, const ReaderOptions& opt, bool binary = false);
 
 // Parses the atom rows. Throws InputError naming file and line.
 void parse_frame(const RawFrame& raw, const ReaderOptions& opt, Frame& frame);

@@ -9,6 +9,7 @@
 #include <charconv>
 
 #include "core/error.hpp"
+#include "core/number.hpp"
 
 namespace ngf::dump {
 
@@ -34,8 +35,7 @@ std::vector<std::string> expand_inputs(const std::vector<std::string>& paths) {
       long long num = -1;
       if (f.size() >= prefix.size() + suffix.size()) {
         std::string mid = f.substr(prefix.size(), f.size() - prefix.size() - suffix.size());
-        auto r = std::from_chars(mid.data(), mid.data() + mid.size(), num);
-        if (r.ec != std::errc() || r.ptr != mid.data() + mid.size()) num = -1;
+        num = core::to_integer<long long>(mid).value_or(-1);
       }
       found.emplace_back(num, f);
     }

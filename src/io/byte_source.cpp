@@ -20,10 +20,49 @@ namespace {
 using core::InputError;
 using core::IoError;
 
-// Raw file descriptor with a small look-ahead so the magic bytes can be inspected on a pipe.
+// Raw bytes (a file descriptor or a buffer in memory) with a small look-ahead, so the magic bytes can
+// be inspected on a pipe.
 class FdReader {
  public:
-  explicit FdReader(const std::string& path) : path_(path) {
+  virtual ~FdReader() = default;
+  std::size_t read(char* buf, std::size_t n) {
+    std::size_t got = 0;
+    if (pos_ < peek_.size()) {
+      got = std::min(n, peek_.size() - pos_);
+      std::memcpy(buf, peek_.data() + pos_, got);
+      pos_ += got;
+      if (got == n) return got;
+    }
+    const std::size_t r = raw_read(buf + got, n - got);
+    consumed_ += r;
+    return got + r;
+  }
+  // First bytes of the stream, without consuming them.
+  const std::vector<unsigned char>& peek(std::size_t n) {
+    while (peek_.size() < n) {
+      unsigned char tmp[16];
+      const std::size_t r = raw_read(reinterpret_cast<char*>(tmp), std::min<std::size_t>(sizeof tmp, n - peek_.size()));
+      if (r == 0) break;
+      consumed_ += r;
+      peek_.insert(peek_.end(), tmp, tmp + r);
+    }
+    return peek_;
+  }
+  std::uint64_t consumed() const { return consumed_; }
+
+ protected:
+  // up to n bytes; 0 only at the end
+  virtual std::size_t raw_read(char* buf, std::size_t n) = 0;
+
+ private:
+  std::uint64_t consumed_ = 0;
+  std::vector<unsigned char> peek_;
+  std::size_t pos_ = 0;
+};
+
+class FileReader final : public FdReader {
+ public:
+  explicit FileReader(const std::string& path) : path_(path) {
     if (path == "-") {
       fd_ = 0;
     } else {
@@ -34,49 +73,40 @@ class FdReader {
 #endif
     }
   }
-  ~FdReader() {
+  ~FileReader() override {
     if (fd_ > 0) ::close(fd_);
   }
-  FdReader(const FdReader&) = delete;
-  FdReader& operator=(const FdReader&) = delete;
+  FileReader(const FileReader&) = delete;
+  FileReader& operator=(const FileReader&) = delete;
 
-  std::size_t read(char* buf, std::size_t n) {
-    std::size_t got = 0;
-    if (pos_ < peek_.size()) {
-      got = std::min(n, peek_.size() - pos_);
-      std::memcpy(buf, peek_.data() + pos_, got);
-      pos_ += got;
-      if (got == n) return got;
-    }
+ protected:
+  std::size_t raw_read(char* buf, std::size_t n) override {
     for (;;) {
-      ssize_t r = ::read(fd_, buf + got, n - got);
-      if (r < 0) {
-        if (errno == EINTR) continue;
-        throw IoError(path_ + ": read error: " + std::strerror(errno));
-      }
-      consumed_ += static_cast<std::uint64_t>(r);
-      return got + static_cast<std::size_t>(r);
+      const ssize_t r = ::read(fd_, buf, n);
+      if (r >= 0) return static_cast<std::size_t>(r);
+      if (errno != EINTR) throw IoError(path_ + ": read error: " + std::strerror(errno));
     }
   }
-  // First bytes of the stream, without consuming them.
-  const std::vector<unsigned char>& peek(std::size_t n) {
-    while (peek_.size() < n) {
-      unsigned char tmp[16];
-      ssize_t r = ::read(fd_, tmp, std::min<std::size_t>(sizeof tmp, n - peek_.size()));
-      if (r < 0 && errno == EINTR) continue;
-      if (r <= 0) break;
-      consumed_ += static_cast<std::uint64_t>(r);
-      peek_.insert(peek_.end(), tmp, tmp + r);
-    }
-    return peek_;
-  }
-  std::uint64_t consumed() const { return consumed_; }
 
  private:
-  std::uint64_t consumed_ = 0;
   std::string path_;
   int fd_ = -1;
-  std::vector<unsigned char> peek_;
+};
+
+class MemoryReader final : public FdReader {
+ public:
+  explicit MemoryReader(std::string bytes) : bytes_(std::move(bytes)) {}
+
+ protected:
+  std::size_t raw_read(char* buf, std::size_t n) override {
+    const std::size_t k = std::min(n, bytes_.size() - pos_);
+    std::memcpy(buf, bytes_.data() + pos_, k);
+    pos_ += k;
+    return k;
+  }
+
+ private:
+  std::string bytes_;
   std::size_t pos_ = 0;
 };
 
@@ -199,14 +229,33 @@ std::shared_ptr<const MappedFile> MappedFile::open(const std::string& path) {
   return std::shared_ptr<const MappedFile>(new MappedFile(static_cast<const char*>(p), static_cast<std::size_t>(st.st_size)));
 }
 
-std::unique_ptr<ByteSource> open_source(const std::string& path) {
-  auto fd = std::make_unique<FdReader>(path);
-  const std::string name = path == "-" ? std::string("<stdin>") : path;
+namespace {
+std::unique_ptr<ByteSource> detect(std::unique_ptr<FdReader> fd, const std::string& name) {
   const auto& m = fd->peek(4);
   if (m.size() >= 2 && m[0] == 0x1f && m[1] == 0x8b) return std::make_unique<GzipSource>(std::move(fd), name);
   if (m.size() >= 4 && m[0] == 0x28 && m[1] == 0xb5 && m[2] == 0x2f && m[3] == 0xfd)
     return std::make_unique<ZstdSource>(std::move(fd), name);
   return std::make_unique<PlainSource>(std::move(fd), name);
+}
+}  // namespace
+
+std::unique_ptr<ByteSource> open_source(const std::string& path) {
+  return detect(std::make_unique<FileReader>(path), path == "-" ? std::string("<stdin>") : path);
+}
+
+std::unique_ptr<ByteSource> bytes_source(const std::string& name, std::string bytes) {
+  return detect(std::make_unique<MemoryReader>(std::move(bytes)), name);
+}
+
+std::string read_all(ByteSource& src, std::size_t limit, const std::string& what) {
+  std::string text;
+  char buf[1 << 14];
+  for (std::size_t n; (n = src.read(buf, sizeof buf)) > 0;) {
+    text.append(buf, n);
+    if (text.size() > limit)
+      throw core::InputError(src.name() + ": larger than " + std::to_string(limit >> 20) + " MiB: not " + what);
+  }
+  return text;
 }
 
 }  // namespace ngf::io

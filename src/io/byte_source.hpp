@@ -27,6 +27,10 @@ class ByteSource {
 
 // Opens path ("-" for stdin) and detects gzip/zstd by magic bytes.
 std::unique_ptr<ByteSource> open_source(const std::string& path);
+// The same over bytes in memory (tests, fuzzers, a caller's own buffer); name is used in messages.
+std::unique_ptr<ByteSource> bytes_source(const std::string& name, std::string bytes);
+// Everything left in src, refusing more than limit bytes ("larger than … MiB: not <what>").
+std::string read_all(ByteSource& src, std::size_t limit, const std::string& what);
 
 // A regular file mapped read-only into memory, so that the threads that parse its frames read the
 // page cache directly (no copy of each frame through the reading thread: with two threads that copy

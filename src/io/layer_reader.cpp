@@ -1,6 +1,5 @@
 #include "io/layer_reader.hpp"
 
-#include <fast_float/fast_float.h>
 #include <hdf5.h>
 
 #include <algorithm>
@@ -17,22 +16,6 @@
 namespace ngf::io {
 
 
-const std::string* LayerSeries::attribute(const std::string& key) const {
-  for (const auto& [k, v] : attributes)
-    if (k == key) return &v;
-  return nullptr;
-}
-
-double LayerSeries::number(const std::string& key) const {
-  const std::string* v = attribute(key);
-  if (!v) throw core::InputError(source + ": no attribute '" + key + "' (not written by ngf-bin?)");
-  double x = 0;
-  auto r = fast_float::from_chars(v->data(), v->data() + v->size(), x);
-  if (r.ec != std::errc() || r.ptr != v->data() + v->size())
-    throw core::InputError(source + ": attribute " + key + " = '" + *v + "' is not a number");
-  return x;
-}
-
 namespace {
 
 bool is_hdf5(const std::string& path) {
@@ -47,22 +30,22 @@ bool is_hdf5(const std::string& path) {
 }
 
 void fill_origin(LayerSeries& s) {
-  const std::string* o = s.attribute("grid_origin");
+  const std::string* o = s.attributes.find("grid_origin");
   const bool box = o && o->rfind("box", 0) == 0;
-  s.origin_z = box ? std::vector<double>(s.frames(), s.number("box_z_lo_m")) : s.wall_bottom_z;
+  s.origin_z = box ? std::vector<double>(s.frames(), s.attributes.number("box_z_lo_m")) : s.wall_bottom_z;
 }
 
 LayerSeries from_table(const Table& t) {
   LayerSeries s;
   s.source = t.source;
   s.attributes = t.meta;
-  const std::string* fmt = t.find_meta("format");
+  const std::string* fmt = t.meta.find("format");
   if (!fmt || fmt->rfind("ngf-layers-tsv", 0) != 0)
     throw core::InputError(t.source + ": not ngf-bin layer data (no '# format = ngf-layers-tsv' line)");
-  s.layer_width = t.meta_number("layer_width_m");
-  const double nl = t.meta_number("n_layers");
+  s.layer_width = t.meta.number("layer_width_m");
+  const double nl = t.meta.number("n_layers");
   if (!(nl >= 1 && nl <= 1e6 && nl == std::floor(nl)))
-    throw core::InputError(t.source + ": n_layers = " + t.meta_text("n_layers") + " is not a layer count");
+    throw core::InputError(t.source + ": n_layers = " + t.meta.text("n_layers") + " is not a layer count");
   s.n_layers = static_cast<int>(nl);
   if (!(s.layer_width > 0)) throw core::InputError(t.source + ": layer_width_m must be positive");
   const auto& frame = t.column("frame");
@@ -132,10 +115,10 @@ std::string read_attr_string(const char* name, hid_t a) {
 }
 
 herr_t collect_attr(hid_t obj, const char* name, const H5A_info_t*, void* op) {
-  auto* out = static_cast<std::vector<std::pair<std::string, std::string>>*>(op);
+  auto* out = static_cast<Header*>(op);
   h5::Handle a(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
   if (a.id < 0) return -1;
-  out->emplace_back(name, read_attr_string(name, a));
+  out->set(name, read_attr_string(name, a));
   return 0;
 }
 
@@ -166,15 +149,14 @@ LayerSeries from_hdf5(const std::string& path) {
   hsize_t idx = 0;
   if (H5Aiterate2(f, H5_INDEX_NAME, H5_ITER_INC, &idx, collect_attr, &s.attributes) < 0)
     throw core::InputError(path + ": cannot read the file's attributes");
-  const std::string* fmt = s.attribute("format");
+  const std::string* fmt = s.attributes.find("format");
   if (!fmt || *fmt != "ngf-layers") throw core::InputError(path + ": not ngf-bin layer data (format attribute)");
   // provenance attributes are the writer's own, not the flow's
-  std::erase_if(s.attributes, [](const auto& kv) {
-    return kv.first == "provenance" || kv.first == "command" || kv.first == "tool" || kv.first == "format" ||
-           kv.first == "format_version";
+  s.attributes.remove_if([](const std::string& k) {
+    return k == "provenance" || k == "command" || k == "tool" || k == "format" || k == "format_version";
   });
-  s.layer_width = s.number("layer_width_m");
-  const double nl = s.number("n_layers");
+  s.layer_width = s.attributes.number("layer_width_m");
+  const double nl = s.attributes.number("n_layers");
   if (!(nl >= 1 && nl <= 1e6 && nl == std::floor(nl))) throw core::InputError(path + ": n_layers is not a layer count");
   if (!(s.layer_width > 0)) throw core::InputError(path + ": layer_width_m must be positive");
   s.n_layers = static_cast<int>(nl);
@@ -200,19 +182,16 @@ LayerSeries from_hdf5(const std::string& path) {
 
 }  // namespace
 
+namespace {
+LayerSeries checked(LayerSeries s);  // refuses non-finite values
+}  // namespace
+
+LayerSeries read_layer_series(ByteSource& src) { return checked(from_table(read_table(src))); }
+
 LayerSeries read_layer_series(const std::string& path) {
-  LayerSeries s = is_hdf5(path) ? from_hdf5(path) : from_table(read_table(path));
-  for (std::size_t i = 0; i < s.frames(); ++i)
-    if (!std::isfinite(s.time[i]) || !std::isfinite(s.wall_bottom_z[i]) || !std::isfinite(s.wall_top_z[i]))
-      throw core::InputError(s.source + ": frame " + std::to_string(i) + " (timestep " + std::to_string(s.timestep[i]) +
-                             "): non-finite time or wall height");
-  for (int f = 0; f < field_count; ++f)
-    for (std::size_t j = 0; j < s.field[f].size(); ++j)
-      if (!std::isfinite(s.field[f][j]))
-        throw core::InputError(s.source + ": frame " + std::to_string(j / s.n_layers) + " layer " +
-                               std::to_string(j % s.n_layers) + ": " + field_info[f].name + " is not finite");
-  return s;
+  return checked(is_hdf5(path) ? from_hdf5(path) : from_table(read_table(path)));
 }
+
 
 void LayerSeries::append_frame(const LayerSeries& from, std::size_t i) {
   timestep.push_back(from.timestep[i]);
@@ -237,14 +216,14 @@ LayerSeries merge_layer_series(std::vector<LayerSeries> parts) {
   if (parts.size() == 1) return std::move(parts.front());
   const LayerSeries& a = parts.front();
   auto same = [&](const LayerSeries& b, const char* key) {
-    const std::string *x = a.attribute(key), *y = b.attribute(key);
+    const std::string *x = a.attributes.find(key), *y = b.attributes.find(key);
     return (!x && !y) || (x && y && *x == *y);
   };
   for (std::size_t p = 1; p < parts.size(); ++p) {
     const LayerSeries& b = parts[p];
     if (!same(b, "flow"))
-      throw core::InputError(b.source + ": flow '" + (b.attribute("flow") ? *b.attribute("flow") : "?") +
-                             "' differs from " + a.source + " ('" + (a.attribute("flow") ? *a.attribute("flow") : "?") +
+      throw core::InputError(b.source + ": flow '" + (b.attributes.find("flow") ? *b.attributes.find("flow") : "?") +
+                             "' differs from " + a.source + " ('" + (a.attributes.find("flow") ? *a.attributes.find("flow") : "?") +
                              "'): parts of different flows");
     if (b.n_layers != a.n_layers || std::abs(b.layer_width - a.layer_width) > 1e-12 * a.layer_width ||
         !same(b, "grid_origin") || !same(b, "weighting"))
@@ -278,5 +257,20 @@ LayerSeries merge_layer_series(std::vector<LayerSeries> parts) {
   }
   return out;
 }
+
+namespace {
+LayerSeries checked(LayerSeries s) {
+  for (std::size_t i = 0; i < s.frames(); ++i)
+    if (!std::isfinite(s.time[i]) || !std::isfinite(s.wall_bottom_z[i]) || !std::isfinite(s.wall_top_z[i]))
+      throw core::InputError(s.source + ": frame " + std::to_string(i) + " (timestep " + std::to_string(s.timestep[i]) +
+                             "): non-finite time or wall height");
+  for (int f = 0; f < field_count; ++f)
+    for (std::size_t j = 0; j < s.field[f].size(); ++j)
+      if (!std::isfinite(s.field[f][j]))
+        throw core::InputError(s.source + ": frame " + std::to_string(j / s.n_layers) + " layer " +
+                               std::to_string(j % s.n_layers) + ": " + field_info[f].name + " is not finite");
+  return s;
+}
+}  // namespace
 
 }  // namespace ngf::io

@@ -7,13 +7,15 @@
 #include <utility>
 #include <vector>
 
+#include "io/byte_source.hpp"
+#include "io/header.hpp"
 #include "io/layer_schema.hpp"
 
 namespace ngf::io {
 
 struct LayerSeries {
   std::string source;                                            // file name(s), for messages
-  std::vector<std::pair<std::string, std::string>> attributes;   // ngf-bin's header (flow metadata included)
+  Header attributes;                                             // ngf-bin's header (flow metadata included)
   double layer_width = 0;                                        // m
   int n_layers = 0;
   std::vector<std::int64_t> timestep, flow_grains;
@@ -29,12 +31,12 @@ struct LayerSeries {
   double at(Field f, std::size_t frame, int k) const { return field[f][frame * n_layers + k]; }
   // appends frame i of from (same layer grid) to this series
   void append_frame(const LayerSeries& from, std::size_t i);
-  const std::string* attribute(const std::string& key) const;
-  double number(const std::string& key) const;  // throws InputError naming the source
 };
 
 // path: *.h5 / HDF5 by content, anything else (or "-") as the TSV stream.
 LayerSeries read_layer_series(const std::string& path);
+// The TSV stream from bytes (tests, fuzzers); HDF5 is read from a path only.
+LayerSeries read_layer_series(ByteSource& src);
 
 // Concatenates parts of one run in timestep order. Parts must share the flow and the layer grid;
 // frames repeated at a part boundary (same timestep) are kept once; overlapping parts are an error.

@@ -14,6 +14,7 @@
 #include <cstring>
 
 #include "core/error.hpp"
+#include "core/number.hpp"
 #include "io/atomic_file.hpp"
 #include "io/hdf5_util.hpp"
 
@@ -142,10 +143,8 @@ class Hdf5Writer final : public LayerWriter {
     attr_text(f_, "provenance", h.provenance.header());
     attr_text(f_, "command", h.provenance.command_line);
     for (const auto& [k, v] : h.attributes) {
-      double x;
-      auto r = std::from_chars(v.data(), v.data() + v.size(), x);
-      if (!v.empty() && r.ec == std::errc() && r.ptr == v.data() + v.size())
-        attr_number(f_, k, x);
+      if (const auto x = core::to_number(v))
+        attr_number(f_, k, *x);
       else
         attr_text(f_, k, v);
     }

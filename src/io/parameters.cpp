@@ -1,7 +1,5 @@
 #include "io/parameters.hpp"
 
-#include <fast_float/fast_float.h>
-
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/number.hpp"
 #include "io/atomic_file.hpp"
 #include "io/byte_source.hpp"
 
@@ -26,29 +25,16 @@ double ParameterFile::value(const std::string& name) const {
   return p->value;
 }
 
-const std::string* ParameterFile::find_meta(const std::string& key) const {
-  for (const auto& [k, v] : meta)
-    if (k == key) return &v;
-  return nullptr;
-}
-
-namespace {
-bool number(const std::string& s, double& x) {
-  auto r = fast_float::from_chars(s.data(), s.data() + s.size(), x);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(x);
-}
-}  // namespace
-
 ParameterFile read_parameters(const std::string& path) {
   auto src = open_source(path);
-  std::string text;
-  char buf[1 << 14];
-  for (std::size_t n; (n = src->read(buf, sizeof buf)) > 0;) {
-    text.append(buf, n);
-    if (text.size() > (std::size_t(16) << 20)) throw core::InputError(path + ": larger than 16 MiB: not a parameter file");
-  }
+  return read_parameters(*src);
+}
+
+ParameterFile read_parameters(ByteSource& src) {
+  const std::string text = read_all(src, std::size_t{16} << 20, "a parameter file");
   ParameterFile f;
-  f.source = path == "-" ? "<stdin>" : path;
+  f.source = src.name();
+  f.meta.source = f.source;
   std::istringstream in(text);
   std::string line;
   long lineno = 0;
@@ -62,12 +48,8 @@ ParameterFile read_parameters(const std::string& path) {
         header = true;
         continue;
       }
-      const auto eq = line.find(" = ");
-      if (line.size() > 2 && line[1] == ' ' && eq != std::string::npos) {
-        const std::string key = line.substr(2, eq - 2);
-        if (key.find(' ') == std::string::npos && key.find(':') == std::string::npos)
-          f.meta.emplace_back(key, line.substr(eq + 3));
-      }
+      std::string key, value;
+      if (parse_header_entry(std::string_view(line).substr(1), key, value)) f.meta.set(key, std::move(value));
       continue;
     }
     const std::string where = core::at(f.source, lineno);
@@ -84,8 +66,11 @@ ParameterFile read_parameters(const std::string& path) {
     Parameter p;
     p.name = cells[0];
     p.unit = cells[3];
-    if (!number(cells[1], p.value)) throw core::InputError(where + ": " + p.name + ": '" + cells[1] + "' is not a finite number");
-    if (!number(cells[2], p.standard_error) || p.standard_error < 0)
+    const auto value = core::to_number(cells[1]), se = core::to_number(cells[2]);
+    if (value) p.value = *value;
+    if (se) p.standard_error = *se;
+    if (!value) throw core::InputError(where + ": " + p.name + ": '" + cells[1] + "' is not a finite number");
+    if (!se || p.standard_error < 0)
       throw core::InputError(where + ": " + p.name + ": standard error '" + cells[2] + "' is not a number >= 0");
     f.parameters.push_back(p);
   }

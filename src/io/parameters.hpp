@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "core/provenance.hpp"
+#include "io/byte_source.hpp"
+#include "io/header.hpp"
 
 namespace ngf::io {
 
@@ -17,16 +19,16 @@ struct Parameter {
 
 struct ParameterFile {
   std::string source;
-  std::vector<std::pair<std::string, std::string>> meta;
+  Header meta;
   std::vector<Parameter> parameters;
 
   const Parameter* find(const std::string& name) const;
   // Throws InputError "file: no parameter 'name'".
   double value(const std::string& name) const;
-  const std::string* find_meta(const std::string& key) const;
 };
 
 ParameterFile read_parameters(const std::string& path);  // "-" for stdin
+ParameterFile read_parameters(ByteSource& src);
 void write_parameters(const std::string& path, const ParameterFile& f, const core::Provenance& prov);
 
 }  // namespace ngf::io

@@ -29,15 +29,18 @@ void set_pde_columns(Table& t, std::array<std::vector<double>, pde_column_count>
   }
 }
 
-PdeFile read_pde(const std::string& path) {
+PdeFile read_pde(const std::string& path) { return read_pde(read_table(path)); }
+PdeFile read_pde(ByteSource& src) { return read_pde(read_table(src)); }
+
+PdeFile read_pde(Table table) {
   PdeFile p;
-  p.table = read_table(path);
+  p.table = std::move(table);
   const Table& t = p.table;
-  const std::string* fmt = t.find_meta(pde_format_key);
+  const std::string* fmt = t.meta.find(pde_format_key);
   if (!fmt) throw core::InputError(t.source + ": not ngf-pde-solve output (no pde_format line)");
   if (*fmt != pde_format_tag)
     throw core::InputError(t.source + ": pde_format '" + *fmt + "', expected '" + pde_format_tag + "'");
-  if (!t.find_meta("flow")) throw core::InputError(t.source + ": no flow name in the header");
+  if (!t.meta.find("flow")) throw core::InputError(t.source + ": no flow name in the header");
   for (std::size_t k = 0; k < pde_columns.size(); ++k)
     if (k >= t.columns.size() || t.columns[k].name != pde_columns[k].name)
       throw core::InputError(t.source + ": column " + std::to_string(k + 1) + " is '" +

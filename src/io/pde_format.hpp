@@ -39,9 +39,11 @@ class PdeFile {
   Table table;
   const std::string& source() const { return table.source; }
   const std::vector<double>& column(PdeColumn c) const { return table.data[c]; }
-  const std::string& flow() const { return table.meta_text("flow"); }
+  const std::string& flow() const { return table.meta.text("flow"); }
 };
 // Throws InputError naming the file if it is not ngf-pde-solve output of this version.
 PdeFile read_pde(const std::string& path);
+PdeFile read_pde(ByteSource& src);
+PdeFile read_pde(Table table);  // a table already read
 
 }  // namespace ngf::io

@@ -45,15 +45,18 @@ void set_profile_columns(Table& t, ProfileColumns c) {
   }
 }
 
-ProfileFile read_profile(const std::string& path) {
+ProfileFile read_profile(const std::string& path) { return read_profile(read_table(path)); }
+ProfileFile read_profile(ByteSource& src) { return read_profile(read_table(src)); }
+
+ProfileFile read_profile(Table table) {
   ProfileFile p;
-  p.table = read_table(path);
+  p.table = std::move(table);
   const Table& t = p.table;
-  const std::string* fmt = t.find_meta(profile_format_key);
+  const std::string* fmt = t.meta.find(profile_format_key);
   if (!fmt) throw core::InputError(t.source + ": not an ngf-average profile (no profile_format line)");
   if (*fmt != profile_format_tag)
     throw core::InputError(t.source + ": profile_format '" + *fmt + "', expected '" + profile_format_tag + "'");
-  if (const std::string* g = t.find_meta(grain_size_key)) {
+  if (const std::string* g = t.meta.find(grain_size_key)) {
     if (*g == to_string(GrainSize::flow))
       p.grain_size_ = GrainSize::flow;
     else if (*g != to_string(GrainSize::layer))
@@ -74,6 +77,9 @@ const std::vector<double>& ProfileFile::at(int col, const char* name, const char
   if (col < 0) throw core::InputError(table.source + ": no column '" + name + suffix + "' (" + profile_format_tag + ")");
   return table.data[static_cast<std::size_t>(col)];
 }
+
+Column quantity_column(Quantity q) { return {quantity_info[q].name, quantity_info[q].unit}; }
+Column quantity_error_column(Quantity q) { return {std::string(quantity_info[q].name) + "_se", quantity_info[q].unit}; }
 
 const char* to_string(GrainSize g) { return g == GrainSize::flow ? "flow (d_m)" : "layer (mean_diameter)"; }
 
@@ -97,29 +103,23 @@ void ProfileFile::use_grain_size(GrainSize want) {
     for (int col : {value_col_[q], error_col_[q]})
       if (col >= 0)  // (a hand-made profile may lack the errors)
         for (std::size_t r = 0; r < rows(); ++r) table.data[static_cast<std::size_t>(col)][r] *= ratio[r];
-  bool set = false;
-  for (auto& kv : table.meta)
-    if (kv.first == grain_size_key) {
-      kv.second = to_string(want);
-      set = true;
-    }
-  if (!set) table.meta.emplace_back(grain_size_key, to_string(want));
+  table.meta.set(grain_size_key, to_string(want));
   grain_size_ = want;
 }
 
 std::string ProfileFile::flow() const {
-  const std::string* f = table.find_meta("flow");
+  const std::string* f = table.meta.find("flow");
   return f ? *f : table.source;
 }
 FlowFamily ProfileFile::family() const {
-  const std::string* f = table.find_meta("family");
+  const std::string* f = table.meta.find("family");
   return parse_family(f ? *f : "");
 }
-double ProfileFile::d() const { return table.meta_number("d_m"); }
-double ProfileFile::rho_s() const { return table.meta_number("rho_s_kg_per_m3"); }
-double ProfileFile::layer_width() const { return table.meta_number("layer_width_m"); }
+double ProfileFile::d() const { return table.meta.number("d_m"); }
+double ProfileFile::rho_s() const { return table.meta.number("rho_s_kg_per_m3"); }
+double ProfileFile::layer_width() const { return table.meta.number("layer_width_m"); }
 std::string ProfileFile::equilibrium() const {
-  const std::string* e = table.find_meta("equilibrium_pass");
+  const std::string* e = table.meta.find("equilibrium_pass");
   return e ? *e : "not checked";
 }
 

@@ -7,7 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "io/metadata.hpp"
+#include "io/flow_family.hpp"
+#include "io/header.hpp"
 #include "io/table.hpp"
 
 namespace ngf::io {
@@ -43,6 +44,9 @@ struct QuantityInfo {
   const char* unit;
 };
 extern const std::array<QuantityInfo, quantity_count> quantity_info;
+// A quantity's column in a profile, and the column of its standard error.
+Column quantity_column(Quantity q);
+Column quantity_error_column(Quantity q);
 
 inline constexpr const char* profile_format_key = "profile_format";  // the metadata line naming the format
 inline constexpr const char* profile_format_tag = "ngf-profile 1";
@@ -97,7 +101,7 @@ class ProfileFile {
   void use_grain_size(GrainSize g);
 
  private:
-  friend ProfileFile read_profile(const std::string& path);
+  friend ProfileFile read_profile(Table table);
   const std::vector<double>& at(int col, const char* name, const char* suffix = "") const;
   int layer_col_ = -1, z_col_ = -1, flags_col_ = -1;
   GrainSize grain_size_ = GrainSize::layer;  // read once from the metadata (grain_diameter runs per row)
@@ -107,5 +111,7 @@ class ProfileFile {
 // Reads an ngf-average profile (path or "-"); throws InputError naming the file if it is not one
 // (no profile_format line, or another version).
 ProfileFile read_profile(const std::string& path);
+ProfileFile read_profile(ByteSource& src);
+ProfileFile read_profile(Table table);  // a table already read
 
 }  // namespace ngf::io

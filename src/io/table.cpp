@@ -1,7 +1,5 @@
 #include "io/table.hpp"
 
-#include <fast_float/fast_float.h>
-
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -10,6 +8,7 @@
 #include <memory>
 
 #include "core/error.hpp"
+#include "core/number.hpp"
 #include "io/atomic_file.hpp"
 #include "io/byte_source.hpp"
 
@@ -77,36 +76,20 @@ const std::vector<double>& Table::column(const std::string& name) const {
   return data[i];
 }
 
-const std::string* Table::find_meta(const std::string& key) const {
-  for (const auto& [k, v] : meta)
-    if (k == key) return &v;
-  return nullptr;
-}
-
-const std::string& Table::meta_text(const std::string& key) const {
-  const std::string* v = find_meta(key);
-  if (!v) throw core::InputError(source + ": no '# " + key + " = …' line in the header");
-  return *v;
-}
-
-double Table::meta_number(const std::string& key) const {
-  const std::string& v = meta_text(key);
-  double x = 0;
-  auto r = fast_float::from_chars(v.data(), v.data() + v.size(), x);
-  if (r.ec != std::errc() || r.ptr != v.data() + v.size())
-    throw core::InputError(source + ": header '" + key + " = " + v + "': expected a number");
-  return x;
-}
-
 std::string Table::where(std::size_t row) const {
   return core::at(source, row < row_line.size() ? row_line[row] : 0);
 }
 
 Table read_table(const std::string& path) {
   auto src = open_source(path);
+  return read_table(*src);
+}
+
+Table read_table(ByteSource& src) {
   Table t;
-  t.source = path == "-" ? "<stdin>" : path;
-  Lines lines(*src);
+  t.source = src.name();
+  t.meta.source = t.source;
+  Lines lines(src);
   std::string line;
   std::int64_t lineno = 0;
   bool have_header = false;
@@ -130,10 +113,9 @@ Table read_table(const std::string& path) {
         have_header = true;
         continue;
       }
-      const auto eq = body.find(" = ");
-      const std::string key = eq == std::string::npos ? "" : trim(body.substr(0, eq));
-      if (!key.empty() && key.find(' ') == std::string::npos && key.find(':') == std::string::npos)
-        t.meta.emplace_back(key, trim(body.substr(eq + 3)));
+      std::string key, value;
+      if (parse_header_entry(body, key, value))
+        t.meta.set(key, std::move(value));
       else
         t.comments.push_back(line);
       continue;
@@ -152,8 +134,7 @@ Table read_table(const std::string& path) {
         throw core::InputError(core::at(t.source, lineno) + ": more than the header's " +
                                std::to_string(t.columns.size()) + " columns");
       double x = 0;
-      auto r = fast_float::from_chars(p, fe, x);
-      if (r.ec != std::errc() || r.ptr != fe)
+      if (core::scan_number(p, fe, x) != fe || p == fe)
         throw core::InputError(core::at(t.source, lineno) + ": column " + std::to_string(c + 1) + " (" +
                                t.columns[c].name + "): '" + std::string(p, fe) + "' is not a number");
       t.data[c].push_back(x);

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "core/provenance.hpp"
+#include "io/byte_source.hpp"
+#include "io/header.hpp"
 
 namespace ngf::io {
 
@@ -18,7 +20,7 @@ class Table {
  public:
   std::string source;                                      // file name for messages ("<stdin>" for -)
   std::vector<std::string> comments;                       // '#' lines that are neither metadata nor header
-  std::vector<std::pair<std::string, std::string>> meta;   // in file order
+  Header meta;                                             // "# key = value" lines, in file order
   std::vector<Column> columns;
   std::vector<std::vector<double>> data;                   // column-major
   std::vector<std::int64_t> row_line;                      // input line of each row
@@ -27,14 +29,12 @@ class Table {
   int find_column(const std::string& name) const;          // -1 if absent
   // Throws InputError "file: no column 'name' (…)".
   const std::vector<double>& column(const std::string& name) const;
-  const std::string* find_meta(const std::string& key) const;
-  const std::string& meta_text(const std::string& key) const;  // throws InputError naming the file
-  double meta_number(const std::string& key) const;            // throws InputError naming the file
   std::string where(std::size_t row) const;                    // "file:line"
 };
 
-// Parses a table. Throws InputError naming file and line on malformed rows.
+// Parses a table ("-": stdin). Throws InputError naming file and line on malformed rows.
 Table read_table(const std::string& path);
+Table read_table(ByteSource& src);
 
 // Writes a table: provenance, comments, metadata, the column header, rows (shortest round-trip
 // numbers). path "-": stdout; a file appears only when complete (temporary file + rename).

@@ -5,7 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "io/metadata.hpp"
+#include "io/flow_family.hpp"
+#include "io/header.hpp"
 #include "io/profile_format.hpp"
 #include "rheology/nlfit.hpp"
 

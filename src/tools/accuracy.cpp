@@ -133,8 +133,8 @@ Series field_series(const io::Table& t, const std::string& f, const Rows& r) {
 // the law's slope (effective variance)
 Series law_series(const io::Table& t, const Rows& r, const io::ParameterFile& pf, bool mu_law) {
   Series s;
-  const std::string y = mu_law ? "friction_coefficient" : "normalized_fluidity";
-  const std::string x = mu_law ? "inertial_number" : "packing_fraction_smoothed";
+  const std::string y = io::quantity_column(mu_law ? io::q_friction_coefficient : io::q_normalized_fluidity).name;
+  const std::string x = io::quantity_column(mu_law ? io::q_inertial_number : io::q_packing_fraction_smoothed).name;
   const std::vector<double> yv = pick(t.column(y), r), xv = pick(t.column(x), r);
   const std::vector<double> ys = se_of(t, y, r), xs = se_of(t, x, r);
   const rheology::MuI mu = rheology::mu_i_from(pf);
@@ -193,7 +193,7 @@ std::string format_accuracy(const std::vector<Accuracy>& a, const io::Table& t, 
        "bias_se as value_se, RMS and max |difference|, rms_z = RMS of difference/combined se\n"
        "# NA: not available (no reference, or the input has no standard errors)\n";
   for (const char* k : {"flow", "family", "scale", "kappa", "layer_width_d", "weighting", "averaged_frames"})
-    if (const std::string* v = t.find_meta(k)) o.append("# ").append(k).append(" = ").append(*v).append("\n");
+    if (const std::string* v = t.meta.find(k)) o.append("# ").append(k).append(" = ").append(*v).append("\n");
   o.append("# table = ").append(t.source).append("\n# reference = ");
   o.append(reference ? reference->source : "none").append("\n");
   o += "#quantity\tlayers[1]\trelative_se_median[1]\tvalue[column unit]\tvalue_se[column unit]\tbias[1]\tbias_se[1]\t"

@@ -10,7 +10,7 @@
 #include "core/format.hpp"
 #include "dump/frame.hpp"
 #include "io/layer_reader.hpp"
-#include "io/metadata.hpp"
+#include "io/header.hpp"
 #include "io/profile_format.hpp"
 #include "io/table.hpp"
 
@@ -46,8 +46,8 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
 
   ProfileSettings ps = opt.profile;
   ps.mean_velocity = parse_mean_velocity(opt.mean_velocity);
-  if (!(ps.d > 0) && merged.attribute("d_m")) ps.d = merged.number("d_m");
-  if (!(ps.rho_s > 0) && merged.attribute("rho_s_kg_per_m3")) ps.rho_s = merged.number("rho_s_kg_per_m3");
+  if (!(ps.d > 0) && merged.attributes.find("d_m")) ps.d = merged.attributes.number("d_m");
+  if (!(ps.rho_s > 0) && merged.attributes.find("rho_s_kg_per_m3")) ps.rho_s = merged.attributes.number("rho_s_kg_per_m3");
 
   // frame selection
   FrameRange r{0, merged.frames(), "all frames"};
@@ -77,23 +77,23 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
   AverageResult res;
   res.profile = compute_profile(s, r.first, r.last, ps);
   const Profile& p = res.profile;
-  res.flow = s.attribute("flow") ? *s.attribute("flow") : "";
+  res.flow = s.attributes.find("flow") ? *s.attributes.find("flow") : "";
 
   // forcing, for the equilibrium check
   Forcing f;
   if (!opt.gravity.empty()) {
     // given in the dump's frame: into the layers' (ngf-bin --axis)
     f.gravity = io::parse_vector3(opt.gravity, "--gravity");
-    if (const std::string* ax = s.attribute("gradient_axis"); ax && (*ax == "x" || *ax == "y"))
+    if (const std::string* ax = s.attributes.find("gradient_axis"); ax && (*ax == "x" || *ax == "y"))
       f.gravity = dump::to_layer_frame(f.gravity, *ax == "x" ? 0 : 1);
   }
-  else if (s.attribute("gravity_m_per_s2"))
-    f.gravity = io::parse_vector3(*s.attribute("gravity_m_per_s2"), s.source + ": gravity_m_per_s2");
-  const std::string* top = s.attribute("top_bc");
-  f.top_pressure = top && *top == "pressure";
-  f.wall_pressure = opt.wall_pressure >= 0 ? opt.wall_pressure : (s.attribute("P_wall_Pa") ? s.number("P_wall_Pa") : 0);
+  else if (s.attributes.find("gravity_m_per_s2"))
+    f.gravity = io::parse_vector3(*s.attributes.find("gravity_m_per_s2"), s.source + ": gravity_m_per_s2");
+  const std::string* top = s.attributes.find("top_bc");
+  f.top_pressure = top && *top == "pressure";  // top_bc: not a column
+  f.wall_pressure = opt.wall_pressure >= 0 ? opt.wall_pressure : (s.attributes.find("P_wall_Pa") ? s.attributes.number("P_wall_Pa") : 0);
   if (opt.wall_pressure >= 0) f.top_pressure = true;
-  const bool know_forcing = !opt.gravity.empty() || s.attribute("gravity_m_per_s2");
+  const bool know_forcing = !opt.gravity.empty() || s.attributes.find("gravity_m_per_s2");
   if (f.top_pressure && !(f.wall_pressure > 0))
     throw core::InputError(s.source + ": a pressure-controlled flow without P_wall_Pa (give --wall-pressure)");
   if (know_forcing) {
@@ -109,8 +109,8 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
   // the table
   io::Table t;
   for (const auto& kv : s.attributes)
-    if (kv.first != "n_layers") t.meta.push_back(kv);
-  auto meta = [&](const std::string& k, const std::string& v) { t.meta.emplace_back(k, v); };
+    if (kv.first != "n_layers") t.meta.set(kv.first, kv.second);
+  auto meta = [&](const std::string& k, const std::string& v) { t.meta.set(k, v); };
   meta(io::profile_format_key, io::profile_format_tag);
   meta("input", s.source);
   meta("frame_selection", r.reason);

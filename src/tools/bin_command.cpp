@@ -10,7 +10,7 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "io/layer_writer.hpp"
-#include "io/metadata.hpp"
+#include "io/header.hpp"
 
 namespace ngf::tools {
 
@@ -27,7 +27,7 @@ std::string join(const std::vector<int>& v) {
 class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
  public:
   BinAnalysis(const BinOptions& opt, const core::Provenance& prov, BinSettings base,
-              std::optional<io::Metadata> meta)
+              std::optional<io::Header> meta)
       : opt_(opt), prov_(prov), base_(std::move(base)), meta_(std::move(meta)) {}
 
   void begin(const dump::Frame& first) override {
@@ -112,7 +112,7 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
   const BinOptions& opt_;
   const core::Provenance& prov_;
   BinSettings base_;
-  std::optional<io::Metadata> meta_;
+  std::optional<io::Header> meta_;
   std::optional<LayerBinner> binner_;
   std::unique_ptr<io::LayerWriter> writer_;
   int n_layers_ = 0;
@@ -124,8 +124,8 @@ BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
                    std::function<void(const core::Progress&)> progress) {
   if (opt.inputs.empty()) throw core::UsageError("no input dump files given");
   if (!(opt.layer_width_d > 0)) throw core::UsageError("--layer-width must be positive");
-  std::optional<io::Metadata> meta;
-  if (!opt.meta.empty()) meta = io::Metadata::read(opt.meta);
+  std::optional<io::Header> meta;
+  if (!opt.meta.empty()) meta = io::read_metadata(opt.meta);
 
   BinSettings s;
   s.weighting = parse_weighting(opt.weighting);

@@ -15,7 +15,7 @@
 #include "core/process.hpp"
 #include "io/atomic_file.hpp"
 #include "averaging/equilibrium.hpp"
-#include "io/metadata.hpp"
+#include "io/header.hpp"
 #include "io/parameters.hpp"
 #include "io/pde_format.hpp"
 #include "io/profile_format.hpp"
@@ -303,14 +303,14 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       fr.pairs.op_line.add(L.g_op, g_line(z[r]));
     }
     // figure data: stresses with the equilibrium predictions, mu(I), the alternative collapses
-    const std::string* gs = t.find_meta("gravity_m_per_s2");
+    const std::string* gs = t.meta.find("gravity_m_per_s2");
     const auto G = gs ? io::parse_vector3(*gs, t.source + ": gravity_m_per_s2") : std::array<double, 3>{0, 0, 0};
     const double w = prof.layer_width();
     const auto &phi = prof.value(q_packing_fraction), &szz = prof.value(q_stress_zz), &sxz = prof.value(q_stress_xz),
                &mu = prof.value(q_friction_coefficient), &I = prof.value(q_inertial_number), &P = prof.value(q_pressure),
                &tau = prof.value(q_shear_stress), &gd = prof.value(q_shear_rate);
-    const double Czz = t.find_meta("equilibrium_zz_constant_Pa") ? t.meta_number("equilibrium_zz_constant_Pa") : 0;
-    const double Cxz = t.find_meta("equilibrium_xz_constant_Pa") ? t.meta_number("equilibrium_xz_constant_Pa") : 0;
+    const double Czz = t.meta.find("equilibrium_zz_constant_Pa") ? t.meta.number("equilibrium_zz_constant_Pa") : 0;
+    const double Cxz = t.meta.find("equilibrium_xz_constant_Pa") ? t.meta.number("equilibrium_xz_constant_Pa") : 0;
     fr.szz_pred = averaging::predicted_stress(phi, w, rho_s, G[2], Czz);
     fr.sxz_pred = averaging::predicted_stress(phi, w, rho_s, G[0], Cxz);
     for (std::size_t r = 0; r < t.rows(); ++r) {
@@ -413,8 +413,8 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   };
   CompareSummary sum;
   io::Table st;
-  st.meta.emplace_back("parameters", pf.source);
-  st.meta.emplace_back("F", "F0 = " + core::shortest(F.F0) + ", phi_star = " + core::shortest(F.phi_star) + ", w = " + core::shortest(F.w) +
+  st.meta.set("parameters", pf.source);
+  st.meta.set("F", "F0 = " + core::shortest(F.F0) + ", phi_star = " + core::shortest(F.phi_star) + ", w = " + core::shortest(F.w) +
                                 ", c = " + core::shortest(F.c) + ", branch " + (F.branch < 0 ? "minus" : "plus"));
   st.comments.push_back("# errors are ln(g_a/g_b) over each flow's unflagged layers strictly inside its PDE interval "
                         "(the two end layers carry the PDE's Dirichlet values and are left out); bias = mean signed ln; "
@@ -428,10 +428,10 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   st.data.assign(st.columns.size(), {});
   for (std::size_t i = 0; i < flows.size(); ++i) {
     const auto& f = flows[i];
-    st.meta.emplace_back("flow_" + std::to_string(i), f.name + " (" + io::family_name(f.family) + ")");
-    if (!f.interval_text.empty()) st.meta.emplace_back("flow_" + std::to_string(i) + "_pde_interval", f.interval_text);
+    st.meta.set("flow_" + std::to_string(i), f.name + " (" + io::family_name(f.family) + ")");
+    if (!f.interval_text.empty()) st.meta.set("flow_" + std::to_string(i) + "_pde_interval", f.interval_text);
     if (std::isfinite(f.a_profile.best) && std::isfinite(f.a_profile.se))
-      st.meta.emplace_back("flow_" + std::to_string(i) + "_best_A", core::shortest(f.a_profile.best) + " +- " + core::shortest(f.a_profile.se));
+      st.meta.set("flow_" + std::to_string(i) + "_best_A", core::shortest(f.a_profile.best) + " +- " + core::shortest(f.a_profile.se));
     const double rowv[] = {static_cast<double>(i), static_cast<double>(f.family), static_cast<double>(f.layers.size()),
                            f.pairs.op_pde.rms(), f.pairs.op_pde.max, f.pairs.op_micro.rms(), f.pairs.op_micro.max,
                            f.pairs.pde_micro.rms(), f.pairs.pde_micro.max, f.velocity_rel_rms, f.pairs.op_pde.bias(),
@@ -439,35 +439,35 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
                            f.pairs.op_line.rms()};
     for (std::size_t c = 0; c < st.columns.size(); ++c) st.data[c].push_back(rowv[c]);
   }
-  st.meta.emplace_back("overall_rms_ln_op_pde", core::shortest(all.op_pde.rms()));
-  st.meta.emplace_back("overall_rms_ln_op_micro", core::shortest(all.op_micro.rms()));
-  st.meta.emplace_back("overall_rms_ln_pde_micro", core::shortest(all.pde_micro.rms()));
-  st.meta.emplace_back("overall_bias_ln_op_pde", core::shortest(all.op_pde.bias()));
-  st.meta.emplace_back("overall_rms_ln_op_local", core::shortest(all.op_local.rms()));
-  st.meta.emplace_back("overall_rms_ln_op_line", core::shortest(all.op_line.rms()));
-  st.meta.emplace_back("overall_rms_ln_op_micro_without_family", core::shortest(all_cv_family.rms()));
-  st.meta.emplace_back("overall_rms_ln_op_micro_without_flow", core::shortest(all_cv_flow.rms()));
+  st.meta.set("overall_rms_ln_op_pde", core::shortest(all.op_pde.rms()));
+  st.meta.set("overall_rms_ln_op_micro", core::shortest(all.op_micro.rms()));
+  st.meta.set("overall_rms_ln_pde_micro", core::shortest(all.pde_micro.rms()));
+  st.meta.set("overall_bias_ln_op_pde", core::shortest(all.op_pde.bias()));
+  st.meta.set("overall_rms_ln_op_local", core::shortest(all.op_local.rms()));
+  st.meta.set("overall_rms_ln_op_line", core::shortest(all.op_line.rms()));
+  st.meta.set("overall_rms_ln_op_micro_without_family", core::shortest(all_cv_family.rms()));
+  st.meta.set("overall_rms_ln_op_micro_without_flow", core::shortest(all_cv_flow.rms()));
   for (int k = 0; k < 4; ++k) {
     if (!fam[k].op_pde.n) continue;
     const std::string pre = std::string("family_") + io::family_name(k) + "_";
-    st.meta.emplace_back(pre + "rms_ln_op_pde", core::shortest(fam[k].op_pde.rms()));
-    st.meta.emplace_back(pre + "bias_ln_op_pde", core::shortest(fam[k].op_pde.bias()));
-    st.meta.emplace_back(pre + "rms_ln_op_local", core::shortest(fam[k].op_local.rms()));
-    st.meta.emplace_back(pre + "rms_ln_op_line", core::shortest(fam[k].op_line.rms()));
-    st.meta.emplace_back(pre + "tests_nonlocal", beats(fam[k]) ? "yes" : "no");
-    st.meta.emplace_back(pre + "rms_ln_op_micro", core::shortest(fam[k].op_micro.rms()));
-    if (fam_cv_family[k].n) st.meta.emplace_back(pre + "rms_ln_op_micro_without_family", core::shortest(fam_cv_family[k].rms()));
-    if (fam_cv_flow[k].n) st.meta.emplace_back(pre + "rms_ln_op_micro_without_flow", core::shortest(fam_cv_flow[k].rms()));
+    st.meta.set(pre + "rms_ln_op_pde", core::shortest(fam[k].op_pde.rms()));
+    st.meta.set(pre + "bias_ln_op_pde", core::shortest(fam[k].op_pde.bias()));
+    st.meta.set(pre + "rms_ln_op_local", core::shortest(fam[k].op_local.rms()));
+    st.meta.set(pre + "rms_ln_op_line", core::shortest(fam[k].op_line.rms()));
+    st.meta.set(pre + "tests_nonlocal", beats(fam[k]) ? "yes" : "no");
+    st.meta.set(pre + "rms_ln_op_micro", core::shortest(fam[k].op_micro.rms()));
+    if (fam_cv_family[k].n) st.meta.set(pre + "rms_ln_op_micro_without_family", core::shortest(fam_cv_family[k].rms()));
+    if (fam_cv_flow[k].n) st.meta.set(pre + "rms_ln_op_micro_without_flow", core::shortest(fam_cv_flow[k].rms()));
     if (std::isfinite(fam_A[k].best) && std::isfinite(fam_A[k].se)) {
-      st.meta.emplace_back(pre + "best_A", core::shortest(fam_A[k].best));
-      st.meta.emplace_back(pre + "best_A_se", core::shortest(fam_A[k].se));
+      st.meta.set(pre + "best_A", core::shortest(fam_A[k].best));
+      st.meta.set(pre + "best_A_se", core::shortest(fam_A[k].se));
     }
   }
   if (std::isfinite(all_A.best) && std::isfinite(all_A.se)) {
-    st.meta.emplace_back("overall_best_A", core::shortest(all_A.best));
-    st.meta.emplace_back("overall_best_A_se", core::shortest(all_A.se));
-    st.meta.emplace_back("overall_rms_ln_op_pde_at_best_A", core::shortest(all_fitted.rms()));
-    st.meta.emplace_back("overall_bias_ln_op_pde_at_best_A", core::shortest(all_fitted.bias()));
+    st.meta.set("overall_best_A", core::shortest(all_A.best));
+    st.meta.set("overall_best_A_se", core::shortest(all_A.se));
+    st.meta.set("overall_rms_ln_op_pde_at_best_A", core::shortest(all_fitted.rms()));
+    st.meta.set("overall_bias_ln_op_pde_at_best_A", core::shortest(all_fitted.bias()));
   }
 
   std::string rep = "# ngf-compare: the three definitions of the granular fluidity\n\n";

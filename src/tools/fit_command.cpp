@@ -12,9 +12,10 @@
 #include <memory>
 
 #include "core/error.hpp"
+#include "core/number.hpp"
 #include "core/format.hpp"
 #include "io/atomic_file.hpp"
-#include "io/metadata.hpp"
+#include "io/header.hpp"
 #include "io/parameters.hpp"
 #include "io/profile_format.hpp"
 #include "io/table.hpp"
@@ -35,11 +36,9 @@ std::vector<double> parse_start(const std::string& s, std::size_t n, const std::
   while (a <= s.size()) {
     const auto b = s.find(',', a);
     const std::string t = s.substr(a, b == std::string::npos ? std::string::npos : b - a);
-    double x;
-    auto r = std::from_chars(t.data(), t.data() + t.size(), x);
-    if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
-      throw core::UsageError(std::string(what) + ": '" + s + "': expected " + std::to_string(n) + " numbers");
-    v.push_back(x);
+    const auto x = core::to_number(t);
+    if (!x) throw core::UsageError(std::string(what) + ": '" + s + "': expected " + std::to_string(n) + " numbers");
+    v.push_back(*x);
     if (b == std::string::npos) break;
     a = b + 1;
   }
@@ -173,9 +172,9 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
   for (const auto& f : flows)
     if (!f.layers.empty() && (opt.include_failed_equilibrium || f.equilibrium != "no")) used.push_back(f);
   rep += "\n\n";
-  pf.meta.emplace_back("profiles", std::to_string(flows.size()));
+  pf.meta.set("profiles", std::to_string(flows.size()));
   for (std::size_t i = 0; i < flows.size(); ++i)
-    pf.meta.emplace_back("flow_" + std::to_string(i), flows[i].name + " (" + io::family_name(flows[i].family) + ", " +
+    pf.meta.set("flow_" + std::to_string(i), flows[i].name + " (" + io::family_name(flows[i].family) + ", " +
                                                           std::to_string(flows[i].layers.size()) + " unflagged layers)");
 
   // ------------------------------------------------------------ mu(I)
@@ -232,10 +231,10 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
     for (int a = 0; a < 3; ++a)
       for (int b = a + 1; b < 3; ++b)
         add(std::string("cov_") + names[a] + "_" + names[b], scaled_cov(r, a, b), 0);
-    pf.meta.emplace_back("mu_points", std::to_string(r.points) + " (" + opt.mu_points + ", families " + opt.mu_families + ")");
-    pf.meta.emplace_back("mu_chi2_per_dof", core::shortest(r.chi2_per_dof()));
-    pf.meta.emplace_back("mu_scatter_rel", core::shortest(sf.eps));
-    pf.meta.emplace_back("mu_paper", "mu_s = " + core::format("%.4g", pm.mu_s) + ", mu_2 = " + core::format("%.3g", pm.mu_2()) +
+    pf.meta.set("mu_points", std::to_string(r.points) + " (" + opt.mu_points + ", families " + opt.mu_families + ")");
+    pf.meta.set("mu_chi2_per_dof", core::shortest(r.chi2_per_dof()));
+    pf.meta.set("mu_scatter_rel", core::shortest(sf.eps));
+    pf.meta.set("mu_paper", "mu_s = " + core::format("%.4g", pm.mu_s) + ", mu_2 = " + core::format("%.3g", pm.mu_2()) +
                                          ", b = " + core::format("%.4g", pm.b()) + ", I0 = " + core::format("%.3g", pm.I0));
     rep += "## μ(I) = μs + Δμ/(I0/I + 1)\n\n" + std::to_string(r.points) + " points (" + opt.mu_points +
            ", families " + opt.mu_families + "), " + std::to_string(r.iterations) +
@@ -272,12 +271,12 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
     const char* names[] = {"F0", "F_phi_star", "F_w", "F_c"};
     for (int a = 0; a < 4; ++a)
       for (int b = a + 1; b < 4; ++b) add(std::string("cov_") + names[a] + "_" + names[b], scaled_cov(r, a, b), 0);
-    pf.meta.emplace_back("F_form", "F0 + [-(phi - phi_star) + F_branch sqrt((phi - phi_star)^2 + F_w^2)] / F_c");
-    pf.meta.emplace_back("F_branch_chosen", best->sign < 0 ? "minus (-sqrt)" : "plus (+sqrt)");
-    pf.meta.emplace_back("F_points", std::to_string(r.points));
-    pf.meta.emplace_back("F_chi2_per_dof", core::shortest(r.chi2_per_dof()));
-    pf.meta.emplace_back("F_scatter_rel", core::shortest(best->fit.eps));
-    pf.meta.emplace_back("F_paper", "F0 = " + core::format("%.1f", ph.F0) + ", phi_star = " + core::format("%.2f", ph.phi_star) +
+    pf.meta.set("F_form", "F0 + [-(phi - phi_star) + F_branch sqrt((phi - phi_star)^2 + F_w^2)] / F_c");
+    pf.meta.set("F_branch_chosen", best->sign < 0 ? "minus (-sqrt)" : "plus (+sqrt)");
+    pf.meta.set("F_points", std::to_string(r.points));
+    pf.meta.set("F_chi2_per_dof", core::shortest(r.chi2_per_dof()));
+    pf.meta.set("F_scatter_rel", core::shortest(best->fit.eps));
+    pf.meta.set("F_paper", "F0 = " + core::format("%.1f", ph.F0) + ", phi_star = " + core::format("%.2f", ph.phi_star) +
                                         ", w^2 = " + core::format("%.3g", ph.w * ph.w) + ", c = " + core::format("%.3g", ph.c) +
                                         ", branch minus");
     rep += "## F(Φ) = F0 + [−(Φ−Φ*) ± sqrt((Φ−Φ*)² + w²)]/c\n\n" + std::to_string(r.points) +
@@ -343,20 +342,20 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
 
     if (!opt.collapse_data.empty()) {
       io::Table t;
-      t.meta.emplace_back("collapse_of", std::to_string(flows.size()) + " profiles");
+      t.meta.set("collapse_of", std::to_string(flows.size()) + " profiles");
       for (std::size_t i = 0; i < flows.size(); ++i)
-        t.meta.emplace_back("flow_" + std::to_string(i), flows[i].name + " " + io::family_name(flows[i].family));
+        t.meta.set("flow_" + std::to_string(i), flows[i].name + " " + io::family_name(flows[i].family));
       t.comments.push_back("# family: 0 planar (one bulk point per flow), 1 gravity, 2 chute, 3 other");
       t.columns = {{"flow", "1"},
                    {"family", "1"},
-                   {"packing_fraction_smoothed", "1"},
-                   {"packing_fraction_smoothed_se", "1"},
-                   {"normalized_fluidity", "1"},
-                   {"normalized_fluidity_se", "1"},
+                   io::quantity_column(io::q_packing_fraction_smoothed),
+                   io::quantity_error_column(io::q_packing_fraction_smoothed),
+                   io::quantity_column(io::q_normalized_fluidity),
+                   io::quantity_error_column(io::q_normalized_fluidity),
                    {"F_fit", "1"},
                    {"F_paper", "1"},
-                   {"friction_coefficient", "1"},
-                   {"inertial_number", "1"},
+                   io::quantity_column(io::q_friction_coefficient),
+                   io::quantity_column(io::q_inertial_number),
                    {"normalized_velocity_fluctuation", "1"},
                    {"fluidity_pressure_scaled", "1"},
                    {"pressure_over_rho_dv2", "1"},

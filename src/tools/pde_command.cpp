@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "core/number.hpp"
 #include "core/format.hpp"
 #include "core/interpolate.hpp"
 #include "io/parameters.hpp"
@@ -47,8 +48,9 @@ ProfileSolution solve_profile(const io::ProfileFile& pf, const PdeOptions& opt) 
     const auto c = opt.z_range.find(':');
     auto parse = [&](const std::string& s, double& x) {
       if (s.empty()) return;
-      auto r = std::from_chars(s.data(), s.data() + s.size(), x);
-      if (r.ec != std::errc() || r.ptr != s.data() + s.size())
+      const auto v = core::to_number(s);
+      if (v) x = *v;
+      if (!v)
         throw core::UsageError("--z-range '" + opt.z_range + "': expected Z0:Z1 in d");
     };
     if (c == std::string::npos) throw core::UsageError("--z-range '" + opt.z_range + "': expected Z0:Z1 in d");
@@ -83,8 +85,8 @@ PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
   io::Table out;
   for (const char* k : {"flow", "family", "top_bc", "d_m", "rho_s_kg_per_m3", "P_wall_Pa", "V_wall_m_per_s",
                         "gravity_m_per_s2", "scale"})
-    if (t.find_meta(k)) out.meta.emplace_back(k, *t.find_meta(k));
-  auto meta = [&](const std::string& k, const std::string& v2) { out.meta.emplace_back(k, v2); };
+    if (t.meta.find(k)) out.meta.set(k, *t.meta.find(k));
+  auto meta = [&](const std::string& k, const std::string& v2) { out.meta.set(k, v2); };
   meta(io::pde_format_key, io::pde_format_tag);
   meta("profile", t.source);
   meta("equation", "0 = A^2 d^2 g'' - delta_mu (mu_s - mu)/(mu_2 - mu) g - b sqrt(rho_s d^2/P) mu g^2");

@@ -370,8 +370,8 @@ TEST(Table, WriteReadRoundTrip) {
   const auto path = (tmpdir() / "t.tsv").string();
   ngf::io::write_table(path, t, prov);
   const auto r = ngf::io::read_table(path);
-  EXPECT_EQ(r.meta_text("flow"), "x");
-  EXPECT_DOUBLE_EQ(r.meta_number("d_m"), 0.0008);
+  EXPECT_EQ(r.meta.text("flow"), "x");
+  EXPECT_DOUBLE_EQ(r.meta.number("d_m"), 0.0008);
   ASSERT_EQ(r.columns.size(), 2u);
   EXPECT_EQ(r.columns[0].unit, "m");
   EXPECT_EQ(r.column("phi")[2], 1e-300);
@@ -404,6 +404,9 @@ TEST(Table, BadTablesNameFileAndLine) {
       {"#a[m]\tb[1]\n1\t2\n3\n", ":3: 1 columns, the header has 2"},
       {"#a[m]\tb[1]\n1\t2\t4\n", ":2: more than the header's 2 columns"},
       {"#a[m]\tb[1]\n1\tx\n", ":2: column 2 (b): 'x' is not a number"},
+      {"#a[m]\tb[1]\n1\tnan\n", ":2: column 2 (b): 'nan' is not a number"},  // never a silent NaN
+      {"#a[m]\tb[1]\n1\t-inf\n", ":2: column 2 (b): '-inf' is not a number"},
+      {"#a[m]\tb[1]\n1\t\n", ":2: column 2 (b): '' is not a number"},
   };
   int i = 0;
   for (const auto& r : rows) {
@@ -432,7 +435,7 @@ TEST(LayerSeries, MergeChecksPartsAndDropsRepeatedFrames) {
   for (auto& t : overlap.timestep) t -= 3000;
   EXPECT_THROW(ngf::io::merge_layer_series({a, overlap}), ngf::core::InputError);
   auto other_flow = b;
-  other_flow.attributes[2].second = "another";
+  other_flow.attributes.set("flow", "another");
   EXPECT_THROW(ngf::io::merge_layer_series({a, other_flow}), ngf::core::InputError);
   auto other_grid = b;
   other_grid.layer_width *= 2;

@@ -9,7 +9,9 @@
 
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "dump/reader.hpp"
 #include "dump/series.hpp"
+#include "io/byte_source.hpp"
 
 namespace fs = std::filesystem;
 using namespace ngf::dump;
@@ -96,6 +98,36 @@ TEST(Reader, PlainGzipZstdGiveTheSameFrames) {
   }
 }
 
+TEST(Reader, BytesInMemoryGiveTheFramesOfTheFile) {
+  const std::string text = frame_text(0, 5) + frame_text(100, 5);
+  const auto from_file = read_all({write("m.txt", text)});
+  for (const std::string& bytes : {text, gzip(text), zstd(text)}) {
+    auto scanner = open_scanner(ngf::io::bytes_source("mem.dump", bytes), ReaderOptions{});
+    std::vector<Frame> frames;
+    RawFrame raw;
+    while (scanner->next(raw)) {
+      frames.emplace_back();
+      parse_frame(raw, ReaderOptions{}, frames.back());
+    }
+    ASSERT_EQ(frames.size(), from_file.size());
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      EXPECT_EQ(frames[i].header.timestep, from_file[i].header.timestep);
+      EXPECT_EQ(frames[i].z, from_file[i].z);
+      EXPECT_EQ(frames[i].stress[4], from_file[i].stress[4]);
+    }
+  }
+  auto bad = open_scanner(ngf::io::bytes_source("mem.dump", text.substr(0, text.size() - 30)), ReaderOptions{});
+  RawFrame raw;
+  EXPECT_TRUE(bad->next(raw));
+  try {  // the last row is cut short: the scanner or the parser says where
+    Frame f;
+    if (bad->next(raw)) parse_frame(raw, ReaderOptions{}, f);
+    FAIL();
+  } catch (const ngf::core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mem.dump:32: expected 16 columns, found 10"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Reader, RadiusScaledHeightsAndNoTrailingNewline) {
   std::string cols = "id type radius zs vx vy vz";
   std::string t = "ITEM: TIMESTEP\n3\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp ff\n0 1\n0 1\n-1 1\nITEM: ATOMS " +
@@ -140,8 +172,8 @@ TEST(Reader, BadInputNamesFileLineAndWhatWasExpected) {
   const std::vector<BadCase> cases = {
       {"truncated.txt", good.substr(0, good.rfind('\n', good.size() - 2) + 1), "truncated frame at timestep 0: expected 3 atom rows, found 2"},
       {"short.txt", short_row, ":14: expected 16 columns, found 15"},
-      {"word.txt", word, ":14: column 8 (vx): 'abc' is not a number"},
-      {"nan.txt", nan_row, ":14: column 8 (vx): value is not finite"},
+      {"word.txt", word, ":14: column 8 (vx): 'abc' is not a finite number"},
+      {"nan.txt", nan_row, ":14: column 8 (vx): 'nan' is not a finite number"},
       {"count.txt", frame_text(0, 3, kCols, 2) + frame_text(10, 3), "the atom count disagrees with the rows"},
       {"backwards.txt", frame_text(10, 3) + frame_text(0, 3), "timestep 0 does not follow timestep 10"},
       {"nocol.txt", frame_text(0, 3, "id type diameter x y z vx vy c_s[1] c_s[2] c_s[3] c_s[4] c_s[5] c_s[6]"),

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Fails where the code breaks one of the contracts of issue 17 (README, "Layout"); lists each breach as
+# FILE:LINE: what, exit 1; exit 0 when there is none.
+# - numbers are parsed in one place: no from_chars or fast_float outside src/core/number.hpp;
+# - the library starts no shell: no std::system or popen in src/;
+# - a profile column is named only by its format's owner (src/io/profile_format.cpp): no string literal
+#   equal to a profile quantity's column name, or its "_se" column, anywhere else in src/ or apps/.
+#   (io/layer_schema.cpp and io/pde_format.cpp own the layer data's and the PDE output's own columns; a
+#   line that uses such a word in another sense says so with the comment "not a column".)
+#   scripts/check-contracts.sh [ROOT]     (ROOT holds src/ and apps/; default: the repository)
+set -euo pipefail
+root=${1:-$(cd "$(dirname "$0")/.." && pwd)}
+cd "$root"
+[ -d src ] || { echo "no src/ under $root"; exit 1; }
+bad=0
+report() {  # reads FILE:LINE hits; the caller runs it in this shell (not in a pipe) so bad sticks
+  local hit
+  while IFS= read -r hit; do
+    [ -n "$hit" ] || continue
+    echo "$hit: $1"
+    bad=1
+  done
+}
+report "a number parsed outside core/number.hpp" < <(grep -rsn --include='*.[ch]pp' -E 'from_chars|fast_float' src apps |
+  grep -v '^src/core/number.hpp:' | cut -d: -f1,2 || true)
+report "a shell started by the library (use core::run_program)" < <(grep -rsn --include='*.[ch]pp' -E 'std::system *\(|[^_a-z]popen *\(' src |
+  cut -d: -f1,2 || true)
+owner=src/io/profile_format.cpp
+if [ -f "$owner" ]; then
+  names=$(sed -n '/^const std::array<QuantityInfo/,/^}};/p' "$owner" | grep -o '{"[a-z_]*"' | tr -d '{"' || true)
+  [ -n "$names" ] || { echo "$owner: no quantity_info table found"; exit 1; }
+  for n in $names; do
+    report "profile column '$n' named outside its format ($owner)" < <(grep -rsn --include='*.[ch]pp' -E "\"${n}(_se)?\"" src apps |
+      grep -v -e "^$owner:" -e '^src/io/layer_schema.cpp:' -e '^src/io/pde_format.cpp:' -e 'not a column' | cut -d: -f1,2 || true)
+  done
+fi
+[ "$bad" = 0 ] && echo "contracts: one number parser, no shell in the library, profile columns named by their owner"
+exit "$bad"

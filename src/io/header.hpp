@@ -1,0 +1,60 @@
+#pragma once
+// The one key/value header of the project's files: the flow metadata files of lammps-inputs, the
+// "# key = value" lines of tables and parameter files, the attributes of the layer data. Kept in the
+// order written; a key set twice keeps its first place and takes the last value. Errors name the
+// source, so a missing or malformed entry points at the file it came from.
+#include <array>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace ngf::io {
+
+class Header {
+ public:
+  using Entry = std::pair<std::string, std::string>;
+  std::string source;  // the file (or "<stdin>") the entries came from, for messages
+
+  Header() = default;
+  Header(std::initializer_list<Entry> entries) {
+    for (const auto& [k, v] : entries) set(k, v);
+  }
+
+  void set(const std::string& key, std::string value);
+  const std::string* find(const std::string& key) const;  // nullptr if absent
+  bool has(const std::string& key) const { return find(key) != nullptr; }
+  const std::string& text(const std::string& key) const;     // throws InputError "source: no 'key'"
+  double number(const std::string& key) const;               // a finite number, else InputError
+  std::vector<int> integers(const std::string& key) const;   // "2 3" or "2,3"
+
+  template <class Pred>
+  void remove_if(Pred pred) {
+    std::erase_if(entries_, [&](const Entry& e) { return pred(e.first); });
+  }
+  const std::vector<Entry>& entries() const { return entries_; }
+  bool empty() const { return entries_.empty(); }
+  std::vector<Entry>::const_iterator begin() const { return entries_.begin(); }
+  std::vector<Entry>::const_iterator end() const { return entries_.end(); }
+
+ private:
+  std::vector<Entry> entries_;
+};
+
+// The one "key = value" rule: key and value are trimmed, the key is one word (no blank, no ':'), the
+// value may be empty. false when line is not such an entry (a comment, a column header).
+bool parse_header_entry(std::string_view line, std::string& key, std::string& value);
+
+// A flow metadata file ("key = value" lines, '#' comments), as written by lammps-inputs/in.flow.
+// Any other line is an error naming its line.
+Header read_metadata(const std::string& path);
+
+// "2,3" or "2 3" -> {2, 3}; what names the option or key in the error (InputError).
+std::vector<int> parse_int_list(const std::string& s, const std::string& what);
+// "gx gy gz" or "gx,gy,gz" -> three numbers; what names the option or key in the error.
+std::array<double, 3> parse_vector3(const std::string& s, const std::string& what);
+// "id type z" or "id,type,z" -> words.
+std::vector<std::string> parse_word_list(const std::string& s);
+
+}  // namespace ngf::io

@@ -1,0 +1,9 @@
+// breaks each contract once: must be refused
+#include <charconv>
+#include <cstdlib>
+double f(const char* s, const ProfileTable& t) {
+  double x;
+  std::from_chars(s, s + 3, x);
+  std::system("gnuplot x.gp");
+  return x + t.column("normalized_fluidity_se")[0];
+}
