@@ -7,10 +7,15 @@
 #include <cstdio>
 #include <exception>
 #include <functional>
+#include <algorithm>
 #include <map>
+#include <vector>
+#include <optional>
+#include <array>
 #include <string>
 
 #include "core/error.hpp"
+#include "core/number.hpp"
 #include "core/progress.hpp"
 #include "core/provenance.hpp"
 #include "core/version.hpp"
@@ -72,6 +77,93 @@ inline const std::map<std::string, io::GrainSize> grain_size_names{{"flow", io::
 template <class T>
 CLI::Option* add_grain_size(CLI::App& app, T& target, const std::string& what) {
   return app.add_option("--grain-size", target, what)->transform(CLI::CheckedTransformer(grain_size_names, CLI::ignore_case));
+}
+
+// The options every tool shares, declared once (GROMACS runnercommon, samtools' global options):
+// -o/--output (what: the output's kind, e.g. "profile TSV"), -q/--quiet (what it silences) and
+// --params (ngf-fit's parameter file).
+inline CLI::Option* add_output(CLI::App& app, std::string& target, const std::string& what) {
+  return app.add_option("-o,--output", target, what + " (- for stdout)")->capture_default_str();
+}
+inline CLI::Option* add_quiet(CLI::App& app, bool& target, const std::string& what) {
+  return app.add_flag("-q,--quiet", target, what);
+}
+inline CLI::Option* add_params(CLI::App& app, std::string& target, const std::string& what) {
+  return app.add_option("--params", target, "ngf-fit's parameter file" + (what.empty() ? "" : ": " + what));
+}
+
+// "a,b,c" -> N finite numbers (CLI11 would take a vector option's next argument, a file, as well).
+template <std::size_t N>
+CLI::Option* add_numbers(CLI::App& app, const std::string& name, std::optional<std::array<double, N>>& target,
+                         const std::string& what) {
+  auto parse = [](const std::string& text, std::array<double, N>& v) {
+    const auto words = io::parse_word_list(text);
+    if (words.size() != N) return false;
+    for (std::size_t i = 0; i < N; ++i) {
+      const auto x = core::to_number(words[i]);
+      if (!x) return false;
+      v[i] = *x;
+    }
+    return true;
+  };
+  return app
+      .add_option_function<std::string>(
+          name,
+          [&target, parse](const std::string& text) {
+            std::array<double, N> v{};
+            parse(text, v);
+            target = v;
+          },
+          what)
+      ->check(CLI::Validator(
+          [parse](std::string& text) {
+            std::array<double, N> v{};
+            return parse(text, v) ? std::string() : "expected " + std::to_string(N) + " numbers a,b,...";
+          },
+          "N1,N2,..."));
+}
+
+// One of a few named values, parsed into its enum here (a usage error names the choices).
+template <class E>
+CLI::Option* add_choice(CLI::App& app, const std::string& name, E& target,
+                        const std::vector<std::pair<std::string, E>>& names, const std::string& what) {
+  std::vector<std::string> keys;
+  std::string dflt;
+  for (const auto& [k, v] : names) {
+    keys.push_back(k);
+    if (v == target && dflt.empty()) dflt = k;
+  }
+  return app
+      .add_option_function<std::string>(
+          name,
+          [&target, names](const std::string& t) {
+            for (const auto& [k, v] : names)
+              if (k == t) target = v;
+          },
+          what)
+      ->check(CLI::IsMember(keys))
+      ->default_str(dflt);
+}
+
+// "a,b" -> words, each one of allowed; one argument (a vector option would take the next file too).
+inline CLI::Option* add_word_list(CLI::App& app, const std::string& name, std::vector<std::string>& target,
+                                  const std::vector<std::string>& allowed, const std::string& what) {
+  return app
+      .add_option_function<std::string>(
+          name, [&target](const std::string& text) { target = io::parse_word_list(text); }, what)
+      ->check(CLI::Validator(
+          [allowed](std::string& text) {
+            const auto words = io::parse_word_list(text);
+            if (words.empty()) return std::string("expected a comma-separated list");
+            for (const auto& w : words)
+              if (std::find(allowed.begin(), allowed.end(), w) == allowed.end()) {
+                std::string list;
+                for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+                return "'" + w + "' is not one of " + list;
+              }
+            return std::string();
+          },
+          "LIST"));
 }
 
 // A list of integers, "2,3" or "2 3", checked when the options are parsed (a usage error: exit 2).

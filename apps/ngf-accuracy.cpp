@@ -14,9 +14,9 @@ int main(int argc, char** argv) {
       "the reference's.");
   app.add_option("table", o.table, "profile or pde TSV to assess (- for stdin)")->required();
   app.add_option("-r,--reference", o.reference, "reference TSV (the best-resolved run of the series)");
-  app.add_option("--params", o.parameters, "ngf-fit parameter file: adds the mu_law and F_law rows");
+  ngf::apps::add_params(app, o.parameters, "adds the mu_law and F_law rows");
   app.add_option("--fields", o.fields, "columns to assess (default: the study's fields present)")->delimiter(',');
-  app.add_option("-o,--output", o.output, "accuracy TSV (- for stdout)")->capture_default_str();
+  ngf::apps::add_output(app, o.output, "accuracy TSV");
   return ngf::apps::run_tool(app, "ngf-accuracy", argc, argv,
                              [&](const ngf::core::Provenance& prov) { ngf::tools::run_accuracy(o, prov); });
 }

@@ -16,14 +16,36 @@ int main(int argc, char** argv) {
       "layer flags, and the equilibrium checks of the supplement.");
   app.add_option("inputs", o.inputs, "ngf-bin outputs (.h5 or TSV, - for stdin); several parts of one run are merged")
       ->required();
-  app.add_option("-o,--output", o.output, "profile TSV (- for stdout)")->capture_default_str();
-  app.add_option("--frames", o.frames, "frames FIRST:LAST[:STRIDE] (0-based, LAST exclusive; negative from the end; every STRIDE-th)");
-  app.add_option("--time-window", o.time_window, "frames with T0 <= time <= T1 (s), e.g. 0.5:");
-  app.add_option("--steady", o.steady, "all: every selected frame; auto: drop the start transient (MSER-5)")
-      ->capture_default_str();
-  app.add_option("--mean-velocity", o.mean_velocity,
-                 "mean velocity subtracted for dv: interpolated (the paper), time-average, layer")
-      ->capture_default_str();
+  ngf::apps::add_output(app, o.output, "profile TSV");
+  using ngf::averaging::FrameSpec;
+  using ngf::averaging::TimeWindow;
+  auto frames = app.add_option_function<std::string>(
+                       "--frames", [&](const std::string& t) { o.frames = ngf::averaging::parse_frame_spec(t); },
+                       "frames FIRST:LAST[:STRIDE] (0-based, LAST exclusive; negative from the end; every STRIDE-th)")
+                    ->check(CLI::Validator(
+                        [](std::string& t) {
+                          return ngf::averaging::parse_frame_spec(t) ? std::string()
+                                                                     : "expected FIRST:LAST[:STRIDE], integers, STRIDE >= 1 "
+                                                                       "(e.g. 100: or :-10 or ::5)";
+                        },
+                        "A:B[:S]"));
+  app.add_option_function<std::string>(
+         "--time-window", [&](const std::string& t) { o.time_window = ngf::averaging::parse_time_window(t); },
+         "frames with T0 <= time <= T1 (s), e.g. 0.5:")
+      ->check(CLI::Validator(
+          [](std::string& t) {
+            return ngf::averaging::parse_time_window(t) ? std::string() : "expected T0:T1 in seconds (e.g. 0.5:)";
+          },
+          "T0:T1"))
+      ->excludes(frames);
+  using ngf::tools::Steady;
+  ngf::apps::add_choice(app, "--steady", o.steady, {{"all", Steady::all}, {"auto", Steady::automatic}},
+                        "all: every selected frame; auto: drop the start transient (MSER-5)");
+  using ngf::averaging::MeanVelocity;
+  ngf::apps::add_choice(app, "--mean-velocity", ps.mean_velocity,
+                        {{"interpolated", MeanVelocity::interpolated}, {"time-average", MeanVelocity::time_average},
+                         {"layer", MeanVelocity::layer}},
+                        "mean velocity subtracted for dv: interpolated (the paper), time-average, layer");
   app.add_option("--phi-band", ps.phi_band_d, "smooth Phi over +- this many d")->capture_default_str();
   app.add_option("--gradient-half-width", ps.gradient_half_width_d,
                  "shear rate from central differences over +- this many d")
@@ -37,7 +59,8 @@ int main(int argc, char** argv) {
   app.add_option("--block-frames", ps.block_frames, "frames per block for the errors (default: from the data)");
   app.add_option("--d", ps.d, "mean diameter, m (default: the input's d_m)");
   app.add_option("--rho-s", ps.rho_s, "solid density, kg/m^3 (default: the input's rho_s_kg_per_m3)");
-  app.add_option("--gravity", o.gravity, "body force gx,gy,gz in m/s^2, in the dump's frame (default: the input's gravity_m_per_s2)");
+  ngf::apps::add_numbers<3>(app, "--gravity", o.gravity,
+                            "body force gx,gy,gz in m/s^2, in the dump's frame (default: the input's gravity_m_per_s2)");
   app.add_option("--wall-pressure", o.wall_pressure, "top-wall pressure, Pa (default: the input's P_wall_Pa)");
   app.add_flag("--check-equilibrium", o.check_equilibrium,
                "print the equilibrium report and exit 3 if a check exceeds the tolerance");
@@ -52,7 +75,7 @@ int main(int argc, char** argv) {
                             "d in I and g d/dv: flow (the flow's mean diameter d_m, the paper's) or layer (each layer's "
                             "cross-section-weighted mean)")
       ->capture_default_str();
-  app.add_flag("-q,--quiet", quiet, "no report or progress on stderr");
+  ngf::apps::add_quiet(app, quiet, "no report or progress on stderr");
   int status = 0;
   const int rc = ngf::apps::run_tool(app, "ngf-average", argc, argv, [&](const ngf::core::Provenance& prov) {
     const auto res = ngf::tools::run_average(o, prov, ngf::apps::progress_printer("ngf-average", quiet));

@@ -27,8 +27,7 @@ int main(int argc, char** argv) {
       "diameter, mean velocity, granular temperature and stress per layer and frame.");
   app.add_option("dumps", o.inputs, "dump files (text, .gz, .zst, binary .bin), a LAMMPS '*' pattern, or - for stdin")
       ->required();
-  app.add_option("-o,--output", o.output, "output: FILE.h5 (HDF5), - (TSV on stdout) or FILE (TSV)")
-      ->capture_default_str();
+  ngf::apps::add_output(app, o.output, "output: FILE.h5 (HDF5), or FILE (TSV)");
   app.add_option("--meta", o.meta, "flow metadata file written by the lammps-inputs decks");
   app.add_option("--wall-types", wall_types,
                  "atom types of wall grains, e.g. 2,3; each type is the bottom or the top wall by where its grains lie "
@@ -63,10 +62,16 @@ int main(int argc, char** argv) {
                  app.get_option("--top-wall-types"));
   app.add_option("--flow-types", flow_types, "atom types of flowing grains (default: all non-wall types)")
       ->check(ngf::apps::integer_list());
-  app.add_option("--layer-width", o.layer_width_d, "layer width in mean diameters d")->capture_default_str();
-  app.add_option("--weight", o.weighting, "cross-section (the paper) or slab (exact volume in the slab)")
+  using ngf::binning::Origin;
+  using ngf::binning::Weighting;
+  ngf::apps::add_choice(app, "--weight", o.weighting,
+                        {{"cross-section", Weighting::cross_section}, {"slab", Weighting::slab}},
+                        "cross-section (the paper) or slab (exact volume in the slab)");
+  ngf::apps::add_choice(app, "--origin", o.origin, {{"wall", Origin::bottom_wall}, {"box", Origin::box_bottom}},
+                        "grid origin: wall (bottom wall surface) or box");
+  app.add_option("--layer-width", o.layer_width_d, "layer width in mean diameters d")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--origin", o.origin, "grid origin: wall (bottom wall surface) or box")->capture_default_str();
   app.add_option("--axis", o.normal_axis,
                  "the dump's axis the layers are normal to (the gradient direction): x, y or z; it becomes z of the "
                  "layer data, by swapping it with z (velocities, stresses, box and the metadata's gravity follow)")
@@ -81,7 +86,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-stress", o.no_stress, "dumps have no per-atom stress; skip the stress");
   app.add_option("--binary-columns", binary_columns, "column names for old binary dumps without a column header");
   app.add_option("-j,--threads", o.threads, "worker threads")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_flag("-q,--quiet", quiet, "no progress on stderr");
+  ngf::apps::add_quiet(app, quiet, "no progress on stderr");
   return ngf::apps::run_tool(app, "ngf-bin", argc, argv, [&](const ngf::core::Provenance& prov) {
     o.wall_types = ngf::io::parse_int_list(wall_types, "--wall-types");
     o.bottom_wall_types = ngf::io::parse_int_list(bottom_wall_types, "--bottom-wall-types");

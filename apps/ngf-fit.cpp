@@ -13,15 +13,21 @@ int main(int argc, char** argv) {
       "Fit the mu(I) law to the planar-shear profiles and the hyperbola F(Phi) = g d/dv to every flow (GSL "
       "trust region, analytic Jacobian), with errors, and compare the supplement's alternative collapses.");
   app.add_option("profiles", o.profiles, "ngf-average profiles (one per flow)")->required();
-  app.add_option("-o,--output", o.output, "parameter file (TSV; - for stdout)")->capture_default_str();
+  ngf::apps::add_output(app, o.output, "parameter file (TSV)");
   app.add_option("--report", o.report, "also write the Markdown report to this file");
   app.add_option("--collapse-data", o.collapse_data, "write every point with the collapse variables (TSV)");
-  app.add_option("--mu-points", o.mu_points, "flow: one bulk point per flow; layers: every unflagged layer")
-      ->capture_default_str();
-  app.add_option("--mu-families", o.mu_families, "families used for mu(I), comma-separated")->capture_default_str();
-  app.add_option("--mu-start", o.mu_start, "start mu_s,delta_mu,I0 (default: the paper's)");
-  app.add_option("--f-start", o.f_start, "start F0,phi_star,w,c (default: the paper's)");
-  app.add_option("--branch", o.branch, "hyperbola branch: auto (the data choose), minus, plus")->capture_default_str();
+  using ngf::tools::Branch;
+  using ngf::tools::MuPoints;
+  ngf::apps::add_choice(app, "--mu-points", o.mu_points, {{"flow", MuPoints::flow}, {"layers", MuPoints::layers}},
+                        "flow: one bulk point per flow; layers: every unflagged layer");
+  ngf::apps::add_word_list(app, "--mu-families", o.mu_families, {"planar", "gravity", "chute"},
+                           "families used for mu(I), comma-separated")
+      ->default_str("planar");
+  ngf::apps::add_numbers<3>(app, "--mu-start", o.mu_start, "start mu_s,delta_mu,I0 (default: the paper's)");
+  ngf::apps::add_numbers<4>(app, "--f-start", o.f_start, "start F0,phi_star,w,c (default: the paper's)");
+  ngf::apps::add_choice(app, "--branch", o.branch,
+                        {{"auto", Branch::automatic}, {"minus", Branch::minus}, {"plus", Branch::plus}},
+                        "hyperbola branch: auto (the data choose), minus, plus");
   app.add_option("--mu-max-I", o.mu_max_I, "leave mu(I) points with a larger I out (the paper's range); 0: keep all")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -30,7 +36,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-mu", no_mu, "skip the mu(I) fit");
   app.add_flag("--no-f", no_f, "skip the F(Phi) fit");
   ngf::apps::add_grain_size(app, o.grain_size, "re-express the profiles' I and g d/dv with this d: flow (d_m) or layer (default: as averaged)");
-  app.add_flag("-q,--quiet", quiet, "no report on stderr");
+  ngf::apps::add_quiet(app, quiet, "no report on stderr");
   return ngf::apps::run_tool(app, "ngf-fit", argc, argv, [&](const ngf::core::Provenance& prov) {
     o.fit_mu = !no_mu;
     o.fit_f = !no_f;

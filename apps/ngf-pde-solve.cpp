@@ -14,24 +14,45 @@ int main(int argc, char** argv) {
       "with mu(z), P(z), d(z) from an ngf-average profile (Newton on ln g, or time stepping), and the velocity it "
       "predicts.");
   app.add_option("profile", o.profile, "ngf-average profile (- for stdin)")->required();
-  app.add_option("-o,--output", o.output, "solution TSV (- for stdout)")->capture_default_str();
-  app.add_option("--params", o.parameters, "ngf-fit parameter file (mu_s, mu_2, b)");
+  ngf::apps::add_output(app, o.output, "solution TSV");
+  ngf::apps::add_params(app, o.parameters, "mu_s, mu_2, b");
   app.add_option("--A", o.A, "nonlocal amplitude A")->capture_default_str();
   app.add_option("--mu-s", o.mu_s, "mu_s (overrides --params)");
   app.add_option("--mu-2", o.mu_2, "mu_2 (overrides --params)");
-  app.add_option("--b", o.b, "b (overrides --params)");
-  app.add_option("--I0", o.I0, "I0, sets b = (mu_2 - mu_s)/I0");
+  auto b = app.add_option("--b", o.b, "b (overrides --params)");
+  app.add_option("--I0", o.I0, "I0, sets b = (mu_2 - mu_s)/I0")->excludes(b);
   app.add_option("--refine", o.refine, "nodes per layer interval (mu, P, d interpolated)")->capture_default_str();
-  app.add_option("--method", o.method, "newton (globalised, on ln g) or transient (time stepping)")->capture_default_str();
-  app.add_option("--bottom", o.bottom, "bottom end: dirichlet (the DEM g there) or neumann (g' = 0)")->capture_default_str();
-  app.add_option("--top", o.top, "top end: dirichlet or neumann")->capture_default_str();
-  app.add_option("--z-range", o.z_range, "interval Z0:Z1 in d above the bottom wall (default: the unflagged span)");
+  using ngf::pde::Boundary;
+  using ngf::pde::Method;
+  ngf::apps::add_choice(app, "--method", o.method, {{"newton", Method::newton}, {"transient", Method::transient}},
+                        "newton (globalised, on ln g) or transient (time stepping)");
+  const std::vector<std::pair<std::string, Boundary::Kind>> ends{{"dirichlet", Boundary::dirichlet},
+                                                                 {"neumann", Boundary::neumann}};
+  ngf::apps::add_choice(app, "--bottom", o.bottom, ends, "bottom end: dirichlet (the DEM g there) or neumann (g' = 0)");
+  ngf::apps::add_choice(app, "--top", o.top, ends, "top end: dirichlet or neumann");
+  auto z_range = [](const std::string& t) -> std::optional<std::pair<std::optional<double>, std::optional<double>>> {
+    const auto c = t.find(':');
+    if (c == std::string::npos) return std::nullopt;
+    std::pair<std::optional<double>, std::optional<double>> r;
+    for (auto [part, end] : {std::pair{t.substr(0, c), &r.first}, std::pair{t.substr(c + 1), &r.second}}) {
+      if (part.empty()) continue;
+      const auto x = ngf::core::to_number(part);
+      if (!x) return std::nullopt;
+      *end = *x;
+    }
+    return r;
+  };
+  app.add_option_function<std::string>(
+         "--z-range", [&o, z_range](const std::string& t) { o.z_range = z_range(t); },
+         "interval Z0:Z1 in d above the bottom wall, either end may be left out (default: the unflagged span)")
+      ->check(CLI::Validator([z_range](std::string& t) { return z_range(t) ? std::string() : "expected Z0:Z1 in d"; },
+                             "Z0:Z1"));
   app.add_option("--exclude-flags", o.exclude_flags, "layer flags outside the default interval (bit mask)")
       ->capture_default_str();
   app.add_flag("--flat-start", o.flat_start, "start from a constant g instead of the local solution");
   app.add_option("--tolerance", o.tolerance, "max scaled residual")->capture_default_str();
   ngf::apps::add_grain_size(app, o.grain_size, "re-express the profiles' I and g d/dv with this d: flow (d_m) or layer (default: as averaged)");
-  app.add_flag("-q,--quiet", quiet, "no convergence line on stderr");
+  ngf::apps::add_quiet(app, quiet, "no convergence line on stderr");
   return ngf::apps::run_tool(app, "ngf-pde-solve", argc, argv, [&](const ngf::core::Provenance& prov) {
     const auto s = ngf::tools::run_pde(o, prov);
     if (!quiet) std::fputs(("ngf-pde-solve: " + s.report).c_str(), stderr);

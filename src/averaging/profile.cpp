@@ -15,12 +15,6 @@ const char* to_string(WallSurface w) {
   return w == WallSurface::face ? "the faces the flowing grains touch (wall_*_face_z)" : "mean z+R / z-R of each wall's grains";
 }
 
-MeanVelocity parse_mean_velocity(const std::string& s) {
-  if (s == "interpolated") return MeanVelocity::interpolated;
-  if (s == "time-average") return MeanVelocity::time_average;
-  if (s == "layer") return MeanVelocity::layer;
-  throw core::UsageError("unknown mean velocity '" + s + "' (expected interpolated, time-average or layer)");
-}
 const char* to_string(MeanVelocity m) {
   switch (m) {
     case MeanVelocity::interpolated: return "interpolated";

@@ -18,7 +18,6 @@ enum class MeanVelocity {
   time_average,  // about the time-averaged layer mean (includes the layer's own temporal fluctuation)
   layer,         // about the instantaneous mean of the grain's own layer (no interpolation)
 };
-MeanVelocity parse_mean_velocity(const std::string& s);
 const char* to_string(MeanVelocity m);
 
 // The wall surface heights are measured from (and the wall exclusion counted from): the mean z + R of

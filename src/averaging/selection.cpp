@@ -22,33 +22,45 @@ bool parse_long(const std::string& s, long long& x) {
 }
 }  // namespace
 
-FrameRange parse_frame_range(const std::string& spec, std::size_t frames) {
+std::optional<FrameSpec> parse_frame_spec(const std::string& spec) {
   const auto colon = spec.find(':');
-  if (colon == std::string::npos)
-    throw core::UsageError("--frames '" + spec +
-                           "': expected FIRST:LAST[:STRIDE] (0-based, LAST exclusive, e.g. 100: or :-10 or ::5)");
+  if (colon == std::string::npos) return std::nullopt;
   std::string a = spec.substr(0, colon), b = spec.substr(colon + 1), c;
   if (const auto second = b.find(':'); second != std::string::npos) {
     c = b.substr(second + 1);
     b = b.substr(0, second);
   }
+  FrameSpec f;
+  f.text = spec;
+  long long v;
+  if (!a.empty()) {
+    if (!parse_long(a, v)) return std::nullopt;
+    f.first = v;
+  }
+  if (!b.empty()) {
+    if (!parse_long(b, v)) return std::nullopt;
+    f.last = v;
+  }
+  if (!c.empty()) {
+    if (!parse_long(c, v) || v < 1) return std::nullopt;
+    f.stride = static_cast<std::size_t>(v);
+  }
+  return f;
+}
+
+FrameRange frame_range(const FrameSpec& spec, std::size_t frames) {
   const long long n = static_cast<long long>(frames);
-  auto index = [&](const std::string& t, long long dflt) {
-    if (t.empty()) return dflt;
-    long long v;
-    if (!parse_long(t, v)) throw core::UsageError("--frames '" + spec + "': '" + t + "' is not an integer");
+  auto index = [&](const std::optional<long long>& t, long long dflt) {
+    if (!t) return dflt;
+    long long v = *t;
     if (v < 0) v += n;
     return std::min(std::max(v, 0LL), n);
   };
   FrameRange r;
-  r.first = static_cast<std::size_t>(index(a, 0));
-  r.last = static_cast<std::size_t>(index(b, n));
-  if (!c.empty()) {
-    long long v;
-    if (!parse_long(c, v) || v < 1) throw core::UsageError("--frames '" + spec + "': stride '" + c + "' is not an integer >= 1");
-    r.stride = static_cast<std::size_t>(v);
-  }
-  r.reason = "--frames " + spec;
+  r.first = static_cast<std::size_t>(index(spec.first, 0));
+  r.last = static_cast<std::size_t>(index(spec.last, n));
+  r.stride = spec.stride;
+  r.reason = "frames " + spec.text;
   return r;
 }
 
@@ -62,13 +74,27 @@ io::LayerSeries thin_frames(const io::LayerSeries& s, std::size_t first, std::si
   return t;
 }
 
-FrameRange select_time_window(const std::string& spec, const std::vector<double>& time) {
+std::optional<TimeWindow> parse_time_window(const std::string& spec) {
   const auto colon = spec.find(':');
-  if (colon == std::string::npos) throw core::UsageError("--time-window '" + spec + "': expected T0:T1 in seconds");
-  double t0 = -std::numeric_limits<double>::infinity(), t1 = std::numeric_limits<double>::infinity();
+  if (colon == std::string::npos) return std::nullopt;
+  TimeWindow w;
+  w.text = spec;
   const std::string a = spec.substr(0, colon), b = spec.substr(colon + 1);
-  if (!a.empty() && !parse_double(a, t0)) throw core::UsageError("--time-window: '" + a + "' is not a time in s");
-  if (!b.empty() && !parse_double(b, t1)) throw core::UsageError("--time-window: '" + b + "' is not a time in s");
+  double t;
+  if (!a.empty()) {
+    if (!parse_double(a, t)) return std::nullopt;
+    w.t0 = t;
+  }
+  if (!b.empty()) {
+    if (!parse_double(b, t)) return std::nullopt;
+    w.t1 = t;
+  }
+  return w;
+}
+
+FrameRange select_time_window(const TimeWindow& w, const std::vector<double>& time) {
+  const double t0 = w.t0.value_or(-std::numeric_limits<double>::infinity());
+  const double t1 = w.t1.value_or(std::numeric_limits<double>::infinity());
   FrameRange r;
   r.first = time.size();
   r.last = 0;
@@ -78,7 +104,7 @@ FrameRange select_time_window(const std::string& spec, const std::vector<double>
       r.last = i + 1;
     }
   if (r.last == 0) r.first = 0;
-  r.reason = "--time-window " + spec + " s";
+  r.reason = "time window " + w.text + " s";
   return r;
 }
 

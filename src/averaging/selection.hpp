@@ -1,6 +1,7 @@
 #pragma once
 // Which frames to average: an index range, a time window, or the steady part found from the data.
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -14,11 +15,24 @@ struct FrameRange {
   std::size_t stride = 1;           // every stride-th frame of [first, last)
 };
 
-// "A:B" or "A:B:S" (0-based, B exclusive, either may be empty, negative counts from the end; S > 0
-// takes every S-th frame) -> [first, last) and the stride.
-FrameRange parse_frame_range(const std::string& spec, std::size_t frames);
-// "t0:t1" in seconds of the dump's time (either may be empty) -> the frames inside.
-FrameRange select_time_window(const std::string& spec, const std::vector<double>& time);
+// Frames by index: A:B or A:B:S (0-based, B exclusive, either may be empty, negative counts from the
+// end; S > 0 takes every S-th frame).
+struct FrameSpec {
+  std::optional<long long> first, last;
+  std::size_t stride = 1;
+  std::string text;  // as written, for the profile's header
+};
+// nullopt when spec is not of that form (the caller names the option).
+std::optional<FrameSpec> parse_frame_spec(const std::string& spec);
+FrameRange frame_range(const FrameSpec& spec, std::size_t frames);
+
+// Frames by time: T0:T1 in seconds of the dump's time (either may be empty).
+struct TimeWindow {
+  std::optional<double> t0, t1;
+  std::string text;
+};
+std::optional<TimeWindow> parse_time_window(const std::string& spec);
+FrameRange select_time_window(const TimeWindow& window, const std::vector<double>& time);
 
 // The frames first, first + stride, ... < last of s, as a series of their own (the accuracy study
 // thins a densely sampled run to see where frames stop being independent).

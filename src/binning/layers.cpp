@@ -10,11 +10,6 @@
 namespace ngf::binning {
 
 
-Weighting parse_weighting(const std::string& s) {
-  if (s == "cross-section") return Weighting::cross_section;
-  if (s == "slab") return Weighting::slab;
-  throw core::UsageError("unknown weighting '" + s + "' (expected cross-section or slab)");
-}
 const char* to_string(Weighting w) { return w == Weighting::slab ? "slab" : "cross-section"; }
 
 namespace {

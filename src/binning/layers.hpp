@@ -18,7 +18,6 @@ enum class Weighting {
   cross_section,  // the paper: area of the grain's cross-section with the layer's mid-plane
   slab,           // exact volume of the grain inside the slab, divided by w
 };
-Weighting parse_weighting(const std::string& s);
 const char* to_string(Weighting w);
 
 enum class Origin {

@@ -8,11 +8,6 @@
 
 namespace ngf::pde {
 
-Method parse_method(const std::string& s) {
-  if (s == "newton") return Method::newton;
-  if (s == "transient") return Method::transient;
-  throw core::UsageError("unknown method '" + s + "' (expected newton or transient)");
-}
 const char* to_string(Method m) { return m == Method::newton ? "newton" : "transient"; }
 
 namespace {

@@ -30,7 +30,6 @@ struct Problem {
 };
 
 enum class Method { newton, transient };
-Method parse_method(const std::string& s);
 const char* to_string(Method m);
 
 struct SolveOptions {

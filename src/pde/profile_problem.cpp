@@ -48,7 +48,7 @@ ProfileSolution solve_profile(const io::ProfileFile& pf, const Material& m, cons
       }
   }
   if (lo >= t.rows() || hi < lo + 2)
-    throw core::InputError(t.source + ": the interval holds fewer than 3 layers (all flagged? give --z-range)");
+    throw core::InputError(t.source + ": the interval holds fewer than 3 layers (all flagged? choose the interval by height)");
 
   // nodes: the layers, or k nodes per layer interval with mu, P, d interpolated linearly
   Problem pr;

@@ -45,16 +45,14 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
   const io::LayerSeries* series = &merged;
 
   ProfileSettings ps = opt.profile;
-  ps.mean_velocity = parse_mean_velocity(opt.mean_velocity);
   if (!(ps.d > 0) && merged.attributes.find("d_m")) ps.d = merged.attributes.number("d_m");
   if (!(ps.rho_s > 0) && merged.attributes.find("rho_s_kg_per_m3")) ps.rho_s = merged.attributes.number("rho_s_kg_per_m3");
 
   // frame selection
   FrameRange r{0, merged.frames(), "all frames"};
-  if (!opt.frames.empty() && !opt.time_window.empty())
-    throw core::UsageError("--frames and --time-window exclude each other");
-  if (!opt.frames.empty()) r = parse_frame_range(opt.frames, merged.frames());
-  if (!opt.time_window.empty()) r = select_time_window(opt.time_window, merged.time);
+  if (opt.frames && opt.time_window) throw core::UsageError("a frame range and a time window exclude each other");
+  if (opt.frames) r = frame_range(*opt.frames, merged.frames());
+  if (opt.time_window) r = select_time_window(*opt.time_window, merged.time);
   if (r.first >= r.last)
     throw core::InputError(merged.source + ": " + r.reason + " selects no frames (" + std::to_string(merged.frames()) +
                            " frames, times " + core::shortest(merged.time.front()) + " to " +
@@ -66,12 +64,10 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
     r = {0, thinned.frames(), r.reason + " (" + std::to_string(thinned.frames()) + " frames)", 1};
   }
   const io::LayerSeries& s = *series;
-  if (opt.steady == "auto") {
+  if (opt.steady == Steady::automatic) {
     FrameRange st = detect_steady(s, r.first, r.last);
     st.reason = r.reason + ", then " + st.reason;
     r = st;
-  } else if (opt.steady != "all") {
-    throw core::UsageError("--steady '" + opt.steady + "': expected all or auto");
   }
 
   AverageResult res;
@@ -81,9 +77,9 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
 
   // forcing, for the equilibrium check
   Forcing f;
-  if (!opt.gravity.empty()) {
-    // given in the dump's frame: into the layers' (ngf-bin --axis)
-    f.gravity = io::parse_vector3(opt.gravity, "--gravity");
+  if (opt.gravity) {
+    // given in the dump's frame: into the layers' (the layer data's gradient axis)
+    f.gravity = *opt.gravity;
     if (const std::string* ax = s.attributes.find("gradient_axis"); ax && (*ax == "x" || *ax == "y"))
       f.gravity = dump::to_layer_frame(f.gravity, *ax == "x" ? 0 : 1);
   }
@@ -93,17 +89,17 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
   f.top_pressure = top && *top == "pressure";  // top_bc: not a column
   f.wall_pressure = opt.wall_pressure >= 0 ? opt.wall_pressure : (s.attributes.find("P_wall_Pa") ? s.attributes.number("P_wall_Pa") : 0);
   if (opt.wall_pressure >= 0) f.top_pressure = true;
-  const bool know_forcing = !opt.gravity.empty() || s.attributes.find("gravity_m_per_s2");
+  const bool know_forcing = opt.gravity || s.attributes.find("gravity_m_per_s2");
   if (f.top_pressure && !(f.wall_pressure > 0))
-    throw core::InputError(s.source + ": a pressure-controlled flow without P_wall_Pa (give --wall-pressure)");
+    throw core::InputError(s.source + ": a pressure-controlled flow without P_wall_Pa (the top wall's pressure is not known)");
   if (know_forcing) {
     res.check = check_equilibrium(p, f, opt.tolerance);
     res.stress_checked = true;
     res.report = format_report(res.check, res.flow);
   } else {
-    res.report = "equilibrium check: not done (no gravity in the input's metadata; give --gravity, --wall-pressure)\n";
+    res.report = "equilibrium check: not done (no gravity in the input's metadata)\n";
     if (opt.check_equilibrium)
-      throw core::UsageError(s.source + ": --check-equilibrium needs the flow's gravity (ngf-bin --meta, or --gravity)");
+      throw core::UsageError(s.source + ": the equilibrium check needs the flow's gravity (none in the input's metadata)");
   }
 
   // the table

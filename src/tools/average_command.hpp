@@ -1,25 +1,30 @@
 #pragma once
 // ngf-average's job as a library call: per-frame layer data (one or more parts) -> one steady profile
 // (TSV) with error bars, flags and the equilibrium checks.
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "averaging/equilibrium.hpp"
 #include "averaging/profile.hpp"
+#include "averaging/selection.hpp"
 #include "core/progress.hpp"
 #include "core/provenance.hpp"
 
 namespace ngf::tools {
 
+// Which of the selected frames are averaged: all, or the steady part found from the data (MSER-5).
+enum class Steady { all, automatic };
+
 struct AverageOptions {
   std::vector<std::string> inputs;  // ngf-bin outputs (HDF5 or TSV, "-" for stdin): parts of one run
   std::string output = "-";
-  std::string frames;               // "A:B"
-  std::string time_window;          // "T0:T1" (s)
-  std::string steady = "all";       // all | auto
-  std::string mean_velocity = "interpolated";
+  std::optional<averaging::FrameSpec> frames;       // at most one of frames and time_window
+  std::optional<averaging::TimeWindow> time_window;
+  Steady steady = Steady::all;
   averaging::ProfileSettings profile;          // d, rho_s: 0 = from the input's metadata
-  std::string gravity;              // "gx,gy,gz" m/s^2, overrides the metadata
+  std::optional<std::array<double, 3>> gravity;  // m/s^2 in the dump's frame, overrides the metadata
   double wall_pressure = -1;        // Pa, overrides the metadata (< 0: from it)
   bool check_equilibrium = false;   // make a failed check an error
   double tolerance = 0.02;

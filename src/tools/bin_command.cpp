@@ -48,7 +48,7 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     s.n_layers = opt_.n_layers > 0 ? opt_.n_layers
                                    : static_cast<int>(std::ceil((first.header.box.hi[2] - z0) / s.layer_width));
     if (s.n_layers <= 0) throw core::InputError(first.header.where() + ": the bottom wall is at or above the box top");
-    if (s.n_layers > 1'000'000) throw core::UsageError("more than 10^6 layers: check --layer-width");
+    if (s.n_layers > 1'000'000) throw core::UsageError("more than 10^6 layers: check the layer width");
     binner_.emplace(s);
     n_layers_ = s.n_layers;
 
@@ -123,18 +123,13 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
 BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
                    std::function<void(const core::Progress&)> progress) {
   if (opt.inputs.empty()) throw core::UsageError("no input dump files given");
-  if (!(opt.layer_width_d > 0)) throw core::UsageError("--layer-width must be positive");
+  if (!(opt.layer_width_d > 0)) throw core::UsageError("the layer width must be positive");
   std::optional<io::Header> meta;
   if (!opt.meta.empty()) meta = io::read_metadata(opt.meta);
 
   BinSettings s;
-  s.weighting = parse_weighting(opt.weighting);
-  if (opt.origin == "wall")
-    s.origin = Origin::bottom_wall;
-  else if (opt.origin == "box")
-    s.origin = Origin::box_bottom;
-  else
-    throw core::UsageError("unknown --origin '" + opt.origin + "' (expected wall or box)");
+  s.weighting = opt.weighting;
+  s.origin = opt.origin;
   s.rho_s = opt.rho_s > 0 ? opt.rho_s : (meta && meta->has("rho_s_kg_per_m3") ? meta->number("rho_s_kg_per_m3") : 2500);
   s.dt = opt.dt > 0 ? opt.dt : (meta && meta->has("dt_s") ? meta->number("dt_s") : 0);
   s.stress = !opt.no_stress;

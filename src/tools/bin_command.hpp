@@ -7,6 +7,8 @@
 #include "core/progress.hpp"
 #include "core/provenance.hpp"
 
+#include "binning/layers.hpp"
+
 namespace ngf::tools {
 
 struct BinOptions {
@@ -18,8 +20,8 @@ struct BinOptions {
   std::vector<double> flat_walls;   // {z_lo, z_hi}: flat walls at fixed heights, m (no wall grains)
   std::vector<int> flow_types;      // empty: all non-wall types
   double layer_width_d = 0.5;       // in mean diameters
-  std::string weighting = "cross-section";
-  std::string origin = "wall";      // wall | box
+  binning::Weighting weighting = binning::Weighting::cross_section;
+  binning::Origin origin = binning::Origin::bottom_wall;
   double rho_s = 0;                 // 0: from --meta, else 2500
   double d = 0;                     // 0: from --meta, else the mean grain diameter of the first frame
   double dt = 0;                    // 0: from --meta (dt_s), else dumps need ITEM: TIME

@@ -153,7 +153,7 @@ void write_file(const fs::path& p, const std::string& s) { io::write_text_output
 CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& prov,
                            const core::ProgressFn& progress) {
   if (opt.profiles.empty()) throw core::UsageError("no profiles given");
-  if (opt.parameters.empty()) throw core::UsageError("--params is required (ngf-fit's parameter file)");
+  if (opt.parameters.empty()) throw core::UsageError("no parameter file (ngf-fit's output) given");
   const io::ParameterFile pf = io::read_parameters(opt.parameters);
   const rheology::Hyperbola F = rheology::hyperbola_from(pf);
   const rheology::Hyperbola Fp = rheology::paper_hyperbola;

@@ -28,22 +28,15 @@ using namespace ngf::rheology;  // the tool of this part of the library
 namespace {
 
 
-std::vector<double> parse_start(const std::string& s, std::size_t n, const std::vector<double>& dflt,
-                                const char* what) {
-  if (s.empty()) return dflt;
-  std::vector<double> v;
-  std::size_t a = 0;
-  while (a <= s.size()) {
-    const auto b = s.find(',', a);
-    const std::string t = s.substr(a, b == std::string::npos ? std::string::npos : b - a);
-    const auto x = core::to_number(t);
-    if (!x) throw core::UsageError(std::string(what) + ": '" + s + "': expected " + std::to_string(n) + " numbers");
-    v.push_back(*x);
-    if (b == std::string::npos) break;
-    a = b + 1;
-  }
-  if (v.size() != n) throw core::UsageError(std::string(what) + ": '" + s + "': expected " + std::to_string(n) + " numbers");
-  return v;
+template <std::size_t N>
+std::vector<double> start_or(const std::optional<std::array<double, N>>& given, const std::vector<double>& dflt) {
+  return given ? std::vector<double>(given->begin(), given->end()) : dflt;
+}
+
+std::string joined(const std::vector<std::string>& words) {
+  std::string s;
+  for (const auto& w : words) s += (s.empty() ? "" : ",") + w;
+  return s;
 }
 
 double scaled_cov(const FitResult& r, std::size_t a, std::size_t b) {
@@ -141,12 +134,10 @@ std::string rms_row(const std::string& name, const LogRms& r) {
 
 }  // namespace
 
+const char* to_string(MuPoints m) { return m == MuPoints::flow ? "flow" : "layers"; }
+
 FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
   if (opt.profiles.empty()) throw core::UsageError("no profiles given");
-  if (opt.mu_points != "flow" && opt.mu_points != "layers")
-    throw core::UsageError("--mu-points '" + opt.mu_points + "': expected flow or layers");
-  if (opt.branch != "auto" && opt.branch != "minus" && opt.branch != "plus")
-    throw core::UsageError("--branch '" + opt.branch + "': expected auto, minus or plus");
   std::vector<Flow> flows;
   for (std::size_t i = 0; i < opt.profiles.size(); ++i) {
     io::ProfileFile prof = io::read_profile(opt.profiles[i]);
@@ -178,13 +169,8 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
                                                           std::to_string(flows[i].layers.size()) + " unflagged layers)");
 
   // ------------------------------------------------------------ mu(I)
-  std::vector<std::string> fams;
-  for (std::size_t a = 0; a <= opt.mu_families.size();) {
-    const auto b = opt.mu_families.find(',', a);
-    fams.push_back(opt.mu_families.substr(a, b == std::string::npos ? std::string::npos : b - a));
-    if (b == std::string::npos) break;
-    a = b + 1;
-  }
+  const std::vector<std::string>& fams = opt.mu_families;
+  const std::string families = joined(fams), mu_points = to_string(opt.mu_points);
   if (opt.fit_mu) {
     Dataset mu;
     std::string beyond;  // points left out for I above the paper's range
@@ -200,7 +186,7 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
         mu.sigma_x.push_back(p.I_se);
         mu.sigma_y.push_back(p.mu_se);
       };
-      if (opt.mu_points == "flow")
+      if (opt.mu_points == MuPoints::flow)
         add(f.bulk);
       else
         for (const auto& p : f.layers) add(p);
@@ -208,17 +194,17 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
     for (double I : mu.x)
       if (!(I > 0)) throw FitError("mu(I): a point with I <= 0 (a layer without shear): check the profile flags");
     const MuI pm = paper_mu_i;
-    const auto start = parse_start(opt.mu_start, 3, {pm.mu_s, pm.delta_mu, pm.I0}, "--mu-start");
+    const auto start = start_or(opt.mu_start, {pm.mu_s, pm.delta_mu, pm.I0});
     if (mu.size() < 4)
-      throw FitError("mu(I): " + std::to_string(mu.size()) + " points (families " + opt.mu_families +
-                     "): at least 4 needed for 3 parameters; give more flows or --mu-points layers");
+      throw FitError("mu(I): " + std::to_string(mu.size()) + " points (families " + families +
+                     "): at least 4 needed for 3 parameters; give more flows, or use every layer's point");
     if (!beyond.empty())
       rep += "μ(I) points beyond the paper's range, I > " + core::shortest(opt.mu_max_I) + " (not used): " + beyond + ".\n\n";
     const ScatterFit sf = fit_with_scatter(mu_i_model(), mu, start);
     const FitResult& r = sf.r;
     if (!(r.p[1] > 0) || !(r.p[2] > 0))
       throw FitError("mu(I): the fit ended at delta_mu = " + core::shortest(r.p[1]) + ", I0 = " + core::shortest(r.p[2]) +
-                     " (must be > 0): the data do not span enough I, or a poor start (--mu-start)");
+                     " (must be > 0): the data do not span enough I, or a poor start");
     const double mu2_se = std::sqrt(scaled_cov(r, 0, 0) + scaled_cov(r, 1, 1) + 2 * scaled_cov(r, 0, 1));
     const double b_se = propagate(r, [](const std::vector<double>& p) { return p[1] / p[2]; });
     auto add = [&](const std::string& n, double v, double e) { pf.parameters.push_back({n, v, e, "1"}); };
@@ -231,13 +217,13 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
     for (int a = 0; a < 3; ++a)
       for (int b = a + 1; b < 3; ++b)
         add(std::string("cov_") + names[a] + "_" + names[b], scaled_cov(r, a, b), 0);
-    pf.meta.set("mu_points", std::to_string(r.points) + " (" + opt.mu_points + ", families " + opt.mu_families + ")");
+    pf.meta.set("mu_points", std::to_string(r.points) + " (" + mu_points + ", families " + families + ")");
     pf.meta.set("mu_chi2_per_dof", core::shortest(r.chi2_per_dof()));
     pf.meta.set("mu_scatter_rel", core::shortest(sf.eps));
     pf.meta.set("mu_paper", "mu_s = " + core::format("%.4g", pm.mu_s) + ", mu_2 = " + core::format("%.3g", pm.mu_2()) +
                                          ", b = " + core::format("%.4g", pm.b()) + ", I0 = " + core::format("%.3g", pm.I0));
-    rep += "## μ(I) = μs + Δμ/(I0/I + 1)\n\n" + std::to_string(r.points) + " points (" + opt.mu_points +
-           ", families " + opt.mu_families + "), " + std::to_string(r.iterations) +
+    rep += "## μ(I) = μs + Δμ/(I0/I + 1)\n\n" + std::to_string(r.points) + " points (" + mu_points +
+           ", families " + families + "), " + std::to_string(r.iterations) +
            " iterations, χ²/dof = " + core::format("%.3g", r.chi2_per_dof()) + " with an intrinsic scatter of " +
            core::format("%.3g", 100 * sf.eps) + " % of μ added to the standard errors.\n\n| parameter | fit | paper |\n|---|---|---|\n";
     rep += "| μs | " + core::format("%.4f", r.p[0]) + " ± " + core::format("%.4f", r.se[0]) + " | " + core::format("%.4g", pm.mu_s) + " |\n";
@@ -251,8 +237,8 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
   if (opt.fit_f) {
     const Dataset F = collapse_dataset(pts);
     const Hyperbola ph = paper_hyperbola;
-    const auto start = parse_start(opt.f_start, 4, {ph.F0, ph.phi_star, ph.w, ph.c}, "--f-start");
-    const HyperbolaBranches hb = fit_hyperbola_branches(F, start, opt.branch != "plus", opt.branch != "minus");
+    const auto start = start_or(opt.f_start, {ph.F0, ph.phi_star, ph.w, ph.c});
+    const HyperbolaBranches hb = fit_hyperbola_branches(F, start, opt.branch != Branch::plus, opt.branch != Branch::minus);
     const HyperbolaBranches::Branch* best = hb.best();
     const FitResult& r = best->fit.r;
     const Hyperbola h{r.p[0], r.p[1], std::abs(r.p[2]), r.p[3], best->sign};

@@ -20,14 +20,6 @@ namespace ngf::tools {
 
 using namespace ngf::pde;  // the tool of this part of the library
 
-namespace {
-Boundary::Kind kind(const std::string& s, const char* which) {
-  if (s == "dirichlet") return Boundary::dirichlet;
-  if (s == "neumann") return Boundary::neumann;
-  throw core::UsageError(std::string("--") + which + " '" + s + "': expected dirichlet or neumann");
-}
-}  // namespace
-
 // The tool's choices as the library's values: the material (flags, else the parameter file, else the
 // paper's mu(I)), the interval and the solver.
 ProfileSolution solve_profile(const io::ProfileFile& pf, const PdeOptions& opt) {
@@ -36,30 +28,21 @@ ProfileSolution solve_profile(const io::ProfileFile& pf, const PdeOptions& opt) 
   m = material_from(mu, opt.A, pf.rho_s());
   if (opt.mu_s >= 0) m.mu_s = opt.mu_s;
   if (opt.mu_2 >= 0) m.mu_2 = opt.mu_2;
-  if (opt.b >= 0 && opt.I0 >= 0) throw core::UsageError("give --b or --I0, not both");
+  if (opt.b >= 0 && opt.I0 >= 0) throw core::UsageError("b and I0 both given: one sets the other");
   if (opt.b >= 0) m.b = opt.b;
   if (opt.I0 > 0) m.b = (m.mu_2 - m.mu_s) / opt.I0;
   Interval iv;
   iv.refine = opt.refine;
   iv.exclude_flags = opt.exclude_flags;
-  iv.bottom = kind(opt.bottom, "bottom");
-  iv.top = kind(opt.top, "top");
-  if (!opt.z_range.empty()) {
-    const auto c = opt.z_range.find(':');
-    auto parse = [&](const std::string& s, double& x) {
-      if (s.empty()) return;
-      const auto v = core::to_number(s);
-      if (v) x = *v;
-      if (!v)
-        throw core::UsageError("--z-range '" + opt.z_range + "': expected Z0:Z1 in d");
-    };
-    if (c == std::string::npos) throw core::UsageError("--z-range '" + opt.z_range + "': expected Z0:Z1 in d");
+  iv.bottom = opt.bottom;
+  iv.top = opt.top;
+  if (opt.z_range) {
     iv.by_height = true;
-    parse(opt.z_range.substr(0, c), iv.z0_d);
-    parse(opt.z_range.substr(c + 1), iv.z1_d);
+    if (opt.z_range->first) iv.z0_d = *opt.z_range->first;
+    if (opt.z_range->second) iv.z1_d = *opt.z_range->second;
   }
   SolveOptions so;
-  so.method = parse_method(opt.method);
+  so.method = opt.method;
   so.flat_start = opt.flat_start;
   so.tolerance = opt.tolerance;
   ProfileSolution ps = solve_profile(pf, m, iv, so);
@@ -98,9 +81,12 @@ PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
   meta("interval_d", core::shortest(pr.z.front() / d_flow) + " to " + core::shortest(pr.z.back() / d_flow));
   meta("nodes", std::to_string(n));
   meta("refine", std::to_string(opt.refine));
-  meta("bottom_bc", opt.bottom + (opt.bottom == "dirichlet" ? " g = " + core::shortest(pr.bottom.g) + " 1/s (DEM g at the end)" : ""));
-  meta("top_bc_pde", opt.top + (opt.top == "dirichlet" ? " g = " + core::shortest(pr.top.g) + " 1/s (DEM g at the end)" : ""));
-  meta("method", opt.method);  // validated by solve_profile
+  auto end = [](Boundary::Kind k, double g) {
+    return k == Boundary::dirichlet ? "dirichlet g = " + core::shortest(g) + " 1/s (DEM g at the end)" : std::string("neumann");
+  };
+  meta("bottom_bc", end(opt.bottom, pr.bottom.g));
+  meta("top_bc_pde", end(opt.top, pr.top.g));
+  meta("method", to_string(opt.method));
   meta("start", opt.flat_start ? "flat" : "local solution");
   meta("iterations", std::to_string(s.iterations));
   meta("residual_norm", core::shortest(s.residual_norm));

@@ -3,6 +3,7 @@
 // NGF fluidity across the flow, the local solution, and the velocity the model predicts.
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "core/provenance.hpp"
 #include "io/profile_format.hpp"
@@ -19,9 +20,10 @@ struct PdeOptions {
   double A = 0.44;
   double mu_s = -1, mu_2 = -1, b = -1, I0 = -1;  // < 0: from the parameter file, else the paper's
   int refine = 1;                  // nodes per layer interval
-  std::string method = "newton";
-  std::string bottom = "dirichlet", top = "dirichlet";
-  std::string z_range;             // "Z0:Z1" in d above the bottom wall (default: the unflagged span)
+  pde::Method method = pde::Method::newton;
+  pde::Boundary::Kind bottom = pde::Boundary::dirichlet, top = pde::Boundary::dirichlet;
+  // the interval, in d above the bottom wall (an end not given: the unflagged span's); none: that span
+  std::optional<std::pair<std::optional<double>, std::optional<double>>> z_range;
   unsigned exclude_flags = 7;      // layer flags that end the default interval
   bool flat_start = false;
   double tolerance = 1e-10;

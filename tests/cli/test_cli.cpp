@@ -85,7 +85,7 @@ TEST(Cli, Table) {
       {"no input", "", 2, "ngf-bin: dumps is required"},
       {"unknown option", "--frobnicate x", 2, "ngf-bin: The following argument was not expected"},
       {"missing file", (d / "nope.txt").string(), 1, "ngf-bin: " + (d / "nope.txt").string() + ": cannot open"},
-      {"bad weighting", "--weight disk --no-stress --dt 1 " + (d / "tiny.txt").string(), 2, "unknown weighting 'disk'"},
+      {"bad weighting", "--weight disk --no-stress --dt 1 " + (d / "tiny.txt").string(), 2, "--weight: disk not in {cross-section,slab}"},
       {"no time", "--no-stress --wall-types 2 " + (d / "notime.txt").string(), 1, "no ITEM: TIME"},
       {"short row", "--no-stress --dt 1 --wall-types 2 " + (d / "short.txt").string(), 1,
        (d / "short.txt").string() + ":11: expected 7 columns, found 5"},

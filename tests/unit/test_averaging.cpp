@@ -103,29 +103,28 @@ TEST(Selection, MserFindsTheEndOfATransient) {
 }
 
 TEST(Selection, FrameRangesAndTimeWindows) {
-  auto r = parse_frame_range("10:", 100);
+  auto range = [](const std::string& spec, std::size_t n) { return frame_range(parse_frame_spec(spec).value(), n); };
+  auto r = range("10:", 100);
   EXPECT_EQ(r.first, 10u);
   EXPECT_EQ(r.last, 100u);
-  r = parse_frame_range(":-10", 100);
+  EXPECT_EQ(r.reason, "frames 10:");
+  r = range(":-10", 100);
   EXPECT_EQ(r.last, 90u);
-  r = parse_frame_range("5:500", 100);
+  r = range("5:500", 100);
   EXPECT_EQ(r.last, 100u);
-  EXPECT_THROW(parse_frame_range("5", 100), ngf::core::UsageError);
-  EXPECT_THROW(parse_frame_range("a:b", 100), ngf::core::UsageError);
-  r = parse_frame_range("10:20:3", 100);
+  for (const char* bad : {"5", "a:b", "::0", "::x", "1.5:", ":2:-1"}) EXPECT_FALSE(parse_frame_spec(bad)) << bad;
+  r = range("10:20:3", 100);
   EXPECT_EQ(r.first, 10u);
   EXPECT_EQ(r.last, 20u);
   EXPECT_EQ(r.stride, 3u);
-  EXPECT_EQ(parse_frame_range("::", 100).stride, 1u);
-  EXPECT_THROW(parse_frame_range("::0", 100), ngf::core::UsageError);
-  EXPECT_THROW(parse_frame_range("::x", 100), ngf::core::UsageError);
+  EXPECT_EQ(range("::", 100).stride, 1u);
   const std::vector<double> t{0, 0.1, 0.2, 0.3, 0.4};
-  r = select_time_window("0.15:0.35", t);
+  r = select_time_window(parse_time_window("0.15:0.35").value(), t);
   EXPECT_EQ(r.first, 2u);
   EXPECT_EQ(r.last, 4u);
-  r = select_time_window("9:", t);
+  r = select_time_window(parse_time_window("9:").value(), t);
   EXPECT_EQ(r.first, r.last);
-  EXPECT_THROW(select_time_window("x:", t), ngf::core::UsageError);
+  for (const char* bad : {"x:", "0.1", ":nan"}) EXPECT_FALSE(parse_time_window(bad)) << bad;
 }
 
 namespace {
