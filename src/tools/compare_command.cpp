@@ -1,4 +1,5 @@
 #include "tools/compare_command.hpp"
+#include "tools/comparison.hpp"
 
 #include <algorithm>
 #include <array>
@@ -26,119 +27,9 @@
 
 namespace ngf::tools {
 
-
 namespace {
 
 namespace fs = std::filesystem;
-
-
-// ln(a/b) statistics over the points where both are positive: RMS and max of |ln|, and the mean signed
-// ln (the bias: < 0 when a is below b on average).
-struct LogStats {
-  double sum = 0, sum2 = 0, max = 0;
-  std::size_t n = 0, skipped = 0;
-  void add(double a, double b) {
-    if (!(a > 0) || !(b > 0)) {
-      ++skipped;
-      return;
-    }
-    add_log(std::log(a / b));
-  }
-  void add_log(double r) {
-    sum += r;
-    sum2 += r * r;
-    max = std::max(max, std::abs(r));
-    ++n;
-  }
-  void merge(const LogStats& o) {
-    sum += o.sum;
-    sum2 += o.sum2;
-    max = std::max(max, o.max);
-    n += o.n;
-    skipped += o.skipped;
-  }
-  double rms() const { return n ? std::sqrt(sum2 / n) : 0.0; }
-  double bias() const { return n ? sum / n : 0.0; }
-};
-
-// The baselines the PDE must beat (issue 15): the local mu(I) solution (A -> 0: zero where mu <= mu_s,
-// counted apart and floored at kLocalFloor of the flow's median g_op for the log error), and the
-// straight line in ln g between the PDE's two boundary values.
-constexpr double kLocalFloor = 1e-2;
-// the PDE tests the nonlocal model in a family where its RMS |ln| is below both baselines' by this factor
-constexpr double kBeats = 2;
-
-struct Pairs {
-  LogStats op_pde, op_micro, pde_micro, op_local, op_line;
-  std::size_t local_zero = 0;  // layers where the local solution is zero (mu <= mu_s)
-  void merge(const Pairs& o) {
-    op_pde.merge(o.op_pde);
-    op_micro.merge(o.op_micro);
-    pde_micro.merge(o.pde_micro);
-    op_local.merge(o.op_local);
-    op_line.merge(o.op_line);
-    local_zero += o.local_zero;
-  }
-};
-
-// The nonlocal amplitude the data prefer: S(A) = sum of ln^2(g_op/g_pde(A)) over the interior layers,
-// on a grid of A; the minimum by a parabola through the lowest three, its standard error from the
-// curvature, sigma^2 = S_min/(n - 1) and n counted as one independent layer per 2 d (Phi is smoothed
-// over +-2 d).
-struct AProfile {
-  std::vector<double> A, S;
-  std::size_t layers = 0;
-  double layers_per_independent = 1;
-  double best = NAN, se = NAN, S_min = NAN;
-  void add(const AProfile& o) {
-    if (A.empty()) {
-      *this = o;
-      return;
-    }
-    for (std::size_t k = 0; k < S.size(); ++k) S[k] += o.S[k];
-    layers += o.layers;
-  }
-  void finish() {
-    if (A.size() < 3 || layers < 3) return;
-    const std::size_t k = static_cast<std::size_t>(std::min_element(S.begin(), S.end()) - S.begin());
-    if (k == 0 || k + 1 == S.size()) {  // at the grid's edge: no interior minimum
-      best = A[k];
-      S_min = S[k];
-      return;
-    }
-    const double h = A[k + 1] - A[k], c = (S[k + 1] - 2 * S[k] + S[k - 1]) / (h * h);
-    const double b = (S[k + 1] - S[k - 1]) / (2 * h);
-    best = A[k] - b / c;
-    S_min = S[k] - b * b / (2 * c);
-    const double n_eff = std::max(2.0, layers / layers_per_independent);
-    // per layer, inflated for the correlation; an exact fit (S_min at round-off) has no error
-    const double sigma2 = std::max(0.0, S_min) / (n_eff - 1) * layers_per_independent;
-    se = c > 0 ? std::sqrt(2 * sigma2 / c) : NAN;
-  }
-};
-
-struct Layer {
-  double z_d, g_op, g_pde, g_micro, phi, gn, dv_over_d;
-};
-
-struct FlowResult {
-  std::string name, source;
-  io::FlowFamily family = io::family_other;
-  std::vector<Layer> layers;  // unflagged layers inside the PDE interval
-  std::vector<double> node_z_d, node_g, v_dem, v_pde;
-  std::vector<Layer> interval;  // every layer inside the PDE interval (flagged ones too), for the figures
-  std::vector<int> interval_flags;
-  Pairs pairs;
-  AProfile a_profile;
-  std::string a_profile_failure;
-  LogStats op_pde_fitted_A;  // g_op against the PDE at the overall best-fit A
-  double velocity_rel_rms = 0;
-  std::string pde_source;
-  std::string interval_text;  // the PDE interval in z/d and what bounds each end
-  // for the figures
-  std::vector<double> all_z_d, szz, sxz, szz_pred, sxz_pred, mu, I, phi_all, gn_all, dvn, gP, eos, kin;
-  std::vector<int> flags;
-};
 
 std::string row(const std::string& name, const Pairs& p, const std::string& extra = "") {
   auto cell = [](const LogStats& s) { return s.n ? core::format("%.3f", s.rms()) + " / " + core::format("%.3f", s.max) : "—"; };
@@ -150,40 +41,37 @@ void write_file(const fs::path& p, const std::string& s) { io::write_text_output
 
 }  // namespace
 
-CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& prov,
-                           const core::ProgressFn& progress) {
-  if (opt.profiles.empty()) throw core::UsageError("no profiles given");
-  if (opt.parameters.empty()) throw core::UsageError("no parameter file (ngf-fit's output) given");
-  const io::ParameterFile pf = io::read_parameters(opt.parameters);
+Comparison compare_flows(std::vector<io::ProfileFile> profiles, const io::ParameterFile& pf,
+                         const std::vector<io::PdeFile>& pde_files, const CompareSettings& opt,
+                         const core::ProgressFn& progress) {
+  Comparison c;
+  c.settings = opt;
+  c.parameters_source = pf.source;
   const rheology::Hyperbola F = rheology::hyperbola_from(pf);
-  const rheology::Hyperbola Fp = rheology::paper_hyperbola;
+  c.F = F;
   // the PDE of a profile with the fitted mu(I) at amplitude A: the default interval (the unflagged
   // span, Dirichlet g_op at its ends) and solver
   const rheology::MuI mu_fit = rheology::mu_i_from(pf);
+  c.have_mu_fit = pf.find("mu_s") && pf.find("delta_mu") && pf.find("I0");
+  c.mu_fit = c.have_mu_fit ? mu_fit : rheology::paper_mu_i;
   auto solve_at = [&](const io::ProfileFile& prof, double A) {
     return pde::solve_profile(prof, pde::material_from(mu_fit, A, prof.rho_s()), pde::Interval{}, pde::SolveOptions{});
   };
 
   // PDE solutions given as files, by flow
-  std::map<std::string, io::PdeFile> given;
-  for (const auto& p : opt.pde) {
-    io::PdeFile t = io::read_pde(p);
-    const std::string flow = t.flow();
-    given.emplace(flow, std::move(t));
-  }
+  std::map<std::string, const io::PdeFile*> given;
+  for (const auto& t : pde_files) given.emplace(t.flow(), &t);
 
-  std::vector<FlowResult> flows;
+  auto& flows = c.flows;
   std::vector<std::optional<io::ProfileFile>> kept;  // per flow with an A profile: to solve again at the fitted A
   std::vector<rheology::Flow> points;                 // per flow: the fit's points (for the cross-validated F)
-  std::string points_problem;
+  std::string& points_problem = c.points_problem;
   core::Progress pr;
-  pr.items_total = static_cast<std::int64_t>(opt.profiles.size());
+  pr.items_total = static_cast<std::int64_t>(profiles.size());
   pr.unit = "flows";
-  for (const auto& path : opt.profiles) {
+  for (io::ProfileFile& prof : profiles) {
     if (progress) progress(pr);
     ++pr.items_done;
-    io::ProfileFile prof = io::read_profile(path);
-    if (opt.grain_size) prof.use_grain_size(*opt.grain_size);
     const io::Table& t = prof.table;
     try {
       points.push_back(rheology::flow_points(prof, static_cast<int>(points.size())));
@@ -211,12 +99,12 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
       continue;
     }
     if (auto it = given.find(fr.name); it != given.end()) {
-      nz = it->second.column(io::pde_z);
-      ng = it->second.column(io::pde_fluidity);
-      fr.v_pde = it->second.column(io::pde_velocity);
-      fr.v_dem = it->second.column(io::pde_velocity_dem);
-      nloc = it->second.column(io::pde_fluidity_local);
-      fr.pde_source = it->second.source();
+      nz = it->second->column(io::pde_z);
+      ng = it->second->column(io::pde_fluidity);
+      fr.v_pde = it->second->column(io::pde_velocity);
+      fr.v_dem = it->second->column(io::pde_velocity_dem);
+      nloc = it->second->column(io::pde_fluidity_local);
+      fr.pde_source = it->second->source();
     } else {
       const pde::ProfileSolution ps = solve_at(prof, opt.A);
       nz = ps.problem.z;
@@ -331,11 +219,11 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     flows.push_back(std::move(fr));
   }
 
-  // ---------------------------------------------------------------- summary and report
-  std::array<Pairs, 4> fam;
-  Pairs all;
-  std::array<AProfile, 4> fam_A;
-  AProfile all_A;
+  // ---------------------------------------------------------------- families, A, cross-validation
+  auto& fam = c.fam;
+  auto& all = c.all;
+  auto& fam_A = c.fam_A;
+  auto& all_A = c.all_A;
   for (const auto& f : flows) {
     fam[f.family].merge(f.pairs);
     all.merge(f.pairs);
@@ -347,8 +235,8 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   for (auto& a : fam_A) a.finish();
   all_A.finish();
   // the comparison again at the overall best-fit A
-  std::array<LogStats, 4> fam_fitted;
-  LogStats all_fitted;
+  auto& fam_fitted = c.fam_fitted;
+  auto& all_fitted = c.all_fitted;
   if (std::isfinite(all_A.best))
     for (std::size_t i = 0; i < flows.size(); ++i) {
       if (!kept[i]) continue;
@@ -364,9 +252,9 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     }
   // cross-validated F: fitted as ngf-fit does (both branches, intrinsic scatter, the data choose) without
   // one family, or without one flow, and g_micro predicted for the layers left out
-  std::array<LogStats, 4> fam_cv_family, fam_cv_flow;
-  LogStats all_cv_family, all_cv_flow;
-  std::string cv_notes;
+  auto &fam_cv_family = c.fam_cv_family, &fam_cv_flow = c.fam_cv_flow;
+  auto &all_cv_family = c.all_cv_family, &all_cv_flow = c.all_cv_flow;
+  std::string& cv_notes = c.cv_notes;
   {
     const rheology::Hyperbola ph = rheology::paper_hyperbola;
     const std::vector<double> start{ph.F0, ph.phi_star, ph.w, ph.c};
@@ -406,14 +294,36 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     }
   }
 
-  // a family tests the nonlocal model only where the PDE beats both baselines
-  // (by a factor kBeats in RMS |ln|: a PDE that matches a straight line to a few per cent tests nothing)
-  auto beats = [](const Pairs& p) {
-    return p.op_pde.n && kBeats * p.op_pde.rms() < p.op_local.rms() && kBeats * p.op_pde.rms() < p.op_line.rms();
-  };
-  CompareSummary sum;
+  if (opt.max_log_error > 0)
+    for (const auto& [name, s] : {std::pair{"op vs pde", &all.op_pde}, std::pair{"op vs micro", &all.op_micro},
+                                  std::pair{"pde vs micro", &all.pde_micro}})
+      if (s->n && s->rms() > opt.max_log_error) {
+        c.pass = false;
+        c.failure += std::string(c.failure.empty() ? "" : "; ") + name + ": RMS |ln| " + core::format("%.3f", s->rms()) +
+                     " > " + core::format("%.3f", opt.max_log_error);
+      }
+  return c;
+}
+
+bool tests_nonlocal(const Pairs& p) {
+  return p.op_pde.n && kBeats * p.op_pde.rms() < p.op_local.rms() && kBeats * p.op_pde.rms() < p.op_line.rms();
+}
+
+io::Table summary_table(const Comparison& c) {
+  const auto& flows = c.flows;
+  const auto& fam = c.fam;
+  const auto& all = c.all;
+  const auto& fam_A = c.fam_A;
+  const auto& all_A = c.all_A;
+  const auto& fam_fitted = c.fam_fitted;
+  const auto& all_fitted = c.all_fitted;
+  const auto &fam_cv_family = c.fam_cv_family, &fam_cv_flow = c.fam_cv_flow;
+  const auto &all_cv_family = c.all_cv_family, &all_cv_flow = c.all_cv_flow;
+  const rheology::Hyperbola& F = c.F;
+  const CompareSettings& opt = c.settings;
+  (void)fam_fitted, (void)all_fitted, (void)opt;
   io::Table st;
-  st.meta.set("parameters", pf.source);
+  st.meta.set("parameters", c.parameters_source);
   st.meta.set("F", "F0 = " + core::shortest(F.F0) + ", phi_star = " + core::shortest(F.phi_star) + ", w = " + core::shortest(F.w) +
                                 ", c = " + core::shortest(F.c) + ", branch " + (F.branch < 0 ? "minus" : "plus"));
   st.comments.push_back("# errors are ln(g_a/g_b) over each flow's unflagged layers strictly inside its PDE interval "
@@ -454,7 +364,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     st.meta.set(pre + "bias_ln_op_pde", core::shortest(fam[k].op_pde.bias()));
     st.meta.set(pre + "rms_ln_op_local", core::shortest(fam[k].op_local.rms()));
     st.meta.set(pre + "rms_ln_op_line", core::shortest(fam[k].op_line.rms()));
-    st.meta.set(pre + "tests_nonlocal", beats(fam[k]) ? "yes" : "no");
+    st.meta.set(pre + "tests_nonlocal", tests_nonlocal(fam[k]) ? "yes" : "no");
     st.meta.set(pre + "rms_ln_op_micro", core::shortest(fam[k].op_micro.rms()));
     if (fam_cv_family[k].n) st.meta.set(pre + "rms_ln_op_micro_without_family", core::shortest(fam_cv_family[k].rms()));
     if (fam_cv_flow[k].n) st.meta.set(pre + "rms_ln_op_micro_without_flow", core::shortest(fam_cv_flow[k].rms()));
@@ -470,6 +380,22 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     st.meta.set("overall_bias_ln_op_pde_at_best_A", core::shortest(all_fitted.bias()));
   }
 
+  return st;
+}
+
+std::string comparison_report(const Comparison& c) {
+  const auto& flows = c.flows;
+  const auto& fam = c.fam;
+  const auto& all = c.all;
+  const auto& fam_A = c.fam_A;
+  const auto& all_A = c.all_A;
+  const auto& fam_fitted = c.fam_fitted;
+  const auto& all_fitted = c.all_fitted;
+  const auto &fam_cv_family = c.fam_cv_family, &fam_cv_flow = c.fam_cv_flow;
+  const auto &all_cv_family = c.all_cv_family, &all_cv_flow = c.all_cv_flow;
+  const rheology::Hyperbola& F = c.F;
+  const CompareSettings& opt = c.settings;
+  (void)fam_fitted, (void)all_fitted, (void)opt;
   std::string rep = "# ngf-compare: the three definitions of the granular fluidity\n\n";
   rep += "g_op = γ̇/μ from the DEM profile; g_pde from the steady NGF equation with the fitted μ(I) (Dirichlet "
          "ends at g_op); g_micro = F(Φ)·δv/d with the fitted F (" +
@@ -498,7 +424,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
            std::to_string(p.local_zero) + ") | " + core::format("%.3f", p.op_line.rms()) + " | " +
            (std::isfinite(a.best) ? core::format("%.3f", a.best) + (std::isfinite(a.se) ? " ± " + core::format("%.3f", a.se) : " (grid edge)")
                                   : std::string("—")) +
-           " | " + (beats(p) ? "yes" : "**no**: the PDE does not beat both baselines by a factor " + core::shortest(kBeats)) + " |\n";
+           " | " + (tests_nonlocal(p) ? "yes" : "**no**: the PDE does not beat both baselines by a factor " + core::shortest(kBeats)) + " |\n";
   };
   for (int k = 0; k < 4; ++k)
     if (fam[k].op_pde.n) rep += base_row(io::family_name(k), fam[k], fam_fitted[k], fam_A[k]);
@@ -509,7 +435,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
            " to " + core::shortest(opt.a_max) + " in steps of " + core::shortest(opt.a_step) +
            " (every flow solved at each A with the fitted μ(I)); its standard error from the curvature, with one "
            "independent layer per 2 d. The PDE columns above use A = " + core::shortest(opt.A) +
-           " (the paper's 0.44 unless --A says otherwise).\n";
+           " (the paper's 0.44 unless another is asked for).\n";
   for (const auto& f : flows)
     if (!f.a_profile_failure.empty()) rep += "- " + f.name + ": no A profile (" + f.a_profile_failure + ")\n";
   rep += "\n### g = F(Φ)·δv/d out of sample\n\nF fitted as ngf-fit does (both branches, intrinsic scatter; planar "
@@ -525,30 +451,40 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
              " | " + cv_cell(fam_cv_family[k]) + " | " + cv_cell(fam_cv_flow[k]) + " |\n";
   rep += "| **all** | " + std::to_string(all.op_micro.n) + " | " + cv_cell(all.op_micro) + " | " + cv_cell(all_cv_family) +
          " | " + cv_cell(all_cv_flow) + " |\n";
-  if (!cv_notes.empty()) rep += "\nFits that failed:\n" + cv_notes;
+  if (!c.cv_notes.empty()) rep += "\nFits that failed:\n" + c.cv_notes;
   rep += "\n### The PDE intervals\n\nEach flow's PDE spans its unflagged layers (Dirichlet g_op at both ends); what bounds each "
          "end: the wall exclusion (wall), or the edge of the span the strain rule accepts (strain edge: the creeping "
          "layers beyond have strain < min_strain and are not compared).\n\n";
   for (const auto& f : flows)
     if (!f.interval_text.empty()) rep += "- " + f.name + ": z = " + f.interval_text + "\n";
-  if (!points_problem.empty()) rep += "\nFlows left out of the cross-validation: " + points_problem + "\n";
+  if (!c.points_problem.empty()) rep += "\nFlows left out of the cross-validation: " + c.points_problem + "\n";
   if (all.op_micro.skipped)
     rep += "\n" + std::to_string(all.op_micro.skipped) + " layers have g_op or g_micro <= 0 (F(Φ) < 0 above Φ = " +
            core::format("%.4f", F.zero()) + ", or no shear) and are left out of the log errors.\n";
-  if (opt.max_log_error > 0) {
-    for (const auto& [name, s] : {std::pair{"op vs pde", &all.op_pde}, std::pair{"op vs micro", &all.op_micro},
-                                  std::pair{"pde vs micro", &all.pde_micro}})
-      if (s->n && s->rms() > opt.max_log_error) {
-        sum.pass = false;
-        sum.failure += std::string(sum.failure.empty() ? "" : "; ") + name + ": RMS |ln| " + core::format("%.3f", s->rms()) +
-                       " > " + core::format("%.3f", opt.max_log_error);
-      }
-    rep += "\n--max-log-error " + core::format("%.3f", opt.max_log_error) + ": " + (sum.pass ? "met" : "NOT met (" + sum.failure + ")") + "\n";
-  }
+  if (opt.max_log_error > 0)
+    rep += "\nLargest accepted overall RMS |ln| " + core::format("%.3f", opt.max_log_error) + ": " +
+           (c.pass ? "met" : "NOT met (" + c.failure + ")") + "\n";
+  return rep;
+}
 
+std::vector<std::string> write_figures(const Comparison& c, const std::string& figures_dir) {
+  const auto& flows = c.flows;
+  const auto& fam = c.fam;
+  const auto& all = c.all;
+  const auto& fam_A = c.fam_A;
+  const auto& all_A = c.all_A;
+  const auto& fam_fitted = c.fam_fitted;
+  const auto& all_fitted = c.all_fitted;
+  const auto &fam_cv_family = c.fam_cv_family, &fam_cv_flow = c.fam_cv_flow;
+  const auto &all_cv_family = c.all_cv_family, &all_cv_flow = c.all_cv_flow;
+  const rheology::Hyperbola& F = c.F;
+  const CompareSettings& opt = c.settings;
+  (void)fam_fitted, (void)all_fitted, (void)opt;
+  const rheology::Hyperbola Fp = rheology::paper_hyperbola;
+  std::vector<std::string> written;
   // ---------------------------------------------------------------- figures
-  if (!opt.figures.empty()) {
-    const fs::path dir(opt.figures);
+  {
+    const fs::path dir(figures_dir);
     fs::create_directories(dir);
     std::string collapse = "# phi_smoothed normalized_fluidity family (planar: one bulk point per flow)\n";
     std::string muI = "# I mu family\n", alt = "# family phi gn dv_norm g_P eos kin\n";
@@ -582,8 +518,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     write_file(dir / "F_curve.dat", curve);
     std::string mucurve = "# I mu_fit mu_paper\n";
     const rheology::MuI mp = rheology::paper_mu_i;
-    const bool have_mu = pf.find("mu_s") && pf.find("delta_mu") && pf.find("I0");
-    const rheology::MuI mf = have_mu ? rheology::mu_i_from(pf) : mp;
+    const rheology::MuI mf = c.mu_fit;
     for (double lI = -4; lI <= 0.01; lI += 0.02) {
       const double I = std::pow(10.0, lI);
       mucurve += core::shortest(I) + " " + core::shortest(mf(I)) + " " + core::shortest(mp(I)) + "\n";
@@ -759,14 +694,46 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     if (rc != 0) throw core::IoError(dir.string() + ": gnuplot failed with status " + std::to_string(rc) + " (see gnuplot.log there)");
     for (const auto& p : pngs) {
       if (!fs::exists(dir / p) || fs::file_size(dir / p) == 0) throw core::IoError((dir / p).string() + ": not written by gnuplot");
-      sum.figures.push_back((dir / p).string());
+      written.push_back((dir / p).string());
     }
-    rep += "\n## Figures\n\n";
-    for (const auto& p : pngs) rep += "- `" + (dir / p).string() + "`\n";
   }
-  io::write_table(opt.output, st, prov);
-  if (!opt.report.empty()) io::write_text_output(opt.report, rep);
-  sum.report = rep;
+  return written;
+}
+
+
+CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& prov,
+                           const core::ProgressFn& progress) {
+  if (opt.profiles.empty()) throw core::UsageError("no profiles given");
+  if (opt.parameters.empty()) throw core::UsageError("no parameter file (ngf-fit's output) given");
+  const io::ParameterFile pf = io::read_parameters(opt.parameters);
+  std::vector<io::ProfileFile> profiles;
+  for (const auto& path : opt.profiles) {
+    profiles.push_back(io::read_profile(path));
+    if (opt.grain_size) profiles.back().use_grain_size(*opt.grain_size);
+  }
+  std::vector<io::PdeFile> pde;
+  for (const auto& p : opt.pde) pde.push_back(io::read_pde(p));
+  CompareSettings settings;
+  settings.A = opt.A;
+  settings.a_profile = opt.a_profile;
+  settings.a_min = opt.a_min;
+  settings.a_max = opt.a_max;
+  settings.a_step = opt.a_step;
+  settings.max_log_error = opt.max_log_error;
+
+  const Comparison c = compare_flows(std::move(profiles), pf, pde, settings, progress);
+
+  CompareSummary sum;
+  sum.pass = c.pass;
+  sum.failure = c.failure;
+  sum.report = comparison_report(c);
+  if (!opt.figures.empty()) {
+    sum.figures = write_figures(c, opt.figures);
+    sum.report += "\n## Figures\n\n";
+    for (const auto& p : sum.figures) sum.report += "- `" + p + "`\n";
+  }
+  io::write_table(opt.output, summary_table(c), prov);
+  if (!opt.report.empty()) io::write_text_output(opt.report, sum.report);
   return sum;
 }
 
