@@ -1,4 +1,5 @@
 #include "tools/fit_command.hpp"
+#include "tools/fitted_laws.hpp"
 
 #include "rheology/points.hpp"
 
@@ -62,11 +63,6 @@ double propagate(const FitResult& r, F&& f) {
 }
 
 // RMS of log residuals of y about the values m (points with y > 0 and m > 0), per family and overall.
-struct LogRms {
-  std::array<double, 5> rms{};     // families 0..3, then all
-  std::array<std::size_t, 5> n{};  // points used
-  std::size_t skipped = 0;         // y <= 0 or model <= 0
-};
 LogRms log_rms(const std::vector<Point>& pts, const std::vector<double>& y, const std::vector<double>& model) {
   LogRms o;
   std::array<double, 5> s{};
@@ -136,49 +132,30 @@ std::string rms_row(const std::string& name, const LogRms& r) {
 
 const char* to_string(MuPoints m) { return m == MuPoints::flow ? "flow" : "layers"; }
 
-FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
-  if (opt.profiles.empty()) throw core::UsageError("no profiles given");
-  std::vector<Flow> flows;
-  for (std::size_t i = 0; i < opt.profiles.size(); ++i) {
-    io::ProfileFile prof = io::read_profile(opt.profiles[i]);
-    if (opt.grain_size) prof.use_grain_size(*opt.grain_size);
-    flows.push_back(flow_points(prof, static_cast<int>(i)));
-  }
-  FitSummary sum;
-  io::ParameterFile pf;
-  std::string rep = "# ngf-fit report\n\n" + std::to_string(flows.size()) + " profiles.";
-  {
-    std::string none, failed;
-    for (const auto& f : flows) {
-      if (f.layers.empty()) none += (none.empty() ? "" : ", ") + f.name;
-      if (f.equilibrium == "no" && !f.layers.empty()) failed += (failed.empty() ? "" : ", ") + f.name;
-    }
-    if (!none.empty()) rep += " Without unflagged layers (not used): " + none + ".";
-    if (!failed.empty())
-      rep += opt.include_failed_equilibrium ? " Failed their equilibrium check (used, as asked; see their profiles): " + failed + "."
-                                            : " Failed their equilibrium check (not used: their stresses are not trusted): " + failed + ".";
+// ------------------------------------------------------------------ compute
+FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& opt) {
+  if (profiles.empty()) throw core::UsageError("no profiles given");
+  FittedLaws L;
+  L.settings = opt;
+  for (std::size_t i = 0; i < profiles.size(); ++i) L.flows.push_back(flow_points(profiles[i], static_cast<int>(i)));
+  for (const auto& f : L.flows) {
+    if (f.layers.empty()) L.without_layers.push_back(f.name);
+    if (f.equilibrium == "no" && !f.layers.empty()) L.failed_equilibrium.push_back(f.name);
   }
   // the flows the fits use
   std::vector<Flow> used;
-  for (const auto& f : flows)
+  for (const auto& f : L.flows)
     if (!f.layers.empty() && (opt.include_failed_equilibrium || f.equilibrium != "no")) used.push_back(f);
-  rep += "\n\n";
-  pf.meta.set("profiles", std::to_string(flows.size()));
-  for (std::size_t i = 0; i < flows.size(); ++i)
-    pf.meta.set("flow_" + std::to_string(i), flows[i].name + " (" + io::family_name(flows[i].family) + ", " +
-                                                          std::to_string(flows[i].layers.size()) + " unflagged layers)");
 
   // ------------------------------------------------------------ mu(I)
-  const std::vector<std::string>& fams = opt.mu_families;
-  const std::string families = joined(fams), mu_points = to_string(opt.mu_points);
   if (opt.fit_mu) {
     Dataset mu;
-    std::string beyond;  // points left out for I above the paper's range
     for (const auto& f : used) {
-      if (std::find(fams.begin(), fams.end(), io::family_name(f.family)) == fams.end()) continue;
+      if (std::find(opt.mu_families.begin(), opt.mu_families.end(), io::family_name(f.family)) == opt.mu_families.end())
+        continue;
       auto add = [&](const Point& p) {
         if (opt.mu_max_I > 0 && p.I > opt.mu_max_I) {
-          beyond += (beyond.empty() ? "" : ", ") + f.name + " (I = " + core::format("%.3g", p.I) + ")";
+          L.beyond_mu_range.push_back(f.name + " (I = " + core::format("%.3g", p.I) + ")");
           return;
         }
         mu.x.push_back(p.I);
@@ -196,78 +173,175 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
     const MuI pm = paper_mu_i;
     const auto start = start_or(opt.mu_start, {pm.mu_s, pm.delta_mu, pm.I0});
     if (mu.size() < 4)
-      throw FitError("mu(I): " + std::to_string(mu.size()) + " points (families " + families +
+      throw FitError("mu(I): " + std::to_string(mu.size()) + " points (families " + joined(opt.mu_families) +
                      "): at least 4 needed for 3 parameters; give more flows, or use every layer's point");
-    if (!beyond.empty())
-      rep += "μ(I) points beyond the paper's range, I > " + core::shortest(opt.mu_max_I) + " (not used): " + beyond + ".\n\n";
-    const ScatterFit sf = fit_with_scatter(mu_i_model(), mu, start);
-    const FitResult& r = sf.r;
+    MuFit m;
+    m.fit = fit_with_scatter(mu_i_model(), mu, start);
+    const FitResult& r = m.fit.r;
     if (!(r.p[1] > 0) || !(r.p[2] > 0))
       throw FitError("mu(I): the fit ended at delta_mu = " + core::shortest(r.p[1]) + ", I0 = " + core::shortest(r.p[2]) +
                      " (must be > 0): the data do not span enough I, or a poor start");
-    const double mu2_se = std::sqrt(scaled_cov(r, 0, 0) + scaled_cov(r, 1, 1) + 2 * scaled_cov(r, 0, 1));
-    const double b_se = propagate(r, [](const std::vector<double>& p) { return p[1] / p[2]; });
-    auto add = [&](const std::string& n, double v, double e) { pf.parameters.push_back({n, v, e, "1"}); };
-    add("mu_s", r.p[0], r.se[0]);
-    add("delta_mu", r.p[1], r.se[1]);
-    add("I0", r.p[2], r.se[2]);
-    add("mu_2", r.p[0] + r.p[1], mu2_se);
-    add("b", r.p[1] / r.p[2], b_se);
-    const char* names[] = {"mu_s", "delta_mu", "I0"};
-    for (int a = 0; a < 3; ++a)
-      for (int b = a + 1; b < 3; ++b)
-        add(std::string("cov_") + names[a] + "_" + names[b], scaled_cov(r, a, b), 0);
-    pf.meta.set("mu_points", std::to_string(r.points) + " (" + mu_points + ", families " + families + ")");
-    pf.meta.set("mu_chi2_per_dof", core::shortest(r.chi2_per_dof()));
-    pf.meta.set("mu_scatter_rel", core::shortest(sf.eps));
-    pf.meta.set("mu_paper", "mu_s = " + core::format("%.4g", pm.mu_s) + ", mu_2 = " + core::format("%.3g", pm.mu_2()) +
-                                         ", b = " + core::format("%.4g", pm.b()) + ", I0 = " + core::format("%.3g", pm.I0));
-    rep += "## μ(I) = μs + Δμ/(I0/I + 1)\n\n" + std::to_string(r.points) + " points (" + mu_points +
-           ", families " + families + "), " + std::to_string(r.iterations) +
-           " iterations, χ²/dof = " + core::format("%.3g", r.chi2_per_dof()) + " with an intrinsic scatter of " +
-           core::format("%.3g", 100 * sf.eps) + " % of μ added to the standard errors.\n\n| parameter | fit | paper |\n|---|---|---|\n";
-    rep += "| μs | " + core::format("%.4f", r.p[0]) + " ± " + core::format("%.4f", r.se[0]) + " | " + core::format("%.4g", pm.mu_s) + " |\n";
-    rep += "| μ2 | " + core::format("%.4f", r.p[0] + r.p[1]) + " ± " + core::format("%.4f", mu2_se) + " | " + core::format("%.3g", pm.mu_2()) + " |\n";
-    rep += "| I0 | " + core::format("%.4f", r.p[2]) + " ± " + core::format("%.4f", r.se[2]) + " | " + core::format("%.3g", pm.I0) + " |\n";
-    rep += "| b = Δμ/I0 | " + core::format("%.4f", r.p[1] / r.p[2]) + " ± " + core::format("%.4f", b_se) + " | " + core::format("%.4g", pm.b()) + " |\n\n";
+    m.law = MuI{r.p[0], r.p[1], r.p[2]};
+    m.mu_2_se = std::sqrt(scaled_cov(r, 0, 0) + scaled_cov(r, 1, 1) + 2 * scaled_cov(r, 0, 1));
+    m.b_se = propagate(r, [](const std::vector<double>& p) { return p[1] / p[2]; });
+    L.mu = m;
   }
 
   // ------------------------------------------------------------ F(Phi) and the alternatives
-  const std::vector<Point> pts = collapse_points(used);
+  L.points = collapse_points(used);
+  const auto& pts = L.points;
   if (opt.fit_f) {
-    const Dataset F = collapse_dataset(pts);
+    const Dataset data = collapse_dataset(pts);
     const Hyperbola ph = paper_hyperbola;
     const auto start = start_or(opt.f_start, {ph.F0, ph.phi_star, ph.w, ph.c});
-    const HyperbolaBranches hb = fit_hyperbola_branches(F, start, opt.branch != Branch::plus, opt.branch != Branch::minus);
-    const HyperbolaBranches::Branch* best = hb.best();
+    FFit f;
+    f.branches = fit_hyperbola_branches(data, start, opt.branch != Branch::plus, opt.branch != Branch::minus);
+    const HyperbolaBranches::Branch* best = f.branches.best();
+    f.best = static_cast<std::size_t>(best - f.branches.branches.data());
     const FitResult& r = best->fit.r;
-    const Hyperbola h{r.p[0], r.p[1], std::abs(r.p[2]), r.p[3], best->sign};
-    const double zero = h.zero();
-    const double zero_se = std::isfinite(zero) ? propagate(r, [&](const std::vector<double>& p) {
+    f.law = Hyperbola{r.p[0], r.p[1], std::abs(r.p[2]), r.p[3], best->sign};
+    f.zero = f.law.zero();
+    f.zero_se = std::isfinite(f.zero) ? propagate(r, [&](const std::vector<double>& p) {
       return Hyperbola{p[0], p[1], std::abs(p[2]), p[3], best->sign}.zero();
     })
-                                               : 0.0;
-    auto add = [&](const std::string& n, double v, double e) { pf.parameters.push_back({n, v, e, "1"}); };
+                                      : 0.0;
+    // the comparison of the supplement, as RMS of log residuals
+    Collapses& c = f.collapses;
+    const std::size_t n = pts.size();
+    c.gn.resize(n), c.F_fit.resize(n), c.F_paper.resize(n), c.power_law.resize(n);
+    double logA = 0;
+    std::size_t nA = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      c.gn[i] = pts[i].gn;
+      c.F_fit[i] = f.law(pts[i].phi);
+      c.F_paper[i] = ph(pts[i].phi);
+      const double base = 1 - pts[i].phi / power_law_phi_c;
+      if (base > 0 && c.gn[i] > 0) {
+        logA += std::log(c.gn[i]) - power_law_exponent * std::log(base);
+        ++nA;
+      }
+    }
+    c.power_law_A = nA ? std::exp(logA / nA) : std::nan("");
+    for (std::size_t i = 0; i < n; ++i) {
+      const double base = 1 - pts[i].phi / power_law_phi_c;
+      c.power_law[i] = base > 0 ? c.power_law_A * std::pow(base, power_law_exponent) : 0.0;
+    }
+    std::vector<double> x_phi(n), x_dvn(n);
+    c.dv_normalized.resize(n), c.g_pressure_scaled.resize(n), c.eos.resize(n), c.kinetic.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& p = pts[i];
+      x_phi[i] = p.phi;
+      c.dv_normalized[i] = normalized_velocity_fluctuation(p.dv, p.P, p.rho_s);
+      x_dvn[i] = std::log(c.dv_normalized[i]);
+      c.g_pressure_scaled[i] = pressure_scaled_fluidity(p.g, p.d, p.rho_s, p.P);
+      c.eos[i] = equation_of_state_ratio(p.P, p.rho_s, p.dv);
+      c.kinetic[i] = kinetic_viscosity_ratio(p.d, p.rho_s, p.dv, p.gdot, p.tau);
+    }
+    c.rows = {
+        {"g d/δv = F(Φ), fitted hyperbola", log_rms(pts, c.gn, c.F_fit)},
+        {"g d/δv = F(Φ), paper's hyperbola (−sqrt)", log_rms(pts, c.gn, c.F_paper)},
+        {"g d/δv = A (1 − Φ/0.63)^0.75 (A = " + core::format("%.3g", c.power_law_A) + ")", log_rms(pts, c.gn, c.power_law)},
+        {"g d/δv vs Φ, cubic smoother", log_rms(pts, c.gn, cubic_smoother(x_phi, c.gn))},
+        {"g d/δv vs δv/sqrt(P/ρs): g(δv, P)", log_rms(pts, c.gn, cubic_smoother(x_dvn, c.gn))},
+        {"g d sqrt(ρs/P) vs Φ: g(Φ, P)", log_rms(pts, c.g_pressure_scaled, cubic_smoother(x_phi, c.g_pressure_scaled))},
+        {"P/(ρs δv²) vs Φ: equation of state", log_rms(pts, c.eos, cubic_smoother(x_phi, c.eos))},
+        {"d ρs δv/η vs Φ: locally Newtonian", log_rms(pts, c.kinetic, cubic_smoother(x_phi, c.kinetic))},
+    };
+    L.F = std::move(f);
+  }
+  return L;
+}
+
+// ------------------------------------------------------------------ render
+io::ParameterFile parameter_file(const FittedLaws& L) {
+  io::ParameterFile pf;
+  pf.meta.set("profiles", std::to_string(L.flows.size()));
+  for (std::size_t i = 0; i < L.flows.size(); ++i)
+    pf.meta.set("flow_" + std::to_string(i), L.flows[i].name + " (" + io::family_name(L.flows[i].family) + ", " +
+                                                 std::to_string(L.flows[i].layers.size()) + " unflagged layers)");
+  auto add = [&](const std::string& n, double v, double e) { pf.parameters.push_back({n, v, e, "1"}); };
+  if (L.mu) {
+    const FitResult& r = L.mu->fit.r;
+    const MuI pm = paper_mu_i;
+    add("mu_s", r.p[0], r.se[0]);
+    add("delta_mu", r.p[1], r.se[1]);
+    add("I0", r.p[2], r.se[2]);
+    add("mu_2", L.mu->law.mu_2(), L.mu->mu_2_se);
+    add("b", L.mu->law.b(), L.mu->b_se);
+    const char* names[] = {"mu_s", "delta_mu", "I0"};
+    for (int a = 0; a < 3; ++a)
+      for (int b = a + 1; b < 3; ++b) add(std::string("cov_") + names[a] + "_" + names[b], scaled_cov(r, a, b), 0);
+    pf.meta.set("mu_points", std::to_string(r.points) + " (" + to_string(L.settings.mu_points) + ", families " +
+                                 joined(L.settings.mu_families) + ")");
+    pf.meta.set("mu_chi2_per_dof", core::shortest(r.chi2_per_dof()));
+    pf.meta.set("mu_scatter_rel", core::shortest(L.mu->fit.eps));
+    pf.meta.set("mu_paper", "mu_s = " + core::format("%.4g", pm.mu_s) + ", mu_2 = " + core::format("%.3g", pm.mu_2()) +
+                                ", b = " + core::format("%.4g", pm.b()) + ", I0 = " + core::format("%.3g", pm.I0));
+  }
+  if (L.F) {
+    const auto& best = L.F->branches.branches[L.F->best];
+    const FitResult& r = best.fit.r;
+    const Hyperbola& h = L.F->law;
+    const Hyperbola ph = paper_hyperbola;
     add("F0", h.F0, r.se[0]);
     add("F_phi_star", h.phi_star, r.se[1]);
     add("F_w", h.w, r.se[2]);
     add("F_c", h.c, r.se[3]);
-    add("F_branch", best->sign, 0);
-    if (std::isfinite(zero)) add("F_zero_phi", zero, zero_se);
+    add("F_branch", best.sign, 0);
+    if (std::isfinite(L.F->zero)) add("F_zero_phi", L.F->zero, L.F->zero_se);
     const char* names[] = {"F0", "F_phi_star", "F_w", "F_c"};
     for (int a = 0; a < 4; ++a)
       for (int b = a + 1; b < 4; ++b) add(std::string("cov_") + names[a] + "_" + names[b], scaled_cov(r, a, b), 0);
     pf.meta.set("F_form", "F0 + [-(phi - phi_star) + F_branch sqrt((phi - phi_star)^2 + F_w^2)] / F_c");
-    pf.meta.set("F_branch_chosen", best->sign < 0 ? "minus (-sqrt)" : "plus (+sqrt)");
+    pf.meta.set("F_branch_chosen", best.sign < 0 ? "minus (-sqrt)" : "plus (+sqrt)");
     pf.meta.set("F_points", std::to_string(r.points));
     pf.meta.set("F_chi2_per_dof", core::shortest(r.chi2_per_dof()));
-    pf.meta.set("F_scatter_rel", core::shortest(best->fit.eps));
+    pf.meta.set("F_scatter_rel", core::shortest(best.fit.eps));
     pf.meta.set("F_paper", "F0 = " + core::format("%.1f", ph.F0) + ", phi_star = " + core::format("%.2f", ph.phi_star) +
-                                        ", w^2 = " + core::format("%.3g", ph.w * ph.w) + ", c = " + core::format("%.3g", ph.c) +
-                                        ", branch minus");
+                               ", w^2 = " + core::format("%.3g", ph.w * ph.w) + ", c = " + core::format("%.3g", ph.c) +
+                               ", branch minus");
+    add("power_law_A", L.F->collapses.power_law_A, 0);
+  }
+  return pf;
+}
+
+std::string fit_report(const FittedLaws& L) {
+  const FitSettings& opt = L.settings;
+  auto list = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+    return s;
+  };
+  std::string rep = "# ngf-fit report\n\n" + std::to_string(L.flows.size()) + " profiles.";
+  if (!L.without_layers.empty()) rep += " Without unflagged layers (not used): " + list(L.without_layers) + ".";
+  if (!L.failed_equilibrium.empty())
+    rep += opt.include_failed_equilibrium
+               ? " Failed their equilibrium check (used, as asked; see their profiles): " + list(L.failed_equilibrium) + "."
+               : " Failed their equilibrium check (not used: their stresses are not trusted): " + list(L.failed_equilibrium) + ".";
+  rep += "\n\n";
+  if (L.mu) {
+    const FitResult& r = L.mu->fit.r;
+    const MuI pm = paper_mu_i;
+    if (!L.beyond_mu_range.empty())
+      rep += "μ(I) points beyond the paper's range, I > " + core::shortest(opt.mu_max_I) + " (not used): " +
+             list(L.beyond_mu_range) + ".\n\n";
+    rep += "## μ(I) = μs + Δμ/(I0/I + 1)\n\n" + std::to_string(r.points) + " points (" + to_string(opt.mu_points) +
+           ", families " + joined(opt.mu_families) + "), " + std::to_string(r.iterations) +
+           " iterations, χ²/dof = " + core::format("%.3g", r.chi2_per_dof()) + " with an intrinsic scatter of " +
+           core::format("%.3g", 100 * L.mu->fit.eps) + " % of μ added to the standard errors.\n\n| parameter | fit | paper |\n|---|---|---|\n";
+    rep += "| μs | " + core::format("%.4f", r.p[0]) + " ± " + core::format("%.4f", r.se[0]) + " | " + core::format("%.4g", pm.mu_s) + " |\n";
+    rep += "| μ2 | " + core::format("%.4f", L.mu->law.mu_2()) + " ± " + core::format("%.4f", L.mu->mu_2_se) + " | " + core::format("%.3g", pm.mu_2()) + " |\n";
+    rep += "| I0 | " + core::format("%.4f", r.p[2]) + " ± " + core::format("%.4f", r.se[2]) + " | " + core::format("%.3g", pm.I0) + " |\n";
+    rep += "| b = Δμ/I0 | " + core::format("%.4f", L.mu->law.b()) + " ± " + core::format("%.4f", L.mu->b_se) + " | " + core::format("%.4g", pm.b()) + " |\n\n";
+  }
+  if (L.F) {
+    const auto& best = L.F->branches.branches[L.F->best];
+    const FitResult& r = best.fit.r;
+    const Hyperbola& h = L.F->law;
+    const Hyperbola ph = paper_hyperbola;
     rep += "## F(Φ) = F0 + [−(Φ−Φ*) ± sqrt((Φ−Φ*)² + w²)]/c\n\n" + std::to_string(r.points) +
            " points (planar flows: one bulk point each; other flows: every unflagged layer). ";
-    for (const auto& b : hb.branches) {
+    for (const auto& b : L.F->branches.branches) {
       rep += std::string(b.sign < 0 ? "−sqrt" : "+sqrt") + " branch: ";
       if (b.ok)
         rep += "χ²/dof " + core::format("%.3g", b.fit.r.chi2_per_dof()) + " with intrinsic scatter " +
@@ -275,91 +349,71 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
       else
         rep += "failed (" + b.error + "). ";
     }
-    rep += "The data choose the **" + std::string(best->sign < 0 ? "−sqrt" : "+sqrt") +
+    rep += "The data choose the **" + std::string(best.sign < 0 ? "−sqrt" : "+sqrt") +
            "** branch (smaller intrinsic scatter).\n\n| parameter | fit | paper (−sqrt) |\n|---|---|---|\n";
     rep += "| F0 | " + core::format("%.3f", h.F0) + " ± " + core::format("%.3f", r.se[0]) + " | " + core::format("%.1f", ph.F0) + " |\n";
     rep += "| Φ* | " + core::format("%.4f", h.phi_star) + " ± " + core::format("%.4f", r.se[1]) + " | " + core::format("%.2f", ph.phi_star) + " |\n";
     rep += "| w | " + core::format("%.4f", h.w) + " ± " + core::format("%.4f", r.se[2]) + " | " + core::format("%.4f", ph.w) + " |\n";
     rep += "| c | " + core::format("%.4f", h.c) + " ± " + core::format("%.4f", r.se[3]) + " | " + core::format("%.3g", ph.c) + " |\n";
-    rep += "| Φ where F = 0 | " + (std::isfinite(zero) ? core::format("%.4f", zero) + " ± " + core::format("%.4f", zero_se) : "none") +
+    rep += "| Φ where F = 0 | " +
+           (std::isfinite(L.F->zero) ? core::format("%.4f", L.F->zero) + " ± " + core::format("%.4f", L.F->zero_se) : "none") +
            " | " + core::format("%.4f", ph.zero()) + " |\n\n";
-
-    // the comparison of the supplement, as RMS of log residuals
-    std::vector<double> y(pts.size()), m_fit(pts.size()), m_paper(pts.size()), m_pow(pts.size());
-    double logA = 0;
-    std::size_t nA = 0;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      y[i] = pts[i].gn;
-      m_fit[i] = h(pts[i].phi);
-      m_paper[i] = ph(pts[i].phi);
-      const double base = 1 - pts[i].phi / power_law_phi_c;
-      if (base > 0 && y[i] > 0) {
-        logA += std::log(y[i]) - power_law_exponent * std::log(base);
-        ++nA;
-      }
-    }
-    const double A = nA ? std::exp(logA / nA) : std::nan("");
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      const double base = 1 - pts[i].phi / power_law_phi_c;
-      m_pow[i] = base > 0 ? A * std::pow(base, power_law_exponent) : 0.0;
-    }
-    std::vector<double> x_phi(pts.size()), x_dvn(pts.size()), y_gP(pts.size()), y_eos(pts.size()), y_kin(pts.size());
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      const auto& p = pts[i];
-      x_phi[i] = p.phi;
-      x_dvn[i] = std::log(normalized_velocity_fluctuation(p.dv, p.P, p.rho_s));
-      y_gP[i] = pressure_scaled_fluidity(p.g, p.d, p.rho_s, p.P);
-      y_eos[i] = equation_of_state_ratio(p.P, p.rho_s, p.dv);
-      y_kin[i] = kinetic_viscosity_ratio(p.d, p.rho_s, p.dv, p.gdot, p.tau);
-    }
     rep += "## Collapses compared (RMS of ln residuals; points in brackets)\n\n";
     rep += "| model or collapse | all | planar | gravity | chute |\n|---|---|---|---|---|\n";
-    rep += rms_row("g d/δv = F(Φ), fitted hyperbola", log_rms(pts, y, m_fit));
-    rep += rms_row("g d/δv = F(Φ), paper's hyperbola (−sqrt)", log_rms(pts, y, m_paper));
-    rep += rms_row("g d/δv = A (1 − Φ/0.63)^0.75 (A = " + core::format("%.3g", A) + ")", log_rms(pts, y, m_pow));
-    rep += rms_row("g d/δv vs Φ, cubic smoother", log_rms(pts, y, cubic_smoother(x_phi, y)));
-    rep += rms_row("g d/δv vs δv/sqrt(P/ρs): g(δv, P)", log_rms(pts, y, cubic_smoother(x_dvn, y)));
-    rep += rms_row("g d sqrt(ρs/P) vs Φ: g(Φ, P)", log_rms(pts, y_gP, cubic_smoother(x_phi, y_gP)));
-    rep += rms_row("P/(ρs δv²) vs Φ: equation of state", log_rms(pts, y_eos, cubic_smoother(x_phi, y_eos)));
-    rep += rms_row("d ρs δv/η vs Φ: locally Newtonian", log_rms(pts, y_kin, cubic_smoother(x_phi, y_kin)));
+    for (const auto& [name, rms] : L.F->collapses.rows) rep += rms_row(name, rms);
     rep += "\nThe smoother rows measure how well one single-valued curve collapses the data (a cubic in the "
            "abscissa for ln of the ordinate), so they compare the candidate variables on equal terms.\n";
-    pf.parameters.push_back({"power_law_A", A, 0, "1"});
-
-    if (!opt.collapse_data.empty()) {
-      io::Table t;
-      t.meta.set("collapse_of", std::to_string(flows.size()) + " profiles");
-      for (std::size_t i = 0; i < flows.size(); ++i)
-        t.meta.set("flow_" + std::to_string(i), flows[i].name + " " + io::family_name(flows[i].family));
-      t.comments.push_back("# family: 0 planar (one bulk point per flow), 1 gravity, 2 chute, 3 other");
-      t.columns = {{"flow", "1"},
-                   {"family", "1"},
-                   io::quantity_column(io::q_packing_fraction_smoothed),
-                   io::quantity_error_column(io::q_packing_fraction_smoothed),
-                   io::quantity_column(io::q_normalized_fluidity),
-                   io::quantity_error_column(io::q_normalized_fluidity),
-                   {"F_fit", "1"},
-                   {"F_paper", "1"},
-                   io::quantity_column(io::q_friction_coefficient),
-                   io::quantity_column(io::q_inertial_number),
-                   {"normalized_velocity_fluctuation", "1"},
-                   {"fluidity_pressure_scaled", "1"},
-                   {"pressure_over_rho_dv2", "1"},
-                   {"kinetic_viscosity_ratio", "1"}};
-      t.data.assign(t.columns.size(), {});
-      for (std::size_t i = 0; i < pts.size(); ++i) {
-        const auto& p = pts[i];
-        const double row[] = {static_cast<double>(p.flow), static_cast<double>(p.family), p.phi, p.phi_se, p.gn,
-                              p.gn_se, m_fit[i], m_paper[i], p.mu, p.I, std::exp(x_dvn[i]), y_gP[i], y_eos[i],
-                              y_kin[i]};
-        for (std::size_t c = 0; c < t.columns.size(); ++c) t.data[c].push_back(row[c]);
-      }
-      io::write_table(opt.collapse_data, t, prov);
-    }
   }
-  io::write_parameters(opt.output, pf, prov);
-  if (!opt.report.empty()) io::write_text_output(opt.report, rep);
-  sum.report = rep;
+  return rep;
+}
+
+io::Table collapse_table(const FittedLaws& L) {
+  io::Table t;
+  t.meta.set("collapse_of", std::to_string(L.flows.size()) + " profiles");
+  for (std::size_t i = 0; i < L.flows.size(); ++i)
+    t.meta.set("flow_" + std::to_string(i), L.flows[i].name + " " + io::family_name(L.flows[i].family));
+  t.comments.push_back("# family: 0 planar (one bulk point per flow), 1 gravity, 2 chute, 3 other");
+  t.columns = {{"flow", "1"},
+               {"family", "1"},
+               io::quantity_column(io::q_packing_fraction_smoothed),
+               io::quantity_error_column(io::q_packing_fraction_smoothed),
+               io::quantity_column(io::q_normalized_fluidity),
+               io::quantity_error_column(io::q_normalized_fluidity),
+               {"F_fit", "1"},
+               {"F_paper", "1"},
+               io::quantity_column(io::q_friction_coefficient),
+               io::quantity_column(io::q_inertial_number),
+               {"normalized_velocity_fluctuation", "1"},
+               {"fluidity_pressure_scaled", "1"},
+               {"pressure_over_rho_dv2", "1"},
+               {"kinetic_viscosity_ratio", "1"}};
+  t.data.assign(t.columns.size(), {});
+  if (!L.F) return t;
+  const Collapses& c = L.F->collapses;
+  for (std::size_t i = 0; i < L.points.size(); ++i) {
+    const auto& p = L.points[i];
+    const double row[] = {static_cast<double>(p.flow), static_cast<double>(p.family), p.phi, p.phi_se, p.gn,
+                          p.gn_se, c.F_fit[i], c.F_paper[i], p.mu, p.I, c.dv_normalized[i], c.g_pressure_scaled[i],
+                          c.eos[i], c.kinetic[i]};
+    for (std::size_t k = 0; k < t.columns.size(); ++k) t.data[k].push_back(row[k]);
+  }
+  return t;
+}
+
+// ------------------------------------------------------------------ the tool
+FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
+  if (opt.profiles.empty()) throw core::UsageError("no profiles given");
+  std::vector<io::ProfileFile> profiles;
+  for (const auto& path : opt.profiles) {
+    profiles.push_back(io::read_profile(path));
+    if (opt.grain_size) profiles.back().use_grain_size(*opt.grain_size);
+  }
+  const FittedLaws L = fit_laws(std::move(profiles), opt);
+  FitSummary sum;
+  sum.report = fit_report(L);
+  if (!opt.collapse_data.empty() && L.F) io::write_table(opt.collapse_data, collapse_table(L), prov);
+  io::write_parameters(opt.output, parameter_file(L), prov);
+  if (!opt.report.empty()) io::write_text_output(opt.report, sum.report);
   return sum;
 }
 

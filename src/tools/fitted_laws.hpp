@@ -1,0 +1,81 @@
+#pragma once
+// ngf-fit's result object: fit_laws fills FittedLaws from profiles (values, not paths); the renderers
+// (parameter file, Markdown report, collapse table) know no fitting.
+#include <array>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "io/parameters.hpp"
+#include "io/profile_format.hpp"
+#include "io/table.hpp"
+#include "rheology/laws.hpp"
+#include "rheology/nlfit.hpp"
+#include "rheology/points.hpp"
+
+namespace ngf::tools {
+
+// The μ(I) points: one bulk point per flow, or every unflagged layer.
+enum class MuPoints { flow, layers };
+// The hyperbola's branch: the data choose (both fitted), or one of them.
+enum class Branch { automatic, minus, plus };
+const char* to_string(MuPoints m);
+
+// What the fits are asked.
+struct FitSettings {
+  MuPoints mu_points = MuPoints::flow;
+  std::vector<std::string> mu_families{"planar"};
+  std::optional<std::array<double, 3>> mu_start;  // mu_s, delta_mu, I0 (default: the paper's)
+  std::optional<std::array<double, 4>> f_start;   // F0, phi_star, w, c (default: the paper's)
+  Branch branch = Branch::automatic;
+  bool include_failed_equilibrium = false;  // also fit flows whose equilibrium check failed
+  double mu_max_I = 0.6;  // mu(I) points above this I are left out (the paper's range); <= 0: none
+  bool fit_mu = true, fit_f = true;
+};
+
+// RMS of log residuals about a model or collapse, per family (0..3) and overall (4).
+struct LogRms {
+  std::array<double, 5> rms{};
+  std::array<std::size_t, 5> n{};  // points used
+  std::size_t skipped = 0;         // y <= 0 or model <= 0
+};
+
+struct MuFit {
+  rheology::ScatterFit fit;  // p = mu_s, delta_mu, I0
+  rheology::MuI law;
+  double mu_2_se = 0, b_se = 0;
+};
+
+// The supplement's alternative collapses, per point of the F fit, and how well each collapses.
+struct Collapses {
+  std::vector<double> gn, F_fit, F_paper, power_law;              // g d/dv and the models
+  std::vector<double> dv_normalized, g_pressure_scaled, eos, kinetic;  // the alternatives' variables
+  double power_law_A = 0;
+  std::vector<std::pair<std::string, LogRms>> rows;  // model or collapse -> RMS of ln residuals
+};
+
+struct FFit {
+  rheology::HyperbolaBranches branches;
+  std::size_t best = 0;  // index into branches.branches
+  rheology::Hyperbola law;
+  double zero = 0, zero_se = 0;  // Phi where F = 0 (NaN: none)
+  Collapses collapses;
+};
+
+struct FittedLaws {
+  FitSettings settings;
+  std::vector<rheology::Flow> flows;
+  std::vector<std::string> without_layers, failed_equilibrium, beyond_mu_range;  // named in the report
+  std::vector<rheology::Point> points;  // of the F fit
+  std::optional<MuFit> mu;
+  std::optional<FFit> F;
+};
+
+FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& settings);
+
+io::ParameterFile parameter_file(const FittedLaws& laws);
+std::string fit_report(const FittedLaws& laws);  // Markdown
+io::Table collapse_table(const FittedLaws& laws);
+
+}  // namespace ngf::tools
