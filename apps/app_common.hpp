@@ -25,6 +25,24 @@
 
 namespace ngf::apps {
 
+// What the user can do, in this project's options (the library names the remedy, not the flag).
+inline std::string remedy_hint(core::Remedy r) {
+  switch (r) {
+    case core::Remedy::none: return "";
+    case core::Remedy::give_grain_diameter: return "; give --d";
+    case core::Remedy::give_solid_density: return "; give --rho-s";
+    case core::Remedy::give_time_step: return "; give --dt or --meta";
+    case core::Remedy::give_wall_types:
+      return "; set the wall types with --wall-types, --bottom-wall-types/--top-wall-types or --meta, or use --origin box";
+    case core::Remedy::give_stress_columns: return "; name them with --stress-columns, or use --no-stress";
+    case core::Remedy::give_binary_columns: return "; give them with --binary-columns";
+    case core::Remedy::fewer_block_frames: return "; give a smaller --block-frames";
+    case core::Remedy::other_solver: return "; try --method transient or a finer grid (--refine)";
+    case core::Remedy::rebin_with_velocity_square: return "; rerun ngf-bin, or use --mean-velocity interpolated";
+  }
+  return "";
+}
+
 // Parses the options declared on app, then runs action(provenance); every error ends here as one
 // line "tool: message" and a non-zero exit (2 for bad options, 1 for everything else).
 template <class Action>
@@ -47,9 +65,13 @@ int run_tool(CLI::App& app, const char* tool, int argc, char** argv, Action&& ac
     action(prov);
     return 0;
   } catch (const core::UsageError& e) {
-    // a bad option value the library found (a CLI11 check would have caught it here): exit 2 as well
-    std::fprintf(stderr, "%s%s: %s (see %s --help)\n", ::isatty(2) ? "\r\033[K" : "", tool, e.what(), tool);
+    // options that contradict each other or the data (CLI11 checks each alone): exit 2 as well
+    std::fprintf(stderr, "%s%s: %s%s (see %s --help)\n", ::isatty(2) ? "\r\033[K" : "", tool, e.what(),
+                 remedy_hint(e.remedy()).c_str(), tool);
     return 2;
+  } catch (const core::Error& e) {
+    std::fprintf(stderr, "%s%s: %s%s\n", ::isatty(2) ? "\r\033[K" : "", tool, e.what(), remedy_hint(e.remedy()).c_str());
+    return 1;
   } catch (const std::exception& e) {
     // on a terminal, the error replaces a progress line instead of running on after it
     std::fprintf(stderr, "%s%s: %s\n", ::isatty(2) ? "\r\033[K" : "", tool, e.what());

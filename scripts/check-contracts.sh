@@ -3,6 +3,8 @@
 # FILE:LINE: what, exit 1; exit 0 when there is none.
 # - numbers are parsed in one place: no from_chars or fast_float outside src/core/number.hpp;
 # - the library starts no shell: no std::system or popen in src/;
+# - the library names no option: no string literal in src/ that spells a flag ("--name"); an error
+#   names a core::Remedy and each tool's main turns it into its flags;
 # - a profile column is named only by its format's owner (src/io/profile_format.cpp): no string literal
 #   equal to a profile quantity's column name, or its "_se" column, anywhere else in src/ or apps/.
 #   (io/layer_schema.cpp and io/pde_format.cpp own the layer data's and the PDE output's own columns; a
@@ -25,6 +27,9 @@ report "a number parsed outside core/number.hpp" < <(grep -rsn --include='*.[ch]
   grep -v '^src/core/number.hpp:' | cut -d: -f1,2 || true)
 report "a shell started by the library (use core::run_program)" < <(grep -rsn --include='*.[ch]pp' -E 'std::system *\(|[^_a-z]popen *\(' src |
   cut -d: -f1,2 || true)
+# string literals only (perl-base is in every Debian): a comment may name an option
+report "an option named by the library (name a core::Remedy instead)" < <(find src -name '*.[ch]pp' -print0 | sort -z |
+  xargs -0 -r perl -ne 'while (/"((?:[^"\\]|\\.)*)"/g) { if ($1 =~ /--[a-z]/) { print "$ARGV:$.\n"; last } } close ARGV if eof' || true)
 owner=src/io/profile_format.cpp
 if [ -f "$owner" ]; then
   names=$(sed -n '/^const std::array<QuantityInfo/,/^}};/p' "$owner" | grep -o '{"[a-z_]*"' | tr -d '{"' || true)
@@ -34,5 +39,5 @@ if [ -f "$owner" ]; then
       grep -v -e "^$owner:" -e '^src/io/layer_schema.cpp:' -e '^src/io/pde_format.cpp:' -e 'not a column' | cut -d: -f1,2 || true)
   done
 fi
-[ "$bad" = 0 ] && echo "contracts: one number parser, no shell in the library, profile columns named by their owner"
+[ "$bad" = 0 ] && echo "contracts: one number parser, no shell and no option names in the library, profile columns named by their owner"
 exit "$bad"

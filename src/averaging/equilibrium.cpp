@@ -47,7 +47,7 @@ EquilibriumCheck check_equilibrium(const Profile& p, const Forcing& f, double to
   if (use.size() < 3) {
     out.problem = "only " + std::to_string(use.size()) +
                   " layers are unflagged (wall exclusion, strain, grain count): nothing to check; lower "
-                  "--min-strain or --wall-exclusion, or sample longer";
+                  "the strain or wall-exclusion thresholds, or sample longer";
     out.pass = false;
     return out;
   }

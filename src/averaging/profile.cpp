@@ -133,8 +133,9 @@ class Deriver {
 }  // namespace
 
 Profile compute_profile(const io::LayerSeries& s, std::size_t first, std::size_t last, const ProfileSettings& ps) {
-  if (!(ps.d > 0)) throw core::UsageError("the mean diameter d is unknown (no d_m in the input; give --d)");
-  if (!(ps.rho_s > 0)) throw core::UsageError("the solid density is unknown (no rho_s_kg_per_m3; give --rho-s)");
+  if (!(ps.d > 0)) throw core::UsageError("the mean diameter d is unknown (no d_m in the input)", core::Remedy::give_grain_diameter);
+  if (!(ps.rho_s > 0))
+    throw core::UsageError("the solid density is unknown (no rho_s_kg_per_m3 in the input)", core::Remedy::give_solid_density);
   if (last > s.frames()) last = s.frames();
   if (first >= last) throw core::InputError(s.source + ": the frame selection is empty (" + std::to_string(s.frames()) +
                                             " frames in the input)");
@@ -144,8 +145,9 @@ Profile compute_profile(const io::LayerSeries& s, std::size_t first, std::size_t
                   granular_temperature, stress_contact_xx, stress_kinetic_xx})
     if (!s.has(f)) throw core::InputError(s.source + ": no field " + field_info[f].name + " in the layer data");
   if (ps.mean_velocity != MeanVelocity::interpolated && !s.has(velocity_square_mean))
-    throw core::InputError(s.source + ": --mean-velocity " + to_string(ps.mean_velocity) +
-                           " needs the field velocity_square_mean (rerun ngf-bin)");
+    throw core::InputError(s.source + ": the mean velocity '" + to_string(ps.mean_velocity) +
+                               "' needs the field velocity_square_mean (not in this layer data)",
+                           core::Remedy::rebin_with_velocity_square);
 
   Profile pr;
   pr.settings = ps;
@@ -221,9 +223,10 @@ Profile compute_profile(const io::LayerSeries& s, std::size_t first, std::size_t
   if (ps.block_frames > 0) {
     B = ps.block_frames;
     if (N0 / B < 2)
-      throw core::UsageError("--block-frames " + std::to_string(B) + " leaves fewer than 2 blocks in " +
-                             std::to_string(N0) + " frames");
-    pr.block_length_reason = "--block-frames";
+      throw core::UsageError("blocks of " + std::to_string(B) + " frames leave fewer than 2 blocks in " +
+                                 std::to_string(N0) + " frames",
+                             core::Remedy::fewer_block_frames);
+    pr.block_length_reason = "given: " + std::to_string(B) + " frames per block";
     pr.block_length_settled = true;
   } else {
     bool all_settled = true;

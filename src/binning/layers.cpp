@@ -112,8 +112,8 @@ LayerBinner::WallHeights LayerBinner::wall_heights(const dump::Frame& f) const {
   }
   if (s_.origin == Origin::bottom_wall && b.n == 0)
     throw core::InputError(f.header.where() +
-                           ": no bottom-wall grains in this frame (set the wall types with --wall-types or --meta, "
-                           "or use --origin box)");
+                               ": no bottom-wall grains in this frame (the wall types are not known, or wrong)",
+                           core::Remedy::give_wall_types);
   // the face: the mean over the grains within one mean wall-grain diameter of the outermost one
   for (std::size_t i = 0; i < f.size(); ++i) {
     const Role r = role(f, i);
@@ -151,7 +151,8 @@ LayerFrame LayerBinner::bin(const dump::Frame& f) const {
   } else if (s_.dt > 0) {
     out.time = static_cast<double>(h.timestep) * s_.dt;
   } else {
-    throw core::InputError(h.where() + ": the dump has no ITEM: TIME and no time step is known (give --dt or --meta)");
+    throw core::InputError(h.where() + ": the dump has no ITEM: TIME and no time step is known",
+                           core::Remedy::give_time_step);
   }
   const WallHeights wh = wall_heights(f);
   out.wall_bottom_z = wh.bottom;

@@ -7,9 +7,28 @@
 
 namespace ngf::core {
 
+// What the user can do about an error, in the library's terms. The library names no option: each
+// tool's main turns a remedy into its own flags (apps/app_common.hpp) and appends it to the message.
+enum class Remedy {
+  none,
+  give_grain_diameter,   // d unknown
+  give_solid_density,    // rho_s unknown
+  give_time_step,        // no ITEM: TIME and no dt
+  give_wall_types,       // no wall grains where the walls were expected
+  give_stress_columns,   // no per-atom stress, or not the named one
+  give_binary_columns,   // an old binary dump without column names
+  fewer_block_frames,    // blocks too long for the frames
+  other_solver,          // Newton did not converge
+  rebin_with_velocity_square,  // the layer data lack a field the chosen mean velocity needs
+};
+
 class Error : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit Error(const std::string& what, Remedy remedy = Remedy::none) : std::runtime_error(what), remedy_(remedy) {}
+  Remedy remedy() const { return remedy_; }
+
+ private:
+  Remedy remedy_;
 };
 // Malformed or inconsistent input data; the message starts with "file:line:" or "file: frame N:".
 class InputError : public Error {

@@ -340,7 +340,8 @@ class BinaryScanner final : public Scanner {
     }
     if (h.columns.size() != static_cast<std::size_t>(size_one))
       bad(h, "frame has " + std::to_string(size_one) + " columns but " + std::to_string(h.columns.size()) +
-                 " column names are known" + (revision_ < 2 ? " (give them with --binary-columns)" : ""));
+                 " column names are known",
+          revision_ < 2 ? core::Remedy::give_binary_columns : core::Remedy::none);
     int nchunk;
     read_exact(h, &nchunk, sizeof nchunk);
     if (nchunk < 0) bad(h, "negative chunk count");
@@ -363,8 +364,8 @@ class BinaryScanner final : public Scanner {
   }
 
  private:
-  [[noreturn]] void bad(const FrameHeader& h, const std::string& what) {
-    throw InputError(h.source + ": frame " + std::to_string(frame_) + ": " + what);
+  [[noreturn]] void bad(const FrameHeader& h, const std::string& what, core::Remedy remedy = core::Remedy::none) {
+    throw InputError(h.source + ": frame " + std::to_string(frame_) + ": " + what, remedy);
   }
   [[noreturn]] void truncated(const FrameHeader& h) { bad(h, "truncated binary frame (unexpected end of file)"); }
   std::size_t read_some(void* p, std::size_t n) {
@@ -466,9 +467,11 @@ ColumnMap map_columns(const std::vector<std::string>& cols, const ReaderOptions&
       m.stress.fill(-1);
     }
   } else if (opt.require_stress) {
-    need(-1, "per-atom stress c_*[1..6] (or use --no-stress)");
+    need(-1, "per-atom stress c_*[1..6]");
   }
-  if (!missing.empty()) throw InputError(where + ": missing required dump column(s): " + missing);
+  if (!missing.empty())
+    throw InputError(where + ": missing required dump column(s): " + missing,
+                     opt.require_stress && !m.has_stress() ? core::Remedy::give_stress_columns : core::Remedy::none);
   return m;
 }
 

@@ -348,7 +348,8 @@ Solution newton(const System& sys, const Problem& p, const Coefficients& c, cons
   sol.residual_norm = now.max_scaled;
   if (!(sol.residual_norm <= opt.tolerance))
     throw core::Error("PDE: Newton did not converge in " + std::to_string(it) + " iterations (scaled residual " +
-                      std::to_string(sol.residual_norm) + "); try --method transient or a finer grid");
+                          std::to_string(sol.residual_norm) + ")",
+                      core::Remedy::other_solver);
   sol.log += "newton converged in " + std::to_string(it) + " iterations (" + std::to_string(evaluations) +
              " residual evaluations)";
   sol.log_g = std::move(u);

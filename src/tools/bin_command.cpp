@@ -82,7 +82,7 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     a.emplace_back("flow_types", s.classes.flow_types.empty() ? "all non-wall" : join(s.classes.flow_types));
     a.emplace_back("stress_kinetic", "from velocity fluctuations about the interpolated layer mean");
     a.emplace_back("stress_contact", s.stress ? "per-atom virial (LAMMPS stress/atom), xy xz yz = dx*fy dx*fz dy*fz"
-                                              : "not computed (--no-stress)");
+                                              : "not computed (no stress asked for)");
     a.emplace_back("stress_sign", "Cauchy (compression negative)");
     // the layers' frame: x, y, z are the dump's axes in this order (z the layers' normal); vectors in
     // the flow metadata are given in the layers' frame from here on, the dump's kept beside

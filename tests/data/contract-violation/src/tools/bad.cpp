@@ -5,5 +5,8 @@ double f(const char* s, const ProfileTable& t) {
   double x;
   std::from_chars(s, s + 3, x);
   std::system("gnuplot x.gp");
-  return x + t.column("normalized_fluidity_se")[0];
+  return x + t.column("normalized_fluidity_se")[0];  // -- a comment may say --anything
+}
+void g() {
+  throw UsageError("give --d");
 }
