@@ -315,13 +315,10 @@ io::Table summary_table(const Comparison& c) {
   const auto& all = c.all;
   const auto& fam_A = c.fam_A;
   const auto& all_A = c.all_A;
-  const auto& fam_fitted = c.fam_fitted;
   const auto& all_fitted = c.all_fitted;
   const auto &fam_cv_family = c.fam_cv_family, &fam_cv_flow = c.fam_cv_flow;
   const auto &all_cv_family = c.all_cv_family, &all_cv_flow = c.all_cv_flow;
   const rheology::Hyperbola& F = c.F;
-  const CompareSettings& opt = c.settings;
-  (void)fam_fitted, (void)all_fitted, (void)opt;
   io::Table st;
   st.meta.set("parameters", c.parameters_source);
   st.meta.set("F", "F0 = " + core::shortest(F.F0) + ", phi_star = " + core::shortest(F.phi_star) + ", w = " + core::shortest(F.w) +
@@ -395,7 +392,6 @@ std::string comparison_report(const Comparison& c) {
   const auto &all_cv_family = c.all_cv_family, &all_cv_flow = c.all_cv_flow;
   const rheology::Hyperbola& F = c.F;
   const CompareSettings& opt = c.settings;
-  (void)fam_fitted, (void)all_fitted, (void)opt;
   std::string rep = "# ngf-compare: the three definitions of the granular fluidity\n\n";
   rep += "g_op = γ̇/μ from the DEM profile; g_pde from the steady NGF equation with the fitted μ(I) (Dirichlet "
          "ends at g_op); g_micro = F(Φ)·δv/d with the fitted F (" +
@@ -469,17 +465,10 @@ std::string comparison_report(const Comparison& c) {
 
 std::vector<std::string> write_figures(const Comparison& c, const std::string& figures_dir) {
   const auto& flows = c.flows;
-  const auto& fam = c.fam;
-  const auto& all = c.all;
   const auto& fam_A = c.fam_A;
   const auto& all_A = c.all_A;
-  const auto& fam_fitted = c.fam_fitted;
-  const auto& all_fitted = c.all_fitted;
-  const auto &fam_cv_family = c.fam_cv_family, &fam_cv_flow = c.fam_cv_flow;
-  const auto &all_cv_family = c.all_cv_family, &all_cv_flow = c.all_cv_flow;
   const rheology::Hyperbola& F = c.F;
   const CompareSettings& opt = c.settings;
-  (void)fam_fitted, (void)all_fitted, (void)opt;
   const rheology::Hyperbola Fp = rheology::paper_hyperbola;
   std::vector<std::string> written;
   // ---------------------------------------------------------------- figures
