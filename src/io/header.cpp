@@ -40,6 +40,12 @@ std::vector<int> Header::integers(const std::string& key) const {
   return parse_int_list(text(key), source + ": '" + key + "'");
 }
 
+std::string Header::lines() const {
+  std::string s;
+  for (const auto& [k, v] : entries_) s += "# " + k + " = " + v + "\n";
+  return s;
+}
+
 bool parse_header_entry(std::string_view line, std::string& key, std::string& value) {
   const auto eq = line.find('=');
   if (eq == std::string_view::npos) return false;

@@ -33,6 +33,8 @@ class Header {
   void remove_if(Pred pred) {
     std::erase_if(entries_, [&](const Entry& e) { return pred(e.first); });
   }
+  // The entries as the files' header lines, "# key = value\n" each (parse_header_entry reads them back).
+  std::string lines() const;
   const std::vector<Entry>& entries() const { return entries_; }
   bool empty() const { return entries_.empty(); }
   std::vector<Entry>::const_iterator begin() const { return entries_.begin(); }

@@ -40,7 +40,7 @@ class TsvWriter final : public LayerWriter {
     }
     std::string s = h.provenance.header();
     s += "# format = ngf-layers-tsv 1\n";
-    for (const auto& [k, v] : h.attributes) s += "# " + k + " = " + v + "\n";
+    s += h.attributes.lines();
     s += "#frame\ttimestep\ttime[s]\twall_bottom_z[m]\twall_top_z[m]\twall_bottom_face_z[m]\twall_top_face_z[m]"
          "\tflow_grains\tlayer\tz[m]";
     for (const auto& f : field_info) s += std::string("\t") + f.name + "[" + f.unit + "]";

@@ -9,11 +9,13 @@
 #include "io/layer_schema.hpp"
 #include "core/provenance.hpp"
 
+#include "io/header.hpp"
+
 namespace ngf::io {
 
 struct LayerFileHeader {
   core::Provenance provenance;
-  std::vector<std::pair<std::string, std::string>> attributes;  // key, value (numbers as text)
+  Header attributes;  // numbers as text
   double layer_width = 0;
   int n_layers = 0;
 };

@@ -80,7 +80,7 @@ ParameterFile read_parameters(ByteSource& src) {
 
 void write_parameters(const std::string& path, const ParameterFile& f, const core::Provenance& prov) {
   std::string s = prov.header();
-  for (const auto& [k, v] : f.meta) s += "# " + k + " = " + v + "\n";
+  s += f.meta.lines();
   s += "#parameter\tvalue\tstandard_error\tunit\n";
   char buf[32];
   for (const auto& p : f.parameters) {

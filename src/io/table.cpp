@@ -160,7 +160,7 @@ void write_table(const std::string& path, const Table& t, const core::Provenance
                           std::to_string(r));
   std::string s = provenance.header();
   for (const auto& c : t.comments) s += (c.rfind("#", 0) == 0 ? c : "# " + c) + "\n";
-  for (const auto& [k, v] : t.meta) s += "# " + k + " = " + v + "\n";
+  s += t.meta.lines();
   s += "#";
   for (std::size_t c = 0; c < t.columns.size(); ++c) {
     s += (c ? "\t" : "") + t.columns[c].name;

@@ -192,10 +192,12 @@ std::string format_accuracy(const std::vector<Accuracy>& a, const io::Table& t, 
        "# against the reference: bias = mean (x - x_ref)/|x_ref| (law rows: the shift of the mean log residual), "
        "bias_se as value_se, RMS and max |difference|, rms_z = RMS of difference/combined se\n"
        "# NA: not available (no reference, or the input has no standard errors)\n";
+  io::Header h;
   for (const char* k : {"flow", "family", "scale", "kappa", "layer_width_d", "weighting", "averaged_frames"})
-    if (const std::string* v = t.meta.find(k)) o.append("# ").append(k).append(" = ").append(*v).append("\n");
-  o.append("# table = ").append(t.source).append("\n# reference = ");
-  o.append(reference ? reference->source : "none").append("\n");
+    if (const std::string* v = t.meta.find(k)) h.set(k, *v);
+  h.set("table", t.source);
+  h.set("reference", reference ? reference->source : "none");
+  o += h.lines();
   o += "#quantity\tlayers[1]\trelative_se_median[1]\tvalue[column unit]\tvalue_se[column unit]\tbias[1]\tbias_se[1]\t"
        "rms_difference[1]\tmax_difference[1]\trms_z[1]\n";
   for (const Accuracy& x : a) {

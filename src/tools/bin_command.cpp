@@ -57,49 +57,49 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     h.layer_width = s.layer_width;
     h.n_layers = s.n_layers;
     auto& a = h.attributes;
-    a.emplace_back("layer_width_m", core::shortest(s.layer_width));
-    a.emplace_back("layer_width_d", core::shortest(opt_.layer_width_d));
-    a.emplace_back("n_layers", std::to_string(s.n_layers));
-    a.emplace_back("weighting", to_string(s.weighting));
-    a.emplace_back("grid_origin", s.origin == Origin::box_bottom ? "box bottom"
+    a.set("layer_width_m", core::shortest(s.layer_width));
+    a.set("layer_width_d", core::shortest(opt_.layer_width_d));
+    a.set("n_layers", std::to_string(s.n_layers));
+    a.set("weighting", to_string(s.weighting));
+    a.set("grid_origin", s.origin == Origin::box_bottom ? "box bottom"
                                   : s.flat_walls         ? "bottom wall plane"
                                                          : "bottom wall surface, mean(z+R)");
-    a.emplace_back("wall_faces", s.flat_walls ? "the wall planes"
+    a.set("wall_faces", s.flat_walls ? "the wall planes"
                                               : "mean z+R of the bottom wall's grains within one diameter of its highest, "
                                                 "mean z-R of the top wall's within one of its lowest");
     if (s.flat_walls) {
-      a.emplace_back("flat_walls_m", core::shortest(s.flat_walls->at(0)) + " " + core::shortest(s.flat_walls->at(1)));
+      a.set("flat_walls_m", core::shortest(s.flat_walls->at(0)) + " " + core::shortest(s.flat_walls->at(1)));
     } else {
-      a.emplace_back("bottom_wall_types", s.classes.bottom_wall_types.empty() ? "none" : join(s.classes.bottom_wall_types));
-      a.emplace_back("top_wall_types", s.classes.top_wall_types.empty() ? "none" : join(s.classes.top_wall_types));
+      a.set("bottom_wall_types", s.classes.bottom_wall_types.empty() ? "none" : join(s.classes.bottom_wall_types));
+      a.set("top_wall_types", s.classes.top_wall_types.empty() ? "none" : join(s.classes.top_wall_types));
     }
-    a.emplace_back("d_m", core::shortest(d));
-    a.emplace_back("rho_s_kg_per_m3", core::shortest(s.rho_s));
-    a.emplace_back("box_x_m", core::shortest(first.header.box.length(0)));
-    a.emplace_back("box_y_m", core::shortest(first.header.box.length(1)));
-    a.emplace_back("box_z_lo_m", core::shortest(first.header.box.lo[2]));
-    a.emplace_back("box_z_hi_m", core::shortest(first.header.box.hi[2]));
-    a.emplace_back("flow_types", s.classes.flow_types.empty() ? "all non-wall" : join(s.classes.flow_types));
-    a.emplace_back("stress_kinetic", "from velocity fluctuations about the interpolated layer mean");
-    a.emplace_back("stress_contact", s.stress ? "per-atom virial (LAMMPS stress/atom), xy xz yz = dx*fy dx*fz dy*fz"
+    a.set("d_m", core::shortest(d));
+    a.set("rho_s_kg_per_m3", core::shortest(s.rho_s));
+    a.set("box_x_m", core::shortest(first.header.box.length(0)));
+    a.set("box_y_m", core::shortest(first.header.box.length(1)));
+    a.set("box_z_lo_m", core::shortest(first.header.box.lo[2]));
+    a.set("box_z_hi_m", core::shortest(first.header.box.hi[2]));
+    a.set("flow_types", s.classes.flow_types.empty() ? "all non-wall" : join(s.classes.flow_types));
+    a.set("stress_kinetic", "from velocity fluctuations about the interpolated layer mean");
+    a.set("stress_contact", s.stress ? "per-atom virial (LAMMPS stress/atom), xy xz yz = dx*fy dx*fz dy*fz"
                                               : "not computed (no stress asked for)");
-    a.emplace_back("stress_sign", "Cauchy (compression negative)");
+    a.set("stress_sign", "Cauchy (compression negative)");
     // the layers' frame: x, y, z are the dump's axes in this order (z the layers' normal); vectors in
     // the flow metadata are given in the layers' frame from here on, the dump's kept beside
     static const char* const axis_name[3] = {"x", "y", "z"};
     const auto p = dump::axis_permutation(opt_.normal_axis);
-    a.emplace_back("gradient_axis", axis_name[opt_.normal_axis]);
-    a.emplace_back("layer_frame_axes", std::string("x y z = the dump's ") + axis_name[p[0]] + " " + axis_name[p[1]] + " " +
+    a.set("gradient_axis", axis_name[opt_.normal_axis]);
+    a.set("layer_frame_axes", std::string("x y z = the dump's ") + axis_name[p[0]] + " " + axis_name[p[1]] + " " +
                                            axis_name[p[2]]);
     if (meta_ && meta_->has("gravity_m_per_s2") && opt_.normal_axis != 2) {
       const auto g = io::parse_vector3(meta_->text("gravity_m_per_s2"), opt_.meta + ": gravity_m_per_s2");
       const auto gl = dump::to_layer_frame(g, opt_.normal_axis);
-      a.emplace_back("gravity_m_per_s2", core::shortest(gl[0]) + " " + core::shortest(gl[1]) + " " + core::shortest(gl[2]));
-      a.emplace_back("gravity_dump_frame_m_per_s2", meta_->text("gravity_m_per_s2"));
+      a.set("gravity_m_per_s2", core::shortest(gl[0]) + " " + core::shortest(gl[1]) + " " + core::shortest(gl[2]));
+      a.set("gravity_dump_frame_m_per_s2", meta_->text("gravity_m_per_s2"));
     }
     if (meta_)  // the flow's metadata, carried forward for later tools (keys set above win)
       for (const auto& entry : meta_->entries())
-        if (std::none_of(a.begin(), a.end(), [&](const auto& kv) { return kv.first == entry.first; })) a.push_back(entry);
+        if (!a.has(entry.first)) a.set(entry.first, entry.second);
     writer_ = io::open_layer_writer(opt_.output, h, io::WriterOptions{opt_.threads > 1});
   }
 
