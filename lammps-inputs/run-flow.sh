@@ -171,8 +171,11 @@ main() {
     rm -f parts/dump.part-*.txt.zst
   fi
   cat log.leg-*.lammps > log.lammps
-  # a part redone after a stop appears twice: its last line counts
-  awk '{p[$1] = $4} END {for (k in p) {s += p[k]; n++}; if (n) printf "MEAN_TOP_WALL_PRESSURE %.10g parts %d\n", s / n, n}' \
+  # a part redone after a stop appears twice: its last line counts; column 5, the contact part (decks
+  # from 2026-12-16 on), is the load minus what the wall's own damping carries
+  awk '{p[$1] = $4; if (NF >= 5) c[$1] = $5} END {for (k in p) {s += p[k]; n++; if (k in c) {sc += c[k]; nc++}}
+       if (n) printf "MEAN_TOP_WALL_PRESSURE %.10g parts %d\n", s / n, n
+       if (nc) printf "MEAN_TOP_WALL_CONTACT_PRESSURE %.10g parts %d\n", sc / nc, nc}' \
     parts/wall-pressure.txt >> log.lammps
   grep -q MEAN_TOP_WALL_PRESSURE log.lammps || { echo "run-flow.sh: $flow: no wall pressure of the sampled parts" >&2; exit 1; }
 }

@@ -2,7 +2,7 @@
 # Runs one flow at ci scale with the stock decks and checks what the run must deliver: lmp succeeds,
 # the dump has every frame, the metadata file is complete (no unexpanded variables), the log has the
 # steady-state thermo columns, and in a pressure-controlled run the top wall's mean pressure over the
-# sampled stage matches P_wall within 5 %. Usage: ci-flow.sh LAMMPS_INPUTS_DIR FLOW WORKDIR
+# sampled stage, and its contact part alone, match P_wall within 5 %. Usage: ci-flow.sh LAMMPS_INPUTS_DIR FLOW WORKDIR
 set -euo pipefail
 inputs=$1 flow=$2 work=$3
 rm -rf "$work/$flow"
@@ -27,12 +27,18 @@ topbc=$(awk '$1 == "top_bc" {print $3}' "$meta")
 pwall=$(awk '$1 == "P_wall_Pa" {print $3}' "$meta")
 pmean=$(awk '/^MEAN_TOP_WALL_PRESSURE/ {print $2}' log.lammps | tail -1)
 [ -n "$pmean" ] || fail "no MEAN_TOP_WALL_PRESSURE in log.lammps"
+pcontact=$(awk '/^MEAN_TOP_WALL_CONTACT_PRESSURE/ {print $2}' log.lammps | tail -1)
+[ -n "$pcontact" ] || fail "no MEAN_TOP_WALL_CONTACT_PRESSURE in log.lammps (the wall's contact force)"
 if [ "$topbc" = pressure ]; then
   awk -v p="$pmean" -v w="$pwall" 'BEGIN {r = p / w - 1; exit !(r < 0.05 && r > -0.05)}' ||
     fail "mean top-wall pressure $pmean Pa vs P_wall $pwall Pa: more than 5 % apart"
-  echo "ci-flow $flow: mean top-wall pressure $pmean Pa, P_wall $pwall Pa"
+  # the wall's own contacts carry the load once it has stopped moving; its damping, the rest
+  awk -v p="$pcontact" -v w="$pwall" 'BEGIN {r = p / w - 1; exit !(r < 0.05 && r > -0.05)}' ||
+    fail "mean top-wall contact pressure $pcontact Pa vs P_wall $pwall Pa: more than 5 % apart"
+  echo "ci-flow $flow: mean top-wall pressure $pmean Pa (contacts $pcontact Pa), P_wall $pwall Pa"
 else
   awk -v p="$pmean" 'BEGIN {exit !(p > 0)}' || fail "fixed wall carries no load ($pmean Pa)"
+  [ "$pcontact" = "$pmean" ] || fail "a fixed wall has no damping: contact pressure $pcontact Pa differs from $pmean Pa"
   echo "ci-flow $flow: fixed volume, mean top-wall pressure $pmean Pa"
 fi
 echo "ci-flow $flow: $got frames, metadata complete"
