@@ -310,19 +310,10 @@ bool tests_nonlocal(const Pairs& p) {
 }
 
 io::Table summary_table(const Comparison& c) {
-  const auto& flows = c.flows;
-  const auto& fam = c.fam;
-  const auto& all = c.all;
-  const auto& fam_A = c.fam_A;
-  const auto& all_A = c.all_A;
-  const auto& all_fitted = c.all_fitted;
-  const auto &fam_cv_family = c.fam_cv_family, &fam_cv_flow = c.fam_cv_flow;
-  const auto &all_cv_family = c.all_cv_family, &all_cv_flow = c.all_cv_flow;
-  const rheology::Hyperbola& F = c.F;
   io::Table st;
   st.meta.set("parameters", c.parameters_source);
-  st.meta.set("F", "F0 = " + core::shortest(F.F0) + ", phi_star = " + core::shortest(F.phi_star) + ", w = " + core::shortest(F.w) +
-                                ", c = " + core::shortest(F.c) + ", branch " + (F.branch < 0 ? "minus" : "plus"));
+  st.meta.set("F", "F0 = " + core::shortest(c.F.F0) + ", phi_star = " + core::shortest(c.F.phi_star) + ", w = " + core::shortest(c.F.w) +
+                                ", c = " + core::shortest(c.F.c) + ", branch " + (c.F.branch < 0 ? "minus" : "plus"));
   st.comments.push_back("# errors are ln(g_a/g_b) over each flow's unflagged layers strictly inside its PDE interval "
                         "(the two end layers carry the PDE's Dirichlet values and are left out); bias = mean signed ln; "
                         "baselines: local = the local mu(I) solution (A -> 0; zero where mu <= mu_s, floored at " +
@@ -333,8 +324,8 @@ io::Table summary_table(const Comparison& c) {
                 {"max_ln_pde_micro", "1"}, {"velocity_rel_rms", "1"}, {"bias_ln_op_pde", "1"}, {"bias_ln_op_micro", "1"},
                 {"rms_ln_op_local", "1"}, {"local_zero_layers", "1"}, {"rms_ln_op_line", "1"}};
   st.data.assign(st.columns.size(), {});
-  for (std::size_t i = 0; i < flows.size(); ++i) {
-    const auto& f = flows[i];
+  for (std::size_t i = 0; i < c.flows.size(); ++i) {
+    const auto& f = c.flows[i];
     st.meta.set("flow_" + std::to_string(i), f.name + " (" + io::family_name(f.family) + ")");
     if (!f.interval_text.empty()) st.meta.set("flow_" + std::to_string(i) + "_pde_interval", f.interval_text);
     if (std::isfinite(f.a_profile.best) && std::isfinite(f.a_profile.se))
@@ -346,65 +337,54 @@ io::Table summary_table(const Comparison& c) {
                            f.pairs.op_line.rms()};
     for (std::size_t c = 0; c < st.columns.size(); ++c) st.data[c].push_back(rowv[c]);
   }
-  st.meta.set("overall_rms_ln_op_pde", core::shortest(all.op_pde.rms()));
-  st.meta.set("overall_rms_ln_op_micro", core::shortest(all.op_micro.rms()));
-  st.meta.set("overall_rms_ln_pde_micro", core::shortest(all.pde_micro.rms()));
-  st.meta.set("overall_bias_ln_op_pde", core::shortest(all.op_pde.bias()));
-  st.meta.set("overall_rms_ln_op_local", core::shortest(all.op_local.rms()));
-  st.meta.set("overall_rms_ln_op_line", core::shortest(all.op_line.rms()));
-  st.meta.set("overall_rms_ln_op_micro_without_family", core::shortest(all_cv_family.rms()));
-  st.meta.set("overall_rms_ln_op_micro_without_flow", core::shortest(all_cv_flow.rms()));
+  st.meta.set("overall_rms_ln_op_pde", core::shortest(c.all.op_pde.rms()));
+  st.meta.set("overall_rms_ln_op_micro", core::shortest(c.all.op_micro.rms()));
+  st.meta.set("overall_rms_ln_pde_micro", core::shortest(c.all.pde_micro.rms()));
+  st.meta.set("overall_bias_ln_op_pde", core::shortest(c.all.op_pde.bias()));
+  st.meta.set("overall_rms_ln_op_local", core::shortest(c.all.op_local.rms()));
+  st.meta.set("overall_rms_ln_op_line", core::shortest(c.all.op_line.rms()));
+  st.meta.set("overall_rms_ln_op_micro_without_family", core::shortest(c.all_cv_family.rms()));
+  st.meta.set("overall_rms_ln_op_micro_without_flow", core::shortest(c.all_cv_flow.rms()));
   for (int k = 0; k < 4; ++k) {
-    if (!fam[k].op_pde.n) continue;
+    if (!c.fam[k].op_pde.n) continue;
     const std::string pre = std::string("family_") + io::family_name(k) + "_";
-    st.meta.set(pre + "rms_ln_op_pde", core::shortest(fam[k].op_pde.rms()));
-    st.meta.set(pre + "bias_ln_op_pde", core::shortest(fam[k].op_pde.bias()));
-    st.meta.set(pre + "rms_ln_op_local", core::shortest(fam[k].op_local.rms()));
-    st.meta.set(pre + "rms_ln_op_line", core::shortest(fam[k].op_line.rms()));
-    st.meta.set(pre + "tests_nonlocal", tests_nonlocal(fam[k]) ? "yes" : "no");
-    st.meta.set(pre + "rms_ln_op_micro", core::shortest(fam[k].op_micro.rms()));
-    if (fam_cv_family[k].n) st.meta.set(pre + "rms_ln_op_micro_without_family", core::shortest(fam_cv_family[k].rms()));
-    if (fam_cv_flow[k].n) st.meta.set(pre + "rms_ln_op_micro_without_flow", core::shortest(fam_cv_flow[k].rms()));
-    if (std::isfinite(fam_A[k].best) && std::isfinite(fam_A[k].se)) {
-      st.meta.set(pre + "best_A", core::shortest(fam_A[k].best));
-      st.meta.set(pre + "best_A_se", core::shortest(fam_A[k].se));
+    st.meta.set(pre + "rms_ln_op_pde", core::shortest(c.fam[k].op_pde.rms()));
+    st.meta.set(pre + "bias_ln_op_pde", core::shortest(c.fam[k].op_pde.bias()));
+    st.meta.set(pre + "rms_ln_op_local", core::shortest(c.fam[k].op_local.rms()));
+    st.meta.set(pre + "rms_ln_op_line", core::shortest(c.fam[k].op_line.rms()));
+    st.meta.set(pre + "tests_nonlocal", tests_nonlocal(c.fam[k]) ? "yes" : "no");
+    st.meta.set(pre + "rms_ln_op_micro", core::shortest(c.fam[k].op_micro.rms()));
+    if (c.fam_cv_family[k].n) st.meta.set(pre + "rms_ln_op_micro_without_family", core::shortest(c.fam_cv_family[k].rms()));
+    if (c.fam_cv_flow[k].n) st.meta.set(pre + "rms_ln_op_micro_without_flow", core::shortest(c.fam_cv_flow[k].rms()));
+    if (std::isfinite(c.fam_A[k].best) && std::isfinite(c.fam_A[k].se)) {
+      st.meta.set(pre + "best_A", core::shortest(c.fam_A[k].best));
+      st.meta.set(pre + "best_A_se", core::shortest(c.fam_A[k].se));
     }
   }
-  if (std::isfinite(all_A.best) && std::isfinite(all_A.se)) {
-    st.meta.set("overall_best_A", core::shortest(all_A.best));
-    st.meta.set("overall_best_A_se", core::shortest(all_A.se));
-    st.meta.set("overall_rms_ln_op_pde_at_best_A", core::shortest(all_fitted.rms()));
-    st.meta.set("overall_bias_ln_op_pde_at_best_A", core::shortest(all_fitted.bias()));
+  if (std::isfinite(c.all_A.best) && std::isfinite(c.all_A.se)) {
+    st.meta.set("overall_best_A", core::shortest(c.all_A.best));
+    st.meta.set("overall_best_A_se", core::shortest(c.all_A.se));
+    st.meta.set("overall_rms_ln_op_pde_at_best_A", core::shortest(c.all_fitted.rms()));
+    st.meta.set("overall_bias_ln_op_pde_at_best_A", core::shortest(c.all_fitted.bias()));
   }
 
   return st;
 }
 
 std::string comparison_report(const Comparison& c) {
-  const auto& flows = c.flows;
-  const auto& fam = c.fam;
-  const auto& all = c.all;
-  const auto& fam_A = c.fam_A;
-  const auto& all_A = c.all_A;
-  const auto& fam_fitted = c.fam_fitted;
-  const auto& all_fitted = c.all_fitted;
-  const auto &fam_cv_family = c.fam_cv_family, &fam_cv_flow = c.fam_cv_flow;
-  const auto &all_cv_family = c.all_cv_family, &all_cv_flow = c.all_cv_flow;
-  const rheology::Hyperbola& F = c.F;
-  const CompareSettings& opt = c.settings;
   std::string rep = "# ngf-compare: the three definitions of the granular fluidity\n\n";
   rep += "g_op = γ̇/μ from the DEM profile; g_pde from the steady NGF equation with the fitted μ(I) (Dirichlet "
          "ends at g_op); g_micro = F(Φ)·δv/d with the fitted F (" +
-         std::string(F.branch < 0 ? "−sqrt" : "+sqrt") + " branch, F = 0 at Φ = " + core::format("%.4f", F.zero()) +
+         std::string(c.F.branch < 0 ? "−sqrt" : "+sqrt") + " branch, F = 0 at Φ = " + core::format("%.4f", c.F.zero()) +
          "). Entries: RMS / max of |ln(g_a/g_b)| over the unflagged layers.\n\n";
   rep += "| flow | layers | op vs pde | op vs micro | pde vs micro | velocity (RMS / max\\|v\\|) |\n|---|---|---|---|---|---|\n";
-  for (const auto& f : flows)
+  for (const auto& f : c.flows)
     rep += f.layers.empty() ? "| " + f.name + " | 0 | — | — | — | " + f.pde_source + " |\n"
                             : row(f.name, f.pairs, " " + core::format("%.3f", f.velocity_rel_rms) + " |");
   rep += "\n| family | layers | op vs pde | op vs micro | pde vs micro |\n|---|---|---|---|---|\n";
   for (int k = 0; k < 4; ++k)
-    if (fam[k].op_micro.n || fam[k].op_pde.n) rep += row(io::family_name(k), fam[k]);
-  rep += row("**all**", all);
+    if (c.fam[k].op_micro.n || c.fam[k].op_pde.n) rep += row(io::family_name(k), c.fam[k]);
+  rep += row("**all**", c.all);
   rep += "\nInterior layers only: the two layers at the ends of each PDE interval carry the PDE's boundary values "
          "(g_op itself) and are left out of every statistic.\n\n### Does the PDE beat the baselines?\n\n"
          "Local: the local μ(I) solution (A → 0), zero where μ ≤ μs (those layers floored at " +
@@ -423,16 +403,16 @@ std::string comparison_report(const Comparison& c) {
            " | " + (tests_nonlocal(p) ? "yes" : "**no**: the PDE does not beat both baselines by a factor " + core::shortest(kBeats)) + " |\n";
   };
   for (int k = 0; k < 4; ++k)
-    if (fam[k].op_pde.n) rep += base_row(io::family_name(k), fam[k], fam_fitted[k], fam_A[k]);
-  rep += base_row("**all**", all, all_fitted, all_A);
-  if (opt.a_profile)
+    if (c.fam[k].op_pde.n) rep += base_row(io::family_name(k), c.fam[k], c.fam_fitted[k], c.fam_A[k]);
+  rep += base_row("**all**", c.all, c.all_fitted, c.all_A);
+  if (c.settings.a_profile)
     rep += "\nThe fitted-A column is in-sample: A is fitted to the same layers it is then compared on.\n"
-           "\nBest-fit A: the minimum of Σ ln²(g_op/g_pde(A)) over the interior layers, A from " + core::shortest(opt.a_min) +
-           " to " + core::shortest(opt.a_max) + " in steps of " + core::shortest(opt.a_step) +
+           "\nBest-fit A: the minimum of Σ ln²(g_op/g_pde(A)) over the interior layers, A from " + core::shortest(c.settings.a_min) +
+           " to " + core::shortest(c.settings.a_max) + " in steps of " + core::shortest(c.settings.a_step) +
            " (every flow solved at each A with the fitted μ(I)); its standard error from the curvature, with one "
-           "independent layer per 2 d. The PDE columns above use A = " + core::shortest(opt.A) +
+           "independent layer per 2 d. The PDE columns above use A = " + core::shortest(c.settings.A) +
            " (the paper's 0.44 unless another is asked for).\n";
-  for (const auto& f : flows)
+  for (const auto& f : c.flows)
     if (!f.a_profile_failure.empty()) rep += "- " + f.name + ": no A profile (" + f.a_profile_failure + ")\n";
   rep += "\n### g = F(Φ)·δv/d out of sample\n\nF fitted as ngf-fit does (both branches, intrinsic scatter; planar "
          "flows as one bulk point each) on the other families, or on every flow but the one predicted; RMS / bias of "
@@ -442,23 +422,23 @@ std::string comparison_report(const Comparison& c) {
     return x.n ? core::format("%.3f", x.rms()) + " / " + core::format("%+.3f", x.bias()) : std::string("—");
   };
   for (int k = 0; k < 4; ++k)
-    if (fam[k].op_micro.n)
-      rep += "| " + std::string(io::family_name(k)) + " | " + std::to_string(fam[k].op_micro.n) + " | " + cv_cell(fam[k].op_micro) +
-             " | " + cv_cell(fam_cv_family[k]) + " | " + cv_cell(fam_cv_flow[k]) + " |\n";
-  rep += "| **all** | " + std::to_string(all.op_micro.n) + " | " + cv_cell(all.op_micro) + " | " + cv_cell(all_cv_family) +
-         " | " + cv_cell(all_cv_flow) + " |\n";
+    if (c.fam[k].op_micro.n)
+      rep += "| " + std::string(io::family_name(k)) + " | " + std::to_string(c.fam[k].op_micro.n) + " | " + cv_cell(c.fam[k].op_micro) +
+             " | " + cv_cell(c.fam_cv_family[k]) + " | " + cv_cell(c.fam_cv_flow[k]) + " |\n";
+  rep += "| **all** | " + std::to_string(c.all.op_micro.n) + " | " + cv_cell(c.all.op_micro) + " | " + cv_cell(c.all_cv_family) +
+         " | " + cv_cell(c.all_cv_flow) + " |\n";
   if (!c.cv_notes.empty()) rep += "\nFits that failed:\n" + c.cv_notes;
   rep += "\n### The PDE intervals\n\nEach flow's PDE spans its unflagged layers (Dirichlet g_op at both ends); what bounds each "
          "end: the wall exclusion (wall), or the edge of the span the strain rule accepts (strain edge: the creeping "
          "layers beyond have strain < min_strain and are not compared).\n\n";
-  for (const auto& f : flows)
+  for (const auto& f : c.flows)
     if (!f.interval_text.empty()) rep += "- " + f.name + ": z = " + f.interval_text + "\n";
   if (!c.points_problem.empty()) rep += "\nFlows left out of the cross-validation: " + c.points_problem + "\n";
-  if (all.op_micro.skipped)
-    rep += "\n" + std::to_string(all.op_micro.skipped) + " layers have g_op or g_micro <= 0 (F(Φ) < 0 above Φ = " +
-           core::format("%.4f", F.zero()) + ", or no shear) and are left out of the log errors.\n";
-  if (opt.max_log_error > 0)
-    rep += "\nLargest accepted overall RMS |ln| " + core::format("%.3f", opt.max_log_error) + ": " +
+  if (c.all.op_micro.skipped)
+    rep += "\n" + std::to_string(c.all.op_micro.skipped) + " layers have g_op or g_micro <= 0 (F(Φ) < 0 above Φ = " +
+           core::format("%.4f", c.F.zero()) + ", or no shear) and are left out of the log errors.\n";
+  if (c.settings.max_log_error > 0)
+    rep += "\nLargest accepted overall RMS |ln| " + core::format("%.3f", c.settings.max_log_error) + ": " +
            (c.pass ? "met" : "NOT met (" + c.failure + ")") + "\n";
   return rep;
 }
