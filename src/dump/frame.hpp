@@ -56,6 +56,7 @@ struct Frame {
     bool valid = false;
     std::vector<double> id, type;  // integers as parsed, checked after the row loop
     std::vector<double*> dest;     // destination per column, nullptr = check only
+    std::string boundary_in, boundary_out;  // the box's boundary text and its permutation (axis x or y)
   } cache;
 };
 

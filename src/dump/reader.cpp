@@ -1,8 +1,6 @@
 #include "dump/reader.hpp"
 
 #include <algorithm>
-#include <iterator>
-#include <sstream>
 #include <cmath>
 #include <cstring>
 #include <string_view>
@@ -505,13 +503,16 @@ void parse_frame(const RawFrame& raw, const ReaderOptions& opt, Frame& f) {
   f.header = h;
   if (opt.normal_axis != 2) {  // the box in the layers' frame
     const auto p = axis_permutation(opt.normal_axis);
-    std::istringstream words(h.box.boundary);
-    std::vector<std::string> b((std::istream_iterator<std::string>(words)), std::istream_iterator<std::string>());
     for (int i = 0; i < 3; ++i) {
       f.header.box.lo[i] = h.box.lo[p[i]];
       f.header.box.hi[i] = h.box.hi[p[i]];
     }
-    if (b.size() == 3) f.header.box.boundary = b[p[0]] + " " + b[p[1]] + " " + b[p[2]];
+    if (pc.boundary_in != h.box.boundary) {  // the boundary text changes rarely: permute it once
+      const auto b = split_words(h.box.boundary);
+      pc.boundary_in = h.box.boundary;
+      pc.boundary_out = b.size() == 3 ? b[p[0]] + " " + b[p[1]] + " " + b[p[2]] : h.box.boundary;
+    }
+    f.header.box.boundary = pc.boundary_out;
   }
   pc.id.resize(n);
   pc.type.resize(n);

@@ -52,8 +52,7 @@ Comparison compare_flows(std::vector<io::ProfileFile> profiles, const io::Parame
   // the PDE of a profile with the fitted mu(I) at amplitude A: the default interval (the unflagged
   // span, Dirichlet g_op at its ends) and solver
   const rheology::MuI mu_fit = rheology::mu_i_from(pf);
-  c.have_mu_fit = pf.find("mu_s") && pf.find("delta_mu") && pf.find("I0");
-  c.mu_fit = c.have_mu_fit ? mu_fit : rheology::paper_mu_i;
+  c.mu_fit = mu_fit;
   auto solve_at = [&](const io::ProfileFile& prof, double A) {
     return pde::solve_profile(prof, pde::material_from(mu_fit, A, prof.rho_s()), pde::Interval{}, pde::SolveOptions{});
   };

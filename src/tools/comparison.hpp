@@ -142,8 +142,7 @@ struct Comparison {
   CompareSettings settings;
   std::string parameters_source;
   rheology::Hyperbola F;        // fitted
-  rheology::MuI mu_fit;         // fitted (the paper's if the parameter file has none)
-  bool have_mu_fit = false;
+  rheology::MuI mu_fit;         // fitted (mu_i_from refuses a parameter file without it)
   std::vector<FlowResult> flows;
   std::array<Pairs, 4> fam;     // by io::FlowFamily
   Pairs all;

@@ -34,9 +34,9 @@ std::vector<double> start_or(const std::optional<std::array<double, N>>& given, 
   return given ? std::vector<double>(given->begin(), given->end()) : dflt;
 }
 
-std::string joined(const std::vector<std::string>& words) {
+std::string joined(const std::vector<std::string>& words, const char* sep = ",") {
   std::string s;
-  for (const auto& w : words) s += (s.empty() ? "" : ",") + w;
+  for (const auto& w : words) s += (s.empty() ? "" : sep) + w;
   return s;
 }
 
@@ -307,11 +307,7 @@ io::ParameterFile parameter_file(const FittedLaws& L) {
 
 std::string fit_report(const FittedLaws& L) {
   const FitSettings& opt = L.settings;
-  auto list = [](const std::vector<std::string>& v) {
-    std::string s;
-    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-    return s;
-  };
+  auto list = [](const std::vector<std::string>& v) { return joined(v, ", "); };
   std::string rep = "# ngf-fit report\n\n" + std::to_string(L.flows.size()) + " profiles.";
   if (!L.without_layers.empty()) rep += " Without unflagged layers (not used): " + list(L.without_layers) + ".";
   if (!L.failed_equilibrium.empty())
