@@ -12,7 +12,8 @@
 # (in.flow: goal_window_dv0, part-goal.sh) may end sampling early; without NGF_BIN the part dumps are
 # joined into OUTDIR/dump.FLOW.txt.zst at the end, as one run would have written it. Per-flow knobs of
 # a scale: the flow's row of scale-SCALE.flows.tsv (flow, then -var NAME VALUE pairs).
-# When the chain is done, OUTDIR/log.lammps holds every leg's log and the MEAN_TOP_WALL_PRESSURE line.
+# When the chain is done, OUTDIR/log.lammps holds every leg's log (the legs' own logs are removed) and
+# the MEAN_TOP_WALL_PRESSURE line.
 set -euo pipefail
 # the whole script is one function, read before it runs: bash reads a script as it goes, and a leg
 # lasts hours, during which this file may be edited
@@ -96,9 +97,12 @@ main() {
   if [ "$np" -gt 1 ]; then
     if [ -n "${NGF_MPIRUN:-}" ]; then read -r -a lmp_cmd <<<"$NGF_MPIRUN"; lmp_cmd+=(lmp); else lmp_cmd=(mpirun --allow-run-as-root -np "$np" lmp); fi
   fi
+  # the next leg's number: after the legs logged so far (a leg killed before its ledger line still
+  # left a log) and those in the ledger
   legs=("$out"/log.leg-*.lammps)
   [ -e "${legs[0]}" ] || legs=()
-  leg=$(( ${#legs[@]} + 1 ))
+  rows=$([ -s "$out/ledger.tsv" ] && awk '!/^#/' "$out/ledger.tsv" | wc -l || echo 0)
+  leg=$(( (${#legs[@]} > rows ? ${#legs[@]} : rows) + 1 ))
   legname=$(printf 'leg-%03d' "$leg")
   [ -s "$out/ledger.tsv" ] || printf '#leg\tstarted_utc\thost\tnp\tstart_stage\tstart_part\tend_stage\tend_part\twall_s\tcpu_s\texit\n' > "$out/ledger.tsv"
   stage0=$([ "$resume" = none ] && echo 1 || state_value chain_stage)
@@ -170,7 +174,8 @@ main() {
     cat parts/dump.part-*.txt.zst > "dump.$name.txt.zst.tmp" && mv "dump.$name.txt.zst.tmp" "dump.$name.txt.zst"
     rm -f parts/dump.part-*.txt.zst
   fi
-  cat log.leg-*.lammps > log.lammps
+  # log.lammps replaces the legs' logs (kept twice they are the largest part of a long flow's files)
+  cat log.leg-*.lammps > log.lammps.tmp && mv log.lammps.tmp log.lammps && rm -f log.leg-*.lammps
   # a part redone after a stop appears twice: its last line counts; column 5, the contact part (decks
   # from 2026-12-16 on), is the load minus what the wall's own damping carries
   awk '{p[$1] = $4; if (NF >= 5) c[$1] = $5} END {for (k in p) {s += p[k]; n++; if (k in c) {sc += c[k]; nc++}}

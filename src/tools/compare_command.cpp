@@ -63,7 +63,7 @@ Comparison compare_flows(std::vector<io::ProfileFile> profiles, const io::Parame
 
   auto& flows = c.flows;
   std::vector<std::optional<io::ProfileFile>> kept;  // per flow with an A profile: to solve again at the fitted A
-  std::vector<rheology::Flow> points;                 // per flow: the fit's points (for the cross-validated F)
+  auto& points = c.points;
   std::string& points_problem = c.points_problem;
   core::Progress pr;
   pr.items_total = static_cast<std::int64_t>(profiles.size());
@@ -189,13 +189,11 @@ Comparison compare_flows(std::vector<io::ProfileFile> profiles, const io::Parame
       if (L.g_op > 0) fr.pairs.op_local.add_log(std::log(L.g_op / std::max(gl, local_floor)));
       fr.pairs.op_line.add(L.g_op, g_line(z[r]));
     }
-    // figure data: stresses with the equilibrium predictions, mu(I), the alternative collapses
+    // figure data: stresses with the equilibrium predictions
     const std::string* gs = t.meta.find("gravity_m_per_s2");
     const auto G = gs ? io::parse_vector3(*gs, t.source + ": gravity_m_per_s2") : std::array<double, 3>{0, 0, 0};
     const double w = prof.layer_width();
-    const auto &phi = prof.value(q_packing_fraction), &szz = prof.value(q_stress_zz), &sxz = prof.value(q_stress_xz),
-               &mu = prof.value(q_friction_coefficient), &I = prof.value(q_inertial_number), &P = prof.value(q_pressure),
-               &tau = prof.value(q_shear_stress), &gd = prof.value(q_shear_rate);
+    const auto &phi = prof.value(q_packing_fraction), &szz = prof.value(q_stress_zz), &sxz = prof.value(q_stress_xz);
     const double Czz = t.meta.find("equilibrium_zz_constant_Pa") ? t.meta.number("equilibrium_zz_constant_Pa") : 0;
     const double Cxz = t.meta.find("equilibrium_xz_constant_Pa") ? t.meta.number("equilibrium_xz_constant_Pa") : 0;
     fr.szz_pred = averaging::predicted_stress(phi, w, rho_s, G[2], Czz);
@@ -205,14 +203,6 @@ Comparison compare_flows(std::vector<io::ProfileFile> profiles, const io::Parame
       fr.flags.push_back(static_cast<int>(flags[r]));
       fr.szz.push_back(szz[r]);
       fr.sxz.push_back(sxz[r]);
-      fr.mu.push_back(mu[r]);
-      fr.I.push_back(I[r]);
-      fr.phi_all.push_back(phis[r]);
-      fr.gn_all.push_back(gn[r]);
-      fr.dvn.push_back(rheology::normalized_velocity_fluctuation(dv[r], P[r], rho_s));
-      fr.gP.push_back(rheology::pressure_scaled_fluidity(g[r], d, rho_s, P[r]));
-      fr.eos.push_back(rheology::equation_of_state_ratio(P[r], rho_s, dv[r]));
-      fr.kin.push_back(rheology::kinetic_viscosity_ratio(d, rho_s, dv[r], gd[r], tau[r]));
     }
     kept.emplace_back(opt.a_profile && fr.a_profile_failure.empty() ? std::optional<io::ProfileFile>(prof) : std::nullopt);
     flows.push_back(std::move(fr));
@@ -456,26 +446,19 @@ std::vector<std::string> write_figures(const Comparison& c, const std::string& f
     fs::create_directories(dir);
     std::string collapse = "# phi_smoothed normalized_fluidity family (planar: one bulk point per flow)\n";
     std::string muI = "# I mu family\n", alt = "# family phi gn dv_norm g_P eos kin\n";
-    for (const auto& f : flows) {
-      std::vector<std::size_t> ok;
-      for (std::size_t r = 0; r < f.flags.size(); ++r)
-        if (f.flags[r] == 0) ok.push_back(r);
-      if (ok.empty()) continue;
-      auto add_point = [&](double phi, double gnv, double I, double mu, double dvn, double gP, double eos, double kin) {
-        collapse += core::shortest(phi) + " " + core::shortest(gnv) + " " + std::to_string(f.family) + "\n";
-        muI += core::shortest(I) + " " + core::shortest(mu) + " " + std::to_string(f.family) + "\n";
-        alt += std::to_string(f.family) + " " + core::shortest(phi) + " " + core::shortest(gnv) + " " + core::shortest(dvn) + " " + core::shortest(gP) + " " +
-               core::shortest(eos) + " " + core::shortest(kin) + "\n";
-      };
-      if (f.family == io::family_planar) {  // homogeneous: the bulk mean
-        double a[8] = {};
-        for (std::size_t r : ok) {
-          const double v[8] = {f.phi_all[r], f.gn_all[r], f.I[r], f.mu[r], f.dvn[r], f.gP[r], f.eos[r], f.kin[r]};
-          for (int k = 0; k < 8; ++k) a[k] += v[k] / ok.size();
-        }
-        add_point(a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7]);
-      } else {
-        for (std::size_t r : ok) add_point(f.phi_all[r], f.gn_all[r], f.I[r], f.mu[r], f.dvn[r], f.gP[r], f.eos[r], f.kin[r]);
+    // the fit's own points (rheology::flow_points): a planar flow's bulk point, the other flows' layers
+    for (const auto& f : c.points) {
+      if (f.layers.empty()) continue;
+      const bool planar = f.family == io::family_planar;
+      for (const rheology::Point& p : planar ? std::vector<rheology::Point>{f.bulk} : f.layers) {
+        const std::string fam = std::to_string(f.family);
+        collapse += core::shortest(p.phi) + " " + core::shortest(p.gn) + " " + fam + "\n";
+        muI += core::shortest(p.I) + " " + core::shortest(p.mu) + " " + fam + "\n";
+        alt += fam + " " + core::shortest(p.phi) + " " + core::shortest(p.gn) + " " +
+               core::shortest(rheology::normalized_velocity_fluctuation(p.dv, p.P, p.rho_s)) + " " +
+               core::shortest(rheology::pressure_scaled_fluidity(p.g, p.d, p.rho_s, p.P)) + " " +
+               core::shortest(rheology::equation_of_state_ratio(p.P, p.rho_s, p.dv)) + " " +
+               core::shortest(rheology::kinetic_viscosity_ratio(p.d, p.rho_s, p.dv, p.gdot, p.tau)) + "\n";
       }
     }
     write_file(dir / "collapse.dat", collapse);

@@ -15,6 +15,7 @@
 #include "io/profile_format.hpp"
 #include "io/table.hpp"
 #include "rheology/laws.hpp"
+#include "rheology/points.hpp"
 
 namespace ngf::tools {
 
@@ -122,7 +123,7 @@ struct FlowResult {
   std::string pde_source;
   std::string interval_text;  // the PDE interval in z/d and what bounds each end
   // for the figures
-  std::vector<double> all_z_d, szz, sxz, szz_pred, sxz_pred, mu, I, phi_all, gn_all, dvn, gP, eos, kin;
+  std::vector<double> all_z_d, szz, sxz, szz_pred, sxz_pred;
   std::vector<int> flags;
 };
 
@@ -144,6 +145,9 @@ struct Comparison {
   rheology::Hyperbola F;        // fitted
   rheology::MuI mu_fit;         // fitted (mu_i_from refuses a parameter file without it)
   std::vector<FlowResult> flows;
+  // per flow, as flows: the fit's points (rheology::flow_points; empty where the profile gives none),
+  // for the cross-validated F and the figures' collapse and mu(I) points, so both are ngf-fit's
+  std::vector<rheology::Flow> points;
   std::array<Pairs, 4> fam;     // by io::FlowFamily
   Pairs all;
   std::array<AProfile, 4> fam_A;

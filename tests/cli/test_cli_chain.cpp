@@ -3,8 +3,10 @@
 // with known answers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <tuple>
 #include <vector>
 
@@ -252,7 +254,7 @@ TEST(CliCompare, ChainOnTheTwentyBundledFlows) {
   const auto dir = tmp() / "chain";
   fs::create_directories(dir);
   const std::string params = (dir / "parameters.tsv").string();
-  auto r = sh(fit + " -q " + all_profiles() + " -o " + params);
+  auto r = sh(fit + " -q " + all_profiles() + " -o " + params + " --collapse-data " + (dir / "collapse.tsv").string());
   ASSERT_EQ(r.code, 0) << r.err;
   r = sh(cmp + " -q --params " + params + " " + all_profiles() + " --report " + (dir / "report.md").string() +
          " --figures " + (dir / "figures").string() + " -o " + (dir / "summary.tsv").string());
@@ -262,6 +264,28 @@ TEST(CliCompare, ChainOnTheTwentyBundledFlows) {
     EXPECT_GT(fs::exists(dir / "figures" / png) ? fs::file_size(dir / "figures" / png) : 0, 10000u) << png;
   const std::string rep = slurp(dir / "report.md");
   EXPECT_NE(rep.find("| **all** |"), std::string::npos);
+  // the figure's collapse points are the fit's (a planar flow's bulk point, the other flows' layers),
+  // plus those of the flows the fit leaves out (failed equilibrium, I above its range)
+  std::vector<std::pair<double, double>> figure;
+  {
+    std::istringstream in(slurp(dir / "figures" / "collapse.dat"));
+    std::string line;
+    while (std::getline(in, line))
+      if (!line.empty() && line[0] != '#') {
+        std::istringstream ls(line);
+        double phi = 0, gn = 0;
+        ls >> phi >> gn;
+        figure.emplace_back(phi, gn);
+      }
+  }
+  const auto fitted = columns(slurp(dir / "collapse.tsv"));
+  const auto &phi = fitted.at("packing_fraction_smoothed"), &gn = fitted.at("normalized_fluidity");
+  ASSERT_GT(phi.size(), 100u);
+  EXPECT_LE(phi.size(), figure.size());
+  for (std::size_t i = 0; i < phi.size(); ++i)
+    EXPECT_TRUE(std::any_of(figure.begin(), figure.end(), [&](const auto& p) {
+      return std::abs(p.first - phi[i]) <= 1e-12 * phi[i] && std::abs(p.second - gn[i]) <= 1e-12 * gn[i];
+    })) << "fit point " << i << " (" << phi[i] << ", " << gn[i] << ") is not in the figure";
   // the agreement reached on these 20 small-scale flows (make demo's summary: overall RMS |ln| 0.049
   // for g_op against g_micro, 0.088 against g_pde): a regression to twice that fails
   const auto h = header(slurp(dir / "summary.tsv"));
