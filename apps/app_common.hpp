@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <exception>
 #include <functional>
+#include <limits>
+#include <type_traits>
 #include <algorithm>
 #include <map>
 #include <vector>
@@ -15,6 +17,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "core/number.hpp"
 #include "core/progress.hpp"
 #include "core/provenance.hpp"
@@ -114,35 +117,96 @@ inline CLI::Option* add_params(CLI::App& app, std::string& target, const std::st
   return app.add_option("--params", target, "ngf-fit's parameter file" + (what.empty() ? "" : ": " + what));
 }
 
-// "a,b,c" -> N finite numbers (CLI11 would take a vector option's next argument, a file, as well).
-template <std::size_t N>
-CLI::Option* add_numbers(CLI::App& app, const std::string& name, std::optional<std::array<double, N>>& target,
-                         const std::string& what) {
-  auto parse = [](const std::string& text, std::array<double, N>& v) {
-    const auto words = io::parse_word_list(text);
-    if (words.size() != N) return false;
-    for (std::size_t i = 0; i < N; ++i) {
-      const auto x = core::to_number(words[i]);
-      if (!x) return false;
-      v[i] = *x;
-    }
-    return true;
-  };
+// An option whose argument parse turns into a value, once, when the options are read (no check that
+// parses and a second parse that stores): parse(text, why) returns the value, or std::nullopt with why
+// (preset to expected) saying what was wrong; store(value) keeps it. A refusal is a usage error (exit
+// 2): "NAME: why". form is the argument's shape in --help.
+template <class Parse, class Store>
+CLI::Option* add_parsed(CLI::App& app, const std::string& name, const std::string& form, const std::string& expected,
+                        Parse parse, Store store, const std::string& what) {
+  const std::string shown = name.substr(name.rfind(',') + 1);  // "-j,--threads" -> "--threads"
   return app
       .add_option_function<std::string>(
           name,
-          [&target, parse](const std::string& text) {
-            std::array<double, N> v{};
-            parse(text, v);
-            target = v;
+          [shown, expected, parse, store](const std::string& text) {
+            std::string why = expected;
+            auto v = parse(text, why);
+            if (!v) throw CLI::ValidationError(shown, why);
+            store(std::move(*v));
           },
           what)
-      ->check(CLI::Validator(
-          [parse](std::string& text) {
-            std::array<double, N> v{};
-            return parse(text, v) ? std::string() : "expected " + std::to_string(N) + " numbers a,b,...";
-          },
-          "N1,N2,..."));
+      ->type_name(form);
+}
+
+// The sign a number option must have.
+enum class Sign { any, positive, nonnegative };
+template <class T>
+struct NumberTarget {
+  using type = T;
+};
+template <class T>
+struct NumberTarget<std::optional<T>> {
+  using type = T;
+};
+// A number option read by the one number rule (core::to_number / to_integer: the whole argument,
+// finite, decimal), of the given sign; CLI11's own conversion would take nan, inf and hex (0x10). T is a
+// floating or integer type or std::optional of one. The default is shown in --help when it is a value the
+// option could be given (a sentinel such as 0 for "from the metadata" is not).
+template <class T>
+CLI::Option* add_number(CLI::App& app, const std::string& name, T& target, const std::string& what, Sign sign = Sign::any) {
+  using V = typename NumberTarget<T>::type;
+  static_assert(std::is_arithmetic_v<V>, "add_number: a number, or an optional number");
+  constexpr bool integral = std::is_integral_v<V>;
+  const char* sign_word = sign == Sign::positive ? "positive " : sign == Sign::nonnegative ? "non-negative " : "";
+  const std::string kind = std::string(sign_word) + (integral ? "integer" : "number");
+  auto parse = [sign, kind](const std::string& text, std::string& why) -> std::optional<V> {
+    std::optional<V> v;
+    if constexpr (integral) {
+      const auto x = core::to_integer<long long>(text);
+      if (x && *x >= static_cast<long long>(std::numeric_limits<V>::min()) &&
+          static_cast<unsigned long long>(*x) <= static_cast<unsigned long long>(std::numeric_limits<V>::max()) &&
+          !(std::is_unsigned_v<V> && *x < 0))
+        v = static_cast<V>(*x);
+    } else if (const auto x = core::to_number(text)) {
+      v = static_cast<V>(*x);
+    }
+    if (v && ((sign == Sign::positive && !(*v > 0)) || (sign == Sign::nonnegative && *v < 0))) v.reset();
+    if (!v) why = "expected a " + kind + ", found '" + text + "'";
+    return v;
+  };
+  const std::string form = std::string(integral ? "INT" : "FLOAT") +
+                           (sign == Sign::positive ? ":POSITIVE" : sign == Sign::nonnegative ? ":NONNEGATIVE" : "");
+  auto* opt = add_parsed(app, name, form, "", parse, [&target](V v) { target = v; }, what);
+  if constexpr (!std::is_same_v<T, std::optional<V>>) {
+    std::string why;
+    const std::string dflt = integral ? std::to_string(target) : core::shortest(static_cast<double>(target));
+    if (parse(dflt, why)) opt->default_str(dflt);
+  }
+  return opt;
+}
+
+// "a,b,c" -> N finite numbers, or nullopt.
+template <std::size_t N>
+std::optional<std::array<double, N>> numbers_of(const std::string& text) {
+  const auto words = io::parse_word_list(text);
+  if (words.size() != N) return std::nullopt;
+  std::array<double, N> v{};
+  for (std::size_t i = 0; i < N; ++i) {
+    const auto x = core::to_number(words[i]);
+    if (!x) return std::nullopt;
+    v[i] = *x;
+  }
+  return v;
+}
+// "a,b,c" -> N finite numbers, as one argument (CLI11 would take a vector option's next argument, a
+// file, as well).
+template <std::size_t N>
+CLI::Option* add_numbers(CLI::App& app, const std::string& name, std::optional<std::array<double, N>>& target,
+                         const std::string& what) {
+  return add_parsed(
+      app, name, "N1,N2,...", "expected " + std::to_string(N) + " numbers a,b,...",
+      [](const std::string& text, std::string&) { return numbers_of<N>(text); },
+      [&target](const std::array<double, N>& v) { target = v; }, what);
 }
 
 // One of a few named values, parsed into its enum here (a usage error names the choices).
@@ -170,36 +234,37 @@ CLI::Option* add_choice(CLI::App& app, const std::string& name, E& target,
 // "a,b" -> words, each one of allowed; one argument (a vector option would take the next file too).
 inline CLI::Option* add_word_list(CLI::App& app, const std::string& name, std::vector<std::string>& target,
                                   const std::vector<std::string>& allowed, const std::string& what) {
-  return app
-      .add_option_function<std::string>(
-          name, [&target](const std::string& text) { target = io::parse_word_list(text); }, what)
-      ->check(CLI::Validator(
-          [allowed](std::string& text) {
-            const auto words = io::parse_word_list(text);
-            if (words.empty()) return std::string("expected a comma-separated list");
-            for (const auto& w : words)
-              if (std::find(allowed.begin(), allowed.end(), w) == allowed.end()) {
-                std::string list;
-                for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-                return "'" + w + "' is not one of " + list;
-              }
-            return std::string();
-          },
-          "LIST"));
+  return add_parsed(
+      app, name, "LIST", "expected a comma-separated list",
+      [allowed](const std::string& text, std::string& why) -> std::optional<std::vector<std::string>> {
+        auto words = io::parse_word_list(text);
+        if (words.empty()) return std::nullopt;
+        for (const auto& w : words)
+          if (std::find(allowed.begin(), allowed.end(), w) == allowed.end()) {
+            std::string list;
+            for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+            why = "'" + w + "' is not one of " + list;
+            return std::nullopt;
+          }
+        return words;
+      },
+      [&target](std::vector<std::string> w) { target = std::move(w); }, what);
 }
 
-// A list of integers, "2,3" or "2 3", checked when the options are parsed (a usage error: exit 2).
-inline CLI::Validator integer_list() {
-  return CLI::Validator(
-      [](std::string& s) {
+// A list of integers, "2,3" or "2 3".
+inline CLI::Option* add_integer_list(CLI::App& app, const std::string& name, std::vector<int>& target,
+                                     const std::string& what) {
+  return add_parsed(
+      app, name, "LIST", "",
+      [](const std::string& text, std::string& why) -> std::optional<std::vector<int>> {
         try {
-          io::parse_int_list(s, "");
-          return std::string();
+          return io::parse_int_list(text, "");
         } catch (const core::InputError&) {
-          return "expected a list of integers, found '" + s + "'";
+          why = "expected a list of integers, found '" + text + "'";
+          return std::nullopt;
         }
       },
-      "LIST");
+      [&target](std::vector<int> v) { target = std::move(v); }, what);
 }
 
 // Clears the progress line, if the printer wrote one (its first comes after a second).

@@ -19,24 +19,15 @@ int main(int argc, char** argv) {
   ngf::apps::add_output(app, o.output, "profile TSV");
   using ngf::averaging::FrameSpec;
   using ngf::averaging::TimeWindow;
-  auto frames = app.add_option_function<std::string>(
-                       "--frames", [&](const std::string& t) { o.frames = ngf::averaging::parse_frame_spec(t); },
-                       "frames FIRST:LAST[:STRIDE] (0-based, LAST exclusive; negative from the end; every STRIDE-th)")
-                    ->check(CLI::Validator(
-                        [](std::string& t) {
-                          return ngf::averaging::parse_frame_spec(t) ? std::string()
-                                                                     : "expected FIRST:LAST[:STRIDE], integers, STRIDE >= 1 "
-                                                                       "(e.g. 100: or :-10 or ::5)";
-                        },
-                        "A:B[:S]"));
-  app.add_option_function<std::string>(
-         "--time-window", [&](const std::string& t) { o.time_window = ngf::averaging::parse_time_window(t); },
-         "frames with T0 <= time <= T1 (s), e.g. 0.5:")
-      ->check(CLI::Validator(
-          [](std::string& t) {
-            return ngf::averaging::parse_time_window(t) ? std::string() : "expected T0:T1 in seconds (e.g. 0.5:)";
-          },
-          "T0:T1"))
+  auto frames = ngf::apps::add_parsed(
+      app, "--frames", "A:B[:S]", "expected FIRST:LAST[:STRIDE], integers, STRIDE >= 1 (e.g. 100: or :-10 or ::5)",
+      [](const std::string& t, std::string&) { return ngf::averaging::parse_frame_spec(t); },
+      [&o](const FrameSpec& f) { o.frames = f; },
+      "frames FIRST:LAST[:STRIDE] (0-based, LAST exclusive; negative from the end; every STRIDE-th)");
+  ngf::apps::add_parsed(
+      app, "--time-window", "T0:T1", "expected T0:T1 in seconds (e.g. 0.5:)",
+      [](const std::string& t, std::string&) { return ngf::averaging::parse_time_window(t); },
+      [&o](const TimeWindow& w) { o.time_window = w; }, "frames with T0 <= time <= T1 (s), e.g. 0.5:")
       ->excludes(frames);
   using ngf::tools::Steady;
   ngf::apps::add_choice(app, "--steady", o.steady, {{"all", Steady::all}, {"auto", Steady::automatic}},
@@ -46,26 +37,29 @@ int main(int argc, char** argv) {
                         {{"interpolated", MeanVelocity::interpolated}, {"time-average", MeanVelocity::time_average},
                          {"layer", MeanVelocity::layer}},
                         "mean velocity subtracted for dv: interpolated (the paper), time-average, layer");
-  app.add_option("--phi-band", ps.phi_band_d, "smooth Phi over +- this many d")->capture_default_str();
-  app.add_option("--gradient-half-width", ps.gradient_half_width_d,
-                 "shear rate from central differences over +- this many d")
-      ->capture_default_str();
-  app.add_option("--wall-exclusion", ps.wall_exclusion_d, "flag layers within this many d of a wall")
-      ->capture_default_str();
-  app.add_option("--min-strain", ps.min_strain, "flag layers with less accumulated strain over the window")
-      ->capture_default_str();
-  app.add_option("--min-grains", ps.min_grains, "flag layers touched by fewer grains on average")
-      ->capture_default_str();
-  app.add_option("--block-frames", ps.block_frames, "frames per block for the errors (default: from the data)");
-  app.add_option("--d", ps.d, "mean diameter, m (default: the input's d_m)");
-  app.add_option("--rho-s", ps.rho_s, "solid density, kg/m^3 (default: the input's rho_s_kg_per_m3)");
+  using ngf::apps::Sign;
+  ngf::apps::add_number(app, "--phi-band", ps.phi_band_d, "smooth Phi over +- this many d", Sign::nonnegative);
+  ngf::apps::add_number(app, "--gradient-half-width", ps.gradient_half_width_d,
+                        "shear rate from central differences over +- this many d", Sign::positive);
+  ngf::apps::add_number(app, "--wall-exclusion", ps.wall_exclusion_d, "flag layers within this many d of a wall",
+                        Sign::nonnegative);
+  ngf::apps::add_number(app, "--min-strain", ps.min_strain, "flag layers with less accumulated strain over the window",
+                        Sign::nonnegative);
+  ngf::apps::add_number(app, "--min-grains", ps.min_grains, "flag layers touched by fewer grains on average",
+                        Sign::nonnegative);
+  ngf::apps::add_number(app, "--block-frames", ps.block_frames, "frames per block for the errors (default: from the data)",
+                        Sign::positive);
+  ngf::apps::add_number(app, "--d", ps.d, "mean diameter, m (default: the input's d_m)", Sign::positive);
+  ngf::apps::add_number(app, "--rho-s", ps.rho_s, "solid density, kg/m^3 (default: the input's rho_s_kg_per_m3)",
+                        Sign::positive);
   ngf::apps::add_numbers<3>(app, "--gravity", o.gravity,
                             "body force gx,gy,gz in m/s^2, in the dump's frame (default: the input's gravity_m_per_s2)");
-  app.add_option("--wall-pressure", o.wall_pressure, "top-wall pressure, Pa (default: the input's P_wall_Pa)");
+  ngf::apps::add_number(app, "--wall-pressure", o.wall_pressure, "top-wall pressure, Pa (default: the input's P_wall_Pa)",
+                        Sign::nonnegative);
   app.add_flag("--check-equilibrium", o.check_equilibrium,
                "print the equilibrium report and exit 3 if a check exceeds the tolerance");
-  app.add_option("--tolerance", o.tolerance, "equilibrium tolerance, relative to the largest predicted stress")
-      ->capture_default_str();
+  ngf::apps::add_number(app, "--tolerance", o.tolerance, "equilibrium tolerance, relative to the largest predicted stress",
+                        Sign::positive);
   const std::map<std::string, ngf::averaging::WallSurface> surfaces{{"mean", ngf::averaging::WallSurface::mean},
                                                                     {"face", ngf::averaging::WallSurface::face}};
   app.add_option("--wall-surface", ps.wall_surface,

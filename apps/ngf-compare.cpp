@@ -17,11 +17,12 @@ int main(int argc, char** argv) {
   ngf::apps::add_params(app, o.parameters, "")->required();
   app.add_option("--pde", o.pde, "an ngf-pde-solve output (repeat per flow; flows without one are solved here)")
       ->allow_extra_args(false);
-  app.add_option("--A", o.A, "nonlocal amplitude for the flows solved here")->capture_default_str();
+  ngf::apps::add_number(app, "--A", o.A, "nonlocal amplitude for the flows solved here", ngf::apps::Sign::nonnegative);
   ngf::apps::add_output(app, o.output, "summary TSV");
   app.add_option("--report", o.report, "Markdown report file");
   app.add_option("--figures", o.figures, "directory for the PNG figures (with their data and gnuplot script)");
-  app.add_option("--max-log-error", o.max_log_error, "exit 3 if an overall RMS |ln(g_a/g_b)| exceeds this");
+  ngf::apps::add_number(app, "--max-log-error", o.max_log_error, "exit 3 if an overall RMS |ln(g_a/g_b)| exceeds this",
+                        ngf::apps::Sign::positive);
   ngf::apps::add_grain_size(app, o.grain_size, "re-express the profiles' I and g d/dv with this d: flow (d_m) or layer (default: as averaged)");
   ngf::apps::add_quiet(app, quiet, "no report or progress on stderr");
   int status = 0;

@@ -28,9 +28,8 @@ int main(int argc, char** argv) {
   ngf::apps::add_choice(app, "--branch", o.branch,
                         {{"auto", Branch::automatic}, {"minus", Branch::minus}, {"plus", Branch::plus}},
                         "hyperbola branch: auto (the data choose), minus, plus");
-  app.add_option("--mu-max-I", o.mu_max_I, "leave mu(I) points with a larger I out (the paper's range); 0: keep all")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  ngf::apps::add_number(app, "--mu-max-I", o.mu_max_I, "leave mu(I) points with a larger I out (the paper's range); 0: keep all",
+                        ngf::apps::Sign::nonnegative);
   app.add_flag("--include-failed-equilibrium", o.include_failed_equilibrium,
                "also fit the flows whose profile failed its equilibrium check (left out by default)");
   app.add_flag("--no-mu", no_mu, "skip the mu(I) fit");

@@ -16,12 +16,13 @@ int main(int argc, char** argv) {
   app.add_option("profile", o.profile, "ngf-average profile (- for stdin)")->required();
   ngf::apps::add_output(app, o.output, "solution TSV");
   ngf::apps::add_params(app, o.parameters, "mu_s, mu_2, b");
-  app.add_option("--A", o.A, "nonlocal amplitude A")->capture_default_str();
-  app.add_option("--mu-s", o.mu_s, "mu_s (overrides --params)");
-  app.add_option("--mu-2", o.mu_2, "mu_2 (overrides --params)");
-  auto b = app.add_option("--b", o.b, "b (overrides --params)");
-  app.add_option("--I0", o.I0, "I0, sets b = (mu_2 - mu_s)/I0")->excludes(b);
-  app.add_option("--refine", o.refine, "nodes per layer interval (mu, P, d interpolated)")->capture_default_str();
+  using ngf::apps::Sign;
+  ngf::apps::add_number(app, "--A", o.A, "nonlocal amplitude A (0: the local solution)", Sign::nonnegative);
+  ngf::apps::add_number(app, "--mu-s", o.mu_s, "mu_s (overrides --params)", Sign::positive);
+  ngf::apps::add_number(app, "--mu-2", o.mu_2, "mu_2 (overrides --params)", Sign::positive);
+  auto b = ngf::apps::add_number(app, "--b", o.b, "b (overrides --params)", Sign::positive);
+  ngf::apps::add_number(app, "--I0", o.I0, "I0, sets b = (mu_2 - mu_s)/I0", Sign::positive)->excludes(b);
+  ngf::apps::add_number(app, "--refine", o.refine, "nodes per layer interval (mu, P, d interpolated)", Sign::positive);
   using ngf::pde::Boundary;
   using ngf::pde::Method;
   ngf::apps::add_choice(app, "--method", o.method, {{"newton", Method::newton}, {"transient", Method::transient}},
@@ -30,7 +31,7 @@ int main(int argc, char** argv) {
                                                                  {"neumann", Boundary::neumann}};
   ngf::apps::add_choice(app, "--bottom", o.bottom, ends, "bottom end: dirichlet (the DEM g there) or neumann (g' = 0)");
   ngf::apps::add_choice(app, "--top", o.top, ends, "top end: dirichlet or neumann");
-  auto z_range = [](const std::string& t) -> std::optional<std::pair<std::optional<double>, std::optional<double>>> {
+  auto z_range = [](const std::string& t, std::string&) -> std::optional<std::pair<std::optional<double>, std::optional<double>>> {
     const auto c = t.find(':');
     if (c == std::string::npos) return std::nullopt;
     std::pair<std::optional<double>, std::optional<double>> r;
@@ -42,15 +43,14 @@ int main(int argc, char** argv) {
     }
     return r;
   };
-  app.add_option_function<std::string>(
-         "--z-range", [&o, z_range](const std::string& t) { o.z_range = z_range(t); },
-         "interval Z0:Z1 in d above the bottom wall, either end may be left out (default: the unflagged span)")
-      ->check(CLI::Validator([z_range](std::string& t) { return z_range(t) ? std::string() : "expected Z0:Z1 in d"; },
-                             "Z0:Z1"));
-  app.add_option("--exclude-flags", o.exclude_flags, "layer flags outside the default interval (bit mask)")
-      ->capture_default_str();
+  ngf::apps::add_parsed(
+      app, "--z-range", "Z0:Z1", "expected Z0:Z1 in d", z_range,
+      [&o](const std::pair<std::optional<double>, std::optional<double>>& r) { o.z_range = r; },
+      "interval Z0:Z1 in d above the bottom wall, either end may be left out (default: the unflagged span)");
+  ngf::apps::add_number(app, "--exclude-flags", o.exclude_flags, "layer flags outside the default interval (bit mask)",
+                        Sign::nonnegative);
   app.add_flag("--flat-start", o.flat_start, "start from a constant g instead of the local solution");
-  app.add_option("--tolerance", o.tolerance, "max scaled residual")->capture_default_str();
+  ngf::apps::add_number(app, "--tolerance", o.tolerance, "max scaled residual", Sign::positive);
   ngf::apps::add_grain_size(app, o.grain_size, "re-express the profiles' I and g d/dv with this d: flow (d_m) or layer (default: as averaged)");
   ngf::apps::add_quiet(app, quiet, "no convergence line on stderr");
   return ngf::apps::run_tool(app, "ngf-pde-solve", argc, argv, [&](const ngf::core::Provenance& prov) {

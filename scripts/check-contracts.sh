@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Fails where the code breaks one of the contracts of issue 17 (README, "Layout"); lists each breach as
 # FILE:LINE: what, exit 1; exit 0 when there is none.
-# - numbers are parsed in one place: no from_chars or fast_float outside src/core/number.hpp;
+# - numbers are parsed in one place: no from_chars, fast_float, CLI11's lexical_cast, sto*, strto*, ato*
+#   or scanf outside src/core/number.hpp (a number option is apps::add_number);
 # - the library starts no shell: no std::system or popen in src/;
 # - the library names no option: no string literal in src/ that spells a flag ("--name"); an error
 #   names a core::Remedy and each tool's main turns it into its flags;
@@ -23,7 +24,7 @@ report() {  # reads FILE:LINE hits; the caller runs it in this shell (not in a p
     bad=1
   done
 }
-report "a number parsed outside core/number.hpp" < <(grep -rsn --include='*.[ch]pp' -E 'from_chars|fast_float' src apps |
+report "a number parsed outside core/number.hpp" < <(grep -rsn --include='*.[ch]pp' -E 'from_chars|fast_float|lexical_cast|std::sto(d|f|i|l|ld|ll|ul|ull) *\(|strto(d|f|l|ld|ll|ul|ull) *\(|[^_a-z]ato(f|i|l|ll) *\(|scanf *\(' src apps |
   grep -v '^src/core/number.hpp:' | cut -d: -f1,2 || true)
 report "a shell started by the library (use core::run_program)" < <(grep -rsn --include='*.[ch]pp' -E 'std::system *\(|[^_a-z]popen *\(' src |
   cut -d: -f1,2 || true)

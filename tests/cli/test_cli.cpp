@@ -344,3 +344,44 @@ TEST(Cli, OutputThroughASymlinkKeepsTheLink) {
   EXPECT_GT(data(slurp(captured)).size(), 1000u);
   EXPECT_EQ(data(slurp(captured)), data(slurp(real)));
 }
+
+// Every number option of every tool reads its argument by the one number rule (core::number.hpp): the
+// whole argument, decimal, finite, of the option's sign; CLI11's own conversion took nan, inf and hex
+// (ngf-bin --rho-s nan ran to the end and wrote NaN stresses). The options are found from --help, so a
+// new one is tested without being listed here.
+TEST(Cli, EveryNumberOptionTakesTheOneNumberRule) {
+  const std::vector<std::string> tools = {NGF_BIN, NGF_AVERAGE, NGF_FIT, NGF_PDE, NGF_COMPARE, NGF_ACCURACY};
+  std::size_t options = 0;
+  for (const auto& tool : tools) {
+    const auto help = sh(tool + " --help");
+    ASSERT_EQ(help.code, 0) << tool;
+    std::istringstream in(help.out);
+    std::string line;
+    while (std::getline(in, line)) {
+      std::istringstream ls(line);
+      std::string names, type;
+      ls >> names >> type;
+      if (names.rfind("-", 0) != 0) continue;
+      const std::string opt = names.substr(names.rfind(',') == std::string::npos ? 0 : names.rfind(',') + 1);
+      const bool is_float = type.rfind("FLOAT", 0) == 0, is_int = type.rfind("INT", 0) == 0;
+      if (!(is_float || is_int) || line.find("value in") != std::string::npos) continue;  // a named choice
+      ++options;
+      const bool positive = type.find(":POSITIVE") != std::string::npos,
+                 nonnegative = type.find(":NONNEGATIVE") != std::string::npos;
+      std::vector<std::string> refused = {"nan", "inf", "-inf", "0x10", "'1 '", "''", "1,2", "abc"};
+      if (is_float) refused.push_back("1e400");
+      if (is_int) refused.push_back("1.5");
+      if (positive) refused.push_back("0");
+      if (positive || nonnegative) refused.push_back("-1");
+      for (const auto& v : refused) {
+        const auto r = sh(tool + " " + opt + " " + v + " no-such-input");
+        EXPECT_EQ(r.code, 2) << tool << " " << opt << " " << v << ": " << r.err;
+        EXPECT_NE(r.err.find(opt + ": expected a"), std::string::npos) << tool << " " << opt << " " << v << ": " << r.err;
+      }
+      // a good value gets past the options (to the missing input)
+      const auto r = sh(tool + " " + opt + " 1 no-such-input");
+      EXPECT_EQ(r.err.find(opt + ": expected"), std::string::npos) << tool << " " << opt << ": " << r.err;
+    }
+  }
+  EXPECT_GE(options, 27u);  // 27 when written
+}
