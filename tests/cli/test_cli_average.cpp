@@ -175,6 +175,9 @@ TEST(CliAccuracy, TableAndStridedSelections) {
       {"bad stride", avg + " --frames ::0 " + planar, 2, "--frames: expected FIRST:LAST[:STRIDE], integers, STRIDE >= 1"},
       {"itself", acc + " --fields packing_fraction -r " + all + " " + all, 0, "\npacking_fraction\t"},
       {"no reference: NA", acc + " --fields pressure " + all, 0, "\tNA\tNA\tNA\tNA\tNA\n"},
+      {"fields, then the table, then options", acc + " --fields packing_fraction " + all + " -r " + all, 0, "\npacking_fraction\t"},
+      {"two fields", acc + " --fields pressure,packing_fraction " + all, 0, "\npacking_fraction\t"},
+      {"empty field list", acc + " --fields , " + all, 2, "--fields: expected a comma-separated list of columns"},
   };
   for (const auto& c : cases) {
     const auto r = sh(c.cmd);
