@@ -13,7 +13,7 @@
 # joined into OUTDIR/dump.FLOW.txt.zst at the end, as one run would have written it. Per-flow knobs of
 # a scale: the flow's row of scale-SCALE.flows.tsv (flow, then -var NAME VALUE pairs).
 # When the chain is done, OUTDIR/log.lammps holds every leg's log (the legs' own logs are removed) and
-# the MEAN_TOP_WALL_PRESSURE line.
+# the MEAN_TOP_WALL_PRESSURE line, and the deck copy is packed into OUTDIR/deck.tar.zst.
 set -euo pipefail
 # the whole script is one function, read before it runs: bash reads a script as it goes, and a leg
 # lasts hours, during which this file may be edited
@@ -176,6 +176,9 @@ main() {
   fi
   # log.lammps replaces the legs' logs (kept twice they are the largest part of a long flow's files)
   cat log.leg-*.lammps > log.lammps.tmp && mv log.lammps.tmp log.lammps && rm -f log.leg-*.lammps
+  # nothing reads the deck copy again: it is kept as a record of what made the data, packed
+  # (tar -xf deck.tar.zst --zstd, or zstd -dc deck.tar.zst | tar -x)
+  if [ -d deck ]; then tar -cf - deck | zstd -q -19 -o deck.tar.zst.tmp && mv deck.tar.zst.tmp deck.tar.zst && rm -rf deck; fi
   # a part redone after a stop appears twice: its last line counts; column 5, the contact part (decks
   # from 2026-12-16 on), is the load minus what the wall's own damping carries
   awk '{p[$1] = $4; if (NF >= 5) c[$1] = $5} END {for (k in p) {s += p[k]; n++; if (k in c) {sc += c[k]; nc++}}

@@ -43,6 +43,10 @@ cp -a "$b" "$work/dropped"
 "$inputs/run-flow.sh" $flow ci "$b" > "$work/b2.out" 2>&1 || { cat "$work/b2.out"; fail "resumed leg failed"; }
 [ "$(awk -F'\t' '!/^#/' "$b/ledger.tsv" | wc -l)" -eq 2 ] || fail "ledger should hold 2 legs"
 grep -q "^MEAN_TOP_WALL_PRESSURE .* parts 3$" "$b/log.lammps" || fail "no wall pressure over 3 parts in log.lammps"
+# a finished chain keeps one log (both legs in it) and its deck packed
+[ "$(grep -c '^LAMMPS (' "$b/log.lammps")" -eq 2 ] || fail "log.lammps should hold both legs' logs"
+! ls "$b"/log.leg-*.lammps > /dev/null 2>&1 || fail "the legs' logs are kept beside log.lammps"
+[ ! -d "$b/deck" ] && zstd -dc "$b/deck.tar.zst" | tar -t | grep -q '^deck/in.flow$' || fail "the deck is not packed into deck.tar.zst"
 
 # frames, from the parts' layer data
 h5values() { h5dump -y -w 0 -A 0 -d "$2" "$1" | sed -n '/DATA {/,/}/p' | sed '1d;$d' | tr ',' ' '; }
