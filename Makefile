@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO    := results/demo
 SAMPLES := planar-V1 gravity-P1-V1 chute-fv-60
 
-.PHONY: ledger all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study bundle-accuracy
+.PHONY: long-status ledger all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study bundle-accuracy
 # the chain's intermediate files (LAMMPS stamps, layer data) are results, not temporaries: keep them
 .SECONDARY:
 
@@ -166,6 +166,13 @@ reproduce: $(RUN)/compare/summary.tsv
 bundle-profiles: $(foreach f,$(FLOWS),$(RUN)/$(f)/profile.tsv)
 	@mkdir -p data-samples/profiles-$(SCALE)
 	@for f in $(FLOWS); do cp $(RUN)/$$f/profile.tsv data-samples/profiles-$(SCALE)/$$f.profile.tsv; done
+
+# where the long runs stand against issue 14's targets: the finished chains' profiles (the others'
+# small-scale ones), ngf-fit on the 20, a per-flow table and the targets (results/long-status/README.md)
+long-status: build
+	@mkdir -p results/long-status
+	@scripts/long-status.sh $(BUILD) results/long-status > results/long-status/README.md.tmp 2>&1 || { cat results/long-status/README.md.tmp; exit 1; }
+	@mv results/long-status/README.md.tmp results/long-status/README.md && cat results/long-status/README.md
 
 # the long chains' CPU ledger into data-samples/README.md (between the ledger markers)
 ledger:

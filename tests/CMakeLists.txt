@@ -46,6 +46,10 @@ add_test(NAME layering.violation-refused
          COMMAND sh -c "! '${NGF_LAYERING}' \"$0\" >/dev/null && '${NGF_LAYERING}' \"$0\" | grep -qx 'src/io/schema.hpp:2: io includes binning (a higher or parallel layer)'"
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/layering-violation)
 
+# where the long runs stand (scripts/long-status.sh) on the committed long chains
+add_test(NAME long-status COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/long-status.sh ${PROJECT_SOURCE_DIR}
+         $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/long-status)
+
 # the code's contracts (one number parser, no shell in the library, profile columns named by their owner);
 # and the check refuses a tree that breaks each
 set(NGF_CONTRACTS ${PROJECT_SOURCE_DIR}/scripts/check-contracts.sh)

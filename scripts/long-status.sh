@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# Where the long runs stand against issue 14's targets, measured by our own tools.
+#   scripts/long-status.sh BUILD_DIR OUTDIR [LONG_ROOT [SMALL_PROFILES]]
+# Per flow of lammps-inputs/flows.tsv: the finished long chain's profile (ngf-average --check-equilibrium
+# --min-strain 25 over its parts' layer data), else the bundled small-scale profile; then ngf-fit on the
+# 20 (OUTDIR/parameters.tsv, fit-report.md, collapse.tsv) and a Markdown report on stdout: per flow the
+# window, the unflagged layers, their span, lowest I and highest Phi_s, the equilibrium check; then each
+# target of the issue with its number and met / not yet. Exit 0 whatever the targets say (it is a
+# report; the numbers are the point).
+set -euo pipefail
+build=$(cd "$1" && pwd) out=$2 root=${3:-data-samples/long} small=${4:-data-samples/profiles-small}
+here=$(cd "$(dirname "$0")/.." && pwd)
+mkdir -p "$out"
+flows=$(awk -F'\t' '!/^#/ && $1 != "name" {print $1}' "$here/lammps-inputs/flows.tsv")
+profiles=()
+for f in $flows; do
+  p="$out/$f.profile.tsv"
+  if [ -f "$root/$f/.done" ]; then
+    # exit 3: the equilibrium check failed, which the profile records (equilibrium_pass) and ngf-fit reads
+    "$build/ngf-average" -q --check-equilibrium --min-strain 25 "$root/$f"/parts/part-*.bins.h5 -o "$p" \
+      2> "$out/$f.equilibrium.txt" || [ $? -eq 3 ] || { cat "$out/$f.equilibrium.txt" >&2; exit 1; }
+    echo long > "$out/$f.source"
+  else
+    cp "$small/$f.profile.tsv" "$p"
+    echo small > "$out/$f.source"
+  fi
+  profiles+=("$p")
+done
+"$build/ngf-fit" -q --grain-size flow "${profiles[@]}" -o "$out/parameters.tsv" --report "$out/fit-report.md" \
+  --collapse-data "$out/collapse.tsv"
+
+# one row per flow (awk reads the profile's metadata and its column header by name)
+row_awk='
+  BEGIN {FS = "\t"}
+  /^# [a-zA-Z0-9_]+ = / {k = $0; sub(/^# /, "", k); sub(/ = .*/, "", k); x = $0; sub(/^[^=]*= /, "", x); m[k] = x; next}
+  /^#layer\[/ {for (i = 1; i <= NF; i++) {n = $i; sub(/^#/, "", n); sub(/\[.*/, "", n); c[n] = i}; next}
+  /^#/ {next}
+  $c["flags"] == 0 {
+    u++; z = $c["z_over_d"]; I = $c["inertial_number"]; phi = $c["packing_fraction_smoothed"]
+    if (u == 1 || z < zlo) zlo = z; if (u == 1 || z > zhi) zhi = z
+    if (u == 1 || I < Imin) Imin = I; if (u == 1 || phi > phimax) phimax = phi
+  }
+  END {
+    p0 = m["kn_N_per_m"] / (m["kappa"] * m["d_m"]); v0 = sqrt(6 * p0 / (3.141592653589793 * m["rho_s_kg_per_m3"]))
+    window = m["averaged_window_s"] * v0 / m["d_m"]
+    span = u ? zhi - zlo + m["layer_width_d"] : 0
+    eq = m["equilibrium_pass"] == "yes" ? "passes" : "fails"
+    printf "%s\t%s\t%s\t%.3g\t%d\t%.3g\t%s\t%s\t%s (zz %.1f %%, xz %.1f %%)\n", m["flow"], m["family"], m["kappa"], window, u, span,
+      u ? sprintf("%.2g", Imin) : "-", u ? sprintf("%.3f", phimax) : "-", eq, 100 * m["equilibrium_zz_rms_rel"], 100 * m["equilibrium_xz_rms_rel"]
+  }'
+rows=$(for f in $flows; do printf '%s\t' "$(cat "$out/$f.source")"; awk "$row_awk" "$out/$f.profile.tsv"; done)
+
+echo "| flow | scale | κ | window (d/V0) | unflagged layers | unflagged span (d) | lowest I | highest Φs | equilibrium (RMS) |"
+echo "|---|---|---|---|---|---|---|---|---|"
+awk -F'\t' '{printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $2, $1, $4, $5, $6, $7, $8, $9, $10}' <<<"$rows"
+
+# the targets
+param() { awk -F'\t' -v k="$1" '$1 == k {print $2, $3}' "$out/parameters.tsv"; }
+met() { if [ "${1:-0}" = 1 ]; then echo "met"; else echo "not yet"; fi; }
+echo
+echo "Targets (issue 14), from the profiles above and \`ngf-fit\` on them ($(grep -c . <<<"$(awk -F'\t' '$1 == "long"' <<<"$rows")") of 20 flows long):"
+read -r n_without names_without < <(awk -F'\t' '$6 == 0 {n++; s = s (s ? ", " : "") $2} END {print n + 0, (s ? s : "none")}' <<<"$rows")
+echo "- every flow has unflagged layers: $n_without without ($names_without): $(met $([ "$n_without" = 0 ] && echo 1))"
+awk -F'\t' '$3 == "chute" {ok = ($6 >= 26 && $8 != "-" && $8 + 0 <= 1.5e-3); all = all && ok; n++
+  printf "- %s: %d unflagged layers (>= 26), lowest I %s (<= 1.5e-3): %s\n", $2, $6, $8, ok ? "met" : "not yet"}' <<<"$rows"
+awk -F'\t' '$3 == "gravity" {ok = ($7 + 0 >= 6); if ($8 != "-" && (lo == "" || $8 + 0 < lo)) lo = $8 + 0
+  printf "- %s: unflagged span %s d (>= 6): %s\n", $2, $7, ok ? "met" : "not yet"}
+  END {printf "- the gravity family'"'"'s lowest unflagged I: %s (<= 2e-3): %s\n", lo, (lo != "" && lo <= 2e-3) ? "met" : "not yet"}' <<<"$rows"
+read -r n_dense n_dense_slow < <(awk -F'\t' '
+  /^#flow\[/ {for (i = 1; i <= NF; i++) {n = $i; sub(/^#/, "", n); sub(/\[.*/, "", n); c[n] = i}; next}
+  /^#/ {next}
+  $c["packing_fraction_smoothed"] >= 0.625 {d++; if ($c["normalized_fluidity"] <= 0.3) s++}
+  END {print d + 0, s + 0}' "$out/collapse.tsv")
+echo "- F(Φ) points with Φs ≥ 0.625: $n_dense, of them with g·d/δv ≤ 0.3: $n_dense_slow (>= 5): $(met $([ "$n_dense_slow" -ge 5 ] && echo 1))"
+read -r zero zero_se < <(param F_zero_phi)
+printf -- "- F = 0 at Φ = %.4f ± %.4f (the paper's curve: 0.6272)\n" "$zero" "$zero_se"
+read -r b b_se < <(param b); read -r mus mus_se < <(param mu_s); read -r mu2 mu2_se < <(param mu_2)
+printf -- "- μ(I): μs = %.4f ± %.4f (0.3704), μ2 = %.3f ± %.3f (0.95), b = %.3f ± %.3f (1.041): |b − 1.041| = %.3f %s\n" \
+  "$mus" "$mus_se" "$mu2" "$mu2_se" "$b" "$b_se" "$(awk -v b="$b" 'BEGIN {d = b - 1.041; print (d < 0 ? -d : d)}')" \
+  "$(awk -v b="$b" 'BEGIN {d = b - 1.041; print ((d < 0 ? -d : d) <= 0.1 ? "(within 0.1)" : "(more than 0.1: see the b measurement)")}')"
+# the slope of mu(I) as I -> 0 is b = delta_mu/I0: the least-squares line through the slowest planar bulk
+# points measures it without the form's curvature at large I
+awk -F'\t' '
+  /^#flow\[/ {for (i = 1; i <= NF; i++) {n = $i; sub(/^#/, "", n); sub(/\[.*/, "", n); c[n] = i}; next}
+  /^#/ {next}
+  $c["family"] == 0 && $c["inertial_number"] <= 0.015 {n++; x = $c["inertial_number"]; y = $c["friction_coefficient"]; X[n] = x; Y[n] = y; sx += x; sy += y}
+  END {
+    if (n < 3) {print "- μ(I) at small I: fewer than 3 planar bulk points with I <= 0.015"; exit}
+    mx = sx / n; my = sy / n
+    for (i = 1; i <= n; i++) {sxx += (X[i] - mx)^2; sxy += (X[i] - mx) * (Y[i] - my)}
+    s = sxy / sxx; a = my - s * mx
+    for (i = 1; i <= n; i++) r2 += (Y[i] - a - s * X[i])^2
+    se = n > 2 ? sqrt(r2 / (n - 2) / sxx) : 0
+    printf "- μ(I) at small I, the measurement of b without the form: the line through the %d planar bulk points with I <= 0.015 has slope %.2f ± %.2f and intercept %.4f (the slope at I -> 0 is b)\n", n, s, se, a
+  }' "$out/collapse.tsv"
+echo
+echo "(\`$out/fit-report.md\` has the fits; which points each fit left out and why is its first paragraph.)"

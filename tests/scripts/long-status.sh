@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# scripts/long-status.sh on the committed long runs: a row per flow of flows.tsv, each finished chain's
+# profile made from its parts (scale "long"), and the finished chutes' targets met (they were when the
+# chains finished: 27 and 28 unflagged layers down to I = 8e-4 and 9e-4).
+#   tests/scripts/long-status.sh SOURCE_DIR BUILD_DIR WORK_DIR
+set -euo pipefail
+src=$1 build=$2 work=$3
+fail() { echo "long-status: $*" >&2; exit 1; }
+cd "$src"
+rm -rf "$work" && mkdir -p "$work"
+scripts/long-status.sh "$build" "$work" > "$work/report.md" || fail "the script failed"
+flows=$(awk -F'\t' '!/^#/ && $1 != "name"' lammps-inputs/flows.tsv | wc -l)
+rows=$(grep -cE '^\| [a-z]+-[^ ]+ \| (long|small) \|' "$work/report.md")
+[ "$rows" -eq "$flows" ] || fail "$rows flow rows, expected $flows"
+for d in data-samples/long/*/; do
+  f=$(basename "$d")
+  if [ -f "$d/.done" ]; then
+    grep -qE "^\| $f \| long \|" "$work/report.md" || fail "$f is done but not reported from its long chain"
+  fi
+done
+for f in chute-fv-60 chute-fv-90; do
+  [ -f "data-samples/long/$f/.done" ] || continue
+  grep -qE "^- $f: 2[6-9] unflagged layers .*: met$" "$work/report.md" || fail "$f: $(grep "^- $f:" "$work/report.md")"
+done
+grep -q "^- F = 0 at Φ = 0\.6[0-9]* ± 0\.00" "$work/report.md" || fail "no F zero with an error below 0.01"
+grep -q "^- μ(I) at small I, .* has slope" "$work/report.md" || fail "no small-I slope of mu(I)"
+echo "long-status: $rows flows, $(grep -c '| long |' "$work/report.md") from long chains"
