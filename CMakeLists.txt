@@ -72,13 +72,19 @@ target_include_directories(ngf PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(ngf
   PUBLIC Threads::Threads Eigen3::Eigen GSL::gsl
   PRIVATE ${HDF5_C_LIBRARIES} ZLIB::ZLIB zstd::libzstd_shared FastFloat::fast_float)
-target_compile_options(ngf PRIVATE -Wall -Wextra)
+# GCC 12 warns falsely (-Wrestrict, GCC bugs 105329 and 105651) on "literal" + std::string at -O2: the warning is off
+# there, so that a real one stands out in a build that is otherwise silent
+set(NGF_WARNINGS -Wall -Wextra)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12 AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND NGF_WARNINGS -Wno-restrict)
+endif()
+target_compile_options(ngf PRIVATE ${NGF_WARNINGS})
 
 set(NGF_TOOLS ngf-bin ngf-average ngf-fit ngf-pde-solve ngf-compare ngf-accuracy)
 foreach(tool ${NGF_TOOLS})
   add_executable(${tool} apps/${tool}.cpp)
   target_link_libraries(${tool} PRIVATE ngf CLI11::CLI11)
-  target_compile_options(${tool} PRIVATE -Wall -Wextra)
+  target_compile_options(${tool} PRIVATE ${NGF_WARNINGS})
 endforeach()
 install(TARGETS ${NGF_TOOLS} RUNTIME DESTINATION bin)
 

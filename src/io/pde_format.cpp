@@ -36,10 +36,7 @@ PdeFile read_pde(Table table) {
   PdeFile p;
   p.table = std::move(table);
   const Table& t = p.table;
-  const std::string* fmt = t.meta.find(pde_format_key);
-  if (!fmt) throw core::InputError(t.source + ": not ngf-pde-solve output (no pde_format line)");
-  if (*fmt != pde_format_tag)
-    throw core::InputError(t.source + ": pde_format '" + *fmt + "', expected '" + pde_format_tag + "'");
+  require_format(t, pde_format_key, pde_format_tag, "ngf-pde-solve output");
   if (!t.meta.find("flow")) throw core::InputError(t.source + ": no flow name in the header");
   for (std::size_t k = 0; k < pde_columns.size(); ++k)
     if (k >= t.columns.size() || t.columns[k].name != pde_columns[k].name)

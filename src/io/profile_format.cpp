@@ -52,10 +52,7 @@ ProfileFile read_profile(Table table) {
   ProfileFile p;
   p.table = std::move(table);
   const Table& t = p.table;
-  const std::string* fmt = t.meta.find(profile_format_key);
-  if (!fmt) throw core::InputError(t.source + ": not an ngf-average profile (no profile_format line)");
-  if (*fmt != profile_format_tag)
-    throw core::InputError(t.source + ": profile_format '" + *fmt + "', expected '" + profile_format_tag + "'");
+  require_format(t, profile_format_key, profile_format_tag, "an ngf-average profile");
   if (const std::string* g = t.meta.find(grain_size_key)) {
     if (*g == to_string(GrainSize::flow))
       p.grain_size_ = GrainSize::flow;

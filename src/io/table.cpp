@@ -58,6 +58,12 @@ class Lines {
 
 }  // namespace
 
+void require_format(const Table& t, const char* key, const char* tag, const std::string& kind) {
+  const std::string* fmt = t.meta.find(key);
+  if (!fmt) throw core::InputError(t.source + ": not " + kind + " (no " + key + " line)");
+  if (*fmt != tag) throw core::InputError(t.source + ": " + key + " '" + *fmt + "', expected '" + tag + "'");
+}
+
 Column parse_column_label(const std::string& label) {
   const auto open = label.find('[');
   if (open == std::string::npos || label.back() != ']') return {label, ""};

@@ -40,6 +40,10 @@ Table read_table(ByteSource& src);
 // numbers). path "-": stdout; a file appears only when complete (temporary file + rename).
 void write_table(const std::string& path, const Table& t, const core::Provenance& provenance);
 
+// A format's owner checks that t is its format: the metadata line key must read tag. Throws InputError
+// "file: not KIND (no KEY line)" or "file: KEY 'x', expected 'TAG'".
+void require_format(const Table& t, const char* key, const char* tag, const std::string& kind);
+
 // "name[unit]" -> {name, unit}; no brackets: unit "".
 Column parse_column_label(const std::string& label);
 
