@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
                         "hyperbola branch: auto (the data choose), minus, plus");
   ngf::apps::add_number(app, "--mu-max-I", o.mu_max_I, "leave mu(I) points with a larger I out (the paper's range); 0: keep all",
                         ngf::apps::Sign::nonnegative);
+  ngf::apps::add_number(app, "--mu-small-I", o.mu_small_I_max,
+                        "b measured without the form: the slope of the line through the mu(I) points with I at most this",
+                        ngf::apps::Sign::positive);
   app.add_flag("--include-failed-equilibrium", o.include_failed_equilibrium,
                "also fit the flows whose profile failed its equilibrium check (left out by default)");
   app.add_flag("--no-mu", no_mu, "skip the mu(I) fit");

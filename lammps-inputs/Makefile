@@ -5,7 +5,9 @@
 #   NP=2 runs LAMMPS under mpirun; safe with -j. A stopped run (Ctrl-C, a kill, a lost machine) is
 #   resumed from its latest checkpoint by the next make; a finished run (a .done stamp) is not rerun,
 #   even when a deck changes (the run keeps the deck it ran in OUTDIR/deck): remove its directory to redo.
-#   The long scale needs the tools built (NGF_BIN: each sampled part becomes layer data at once).
+#   The long scale needs the tools built (NGF_BIN: each sampled part becomes layer data at once); a
+#   finished long run drops its checkpoints (its files are committed: ~0.5 MB each, and nothing goes on
+#   from them).
 SCALE ?= ci
 NP    ?= 1
 OUT_long := ../data-samples/long
@@ -42,4 +44,5 @@ $(OUT)/%/.done: | flows.tsv
 	@rc=0; ./run-flow.sh $* $(SCALE) $(OUT)/$* $(NP) || rc=$$?; \
 	  if [ $$rc -eq 75 ]; then echo "lammps: $* stopped before the end: make again to resume" >&2; exit 1; fi; \
 	  [ $$rc -eq 0 ] || { echo "lammps: $* failed, logs in $(OUT)/$*/" >&2; exit 1; }
+	$(if $(filter long,$(SCALE)),@rm -f $(OUT)/$*/chain/ckpt_*)
 	@touch $@

@@ -78,20 +78,13 @@ read -r b b_se < <(param b); read -r mus mus_se < <(param mu_s); read -r mu2 mu2
 printf -- "- μ(I): μs = %.4f ± %.4f (0.3704), μ2 = %.3f ± %.3f (0.95), b = %.3f ± %.3f (1.041): |b − 1.041| = %.3f %s\n" \
   "$mus" "$mus_se" "$mu2" "$mu2_se" "$b" "$b_se" "$(awk -v b="$b" 'BEGIN {d = b - 1.041; print (d < 0 ? -d : d)}')" \
   "$(awk -v b="$b" 'BEGIN {d = b - 1.041; print ((d < 0 ? -d : d) <= 0.1 ? "(within 0.1)" : "(more than 0.1: see the b measurement)")}')"
-# the slope of mu(I) as I -> 0 is b = delta_mu/I0: the least-squares line through the slowest planar bulk
-# points measures it without the form's curvature at large I
-awk -F'\t' '
-  /^#flow\[/ {for (i = 1; i <= NF; i++) {n = $i; sub(/^#/, "", n); sub(/\[.*/, "", n); c[n] = i}; next}
-  /^#/ {next}
-  $c["family"] == 0 && $c["inertial_number"] <= 0.015 {n++; x = $c["inertial_number"]; y = $c["friction_coefficient"]; X[n] = x; Y[n] = y; sx += x; sy += y}
-  END {
-    if (n < 3) {print "- μ(I) at small I: fewer than 3 planar bulk points with I <= 0.015"; exit}
-    mx = sx / n; my = sy / n
-    for (i = 1; i <= n; i++) {sxx += (X[i] - mx)^2; sxy += (X[i] - mx) * (Y[i] - my)}
-    s = sxy / sxx; a = my - s * mx
-    for (i = 1; i <= n; i++) r2 += (Y[i] - a - s * X[i])^2
-    se = n > 2 ? sqrt(r2 / (n - 2) / sxx) : 0
-    printf "- μ(I) at small I, the measurement of b without the form: the line through the %d planar bulk points with I <= 0.015 has slope %.2f ± %.2f and intercept %.4f (the slope at I -> 0 is b)\n", n, s, se, a
-  }' "$out/collapse.tsv"
+# b without the form (ngf-fit: the weighted line through the mu(I) points with I <= 0.015)
+read -r slope slope_se < <(param mu_small_I_slope)
+if [ -n "${slope:-}" ]; then
+  printf -- "- b measured without the form, the slope of μ(I) through the %s: %.2f ± %.2f (1.041)\n" \
+    "$(awk -F' = ' '$1 == "# mu_small_I_points" {print $2}' "$out/parameters.tsv") points" "$slope" "$slope_se"
+else
+  echo "- b measured without the form: fewer than 3 μ(I) points with I <= 0.015"
+fi
 echo
-echo "(\`$out/fit-report.md\` has the fits; which points each fit left out and why is its first paragraph.)"
+echo "(\`$out/fit-report.md\` has the fits, each μ(I) point against the fit and the paper, and which points each fit left out and why.)"

@@ -6,6 +6,7 @@
 #include <gsl/gsl_multifit_nlinear.h>
 #include <gsl/gsl_vector.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -181,6 +182,38 @@ ScatterFit fit_with_scatter(const Model& m, const Dataset& data, const std::vect
   out.r = rh;
   out.eps = hi;
   return out;
+}
+
+LineFit fit_line(const Dataset& d) {
+  const std::size_t n = d.size();
+  if (n < 3) throw FitError("line fit: " + std::to_string(n) + " points, at least 3 needed");
+  double S = 0, Sx = 0, Sy = 0, Sxx = 0, Sxy = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double w = d.sigma_y.empty() ? 1.0 : 1.0 / (d.sigma_y[i] * d.sigma_y[i]);
+    if (!std::isfinite(w) || !(w > 0)) throw FitError("line fit: point " + std::to_string(i) + " has no finite positive error");
+    S += w;
+    Sx += w * d.x[i];
+    Sy += w * d.y[i];
+    Sxx += w * d.x[i] * d.x[i];
+    Sxy += w * d.x[i] * d.y[i];
+  }
+  const double D = S * Sxx - Sx * Sx;
+  if (!(D > 1e-12 * S * Sxx)) throw FitError("line fit: the points share one x");
+  LineFit L;
+  L.points = n;
+  L.slope = (S * Sxy - Sx * Sy) / D;
+  L.intercept = (Sxx * Sy - Sx * Sxy) / D;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double w = d.sigma_y.empty() ? 1.0 : 1.0 / (d.sigma_y[i] * d.sigma_y[i]);
+    const double r = d.y[i] - L.intercept - L.slope * d.x[i];
+    L.chi2 += w * r * r;
+  }
+  // without errors the residuals are the only scale; with them, scaled up only when they exceed the errors
+  const double chi2_dof = L.chi2 / static_cast<double>(n - 2);
+  const double scale = d.sigma_y.empty() ? chi2_dof : std::max(1.0, chi2_dof);
+  L.slope_se = std::sqrt(S / D * scale);
+  L.intercept_se = std::sqrt(Sxx / D * scale);
+  return L;
 }
 
 }  // namespace ngf::rheology

@@ -49,4 +49,13 @@ struct ScatterFit {
 };
 ScatterFit fit_with_scatter(const Model& m, const Dataset& data, const std::vector<double>& start);
 
+// The weighted straight line y = a + s x (weights 1/sigma_y^2; sigma_y empty: equal weights), with
+// standard errors from the weighted covariance scaled by max(1, sqrt(chi2/dof)), as fit's. Throws
+// FitError for fewer than 3 points or a single x.
+struct LineFit {
+  double intercept = 0, slope = 0, intercept_se = 0, slope_se = 0, chi2 = 0;
+  std::size_t points = 0;
+};
+LineFit fit_line(const Dataset& data);
+
 }  // namespace ngf::rheology

@@ -150,6 +150,7 @@ FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& op
   // ------------------------------------------------------------ mu(I)
   if (opt.fit_mu) {
     Dataset mu;
+    std::vector<std::string> flow_of_point;
     for (const auto& f : used) {
       if (std::find(opt.mu_families.begin(), opt.mu_families.end(), io::family_name(f.family)) == opt.mu_families.end())
         continue;
@@ -162,6 +163,7 @@ FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& op
         mu.y.push_back(p.mu);
         mu.sigma_x.push_back(p.I_se);
         mu.sigma_y.push_back(p.mu_se);
+        flow_of_point.push_back(f.name);
       };
       if (opt.mu_points == MuPoints::flow)
         add(f.bulk);
@@ -184,6 +186,20 @@ FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& op
     m.law = MuI{r.p[0], r.p[1], r.p[2]};
     m.mu_2_se = std::sqrt(scaled_cov(r, 0, 0) + scaled_cov(r, 1, 1) + 2 * scaled_cov(r, 0, 1));
     m.b_se = propagate(r, [](const std::vector<double>& p) { return p[1] / p[2]; });
+    Dataset small;
+    for (std::size_t i = 0; i < mu.size(); ++i)
+      if (mu.x[i] <= opt.mu_small_I_max) {
+        small.x.push_back(mu.x[i]);
+        small.y.push_back(mu.y[i]);
+        small.sigma_y.push_back(mu.sigma_y[i]);
+      }
+    try {
+      m.small_I = fit_line(small);
+    } catch (const FitError& e) {
+      m.small_I_problem = e.what();
+    }
+    m.data = std::move(mu);
+    m.data_flow = std::move(flow_of_point);
     L.mu = m;
   }
 
@@ -273,6 +289,11 @@ io::ParameterFile parameter_file(const FittedLaws& L) {
       for (int b = a + 1; b < 3; ++b) add(std::string("cov_") + names[a] + "_" + names[b], scaled_cov(r, a, b), 0);
     pf.meta.set("mu_points", std::to_string(r.points) + " (" + to_string(L.settings.mu_points) + ", families " +
                                  joined(L.settings.mu_families) + ")");
+    if (const auto& s = L.mu->small_I) {
+      add("mu_small_I_slope", s->slope, s->slope_se);
+      add("mu_small_I_intercept", s->intercept, s->intercept_se);
+      pf.meta.set("mu_small_I_points", std::to_string(s->points) + " (I <= " + core::shortest(L.settings.mu_small_I_max) + ")");
+    }
     pf.meta.set("mu_chi2_per_dof", core::shortest(r.chi2_per_dof()));
     pf.meta.set("mu_scatter_rel", core::shortest(L.mu->fit.eps));
     pf.meta.set("mu_paper", "mu_s = " + core::format("%.4g", pm.mu_s) + ", mu_2 = " + core::format("%.3g", pm.mu_2()) +
@@ -329,6 +350,27 @@ std::string fit_report(const FittedLaws& L) {
     rep += "| μ2 | " + core::format("%.4f", L.mu->law.mu_2()) + " ± " + core::format("%.4f", L.mu->mu_2_se) + " | " + core::format("%.3g", pm.mu_2()) + " |\n";
     rep += "| I0 | " + core::format("%.4f", r.p[2]) + " ± " + core::format("%.4f", r.se[2]) + " | " + core::format("%.3g", pm.I0) + " |\n";
     rep += "| b = Δμ/I0 | " + core::format("%.4f", L.mu->law.b()) + " ± " + core::format("%.4f", L.mu->b_se) + " | " + core::format("%.4g", pm.b()) + " |\n\n";
+    // b without the form, and each point against the fit and the paper: where a b off the paper's comes from
+    const std::string small_max = core::shortest(opt.mu_small_I_max);
+    if (const auto& s = L.mu->small_I)
+      rep += "b measured without the form: the weighted line through the " + std::to_string(s->points) +
+             " points with I ≤ " + small_max + " has slope " + core::format("%.3f", s->slope) + " ± " +
+             core::format("%.3f", s->slope_se) + " and intercept " + core::format("%.4f", s->intercept) + " ± " +
+             core::format("%.4f", s->intercept_se) +
+             " (μ = μs + b I + O(I²): the slope at I → 0 is b, the intercept μs).\n\n";
+    else
+      rep += "b measured without the form: none (" + L.mu->small_I_problem + "; points with I ≤ " + small_max + ").\n\n";
+    const Dataset& d = L.mu->data;
+    if (d.size() <= 40) {
+      rep += "| point | I | μ | μ − fit | μ − paper |\n|---|---|---|---|---|\n";
+      for (std::size_t i = 0; i < d.size(); ++i) {
+        const double se = d.sigma_y[i], rf = d.y[i] - L.mu->law(d.x[i]), rp = d.y[i] - pm(d.x[i]);
+        rep += "| " + L.mu->data_flow[i] + " | " + core::format("%.3g", d.x[i]) + " | " + core::format("%.4f", d.y[i]) +
+               " ± " + core::format("%.4f", se) + " | " + core::format("%+.4f", rf) + " (" + core::format("%+.1f", rf / se) +
+               " σ) | " + core::format("%+.4f", rp) + " (" + core::format("%+.1f", rp / se) + " σ) |\n";
+      }
+      rep += "\n";
+    }
   }
   if (L.F) {
     const auto& best = L.F->branches.branches[L.F->best];

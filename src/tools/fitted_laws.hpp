@@ -31,6 +31,9 @@ struct FitSettings {
   Branch branch = Branch::automatic;
   bool include_failed_equilibrium = false;  // also fit flows whose equilibrium check failed
   double mu_max_I = 0.6;  // mu(I) points above this I are left out (the paper's range); <= 0: none
+  // b measured without the form: the weighted line through the mu(I) points with I <= this; its slope
+  // is what b is at I -> 0 (mu = mu_s + b I + O(I^2))
+  double mu_small_I_max = 0.015;
   bool fit_mu = true, fit_f = true;
 };
 
@@ -45,6 +48,10 @@ struct MuFit {
   rheology::ScatterFit fit;  // p = mu_s, delta_mu, I0
   rheology::MuI law;
   double mu_2_se = 0, b_se = 0;
+  rheology::Dataset data;          // the points fitted (x = I, y = mu)
+  std::vector<std::string> data_flow;  // each point's flow
+  std::optional<rheology::LineFit> small_I;  // the line through the points with I <= mu_small_I_max (>= 3 of them)
+  std::string small_I_problem;     // why there is none
 };
 
 // The supplement's alternative collapses, per point of the F fit, and how well each collapses.

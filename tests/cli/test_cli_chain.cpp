@@ -110,6 +110,18 @@ TEST(CliFit, TwentyBundledFlowsGivePhysicalLaws) {
   EXPECT_LT(F(0.62), F(0.60));
   EXPECT_GT(p.at("F_zero_phi"), 0.58);
   EXPECT_LT(p.at("F_zero_phi"), 0.66);
+  // b measured without the form: the small-I slope (profiles-small: V0.25 at I = 0.0157 and the three
+  // slow planar flows, which have no unflagged layers there, leave fewer than 3 points: none), and
+  // each point against the fit and the paper
+  EXPECT_NE(r.err.find("b measured without the form: none (line fit: 0 points"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("| planar-V1 | 0.0"), std::string::npos) << r.err;
+  const auto wide = sh(fit + " --mu-small-I 0.1 " + all_profiles() + " -o -");
+  ASSERT_EQ(wide.code, 0) << wide.err;
+  const auto pw = parameters(wide.out);
+  EXPECT_GT(pw.at("mu_small_I_slope"), 0.3);  // mu rises with I
+  EXPECT_LT(pw.at("mu_small_I_slope"), 1.5);
+  EXPECT_NEAR(pw.at("mu_small_I_intercept"), pw.at("mu_s"), 0.02);
+  EXPECT_EQ(header(wide.out).at("mu_small_I_points"), "3 (I <= 0.1)");
   // the report compares the supplement's alternatives
   EXPECT_NE(r.err.find("equation of state"), std::string::npos);
   EXPECT_NE(r.err.find("paper's hyperbola"), std::string::npos);

@@ -23,5 +23,6 @@ for f in chute-fv-60 chute-fv-90; do
   grep -qE "^- $f: 2[6-9] unflagged layers .*: met$" "$work/report.md" || fail "$f: $(grep "^- $f:" "$work/report.md")"
 done
 grep -q "^- F = 0 at Φ = 0\.6[0-9]* ± 0\.00" "$work/report.md" || fail "no F zero with an error below 0.01"
-grep -q "^- μ(I) at small I, .* has slope" "$work/report.md" || fail "no small-I slope of mu(I)"
+grep -q "^- b measured without the form, the slope of μ(I) through the [0-9]* (I <= 0.015) points: [0-9.]* ± " "$work/report.md" ||
+  fail "no small-I slope of mu(I): $(grep '^- b measured' "$work/report.md")"
 echo "long-status: $rows flows, $(grep -c '| long |' "$work/report.md") from long chains"

@@ -175,3 +175,41 @@ TEST(Fits, FailuresAreClearErrors) {
   auto d = mu_data(paper_mu_i, 2);
   EXPECT_THROW(fit(mu_i_model(), d, {0.37, 0.58, -d.x[4]}), FitError);
 }
+
+// The weighted line behind "b measured without the form": exact on a line; on three points with known
+// residuals, the textbook standard errors (equal weights: s^2 = chi^2/(n-2)); refuses what it cannot fit.
+TEST(LineFit, ExactLineAndTextbookErrors) {
+  Dataset d;
+  for (double x : {0.001, 0.004, 0.01, 0.015}) {
+    d.x.push_back(x);
+    d.y.push_back(0.37 + 1.041 * x);
+    d.sigma_y.push_back(0.001);
+  }
+  LineFit L = fit_line(d);
+  EXPECT_NEAR(L.slope, 1.041, 1e-9);
+  EXPECT_NEAR(L.intercept, 0.37, 1e-12);
+  EXPECT_EQ(L.points, 4u);
+  // unweighted x = 0, 1, 2 and y = 0, 2, 1: slope 0.5, intercept 0.5, residuals -0.5, 1, -0.5 (chi^2 1.5),
+  // s^2 = 1.5; Sxx about the mean = 2: se(slope) = sqrt(1.5/2), se(intercept) = sqrt(1.5 (1/3 + 1/2))
+  Dataset u;
+  u.x = {0, 1, 2};
+  u.y = {0, 2, 1};
+  L = fit_line(u);
+  EXPECT_NEAR(L.slope, 0.5, 1e-12);
+  EXPECT_NEAR(L.intercept, 0.5, 1e-12);
+  EXPECT_NEAR(L.chi2, 1.5, 1e-12);
+  EXPECT_NEAR(L.slope_se, std::sqrt(0.75), 1e-12);
+  EXPECT_NEAR(L.intercept_se, std::sqrt(1.5 * (1.0 / 3 + 0.5)), 1e-12);
+  // with errors larger than the scatter, the errors set the standard errors (not scaled down)
+  u.sigma_y = {10, 10, 10};
+  L = fit_line(u);
+  EXPECT_NEAR(L.slope_se, 10 * std::sqrt(0.5), 1e-9);
+  Dataset two;
+  two.x = {1, 2};
+  two.y = {1, 2};
+  EXPECT_THROW(fit_line(two), FitError);
+  Dataset same;
+  same.x = {1, 1, 1};
+  same.y = {1, 2, 3};
+  EXPECT_THROW(fit_line(same), FitError);
+}
