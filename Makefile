@@ -21,9 +21,12 @@ build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
 # The main job on the bundled data: the ci dumps -> layer data -> steady profiles with equilibrium checks
-# (short runs: strain ~4 over the window, hence --min-strain 1); then the 20 bundled small-scale
-# profiles -> mu(I) and F(Phi) fits -> PDE solutions -> the comparison report and figures.
-PROFILES_SMALL := $(sort $(wildcard data-samples/profiles-small/*.profile.tsv))
+# (short runs: strain ~4 over the window, hence --min-strain 1); then the 20 bundled profiles -> mu(I)
+# and F(Phi) fits -> PDE solutions -> the comparison report and figures.
+# the bundled profiles: the long scale's once all 20 are there (make bundle-profiles SCALE=long), else
+# the small scale's (PROFILES=data-samples/profiles-small to choose)
+PROFILES ?= $(if $(wildcard data-samples/profiles-long/*.profile.tsv),data-samples/profiles-long,data-samples/profiles-small)
+PROFILES_DEMO := $(sort $(wildcard $(PROFILES)/*.profile.tsv))
 demo: build
 	@mkdir -p $(DEMO)/pde
 	@for f in $(SAMPLES); do \
@@ -32,14 +35,14 @@ demo: build
 	  $(BUILD)/ngf-average --check-equilibrium --min-strain 1 $(DEMO)/$$f.bins.h5 -o $(DEMO)/$$f.profile.tsv \
 	    && echo "demo: $(DEMO)/$$f.profile.tsv" || exit 1; \
 	done
-	$(BUILD)/ngf-fit -q $(PROFILES_SMALL) -o $(DEMO)/parameters.tsv --report $(DEMO)/fit-report.md \
+	$(BUILD)/ngf-fit -q $(PROFILES_DEMO) -o $(DEMO)/parameters.tsv --report $(DEMO)/fit-report.md \
 	  --collapse-data $(DEMO)/collapse.tsv
-	@for p in $(PROFILES_SMALL); do f=$$(basename $$p .profile.tsv); \
+	@for p in $(PROFILES_DEMO); do f=$$(basename $$p .profile.tsv); \
 	  $(BUILD)/ngf-pde-solve -q --params $(DEMO)/parameters.tsv $$p -o $(DEMO)/pde/$$f.pde.tsv 2> $(DEMO)/pde/$$f.log \
 	    || grep -q "fewer than 3 layers" $(DEMO)/pde/$$f.log || { cat $(DEMO)/pde/$$f.log; exit 1; }; \
 	done
 	$(BUILD)/ngf-compare -q --params $(DEMO)/parameters.tsv $$(for p in $(DEMO)/pde/*.pde.tsv; do printf -- '--pde %s ' $$p; done) \
-	  $(PROFILES_SMALL) \
+	  $(PROFILES_DEMO) \
 	  -o $(DEMO)/summary.tsv --report $(DEMO)/report.md --figures $(DEMO)/figures
 	@echo "demo: $(DEMO)/report.md, $(DEMO)/fit-report.md, figures in $(DEMO)/figures/"
 
