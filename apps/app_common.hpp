@@ -46,6 +46,18 @@ inline std::string remedy_hint(core::Remedy r) {
   return "";
 }
 
+// T, or the T of a std::optional<T>: what an option's value is (an optional target is "unset" by default).
+template <class T>
+struct ValueOf {
+  using type = T;
+};
+template <class T>
+struct ValueOf<std::optional<T>> {
+  using type = T;
+};
+template <class T>
+using value_of_t = typename ValueOf<T>::type;
+
 // Parses the options declared on app, then runs action(provenance); every error ends here as one
 // line "tool: message" and a non-zero exit (2 for bad options, 1 for everything else).
 template <class Action>
@@ -97,13 +109,6 @@ inline std::function<void(const core::Progress&)> progress_printer(const char* t
     std::fprintf(stderr, "\r%s: %s\033[K", tool, line.c_str());
   };
 }
-// --grain-size, declared once for the tools that take it: the d in I and g d/dv (io::GrainSize).
-inline const std::map<std::string, io::GrainSize> grain_size_names{{"flow", io::GrainSize::flow}, {"layer", io::GrainSize::layer}};
-template <class T>
-CLI::Option* add_grain_size(CLI::App& app, T& target, const std::string& what) {
-  return app.add_option("--grain-size", target, what)->transform(CLI::CheckedTransformer(grain_size_names, CLI::ignore_case));
-}
-
 // The options every tool shares, declared once (GROMACS runnercommon, samtools' global options):
 // -o/--output (what: the output's kind, e.g. "profile TSV"), -q/--quiet (what it silences) and
 // --params (ngf-fit's parameter file).
@@ -140,21 +145,13 @@ CLI::Option* add_parsed(CLI::App& app, const std::string& name, const std::strin
 
 // The sign a number option must have.
 enum class Sign { any, positive, nonnegative };
-template <class T>
-struct NumberTarget {
-  using type = T;
-};
-template <class T>
-struct NumberTarget<std::optional<T>> {
-  using type = T;
-};
 // A number option read by the one number rule (core::to_number / to_integer: the whole argument,
 // finite, decimal), of the given sign; CLI11's own conversion would take nan, inf and hex (0x10). T is a
 // floating or integer type or std::optional of one. The default is shown in --help when it is a value the
 // option could be given (a sentinel such as 0 for "from the metadata" is not).
 template <class T>
 CLI::Option* add_number(CLI::App& app, const std::string& name, T& target, const std::string& what, Sign sign = Sign::any) {
-  using V = typename NumberTarget<T>::type;
+  using V = value_of_t<T>;
   static_assert(std::is_arithmetic_v<V>, "add_number: a number, or an optional number");
   constexpr bool integral = std::is_integral_v<V>;
   const char* sign_word = sign == Sign::positive ? "positive " : sign == Sign::nonnegative ? "non-negative " : "";
@@ -209,26 +206,35 @@ CLI::Option* add_numbers(CLI::App& app, const std::string& name, std::optional<s
       [&target](const std::array<double, N>& v) { target = v; }, what);
 }
 
-// One of a few named values, parsed into its enum here (a usage error names the choices).
-template <class E>
-CLI::Option* add_choice(CLI::App& app, const std::string& name, E& target,
-                        const std::vector<std::pair<std::string, E>>& names, const std::string& what) {
+// One of a few named values, parsed into its enum here (a usage error names the choices). target is
+// E, or std::optional<E> (no default shown: unset means "as the input says").
+template <class T>
+CLI::Option* add_choice(CLI::App& app, const std::string& name, T& target,
+                        const std::vector<std::pair<std::string, value_of_t<T>>>& names, const std::string& what) {
+  using E = value_of_t<T>;
   std::vector<std::string> keys;
   std::string dflt;
   for (const auto& [k, v] : names) {
     keys.push_back(k);
-    if (v == target && dflt.empty()) dflt = k;
+    if constexpr (std::is_same_v<T, E>)
+      if (v == target && dflt.empty()) dflt = k;
   }
-  return app
-      .add_option_function<std::string>(
-          name,
-          [&target, names](const std::string& t) {
-            for (const auto& [k, v] : names)
-              if (k == t) target = v;
-          },
-          what)
-      ->check(CLI::IsMember(keys))
-      ->default_str(dflt);
+  auto* opt = app.add_option_function<std::string>(
+                     name,
+                     [&target, names](const std::string& t) {
+                       for (const auto& [k, v] : names)
+                         if (k == t) target = v;
+                     },
+                     what)
+                  ->check(CLI::IsMember(keys));
+  if (!dflt.empty()) opt->default_str(dflt);
+  return opt;
+}
+
+// --grain-size, declared once for the tools that take it: the d in I and g d/dv (io::GrainSize).
+template <class T>
+CLI::Option* add_grain_size(CLI::App& app, T& target, const std::string& what) {
+  return add_choice(app, "--grain-size", target, {{"flow", io::GrainSize::flow}, {"layer", io::GrainSize::layer}}, what);
 }
 
 // "a,b" -> words, each one of allowed; one argument (a vector option would take the next file too).

@@ -60,15 +60,12 @@ int main(int argc, char** argv) {
                "print the equilibrium report and exit 3 if a check exceeds the tolerance");
   ngf::apps::add_number(app, "--tolerance", o.tolerance, "equilibrium tolerance, relative to the largest predicted stress",
                         Sign::positive);
-  const std::map<std::string, ngf::averaging::WallSurface> surfaces{{"mean", ngf::averaging::WallSurface::mean},
-                                                                    {"face", ngf::averaging::WallSurface::face}};
-  app.add_option("--wall-surface", ps.wall_surface,
-                 "heights and the wall exclusion from: mean (z+R of the wall's grains) or face (what the flowing grains touch)")
-      ->transform(CLI::CheckedTransformer(surfaces, CLI::ignore_case));
+  ngf::apps::add_choice(app, "--wall-surface", ps.wall_surface,
+                        {{"mean", ngf::averaging::WallSurface::mean}, {"face", ngf::averaging::WallSurface::face}},
+                        "heights and the wall exclusion from: mean (z+R of the wall's grains) or face (what the flowing grains touch)");
   ngf::apps::add_grain_size(app, ps.grain_size,
                             "d in I and g d/dv: flow (the flow's mean diameter d_m, the paper's) or layer (each layer's "
-                            "cross-section-weighted mean)")
-      ->capture_default_str();
+                            "cross-section-weighted mean)");
   ngf::apps::add_quiet(app, quiet, "no report or progress on stderr");
   int status = 0;
   const int rc = ngf::apps::run_tool(app, "ngf-average", argc, argv, [&](const ngf::core::Provenance& prov) {
