@@ -237,7 +237,8 @@ CLI::Option* add_grain_size(CLI::App& app, T& target, const std::string& what) {
   return add_choice(app, "--grain-size", target, {{"flow", io::GrainSize::flow}, {"layer", io::GrainSize::layer}}, what);
 }
 
-// "a,b" -> words, each one of allowed; one argument (a vector option would take the next file too).
+// "a,b" -> words, each one of allowed (empty: any word); one argument (a vector option would take the
+// next file too).
 inline CLI::Option* add_word_list(CLI::App& app, const std::string& name, std::vector<std::string>& target,
                                   const std::vector<std::string>& allowed, const std::string& what) {
   return add_parsed(
@@ -246,7 +247,7 @@ inline CLI::Option* add_word_list(CLI::App& app, const std::string& name, std::v
         auto words = io::parse_word_list(text);
         if (words.empty()) return std::nullopt;
         for (const auto& w : words)
-          if (std::find(allowed.begin(), allowed.end(), w) == allowed.end()) {
+          if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), w) == allowed.end()) {
             std::string list;
             for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
             why = "'" + w + "' is not one of " + list;

@@ -15,14 +15,7 @@ int main(int argc, char** argv) {
   app.add_option("table", o.table, "profile or pde TSV to assess (- for stdin)")->required();
   app.add_option("-r,--reference", o.reference, "reference TSV (the best-resolved run of the series)");
   ngf::apps::add_params(app, o.parameters, "adds the mu_law and F_law rows");
-  // one argument (a vector option would take the table after it as a field too)
-  ngf::apps::add_parsed(
-      app, "--fields", "LIST", "expected a comma-separated list of columns",
-      [](const std::string& text, std::string&) -> std::optional<std::vector<std::string>> {
-        auto w = ngf::io::parse_word_list(text);
-        return w.empty() ? std::nullopt : std::optional(std::move(w));
-      },
-      [&o](std::vector<std::string> w) { o.fields = std::move(w); }, "columns to assess, a,b,... (default: the study's fields present)");
+  ngf::apps::add_word_list(app, "--fields", o.fields, {}, "columns to assess, a,b,... (default: the study's fields present)");
   ngf::apps::add_output(app, o.output, "accuracy TSV");
   return ngf::apps::run_tool(app, "ngf-accuracy", argc, argv,
                              [&](const ngf::core::Provenance& prov) { ngf::tools::run_accuracy(o, prov); });

@@ -19,7 +19,6 @@ int main(int argc, char** argv) {
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
   CLI::App app;
   ngf::tools::BinOptions o;
-  std::string binary_columns;
   bool quiet = false;
   o.threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
   app.description(
@@ -64,11 +63,11 @@ int main(int argc, char** argv) {
   app.add_option("--stress-columns", o.stress_prefix,
                  "per-atom stress columns PREFIX[1..6] (default: first c_*[1] set)");
   app.add_flag("--no-stress", o.no_stress, "dumps have no per-atom stress; skip the stress");
-  app.add_option("--binary-columns", binary_columns, "column names for old binary dumps without a column header");
+  ngf::apps::add_word_list(app, "--binary-columns", o.binary_columns, {},
+                           "column names for old binary dumps without a column header, a,b,...");
   ngf::apps::add_number(app, "-j,--threads", o.threads, "worker threads", Sign::positive);
   ngf::apps::add_quiet(app, quiet, "no progress on stderr");
   return ngf::apps::run_tool(app, "ngf-bin", argc, argv, [&](const ngf::core::Provenance& prov) {
-    o.binary_columns = ngf::io::parse_word_list(binary_columns);
     auto progress = ngf::apps::progress_printer("ngf-bin", quiet);
     auto sum = ngf::tools::run_bin(o, prov, progress);
     ngf::apps::progress_done(quiet);

@@ -177,7 +177,7 @@ TEST(CliAccuracy, TableAndStridedSelections) {
       {"no reference: NA", acc + " --fields pressure " + all, 0, "\tNA\tNA\tNA\tNA\tNA\n"},
       {"fields, then the table, then options", acc + " --fields packing_fraction " + all + " -r " + all, 0, "\npacking_fraction\t"},
       {"two fields", acc + " --fields pressure,packing_fraction " + all, 0, "\npacking_fraction\t"},
-      {"empty field list", acc + " --fields , " + all, 2, "--fields: expected a comma-separated list of columns"},
+      {"empty field list", acc + " --fields , " + all, 2, "--fields: expected a comma-separated list"},
   };
   for (const auto& c : cases) {
     const auto r = sh(c.cmd);
