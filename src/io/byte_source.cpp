@@ -7,6 +7,7 @@
 #include <zlib.h>
 #include <zstd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <vector>
@@ -245,6 +246,31 @@ std::unique_ptr<ByteSource> open_source(const std::string& path) {
 
 std::unique_ptr<ByteSource> bytes_source(const std::string& name, std::string bytes) {
   return detect(std::make_unique<MemoryReader>(std::move(bytes)), name);
+}
+
+PeekedSource::PeekedSource(ByteSource& inner) : inner_(inner) {
+  name_ = inner.name();
+  compression_ = inner.compression();
+}
+
+const std::string& PeekedSource::peek(std::size_t n) {
+  char buf[256];
+  while (ahead_.size() < n) {
+    const std::size_t r = inner_.read(buf, std::min(sizeof buf, n - ahead_.size()));
+    if (r == 0) break;
+    ahead_.append(buf, r);
+  }
+  return ahead_;
+}
+
+std::size_t PeekedSource::read(char* buf, std::size_t n) {
+  if (pos_ < ahead_.size()) {
+    const std::size_t got = std::min(n, ahead_.size() - pos_);
+    std::memcpy(buf, ahead_.data() + pos_, got);
+    pos_ += got;
+    return got;
+  }
+  return inner_.read(buf, n);
 }
 
 std::string read_all(ByteSource& src, std::size_t limit, const std::string& what) {

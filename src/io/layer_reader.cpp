@@ -18,15 +18,16 @@ namespace ngf::io {
 
 namespace {
 
+const std::string hdf5_signature("\x89HDF\r\n\x1a\n", 8);
+
 bool is_hdf5(const std::string& path) {
   if (path == "-") return false;
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) return false;  // the TSV path reports the error
-  unsigned char m[8] = {};
+  char m[8] = {};
   const std::size_t n = std::fread(m, 1, 8, f);
   std::fclose(f);
-  static const unsigned char sig[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
-  return n == 8 && std::equal(m, m + 8, sig);
+  return n == 8 && std::string(m, 8) == hdf5_signature;
 }
 
 void fill_origin(LayerSeries& s) {
@@ -140,10 +141,7 @@ std::vector<T> read_dataset(hid_t file, const std::string& name, hid_t type, std
   return v;
 }
 
-LayerSeries from_hdf5(const std::string& path) {
-  h5::silence_errors();
-  h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (f.id < 0) throw core::InputError(path + ": cannot open as HDF5 (damaged or truncated?)");
+LayerSeries from_hdf5(hid_t f, const std::string& path) {
   LayerSeries s;
   s.source = path;
   hsize_t idx = 0;
@@ -180,16 +178,45 @@ LayerSeries from_hdf5(const std::string& path) {
   return s;
 }
 
+LayerSeries from_hdf5_file(const std::string& path) {
+  h5::silence_errors();
+  h5::Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (f.id < 0) throw core::InputError(path + ": cannot open as HDF5 (damaged or truncated?)");
+  return from_hdf5(f, path);
+}
+
+// An HDF5 file held in memory (from a pipe): the core driver opens the image without a file.
+LayerSeries from_hdf5_image(std::string image, const std::string& name) {
+  h5::silence_errors();
+  h5::Handle fapl(h5::check(H5Pcreate(H5P_FILE_ACCESS), "file access list"), H5Pclose);
+  h5::check(H5Pset_fapl_core(fapl, 1 << 20, 0), "core driver");
+  h5::check(H5Pset_file_image(fapl, image.data(), image.size()), "file image");
+  h5::Handle f(H5Fopen(name.c_str(), H5F_ACC_RDONLY, fapl), H5Fclose);
+  if (f.id < 0) throw core::InputError(name + ": cannot open as HDF5 (damaged or truncated?)");
+  return from_hdf5(f, name);
+}
+
 }  // namespace
 
 namespace {
 LayerSeries checked(LayerSeries s);  // refuses non-finite values
 }  // namespace
 
-LayerSeries read_layer_series(ByteSource& src) { return checked(from_table(read_table(src))); }
+// HDF5 or the TSV stream, told apart by the first bytes (after gzip or zstd, as for files); HDF5 from a
+// pipe is read into memory (up to 4 GiB) and opened as an image.
+LayerSeries read_layer_series(ByteSource& raw) {
+  PeekedSource src(raw);
+  if (src.peek(8) == hdf5_signature)
+    return checked(from_hdf5_image(read_all(src, std::size_t{4} << 30, "layer data"), src.name()));
+  return checked(from_table(read_table(src)));
+}
 
 LayerSeries read_layer_series(const std::string& path) {
-  return checked(is_hdf5(path) ? from_hdf5(path) : from_table(read_table(path)));
+  if (path == "-") {
+    auto src = open_source(path);
+    return read_layer_series(*src);
+  }
+  return checked(is_hdf5(path) ? from_hdf5_file(path) : from_table(read_table(path)));
 }
 
 

@@ -33,9 +33,9 @@ struct LayerSeries {
   void append_frame(const LayerSeries& from, std::size_t i);
 };
 
-// path: *.h5 / HDF5 by content, anything else (or "-") as the TSV stream.
+// path ("-": stdin): HDF5 or the TSV stream, by content (gzip and zstd undone first on a stream).
 LayerSeries read_layer_series(const std::string& path);
-// The TSV stream from bytes (tests, fuzzers); HDF5 is read from a path only.
+// The same from bytes (a pipe, a buffer: tests, fuzzers); HDF5 is read into memory and opened there.
 LayerSeries read_layer_series(ByteSource& src);
 
 // Concatenates parts of one run in timestep order. Parts must share the flow and the layer grid;

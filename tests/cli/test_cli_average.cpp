@@ -100,6 +100,25 @@ TEST(CliAverage, Hdf5AndTsvInputsGiveTheSameProfile) {
       EXPECT_NEAR(pa.rows[i][j], pb.rows[i][j], 1e-12 * (1 + std::abs(pa.rows[i][j]))) << pa.names[j];
 }
 
+// HDF5 layer data through a pipe (ssh cat, a tar, gzip): read into memory and opened there, the same
+// profile as from the path; a truncated file on a pipe is an error naming stdin
+TEST(CliAverage, Hdf5ThroughAPipeIsTheFile) {
+  const std::string h5 = bins("planar-V1", ".h5");
+  const auto a = sh(avg + " -q " + h5);
+  const auto b = sh("cat " + h5 + " | " + avg + " -q -");
+  const auto c = sh("gzip -c " + h5 + " | " + avg + " -q -");
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  ASSERT_EQ(c.code, 0) << c.err;
+  const Profile pa = parse(a.out), pb = parse(b.out), pc = parse(c.out);
+  ASSERT_GT(pa.rows.size(), 20u);
+  EXPECT_EQ(pa.rows, pb.rows);
+  EXPECT_EQ(pa.rows, pc.rows);
+  const auto t = sh("head -c 3000 " + h5 + " | " + avg + " -q -");
+  EXPECT_EQ(t.code, 1);
+  EXPECT_NE(t.err.find("<stdin>: cannot open as HDF5 (damaged or truncated?)"), std::string::npos) << t.err;
+}
+
 TEST(CliAverage, PartsMergeToTheWhole) {
   // the TSV stream split at frame 15 into two files: the merged profile equals the whole one
   const std::string whole = bins("planar-V1", ".tsv");
