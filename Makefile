@@ -171,11 +171,14 @@ bundle-profiles: $(foreach f,$(FLOWS),$(RUN)/$(f)/profile.tsv)
 	@for f in $(FLOWS); do cp $(RUN)/$$f/profile.tsv data-samples/profiles-$(SCALE)/$$f.profile.tsv; done
 
 # where the long runs stand against issue 14's targets: the finished chains' profiles (the others'
-# small-scale ones), ngf-fit on the 20, a per-flow table and the targets (results/long-status/README.md)
+# small-scale ones), ngf-fit on the 20, a per-flow table and the targets (results/long-status/README.md, and
+# into data-samples/README.md between its long-status markers)
 long-status: build
 	@mkdir -p results/long-status
 	@scripts/long-status.sh $(BUILD) results/long-status > results/long-status/README.md.tmp 2>&1 || { cat results/long-status/README.md.tmp; exit 1; }
 	@mv results/long-status/README.md.tmp results/long-status/README.md && cat results/long-status/README.md
+	@awk 'FNR == NR {t = t $$0 "\n"; next} /^<!-- long-status/ {print; printf "%s", t; skip = 1; next} /^<!-- \/long-status/ {skip = 0} !skip' \
+	  results/long-status/README.md data-samples/README.md > data-samples/README.md.tmp && mv data-samples/README.md.tmp data-samples/README.md
 
 # the long chains' CPU ledger into data-samples/README.md (between the ledger markers)
 ledger:
