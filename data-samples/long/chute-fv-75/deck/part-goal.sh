@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The goal of a sampled flow, checked after every part (part-done.sh): simulate only as long as the
+# scene calls for.
+#   part-goal.sh BUILD_DIR MIN_WINDOW MIN_STRAIN [MAX_SHORT]
+# Creates chain/goal_met when the parts sampled so far span at least MIN_WINDOW (in d/V0, V0 =
+# sqrt(6 P0/(pi rho_s)), P0 = kn/(kappa d)) and at most MAX_SHORT (default 0) of the layers outside the
+# wall exclusion have accumulated less than MIN_STRAIN over them (ngf-average's strain flag, bit 2).
+# Where the slowest layers never get there (a chute's creeping core), the scale's step cap ends
+# sampling instead. Writes its reckoning to stdout (chain/goal.log).
+set -euo pipefail
+build=$1 min_window=$2 min_strain=$3 max_short=${4:-0}
+ls parts/part-*.bins.h5 > /dev/null 2>&1 || exit 0
+"$build/ngf-average" -q --min-strain "$min_strain" parts/part-*.bins.h5 -o chain/goal.profile.tsv
+if awk -F'\t' -v w="$min_window" -v ms="$max_short" '
+  /^# [a-zA-Z0-9_]+ = / {k = $0; sub(/^# /, "", k); sub(/ = .*/, "", k); x = $0; sub(/^[^=]*= /, "", x); meta[k] = x; next}
+  /^#layer/ {for (i = 1; i <= NF; i++) {n = $i; sub(/^#/, "", n); sub(/\[.*/, "", n); col[n] = i}; next}
+  /^#/ {next}
+  {f = $(col["flags"]); if (f % 2 == 0 && int(f / 4) % 2 == 0) {inner++; if (int(f / 2) % 2 == 1) short++}}
+  END {
+    p0 = meta["kn_N_per_m"] / (meta["kappa"] * meta["d_m"])
+    v0 = sqrt(6 * p0 / (3.141592653589793 * meta["rho_s_kg_per_m3"]))
+    window = meta["averaged_window_s"] * v0 / meta["d_m"]
+    printf "window %.0f d/V0 (goal %g), inner layers %d, short of strain %d (goal <= %d)\n", window, w, inner, short, ms
+    exit !(window >= w && short + 0 <= ms && inner > 0)
+  }' chain/goal.profile.tsv; then
+  touch chain/goal_met
+fi
+exit 0
