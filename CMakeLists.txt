@@ -72,7 +72,7 @@ target_include_directories(ngf PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(ngf
   PUBLIC Threads::Threads Eigen3::Eigen GSL::gsl
   PRIVATE ${HDF5_C_LIBRARIES} ZLIB::ZLIB zstd::libzstd_shared FastFloat::fast_float)
-# GCC 12 warns falsely (-Wrestrict, GCC bugs 105329 and 105651) on "literal" + std::string at -O2: the warning is off
+# GCC 12 warns falsely (-Wrestrict, a known GCC 12 false positive) on "literal" + std::string at -O2: the warning is off
 # there, so that a real one stands out in a build that is otherwise silent
 set(NGF_WARNINGS -Wall -Wextra)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12 AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

@@ -10,7 +10,6 @@
 #include <limits>
 #include <type_traits>
 #include <algorithm>
-#include <map>
 #include <vector>
 #include <optional>
 #include <array>

@@ -5,12 +5,10 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <array>
-#include <map>
 #include <thread>
 
 #include "app_common.hpp"
 #include "tools/bin_command.hpp"
-#include "io/header.hpp"
 
 int main(int argc, char** argv) {
   // zlib frees its 256 KiB state after every HDF5 chunk; glibc would hand it back to the kernel each

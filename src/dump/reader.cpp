@@ -425,12 +425,9 @@ ColumnMap map_columns(const std::vector<std::string>& cols, const ReaderOptions&
   } else if ((m.z = find(h + "s")) >= 0) {
     m.height = ColumnMap::Height::scaled;
   }
-  // (std::string("v") + name, not "v" + std::string: GCC 12 warns falsely (-Wrestrict) on the latter)
-  const std::string v_name[3] = {std::string("v") + axis_name[p[0]], std::string("v") + axis_name[p[1]],
-                                 std::string("v") + axis_name[p[2]]};
-  m.vx = find(v_name[0]);
-  m.vy = find(v_name[1]);
-  m.vz = find(v_name[2]);
+  m.vx = find(std::string("v") + axis_name[p[0]]);
+  m.vy = find(std::string("v") + axis_name[p[1]]);
+  m.vz = find(std::string("v") + axis_name[p[2]]);
   std::string missing;
   auto need = [&](int idx, const char* name) {
     if (idx < 0) missing += std::string(missing.empty() ? "" : ", ") + name;
@@ -439,9 +436,9 @@ ColumnMap map_columns(const std::vector<std::string>& cols, const ReaderOptions&
   need(m.type, "type");
   if (m.diameter < 0 && m.radius < 0) need(-1, "diameter or radius");
   need(m.z, (h + " (or " + h + "u, " + h + "s)").c_str());
-  need(m.vx, v_name[0].c_str());
-  need(m.vy, v_name[1].c_str());
-  need(m.vz, v_name[2].c_str());
+  need(m.vx, ("v" + std::string(axis_name[p[0]])).c_str());
+  need(m.vy, ("v" + std::string(axis_name[p[1]])).c_str());
+  need(m.vz, ("v" + std::string(axis_name[p[2]])).c_str());
   std::string prefix = opt.stress_prefix;
   if (prefix.empty()) {
     for (const auto& c : cols)
