@@ -211,21 +211,23 @@ template <class T>
 CLI::Option* add_choice(CLI::App& app, const std::string& name, T& target,
                         const std::vector<std::pair<std::string, value_of_t<T>>>& names, const std::string& what) {
   using E = value_of_t<T>;
-  std::vector<std::string> keys;
-  std::string dflt;
+  std::string choices, dflt;
   for (const auto& [k, v] : names) {
-    keys.push_back(k);
+    choices += (choices.empty() ? "" : ", ") + k;
     if constexpr (std::is_same_v<T, E>)
       if (v == target && dflt.empty()) dflt = k;
   }
-  auto* opt = app.add_option_function<std::string>(
-                     name,
-                     [&target, names](const std::string& t) {
-                       for (const auto& [k, v] : names)
-                         if (k == t) target = v;
-                     },
-                     what)
-                  ->check(CLI::IsMember(keys));
+  std::string form;
+  for (const auto& [k, v] : names) form += (form.empty() ? "" : "|") + k;
+  auto* opt = add_parsed(
+      app, name, form, "expected one of " + choices,
+      [names, choices](const std::string& text, std::string& why) -> std::optional<E> {
+        for (const auto& [k, v] : names)
+          if (k == text) return v;
+        why = "'" + text + "' is not one of " + choices;
+        return std::nullopt;
+      },
+      [&target](E v) { target = v; }, what);
   if (!dflt.empty()) opt->default_str(dflt);
   return opt;
 }

@@ -67,7 +67,7 @@ TEST(CliAverage, Table) {
       {"empty selection", avg + " --frames 50:60 " + planar_tsv, 1, "frames 50:60 selects no frames"},
       {"bad range", avg + " --frames 5 " + planar_tsv, 2, "--frames: expected FIRST:LAST"},
       {"both selections", avg + " --frames 1: --time-window 0: " + planar_tsv, 2, "--frames excludes --time-window"},
-      {"bad mean velocity", avg + " --mean-velocity median " + planar_tsv, 2, "--mean-velocity: median not in {interpolated,time-average,layer}"},
+      {"bad mean velocity", avg + " --mean-velocity median " + planar_tsv, 2, "--mean-velocity: 'median' is not one of interpolated, time-average, layer"},
       {"mismatched parts", avg + " " + planar_tsv + " " + gravity_h5, 1, "parts of different flows"},
       {"P <= 0", avg + " " + tension + " -o /dev/null", 1, "Pa <= 0; mu undefined"},
       {"bad gravity", avg + " --gravity 1,2 " + planar_tsv, 2, "--gravity: expected 3 numbers"},
