@@ -11,18 +11,14 @@ set -euo pipefail
 build=$1 min_window=$2 min_strain=$3 max_short=${4:-0}
 ls parts/part-*.bins.h5 > /dev/null 2>&1 || exit 0
 "$build/ngf-average" -q --min-strain "$min_strain" parts/part-*.bins.h5 -o chain/goal.profile.tsv
-if awk -F'\t' -v w="$min_window" -v ms="$max_short" '
-  /^# [a-zA-Z0-9_]+ = / {k = $0; sub(/^# /, "", k); sub(/ = .*/, "", k); x = $0; sub(/^[^=]*= /, "", x); meta[k] = x; next}
-  /^#layer/ {for (i = 1; i <= NF; i++) {n = $i; sub(/^#/, "", n); sub(/\[.*/, "", n); col[n] = i}; next}
-  /^#/ {next}
+goal='
   {f = $(col["flags"]); if (f % 2 == 0 && int(f / 4) % 2 == 0) {inner++; if (int(f / 2) % 2 == 1) short++}}
   END {
-    p0 = meta["kn_N_per_m"] / (meta["kappa"] * meta["d_m"])
-    v0 = sqrt(6 * p0 / (3.141592653589793 * meta["rho_s_kg_per_m3"]))
-    window = meta["averaged_window_s"] * v0 / meta["d_m"]
+    window = window_dv0()
     printf "window %.0f d/V0 (goal %g), inner layers %d, short of strain %d (goal <= %d)\n", window, w, inner, short, ms
     exit !(window >= w && short + 0 <= ms && inner > 0)
-  }' chain/goal.profile.tsv; then
+  }'
+if awk -v w="$min_window" -v ms="$max_short" -f "$(dirname "$0")/table.awk" -f <(printf %s "$goal") chain/goal.profile.tsv; then
   touch chain/goal_met
 fi
 exit 0

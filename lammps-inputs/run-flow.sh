@@ -55,7 +55,7 @@ main() {
     # during a run would change it midway; the copy also records what made the data
     mkdir -p "$out/deck"
     cp "$here/in.flow" "$here/chain-setup.lmp" "$here/material.lmp" "$here/fixed-volume.lmp" "$here/metadata.lmp" "$here/scale-$scale.lmp" \
-       "$here/part-done.sh" "$here/part-goal.sh" "$out/deck/"
+       "$here/part-done.sh" "$here/part-goal.sh" "$here/table.awk" "$out/deck/"
     [ ! -f "$here/scale-$scale.flows.tsv" ] || cp "$here/scale-$scale.flows.tsv" "$out/deck/"
     : > "$out/chain/args"
     [ $# -eq 0 ] || printf '%s\n' "$@" > "$out/chain/args"

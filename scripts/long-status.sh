@@ -29,26 +29,21 @@ done
 "$build/ngf-fit" -q --grain-size flow "${profiles[@]}" -o "$out/parameters.tsv" --report "$out/fit-report.md" \
   --collapse-data "$out/collapse.tsv"
 
-# one row per flow (awk reads the profile's metadata and its column header by name)
+# one row per flow (table.awk reads the profile's metadata and its column header by name)
 row_awk='
-  BEGIN {FS = "\t"}
-  /^# [a-zA-Z0-9_]+ = / {k = $0; sub(/^# /, "", k); sub(/ = .*/, "", k); x = $0; sub(/^[^=]*= /, "", x); m[k] = x; next}
-  /^#layer\[/ {for (i = 1; i <= NF; i++) {n = $i; sub(/^#/, "", n); sub(/\[.*/, "", n); c[n] = i}; next}
-  /^#/ {next}
-  $c["flags"] == 0 {
-    u++; z = $c["z_over_d"]; I = $c["inertial_number"]; phi = $c["packing_fraction_smoothed"]
+  $col["flags"] == 0 {
+    u++; z = $col["z_over_d"]; I = $col["inertial_number"]; phi = $col["packing_fraction_smoothed"]
     if (u == 1 || z < zlo) zlo = z; if (u == 1 || z > zhi) zhi = z
     if (u == 1 || I < Imin) Imin = I; if (u == 1 || phi > phimax) phimax = phi
   }
   END {
-    p0 = m["kn_N_per_m"] / (m["kappa"] * m["d_m"]); v0 = sqrt(6 * p0 / (3.141592653589793 * m["rho_s_kg_per_m3"]))
-    window = m["averaged_window_s"] * v0 / m["d_m"]
-    span = u ? zhi - zlo + m["layer_width_d"] : 0
-    eq = m["equilibrium_pass"] == "yes" ? "passes" : "fails"
-    printf "%s\t%s\t%s\t%.3g\t%d\t%.3g\t%s\t%s\t%s (zz %.1f %%, xz %.1f %%)\n", m["flow"], m["family"], m["kappa"], window, u, span,
-      u ? sprintf("%.2g", Imin) : "-", u ? sprintf("%.3f", phimax) : "-", eq, 100 * m["equilibrium_zz_rms_rel"], 100 * m["equilibrium_xz_rms_rel"]
+    span = u ? zhi - zlo + meta["layer_width_d"] : 0
+    eq = meta["equilibrium_pass"] == "yes" ? "passes" : "fails"
+    printf "%s\t%s\t%s\t%.3g\t%d\t%.3g\t%s\t%s\t%s (zz %.1f %%, xz %.1f %%)\n", meta["flow"], meta["family"], meta["kappa"],
+      window_dv0(), u, span, u ? sprintf("%.2g", Imin) : "-", u ? sprintf("%.3f", phimax) : "-", eq,
+      100 * meta["equilibrium_zz_rms_rel"], 100 * meta["equilibrium_xz_rms_rel"]
   }'
-rows=$(for f in $flows; do printf '%s\t' "$(cat "$out/$f.source")"; awk "$row_awk" "$out/$f.profile.tsv"; done)
+rows=$(for f in $flows; do printf '%s\t' "$(cat "$out/$f.source")"; awk -f "$here/lammps-inputs/table.awk" -f <(printf %s "$row_awk") "$out/$f.profile.tsv"; done)
 
 echo "| flow | scale | κ | window (d/V0) | unflagged layers | unflagged span (d) | lowest I | highest Φs | equilibrium (RMS) |"
 echo "|---|---|---|---|---|---|---|---|---|"
@@ -66,11 +61,9 @@ awk -F'\t' '$3 == "chute" {ok = ($6 >= 26 && $8 != "-" && $8 + 0 <= 1.5e-3); all
 awk -F'\t' '$3 == "gravity" {ok = ($7 + 0 >= 6); if ($8 != "-" && (lo == "" || $8 + 0 < lo)) lo = $8 + 0
   printf "- %s: unflagged span %s d (>= 6): %s\n", $2, $7, ok ? "met" : "not yet"}
   END {printf "- the gravity family'"'"'s lowest unflagged I: %s (<= 2e-3): %s\n", lo, (lo != "" && lo <= 2e-3) ? "met" : "not yet"}' <<<"$rows"
-read -r n_dense n_dense_slow < <(awk -F'\t' '
-  /^#flow\[/ {for (i = 1; i <= NF; i++) {n = $i; sub(/^#/, "", n); sub(/\[.*/, "", n); c[n] = i}; next}
-  /^#/ {next}
-  $c["packing_fraction_smoothed"] >= 0.625 {d++; if ($c["normalized_fluidity"] <= 0.3) s++}
-  END {print d + 0, s + 0}' "$out/collapse.tsv")
+read -r n_dense n_dense_slow < <(awk -f "$here/lammps-inputs/table.awk" -f <(printf %s '
+  $col["packing_fraction_smoothed"] >= 0.625 {d++; if ($col["normalized_fluidity"] <= 0.3) s++}
+  END {print d + 0, s + 0}') "$out/collapse.tsv")
 echo "- F(Φ) points with Φs ≥ 0.625: $n_dense, of them with g·d/δv ≤ 0.3: $n_dense_slow (>= 5): $(met $([ "$n_dense_slow" -ge 5 ] && echo 1))"
 read -r zero zero_se < <(param F_zero_phi)
 printf -- "- F = 0 at Φ = %.4f ± %.4f (the paper's curve: 0.6272)\n" "$zero" "$zero_se"

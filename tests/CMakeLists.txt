@@ -46,6 +46,9 @@ add_test(NAME layering.violation-refused
          COMMAND sh -c "! '${NGF_LAYERING}' \"$0\" >/dev/null && '${NGF_LAYERING}' \"$0\" | grep -qx 'src/io/schema.hpp:2: io includes binning (a higher or parallel layer)'"
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/layering-violation)
 
+# the goal that ends a chain's sampling (lammps-inputs/part-goal.sh) on committed parts
+add_test(NAME part-goal COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/part-goal.sh ${PROJECT_SOURCE_DIR}
+         $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/part-goal)
 # where the long runs stand (scripts/long-status.sh) on the committed long chains
 add_test(NAME long-status COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/long-status.sh ${PROJECT_SOURCE_DIR}
          $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/long-status)

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# lammps-inputs/part-goal.sh, the goal that ends a chain's sampling early, on the committed parts of
+# the long planar-V0.12 (4 parts, 7040 d/V0, every one of its 36 inner layers past strain 25 over the
+# four; none over the first part alone, 1920 d/V0). Each row: parts, MIN_WINDOW MIN_STRAIN MAX_SHORT,
+# whether chain/goal_met must appear, and the reckoning it must log.
+#   tests/scripts/part-goal.sh SOURCE_DIR BUILD_DIR WORK_DIR
+set -euo pipefail
+src=$1 build=$(cd "$2" && pwd) work=$3
+fail() { echo "part-goal: $*" >&2; exit 1; }
+parts=$src/data-samples/long/planar-V0.12/parts
+[ -f "$parts/part-0004.bins.h5" ] || fail "no committed parts in $parts"
+n=0
+while IFS='|' read -r which window strain short met log; do
+  n=$((n + 1))
+  rm -rf "$work" && mkdir -p "$work/chain" "$work/parts"
+  for p in $which; do cp "$parts/part-$p.bins.h5" "$work/parts/"; done
+  (cd "$work" && "$src/lammps-inputs/part-goal.sh" "$build" "$window" "$strain" "$short" > chain/goal.log) ||
+    fail "row $n: the script failed"
+  got=$([ -f "$work/chain/goal_met" ] && echo yes || echo no)
+  [ "$got" = "$met" ] || fail "row $n ($which; $window $strain $short): goal met $got, expected $met; $(cat "$work/chain/goal.log")"
+  grep -qF "$log" "$work/chain/goal.log" || fail "row $n: logged '$(cat "$work/chain/goal.log")', expected '$log'"
+done <<'ROWS'
+0001 0002 0003 0004|5000|25|0|yes|window 7040 d/V0 (goal 5000), inner layers 36, short of strain 0 (goal <= 0)
+0001 0002 0003 0004|8000|25|0|no|window 7040 d/V0 (goal 8000)
+0001|1000|25|0|no|window 1920 d/V0 (goal 1000), inner layers 36, short of strain 36 (goal <= 0)
+0001|1000|25|36|yes|short of strain 36 (goal <= 36)
+0001|1000|5|0|yes|short of strain 0 (goal <= 0)
+ROWS
+# no parts yet: nothing to judge, no goal
+rm -rf "$work" && mkdir -p "$work/chain"
+(cd "$work" && "$src/lammps-inputs/part-goal.sh" "$build" 0 25 0) || fail "no parts: the script failed"
+[ ! -f "$work/chain/goal_met" ] || fail "no parts, yet the goal is met"
+echo "part-goal: $n rows and the empty chain pass"
