@@ -11,7 +11,8 @@
 # layer data (OUTDIR/parts/part-NNNN.bins.h5, compressed) and its dump removed, and the scale's goal
 # (in.flow: goal_window_dv0, part-goal.sh) may end sampling early; without NGF_BIN the part dumps are
 # joined into OUTDIR/dump.FLOW.txt.zst at the end, as one run would have written it. Per-flow knobs of
-# a scale: the flow's row of scale-SCALE.flows.tsv (flow, then -var NAME VALUE pairs).
+# a scale: the flow's row of scale-SCALE.flows.tsv (flow, then -var NAME VALUE pairs); the extra
+# arguments override them (LAMMPS keeps the first -var of a name, and they come first).
 # When the chain is done, OUTDIR/log.lammps holds every leg's log (the legs' own logs are removed) and
 # the MEAN_TOP_WALL_PRESSURE line, and the deck copy is packed into OUTDIR/deck.tar.zst.
 set -euo pipefail
@@ -69,7 +70,8 @@ main() {
   mapfile -t extra < "$out/chain/args"
   if [ -f "$out/deck/scale-$scale.flows.tsv" ]; then
     read -r -a per_flow <<<"$(awk -F'\t' -v f="$name" '!/^#/ && $1 == f {$1 = ""; print}' "$out/deck/scale-$scale.flows.tsv")"
-    extra=("${per_flow[@]}" "${extra[@]}")
+    # the caller's arguments first: LAMMPS keeps an index variable's first definition, so they win
+    extra=("${extra[@]}" "${per_flow[@]}")
   fi
 
   if [[ $pf == from:* ]]; then

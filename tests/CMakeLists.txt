@@ -61,6 +61,11 @@ add_test(NAME contracts.violations-refused
          COMMAND sh -c "! '${NGF_CONTRACTS}' \"$0\" >/dev/null && test \"$('${NGF_CONTRACTS}' \"$0\" | cut -d: -f1,2 | sort -u | tr '\\n' ' ')\" = 'src/tools/bad.cpp:12 src/tools/bad.cpp:6 src/tools/bad.cpp:7 src/tools/bad.cpp:8 src/tools/bad.cpp:9 '"
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/contract-violation)
 
+# run-flow.sh hands the caller's -var to LAMMPS before the scale's per-flow knobs, so they override them
+# (a stand-in lmp: no LAMMPS needed)
+add_test(NAME run-flow-args COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/run-flow-args.sh ${PROJECT_SOURCE_DIR}/lammps-inputs
+         ${CMAKE_CURRENT_BINARY_DIR}/tmp/run-flow-args)
+
 find_program(LMP lmp)
 if(LMP)
   add_test(NAME lammps.restitution
