@@ -235,7 +235,8 @@ CLI::Option* add_choice(CLI::App& app, const std::string& name, T& target,
 // --grain-size, declared once for the tools that take it: the d in I and g d/dv (io::GrainSize).
 template <class T>
 CLI::Option* add_grain_size(CLI::App& app, T& target, const std::string& what) {
-  return add_choice(app, "--grain-size", target, {{"flow", io::GrainSize::flow}, {"layer", io::GrainSize::layer}}, what);
+  return add_choice(app, "--grain-size", target,
+                    {{"paper", io::GrainSize::paper}, {"flow", io::GrainSize::flow}, {"layer", io::GrainSize::layer}}, what);
 }
 
 // "a,b" -> words, each one of allowed (empty: any word); one argument (a vector option would take the

@@ -64,8 +64,8 @@ int main(int argc, char** argv) {
                         {{"mean", ngf::averaging::WallSurface::mean}, {"face", ngf::averaging::WallSurface::face}},
                         "heights and the wall exclusion from: mean (z+R of the wall's grains) or face (what the flowing grains touch)");
   ngf::apps::add_grain_size(app, ps.grain_size,
-                            "d in I and g d/dv: flow (the flow's mean diameter d_m, the paper's) or layer (each layer's "
-                            "cross-section-weighted mean)");
+                            "d in I and g d/dv: paper (the flow's mean diameter d_m in I, each layer's cross-section-"
+                            "weighted mean in g d/dv, as the paper), flow (d_m in both) or layer (the layer's in both)");
   ngf::apps::add_quiet(app, quiet, "no report or progress on stderr");
   int status = 0;
   const int rc = ngf::apps::run_tool(app, "ngf-average", argc, argv, [&](const ngf::core::Provenance& prov) {

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   app.add_option("--figures", o.figures, "directory for the PNG figures (with their data and gnuplot script)");
   ngf::apps::add_number(app, "--max-log-error", o.max_log_error, "exit 3 if an overall RMS |ln(g_a/g_b)| exceeds this",
                         ngf::apps::Sign::positive);
-  ngf::apps::add_grain_size(app, o.grain_size, "re-express the profiles' I and g d/dv with this d: flow (d_m) or layer (default: as averaged)");
+  ngf::apps::add_grain_size(app, o.grain_size, "re-express the profiles' I and g d/dv with this d: paper (d_m in I, the layer's in g d/dv), flow (d_m) or layer (default: as averaged)");
   ngf::apps::add_quiet(app, quiet, "no report or progress on stderr");
   int status = 0;
   const int rc = ngf::apps::run_tool(app, "ngf-compare", argc, argv, [&](const ngf::core::Provenance& prov) {

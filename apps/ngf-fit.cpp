@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
                "also fit the flows whose profile failed its equilibrium check (left out by default)");
   app.add_flag("--no-mu", no_mu, "skip the mu(I) fit");
   app.add_flag("--no-f", no_f, "skip the F(Phi) fit");
-  ngf::apps::add_grain_size(app, o.grain_size, "re-express the profiles' I and g d/dv with this d: flow (d_m) or layer (default: as averaged)");
+  ngf::apps::add_grain_size(app, o.grain_size, "re-express the profiles' I and g d/dv with this d: paper (d_m in I, the layer's in g d/dv), flow (d_m) or layer (default: as averaged)");
   ngf::apps::add_quiet(app, quiet, "no report on stderr");
   return ngf::apps::run_tool(app, "ngf-fit", argc, argv, [&](const ngf::core::Provenance& prov) {
     o.fit_mu = !no_mu;

@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
                         Sign::nonnegative);
   app.add_flag("--flat-start", o.flat_start, "start from a constant g instead of the local solution");
   ngf::apps::add_number(app, "--tolerance", o.tolerance, "max scaled residual", Sign::positive);
-  ngf::apps::add_grain_size(app, o.grain_size, "re-express the profiles' I and g d/dv with this d: flow (d_m) or layer (default: as averaged)");
+  ngf::apps::add_grain_size(app, o.grain_size, "re-express the profiles' I and g d/dv with this d: paper (d_m in I, the layer's in g d/dv), flow (d_m) or layer (default: as averaged)");
   ngf::apps::add_quiet(app, quiet, "no convergence line on stderr");
   return ngf::apps::run_tool(app, "ngf-pde-solve", argc, argv, [&](const ngf::core::Provenance& prov) {
     const auto s = ngf::tools::run_pde(o, prov);

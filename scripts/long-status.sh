@@ -26,7 +26,7 @@ for f in $flows; do
   fi
   profiles+=("$p")
 done
-"$build/ngf-fit" -q --grain-size flow "${profiles[@]}" -o "$out/parameters.tsv" --report "$out/fit-report.md" \
+"$build/ngf-fit" -q --grain-size paper "${profiles[@]}" -o "$out/parameters.tsv" --report "$out/fit-report.md" \
   --collapse-data "$out/collapse.tsv"
 
 # one row per flow (table.awk reads the profile's metadata and its column header by name)

@@ -111,14 +111,16 @@ class Deriver {
       }
       q[q_shear_rate][k] = gdot;
       q[q_strain][k] = gdot * window_;
-      const double d = ps_.grain_size == io::GrainSize::layer && M[p_diameter][k] > 0 ? M[p_diameter][k] : ps_.d;
+      const double d_layer = M[p_diameter][k] > 0 ? M[p_diameter][k] : ps_.d;
+      const double d_I = io::layer_d_in_inertial_number(ps_.grain_size) ? d_layer : ps_.d;
+      const double d_g = io::layer_d_in_fluidity(ps_.grain_size) ? d_layer : ps_.d;
       if (P > 0) {
         const double mu = tau / P;
         q[q_friction_coefficient][k] = mu;
-        q[q_inertial_number][k] = gdot * d / std::sqrt(P / ps_.rho_s);
+        q[q_inertial_number][k] = gdot * d_I / std::sqrt(P / ps_.rho_s);
         q[q_fluidity][k] = mu > 0 ? gdot / mu : 0.0;
         const double dv = std::sqrt(T);
-        q[q_normalized_fluidity][k] = dv > 0 ? q[q_fluidity][k] * d / dv : 0.0;
+        q[q_normalized_fluidity][k] = dv > 0 ? q[q_fluidity][k] * d_g / dv : 0.0;
       }
     }
   }

@@ -54,11 +54,12 @@ ProfileFile read_profile(Table table) {
   const Table& t = p.table;
   require_format(t, profile_format_key, profile_format_tag, "an ngf-average profile");
   if (const std::string* g = t.meta.find(grain_size_key)) {
-    if (*g == to_string(GrainSize::flow))
-      p.grain_size_ = GrainSize::flow;
-    else if (*g != to_string(GrainSize::layer))
-      throw core::InputError(t.source + ": grain_size '" + *g + "', expected '" + to_string(GrainSize::flow) + "' or '" +
-                             to_string(GrainSize::layer) + "'");
+    bool known = false;
+    for (GrainSize k : {GrainSize::paper, GrainSize::flow, GrainSize::layer})
+      if (*g == to_string(k)) p.grain_size_ = k, known = true;
+    if (!known)
+      throw core::InputError(t.source + ": grain_size '" + *g + "', expected '" + to_string(GrainSize::paper) + "', '" +
+                             to_string(GrainSize::flow) + "' or '" + to_string(GrainSize::layer) + "'");
   }
   p.layer_col_ = t.find_column(kLayerColumns[0].name);
   p.z_col_ = t.find_column(profile_z_column);
@@ -78,28 +79,46 @@ const std::vector<double>& ProfileFile::at(int col, const char* name, const char
 Column quantity_column(Quantity q) { return {quantity_info[q].name, quantity_info[q].unit}; }
 Column quantity_error_column(Quantity q) { return {std::string(quantity_info[q].name) + "_se", quantity_info[q].unit}; }
 
-const char* to_string(GrainSize g) { return g == GrainSize::flow ? "flow (d_m)" : "layer (mean_diameter)"; }
+const char* to_string(GrainSize g) {
+  switch (g) {
+    case GrainSize::paper: return "paper (d_m in I, mean_diameter in g d/dv)";
+    case GrainSize::flow: return "flow (d_m)";
+    case GrainSize::layer: return "layer (mean_diameter)";
+  }
+  return "";
+}
 
-double ProfileFile::grain_diameter(std::size_t row) const {
-  if (grain_size() == GrainSize::flow) return d();
-  const double dl = value(q_mean_diameter)[row];
-  return dl > 0 ? dl : d();
+namespace {
+// the layer's mean diameter where it has one, else d_m
+double layer_or_flow_d(const ProfileFile& p, std::size_t row, bool layer) {
+  if (!layer) return p.d();
+  const double dl = p.value(q_mean_diameter)[row];
+  return dl > 0 ? dl : p.d();
+}
+}  // namespace
+
+double ProfileFile::inertial_diameter(std::size_t row) const {
+  return layer_or_flow_d(*this, row, layer_d_in_inertial_number(grain_size()));
+}
+double ProfileFile::fluidity_diameter(std::size_t row) const {
+  return layer_or_flow_d(*this, row, layer_d_in_fluidity(grain_size()));
 }
 
 void ProfileFile::use_grain_size(GrainSize want) {
   const GrainSize have = grain_size();
   if (want == have) return;
-  std::vector<double> ratio(rows());  // d_want / d_have per layer
-  const double dm = d();
-  const auto& dl = value(q_mean_diameter);
-  for (std::size_t r = 0; r < rows(); ++r) {
-    const double layer_d = dl[r] > 0 ? dl[r] : dm;
-    ratio[r] = want == GrainSize::flow ? dm / layer_d : layer_d / dm;
-  }
-  for (Quantity q : {q_inertial_number, q_normalized_fluidity})
+  // each quantity scales with its own d: the ratio d_want / d_have per layer
+  const std::pair<Quantity, bool (*)(GrainSize)> scaled[] = {{q_inertial_number, layer_d_in_inertial_number},
+                                                              {q_normalized_fluidity, layer_d_in_fluidity}};
+  for (const auto& [q, uses_layer_d] : scaled) {
+    if (uses_layer_d(want) == uses_layer_d(have)) continue;
+    std::vector<double> ratio(rows());
+    for (std::size_t r = 0; r < rows(); ++r)
+      ratio[r] = layer_or_flow_d(*this, r, uses_layer_d(want)) / layer_or_flow_d(*this, r, uses_layer_d(have));
     for (int col : {value_col_[q], error_col_[q]})
       if (col >= 0)  // (a hand-made profile may lack the errors)
         for (std::size_t r = 0; r < rows(); ++r) table.data[static_cast<std::size_t>(col)][r] *= ratio[r];
+  }
   table.meta.set(grain_size_key, to_string(want));
   grain_size_ = want;
 }

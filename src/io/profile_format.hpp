@@ -60,13 +60,17 @@ enum LayerFlag : unsigned {
   flag_grains = 4,  // too few grains (mean count of grains touching the layer)
 };
 
-// The grain size d in I = shear rate d / sqrt(P/rho_s) and g d/dv (and in the PDE): the flow's mean
-// diameter d_m (the paper: "mean diameter d = 0.0008 m"), or each layer's own cross-section-weighted
-// mean (mean_diameter, ~3.5 % above d_m in our flows). Recorded in the metadata line grain_size; a
-// profile without it used the layer's.
-enum class GrainSize { flow, layer };
+// The grain size d in I = shear rate d / sqrt(P/rho_s) (and in the PDE) and in g d/dv: the flow's mean
+// diameter d_m, or each layer's own cross-section-weighted mean (mean_diameter, ~3.5 % above d_m in
+// our flows). paper: the paper's, d_m in I ("the (mean) particle size d"; the material's "mean diameter
+// d = 0.0008 m") and the layer's in g d/dv ("for added precision, here we evaluate d as the layer-wise
+// mean particle size", for F(Phi)); flow: d_m in both; layer: the layer's in both. Recorded in the
+// metadata line grain_size; a profile without it used the layer's.
+enum class GrainSize { paper, flow, layer };
 inline constexpr const char* grain_size_key = "grain_size";
-const char* to_string(GrainSize g);  // "flow (d_m)" or "layer (mean_diameter)"
+const char* to_string(GrainSize g);  // "paper (d_m in I, mean_diameter in g d/dv)", "flow (d_m)", "layer (mean_diameter)"
+inline bool layer_d_in_inertial_number(GrainSize g) { return g == GrainSize::layer; }
+inline bool layer_d_in_fluidity(GrainSize g) { return g != GrainSize::flow; }
 
 // The layer columns of a profile table (the writer's side): layer index, height (m), z/d, flags, then
 // each quantity and its standard error.
@@ -96,15 +100,16 @@ class ProfileFile {
   double layer_width() const;      // layer_width_m
   std::string equilibrium() const; // equilibrium_pass: yes, no, or "not checked"
   GrainSize grain_size() const { return grain_size_; }  // the d the profile's I and g d/dv were computed with
-  double grain_diameter(std::size_t row) const;  // that d in a layer, m
-  // Re-expresses I and g d/dv (values and errors, both proportional to d) with the other grain size.
+  double inertial_diameter(std::size_t row) const;  // that d in a layer's I (and the PDE's), m
+  double fluidity_diameter(std::size_t row) const;  // that d in a layer's g d/dv (and F(Phi) dv/d), m
+  // Re-expresses I and g d/dv (values and errors, each proportional to its d) with another grain size.
   void use_grain_size(GrainSize g);
 
  private:
   friend ProfileFile read_profile(Table table);
   const std::vector<double>& at(int col, const char* name, const char* suffix = "") const;
   int layer_col_ = -1, z_col_ = -1, flags_col_ = -1;
-  GrainSize grain_size_ = GrainSize::layer;  // read once from the metadata (grain_diameter runs per row)
+  GrainSize grain_size_ = GrainSize::layer;  // read once from the metadata (the diameters run per row)
   std::array<int, quantity_count> value_col_{}, error_col_{};
 };
 

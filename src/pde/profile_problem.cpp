@@ -31,8 +31,8 @@ ProfileSolution solve_profile(const io::ProfileFile& pf, const Material& m, cons
              &g = pf.value(q_fluidity), &vx = pf.value(q_velocity_x),
              &sxz = pf.value(q_stress_xz);
   const auto& layer = pf.layer();
-  std::vector<double> dd(t.rows());  // the grain size the profile's I and g d/dv use
-  for (std::size_t r = 0; r < t.rows(); ++r) dd[r] = pf.grain_diameter(r);
+  std::vector<double> dd(t.rows());  // the grain size of the profile's I: the PDE's d
+  for (std::size_t r = 0; r < t.rows(); ++r) dd[r] = pf.inertial_diameter(r);
   std::size_t lo = t.rows(), hi = 0;
   if (iv.by_height) {
     for (std::size_t r = 0; r < t.rows(); ++r)

@@ -33,7 +33,7 @@ Flow flow_points(const io::ProfileFile& pf, int index) {
       for (const auto* c : {&phi, &gn, &mu, &I, &dv, &P, &g, &gn_se, &mu_se, &I_se, &phi_se}) ok = ok && std::isfinite((*c)[r]);
       if (ok)
         nonwall.push_back({phi[r], phi_se[r], gn[r], gn_se[r], mu[r], mu_se[r], I[r], I_se[r], dv[r], P[r], tau[r],
-                           gdot[r], g[r], pf.grain_diameter(r), rho_s, f.family, index});
+                           gdot[r], g[r], pf.fluidity_diameter(r), rho_s, f.family, index});
     }
     if (flags[r] != 0) continue;
     for (const auto* c : {&phi, &gn, &mu, &I, &dv, &P, &g, &gn_se, &mu_se, &I_se, &phi_se})
@@ -43,7 +43,7 @@ Flow flow_points(const io::ProfileFile& pf, int index) {
                              " in an unflagged layer: g d/dv undefined (no motion in the layer?)");
     if (!(P[r] > 0)) throw core::InputError(t.where(r) + ": pressure " + core::shortest(P[r]) + " <= 0 in an unflagged layer");
     f.layers.push_back({phi[r], phi_se[r], gn[r], gn_se[r], mu[r], mu_se[r], I[r], I_se[r], dv[r], P[r], tau[r],
-                        gdot[r], g[r], pf.grain_diameter(r), rho_s, f.family, index});
+                        gdot[r], g[r], pf.fluidity_diameter(r), rho_s, f.family, index});
   }
   // the bulk of a homogeneous planar flow: the mean over every non-wall layer (the strain rule would keep
   // the faster layers only: at V_f = 4 and 9 it raised I by 8 %), for a flow where at least half of them

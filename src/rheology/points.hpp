@@ -15,7 +15,7 @@ namespace ngf::rheology {
 // One data point: a layer, or the bulk of a homogeneous planar flow.
 struct Point {
   double phi, phi_se, gn, gn_se, mu, mu_se, I, I_se;
-  double dv, P, tau, gdot, g, d, rho_s;
+  double dv, P, tau, gdot, g, d, rho_s;  // d: the d of g d/dv (the profile's fluidity_diameter)
   io::FlowFamily family;
   int flow;
 };

@@ -175,7 +175,7 @@ Comparison compare_flows(std::vector<io::ProfileFile> profiles, const io::Parame
     fr.velocity_rel_rms = vscale > 0 && !fr.v_dem.empty() ? std::sqrt(vs2 / fr.v_dem.size()) / vscale : 0.0;
     for (std::size_t r = 0; r < t.rows(); ++r) {
       if (z[r] < nz.front() - 1e-12 || z[r] > nz.back() + 1e-12) continue;
-      const double dl = prof.grain_diameter(r);
+      const double dl = prof.fluidity_diameter(r);  // the d of g d/dv
       Layer L{z[r] / d, g[r], core::interpolate(nz, ng, z[r]), F(phis[r]) * dv[r] / dl, phis[r], gn[r], dv[r] / dl};
       fr.interval.push_back(L);
       fr.interval_flags.push_back(static_cast<int>(flags[r]));

@@ -489,10 +489,12 @@ TEST(Profile, ShearRateStencilBiasOnAnExponentialProfile) {
   }
 }
 
-// The grain size in I and g d/dv: averaged with the flow's d (the paper's, the default) or with each
-// layer's mean diameter; a profile made one way and re-expressed the other way (use_grain_size, as
-// ngf-fit, ngf-compare and ngf-pde-solve do with --grain-size) equals the profile made that way.
-TEST(Profile, GrainSizeFlowOrLayerAndTheConversion) {
+// The grain size in I and g d/dv: paper (d_m in I, the layer's mean diameter in g d/dv: the default),
+// flow (d_m in both) or layer (the layer's in both); a profile made one way and re-expressed another
+// way (use_grain_size, as ngf-fit, ngf-compare and ngf-pde-solve do with --grain-size) equals the
+// profile made that way, for each of the six conversions.
+TEST(Profile, GrainSizePaperFlowOrLayerAndTheConversions) {
+  EXPECT_EQ(ProfileSettings{}.grain_size, io::GrainSize::paper);
   Column c;
   c.noise = 0.01;
   c.diameter = [](double z) { return kD * (1.02 + 0.03 * std::sin(z / (5 * kD))); };
@@ -519,22 +521,46 @@ TEST(Profile, GrainSizeFlowOrLayerAndTheConversion) {
     io::write_table(path, t, ngf::core::Provenance{"test", "test"});
     return io::read_profile(path);
   };
-  const io::ProfileFile flow = write(io::GrainSize::flow);
-  io::ProfileFile layer = write(io::GrainSize::layer);
-  EXPECT_EQ(flow.grain_size(), io::GrainSize::flow);
-  EXPECT_EQ(layer.grain_size(), io::GrainSize::layer);
-  // layer d is 1-5 % above d here: I and g d/dv larger by that much
-  const auto &If = flow.value(io::q_inertial_number), &Il = layer.value(io::q_inertial_number);
-  for (std::size_t r = 0; r < flow.rows(); ++r)
-    if (If[r] > 0) EXPECT_NEAR(Il[r] / If[r], layer.value(io::q_mean_diameter)[r] / kD, 1e-12) << r;
-  layer.use_grain_size(io::GrainSize::flow);
-  EXPECT_EQ(layer.grain_size(), io::GrainSize::flow);
-  for (io::Quantity q : {io::q_inertial_number, io::q_normalized_fluidity})
-    for (std::size_t r = 0; r < flow.rows(); ++r) {
-      EXPECT_NEAR(layer.value(q)[r], flow.value(q)[r], 1e-12 * (1 + std::abs(flow.value(q)[r]))) << r;
-      EXPECT_NEAR(layer.error(q)[r], flow.error(q)[r], 1e-12 * (1 + std::abs(flow.error(q)[r]))) << r;
+  const std::vector<io::GrainSize> modes = {io::GrainSize::paper, io::GrainSize::flow, io::GrainSize::layer};
+  std::vector<io::ProfileFile> made;
+  for (auto g : modes) {
+    made.push_back(write(g));
+    EXPECT_EQ(made.back().grain_size(), g);
+  }
+  const io::ProfileFile &paper = made[0], &flow = made[1], &layer = made[2];
+  // layer d is 1-5 % above d here: I and g d/dv larger by that much, each where its d is the layer's
+  const auto& dl = layer.value(io::q_mean_diameter);
+  for (std::size_t r = 0; r < flow.rows(); ++r) {
+    const double If = flow.value(io::q_inertial_number)[r], gf = flow.value(io::q_normalized_fluidity)[r];
+    if (If > 0) {
+      EXPECT_NEAR(layer.value(io::q_inertial_number)[r] / If, dl[r] / kD, 1e-12) << r;
+      EXPECT_NEAR(paper.value(io::q_inertial_number)[r] / If, 1.0, 1e-12) << r;
     }
-  for (std::size_t r = 0; r < flow.rows(); ++r) EXPECT_DOUBLE_EQ(layer.grain_diameter(r), kD);
+    if (gf > 0) {
+      EXPECT_NEAR(layer.value(io::q_normalized_fluidity)[r] / gf, dl[r] / kD, 1e-12) << r;
+      EXPECT_NEAR(paper.value(io::q_normalized_fluidity)[r] / gf, dl[r] / kD, 1e-12) << r;
+    }
+    EXPECT_DOUBLE_EQ(paper.inertial_diameter(r), kD);
+    EXPECT_DOUBLE_EQ(paper.fluidity_diameter(r), dl[r]);
+    EXPECT_DOUBLE_EQ(flow.fluidity_diameter(r), kD);
+    EXPECT_DOUBLE_EQ(layer.inertial_diameter(r), dl[r]);
+  }
+  for (std::size_t from = 0; from < modes.size(); ++from)
+    for (std::size_t to = 0; to < modes.size(); ++to) {
+      io::ProfileFile p = made[from];
+      p.use_grain_size(modes[to]);
+      EXPECT_EQ(p.grain_size(), modes[to]);
+      const io::ProfileFile& want = made[to];
+      for (io::Quantity q : {io::q_inertial_number, io::q_normalized_fluidity})
+        for (std::size_t r = 0; r < want.rows(); ++r) {
+          EXPECT_NEAR(p.value(q)[r], want.value(q)[r], 1e-12 * (1 + std::abs(want.value(q)[r]))) << from << "->" << to << " " << r;
+          EXPECT_NEAR(p.error(q)[r], want.error(q)[r], 1e-12 * (1 + std::abs(want.error(q)[r]))) << from << "->" << to << " " << r;
+        }
+      for (std::size_t r = 0; r < want.rows(); ++r) {
+        EXPECT_DOUBLE_EQ(p.inertial_diameter(r), want.inertial_diameter(r));
+        EXPECT_DOUBLE_EQ(p.fluidity_diameter(r), want.fluidity_diameter(r));
+      }
+    }
 }
 
 // The wall surface: heights and the gap from the walls' mean z +- R (as before) or from the faces the
