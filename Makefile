@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO    := results/demo
 SAMPLES := planar-V1 gravity-P1-V1 chute-fv-60
 
-.PHONY: long-status ledger all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study bundle-accuracy
+.PHONY: bundle-figures long-status ledger all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study bundle-accuracy
 # the chain's intermediate files (LAMMPS stamps, layer data) are results, not temporaries: keep them
 .SECONDARY:
 
@@ -169,6 +169,13 @@ reproduce: $(RUN)/compare/summary.tsv
 bundle-profiles: $(foreach f,$(FLOWS),$(RUN)/$(f)/profile.tsv)
 	@mkdir -p data-samples/profiles-$(SCALE)
 	@for f in $(FLOWS); do cp $(RUN)/$$f/profile.tsv data-samples/profiles-$(SCALE)/$$f.profile.tsv; done
+
+# the demo's figures for the README: docs/figures/long-*.png when the demo ran on the long profiles,
+# small-*.png otherwise
+FIGURES_TAG = $(if $(findstring profiles-long,$(PROFILES)),long,small)
+bundle-figures: demo
+	@for f in $(DEMO)/figures/*.png; do cp $$f docs/figures/$(FIGURES_TAG)-$$(basename $$f); done
+	@echo "bundle-figures: docs/figures/$(FIGURES_TAG)-*.png"
 
 # where the long runs stand against issue 14's targets: the finished chains' profiles (the others'
 # small-scale ones), ngf-fit on the 20, a per-flow table and the targets (results/long-status/README.md, and
