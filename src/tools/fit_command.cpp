@@ -396,6 +396,30 @@ std::string fit_report(const FittedLaws& L) {
     rep += "| Φ where F = 0 | " +
            (std::isfinite(L.F->zero) ? core::format("%.4f", L.F->zero) + " ± " + core::format("%.4f", L.F->zero_se) : "none") +
            " | " + core::format("%.4f", ph.zero()) + " |\n\n";
+    // the homogeneous planar flows, one bulk point each, in order of I: F(Phi) in simple shear, where
+    // Phi follows I; a point off the curve by many of its own errors is the data disagreeing with F(Phi)
+    std::vector<const Point*> planar;
+    for (const auto& p : L.points)
+      if (p.family == io::family_planar) planar.push_back(&p);
+    std::sort(planar.begin(), planar.end(), [](const Point* a, const Point* b) { return a->I < b->I; });
+    if (!planar.empty()) {
+      rep += "The homogeneous planar flows' points (σ: the point's own standard error of g·d/δv):\n\n"
+             "| flow | I | Φs | g·d/δv | F fit | ln(g·d/δv / F fit) | F paper | ln(g·d/δv / F paper) |\n"
+             "|---|---|---|---|---|---|---|---|\n";
+      for (const Point* p : planar) {
+        const double fit = h(p->phi), paper = ph(p->phi), rel = p->gn > 0 ? p->gn_se / p->gn : 0;
+        auto ln_vs = [&](double F) {
+          if (!(F > 0) || !(p->gn > 0)) return std::string("–");
+          const double l = std::log(p->gn / F);
+          return core::format("%+.3f", l) + (rel > 0 ? " (" + core::format("%+.1f", l / rel) + " σ)" : "");
+        };
+        rep += "| " + L.flows[static_cast<std::size_t>(p->flow)].name + " | " + core::format("%.3g", p->I) + " | " +
+               core::format("%.4f", p->phi) + " | " + core::format("%.3f", p->gn) + " ± " + core::format("%.3f", p->gn_se) +
+               " | " + core::format("%.3f", fit) + " | " + ln_vs(fit) + " | " + core::format("%.3f", paper) + " | " +
+               ln_vs(paper) + " |\n";
+      }
+      rep += "\n";
+    }
     rep += "## Collapses compared (RMS of ln residuals; points in brackets)\n\n";
     rep += "| model or collapse | all | planar | gravity | chute |\n|---|---|---|---|---|\n";
     for (const auto& [name, rms] : L.F->collapses.rows) rep += rms_row(name, rms);

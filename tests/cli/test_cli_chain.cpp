@@ -122,6 +122,27 @@ TEST(CliFit, TwentyBundledFlowsGivePhysicalLaws) {
   EXPECT_LT(pw.at("mu_small_I_slope"), 1.5);
   EXPECT_NEAR(pw.at("mu_small_I_intercept"), pw.at("mu_s"), 0.02);
   EXPECT_EQ(header(wide.out).at("mu_small_I_points"), "3 (I <= 0.1)");
+  // the planar flows' points against F, in order of I: each row's F fit is the fitted F at its Phi_s and
+  // its ln residual is ln(g d/dv / F fit)
+  {
+    std::istringstream rep(r.err);
+    std::string line;
+    std::vector<double> Is;
+    while (std::getline(rep, line)) {
+      if (line.rfind("| planar-V", 0) != 0 || std::count(line.begin(), line.end(), '|') != 9) continue;
+      std::vector<std::string> cell;
+      std::istringstream ls(line.substr(1));
+      for (std::string c; std::getline(ls, c, '|');) cell.push_back(c);
+      const double I = std::stod(cell[1]), phi = std::stod(cell[2]), gn = std::stod(cell[3]), Ffit = std::stod(cell[4]),
+                   ln = std::stod(cell[5]);
+      const double slope = std::abs(F(phi + 1e-4) - F(phi)) / 1e-4;  // Phi_s is printed to 1e-4
+      EXPECT_NEAR(Ffit, F(phi), 1e-3 + slope * 5e-5) << line;
+      EXPECT_NEAR(ln, std::log(gn / Ffit), 2e-3) << line;
+      Is.push_back(I);
+    }
+    EXPECT_EQ(Is.size(), 6u) << "planar-V0.25 to V9 (V16 failed its equilibrium check, the slow three have no layers)";
+    EXPECT_TRUE(std::is_sorted(Is.begin(), Is.end()));
+  }
   // the report compares the supplement's alternatives
   EXPECT_NE(r.err.find("equation of state"), std::string::npos);
   EXPECT_NE(r.err.find("paper's hyperbola"), std::string::npos);
