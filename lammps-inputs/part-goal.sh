@@ -12,7 +12,7 @@ build=$1 min_window=$2 min_strain=$3 max_short=${4:-0}
 ls parts/part-*.bins.h5 > /dev/null 2>&1 || exit 0
 "$build/ngf-average" -q --min-strain "$min_strain" parts/part-*.bins.h5 -o chain/goal.profile.tsv
 goal='
-  {f = $(col["flags"]); if (f % 2 == 0 && int(f / 4) % 2 == 0) {inner++; if (int(f / 2) % 2 == 1) short++}}
+  {f = $(col["flags"]); if (!flagged(f, FLAG_WALL) && !flagged(f, FLAG_GRAINS)) {inner++; if (flagged(f, FLAG_STRAIN)) short++}}
   END {
     window = window_dv0()
     printf "window %.0f d/V0 (goal %g), inner layers %d, short of strain %d (goal <= %d)\n", window, w, inner, short, ms

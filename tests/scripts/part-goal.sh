@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # lammps-inputs/part-goal.sh, the goal that ends a chain's sampling early, on the committed parts of
 # the long planar-V0.12 (4 parts, 7040 d/V0, every one of its 36 inner layers past strain 25 over the
-# four; none over the first part alone, 1920 d/V0). Each row: parts, MIN_WINDOW MIN_STRAIN MAX_SHORT,
+# four; none over the first part alone, 1920 d/V0), with table.awk's flag bits checked against the C++. Each row: parts, MIN_WINDOW MIN_STRAIN MAX_SHORT,
 # whether chain/goal_met must appear, and the reckoning it must log.
 #   tests/scripts/part-goal.sh SOURCE_DIR BUILD_DIR WORK_DIR
 set -euo pipefail
@@ -9,6 +9,12 @@ src=$1 build=$(cd "$2" && pwd) work=$3
 fail() { echo "part-goal: $*" >&2; exit 1; }
 parts=$src/data-samples/long/planar-V0.12/parts
 [ -f "$parts/part-0004.bins.h5" ] || fail "no committed parts in $parts"
+# table.awk's flag bits are profile_format.hpp's
+for b in wall strain grains; do
+  cxx=$(sed -n "s/^ *flag_$b = \([0-9]*\),.*/\1/p" "$src/src/io/profile_format.hpp")
+  awk_bit=$(grep -o "FLAG_${b^^} = [0-9]*" "$src/lammps-inputs/table.awk" | awk '{print $3}')
+  [ -n "$cxx" ] && [ "$cxx" = "$awk_bit" ] || fail "flag $b: profile_format.hpp has '$cxx', table.awk '$awk_bit'"
+done
 n=0
 while IFS='|' read -r which window strain short met log; do
   n=$((n + 1))
