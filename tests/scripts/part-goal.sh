@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # lammps-inputs/part-goal.sh, the goal that ends a chain's sampling early, on the committed parts of
 # the long planar-V0.12 (4 parts, 7040 d/V0, every one of its 36 inner layers past strain 25 over the
-# four; none over the first part alone, 1920 d/V0), with table.awk's flag bits checked against the C++. Each row: parts, MIN_WINDOW MIN_STRAIN MAX_SHORT,
-# whether chain/goal_met must appear, and the reckoning it must log.
+# four; none over the first part alone, 1920 d/V0). Each row: parts, MIN_WINDOW MIN_STRAIN MAX_SHORT,
+# whether chain/goal_met must appear, and the reckoning it must log. First, table.awk's flag bits are
+# checked against the C++'s.
 #   tests/scripts/part-goal.sh SOURCE_DIR BUILD_DIR WORK_DIR
 set -euo pipefail
 src=$1 build=$(cd "$2" && pwd) work=$3
