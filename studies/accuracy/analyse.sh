@@ -22,11 +22,9 @@ timed() { local f=$1; shift; /usr/bin/time -f "%U s user, %S s sys" -a -o "$f" "
 tool_cpu() { awk '{s += $1 + $4} END {printf "%.3f", s}' "$1"; }
 # acc FILE QUANTITY COLUMN: one figure of an ngf-accuracy table
 acc() {
-  awk -F'\t' -v q="$2" -v c="$3" '
-    /^#quantity/ {for (i = 1; i <= NF; i++) {n = $i; sub(/\[.*/, "", n); sub(/^#/, "", n); col[n] = i}; next}
-    /^#/ {next}
-    $1 == q {print $(col[c]); found = 1}
-    END {if (!found) print "NA"}' "$1"
+  awk -v q="$2" -v c="$3" -f "$root/lammps-inputs/table.awk" -f <(printf %s '
+    $1 == q {print $col[c]; found = 1}
+    END {if (!found) print "NA"}') "$1"
 }
 # meta FILE KEY: a "key = value" line of a LAMMPS metadata file or a "# key = value" line of a table
 meta() { awk -v k="$2" '{sub(/^# /, "")} $1 == k && $2 == "=" {print $3; exit}' "$1"; }

@@ -22,21 +22,19 @@ printf "#flow\tkappa\tlammps_cpu_s\tmin_kn_over_Pd\tcore_layers\tcore_phi\tcore_
 
 # per profile: kappa min kn/(P d), core Phi (+-), dense ln(g d/dv) (+-); CORE_Z: the core's z/d list
 stats() {  # stats PROFILE CORE_Z_FILE
-  awk -F'\t' -v corefile="$2" '
+  awk -v corefile="$2" -f "$root/lammps-inputs/table.awk" -f <(printf %s '
     BEGIN {while ((getline l < corefile) > 0) core[l] = 1}
-    /^# (kn_N_per_m|d_m|kappa) = / {k = $0; sub(/^# /, "", k); sub(/ = .*/, "", k); v = $0; sub(/.* = /, "", v); m[k] = v; next}
-    /^#layer/ {for (i = 1; i <= NF; i++) {n = $i; sub(/^#/, "", n); sub(/\[.*/, "", n); c[n] = i}; next}
-    /^#/ {next}
-    $(c["flags"]) % 2 == 1 {next}  # within the wall exclusion
+    flagged($col["flags"], FLAG_WALL) {next}
     {
-      p = $(c["pressure"]); if (p < 0) p = -p; if (p > 0) {r = m["kn_N_per_m"] / (p * m["d_m"]); if (minr == "" || r < minr) minr = r}
-      z = sprintf("%.2f", $(c["z_over_d"]))
-      if (z in core) {nc++; sp += $(c["packing_fraction_smoothed"]); ep += $(c["packing_fraction_smoothed_se"])}
-      if ($(c["packing_fraction_smoothed"]) > 0.6 && $(c["normalized_fluidity"]) > 0) {
-        nd++; sg += log($(c["normalized_fluidity"])); eg += $(c["normalized_fluidity_se"]) / $(c["normalized_fluidity"])}
+      p = $col["pressure"]; if (p < 0) p = -p
+      if (p > 0) {r = meta["kn_N_per_m"] / (p * meta["d_m"]); if (minr == "" || r < minr) minr = r}
+      z = sprintf("%.2f", $col["z_over_d"])
+      if (z in core) {nc++; sp += $col["packing_fraction_smoothed"]; ep += $col["packing_fraction_smoothed_se"]}
+      if ($col["packing_fraction_smoothed"] > 0.6 && $col["normalized_fluidity"] > 0) {
+        nd++; sg += log($col["normalized_fluidity"]); eg += $col["normalized_fluidity_se"] / $col["normalized_fluidity"]}
     }
-    END {printf "%s\t%.0f\t%d\t%.5f\t%.5f\t%d\t%.4f\t%.4f\n", m["kappa"], minr, nc, nc ? sp / nc : 0, nc ? ep / nc : 0,
-         nd, nd ? sg / nd : 0, nd ? eg / nd : 0}' "$1"
+    END {printf "%s\t%.0f\t%d\t%.5f\t%.5f\t%d\t%.4f\t%.4f\n", meta["kappa"], minr, nc, nc ? sp / nc : 0, nc ? ep / nc : 0,
+         nd, nd ? sg / nd : 0, nd ? eg / nd : 0}') "$1"
 }
 cpu() { awk '{for (i = 1; i < NF; i++) if ($(i + 1) == "s" && ($(i + 2) == "user," || $(i + 2) == "sys")) s += $i} END {printf "%.0f", s}' "$1"; }
 
@@ -52,8 +50,8 @@ for r in $(awk -F'\t' '!/^#/ && $3 == "kappa-highP" {print $1}' "$here/runs.tsv"
     "$build/ngf-average" -q "$a/$r/bins.h5" -o "$p"
   fi
   # the creeping core: the third of the reference's non-wall layers with the lowest shear rate
-  awk -F'\t' '/^#layer/ {for (i = 1; i <= NF; i++) {n = $i; sub(/^#/, "", n); sub(/\[.*/, "", n); c[n] = i}; next}
-    /^#/ {next} $(c["flags"]) % 2 == 0 {printf "%.2f\t%s\n", $(c["z_over_d"]), $(c["shear_rate"])}' "$ref" |
+  awk -f "$root/lammps-inputs/table.awk" -f <(printf %s '
+    !flagged($col["flags"], FLAG_WALL) {printf "%.2f\t%s\n", $col["z_over_d"], $col["shear_rate"]}') "$ref" |
     sort -t$'\t' -k2,2g | awk -F'\t' '{z[NR] = $1} END {for (i = 1; i <= int(NR / 3); i++) print z[i]}' > "$a/$r/core.txt"
   for which in reference stiff; do
     prof=$([ $which = reference ] && echo "$ref" || echo "$p")
