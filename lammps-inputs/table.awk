@@ -1,5 +1,6 @@
-# Reading our TSV tables (a profile, ngf-fit's collapse data) in awk, for the shell scripts of the
-# chain and of the status report (part-goal.sh, scripts/long-status.sh), which mawk runs: include it
+# Reading our TSV tables (a profile, ngf-fit's collapse data, ngf-accuracy's table) in awk, for the
+# shell scripts of the chain, the status report and the accuracy study (part-goal.sh,
+# scripts/long-status.sh, studies/accuracy/), which mawk runs: include it
 # first, awk -f table.awk -f PROGRAM (a program in a string: -f <(printf %s "$prog")). It fills
 #   meta[key]  the header's "# key = value" lines
 #   col[name]  the column number of each name in the column header ("#name[unit]<TAB>...": the one line
