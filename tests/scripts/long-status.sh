@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # scripts/long-status.sh on the committed long runs: a row per flow of flows.tsv, each finished chain's
 # profile made from its parts (scale "long"), and the finished chutes' targets met (they were when the
-# chains finished: 28, 26 and 27 unflagged layers down to I = 9e-4, 1.0e-3 and 8e-4).
+# chains finished: 27, 28, 26 and 27 unflagged layers down to I = 9.9e-4, 9e-4, 1.0e-3 and 8e-4).
 #   tests/scripts/long-status.sh SOURCE_DIR BUILD_DIR WORK_DIR
 set -euo pipefail
 src=$1 build=$2 work=$3
@@ -18,7 +18,7 @@ for d in data-samples/long/*/; do
     grep -qE "^\| $f \| long \|" "$work/report.md" || fail "$f is done but not reported from its long chain"
   fi
 done
-for f in chute-fv-60 chute-fv-75 chute-fv-90; do
+for f in chute-fv-45 chute-fv-60 chute-fv-75 chute-fv-90; do
   [ -f "data-samples/long/$f/.done" ] || continue
   grep -qE "^- $f: 2[6-9] unflagged layers .*: met$" "$work/report.md" || fail "$f: $(grep "^- $f:" "$work/report.md")"
 done
