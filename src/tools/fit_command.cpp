@@ -398,16 +398,18 @@ std::string fit_report(const FittedLaws& L) {
            " | " + core::format("%.4f", ph.zero()) + " |\n\n";
     // the homogeneous planar flows, one bulk point each, in order of I: F(Phi) in simple shear, where
     // Phi follows I; a point off the curve by many of its own errors is the data disagreeing with F(Phi)
-    std::vector<const Point*> planar;
-    for (const auto& p : L.points)
-      if (p.family == io::family_planar) planar.push_back(&p);
-    std::sort(planar.begin(), planar.end(), [](const Point* a, const Point* b) { return a->I < b->I; });
+    std::vector<std::size_t> planar;  // indices into L.points (and the collapses' F_fit, F_paper)
+    for (std::size_t i = 0; i < L.points.size(); ++i)
+      if (L.points[i].family == io::family_planar) planar.push_back(i);
+    std::sort(planar.begin(), planar.end(), [&](std::size_t a, std::size_t b) { return L.points[a].I < L.points[b].I; });
     if (!planar.empty()) {
       rep += "The homogeneous planar flows' points (σ: the point's own standard error of g·d/δv):\n\n"
              "| flow | I | Φs | g·d/δv | F fit | ln(g·d/δv / F fit) | F paper | ln(g·d/δv / F paper) |\n"
              "|---|---|---|---|---|---|---|---|\n";
-      for (const Point* p : planar) {
-        const double fit = h(p->phi), paper = ph(p->phi), rel = p->gn > 0 ? p->gn_se / p->gn : 0;
+      for (std::size_t i : planar) {
+        const Point* p = &L.points[i];
+        const double fit = L.F->collapses.F_fit[i], paper = L.F->collapses.F_paper[i];
+        const double rel = p->gn > 0 ? p->gn_se / p->gn : 0;
         auto ln_vs = [&](double F) {
           if (!(F > 0) || !(p->gn > 0)) return std::string("–");
           const double l = std::log(p->gn / F);
