@@ -46,7 +46,7 @@ grep -q "^MEAN_TOP_WALL_PRESSURE .* parts 3$" "$b/log.lammps" || fail "no wall p
 # a finished chain keeps one log (both legs in it) and its deck packed
 [ "$(grep -c '^LAMMPS (' "$b/log.lammps")" -eq 2 ] || fail "log.lammps should hold both legs' logs"
 ! ls "$b"/log.leg-*.lammps > /dev/null 2>&1 || fail "the legs' logs are kept beside log.lammps"
-[ ! -d "$b/deck" ] && zstd -dc "$b/deck.tar.zst" | tar -t | grep -q '^deck/in.flow$' || fail "the deck is not packed into deck.tar.zst"
+[ ! -d "$b/deck" ] && zstd -dc "$b/deck.tar.zst" | tar -t | grep '^deck/in.flow$' > /dev/null || fail "the deck is not packed into deck.tar.zst"
 
 # frames, from the parts' layer data
 h5values() { h5dump -y -w 0 -A 0 -d "$2" "$1" | sed -n '/DATA {/,/}/p' | sed '1d;$d' | tr ',' ' '; }
