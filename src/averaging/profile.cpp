@@ -111,9 +111,8 @@ class Deriver {
       }
       q[q_shear_rate][k] = gdot;
       q[q_strain][k] = gdot * window_;
-      const double d_layer = M[p_diameter][k] > 0 ? M[p_diameter][k] : ps_.d;
-      const double d_I = io::layer_d_in_inertial_number(ps_.grain_size) ? d_layer : ps_.d;
-      const double d_g = io::layer_d_in_fluidity(ps_.grain_size) ? d_layer : ps_.d;
+      const double d_I = io::grain_diameter(io::layer_d_in_inertial_number(ps_.grain_size), M[p_diameter][k], ps_.d);
+      const double d_g = io::grain_diameter(io::layer_d_in_fluidity(ps_.grain_size), M[p_diameter][k], ps_.d);
       if (P > 0) {
         const double mu = tau / P;
         q[q_friction_coefficient][k] = mu;

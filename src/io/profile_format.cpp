@@ -89,11 +89,8 @@ const char* to_string(GrainSize g) {
 }
 
 namespace {
-// the layer's mean diameter where it has one, else d_m
 double layer_or_flow_d(const ProfileFile& p, std::size_t row, bool layer) {
-  if (!layer) return p.d();
-  const double dl = p.value(q_mean_diameter)[row];
-  return dl > 0 ? dl : p.d();
+  return layer ? grain_diameter(true, p.value(q_mean_diameter)[row], p.d()) : p.d();
 }
 }  // namespace
 

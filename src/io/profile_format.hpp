@@ -71,6 +71,11 @@ inline constexpr const char* grain_size_key = "grain_size";
 const char* to_string(GrainSize g);  // "paper (d_m in I, mean_diameter in g d/dv)", "flow (d_m)", "layer (mean_diameter)"
 inline bool layer_d_in_inertial_number(GrainSize g) { return g == GrainSize::layer; }
 inline bool layer_d_in_fluidity(GrainSize g) { return g != GrainSize::flow; }
+// the d a layer's quantity uses: its own mean diameter where it has one (a layer with no grains has
+// 0), else the flow's d_m
+inline double grain_diameter(bool use_layer_d, double layer_mean_d, double d_m) {
+  return use_layer_d && layer_mean_d > 0 ? layer_mean_d : d_m;
+}
 
 // The layer columns of a profile table (the writer's side): layer index, height (m), z/d, flags, then
 // each quantity and its standard error.

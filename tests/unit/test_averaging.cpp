@@ -495,6 +495,10 @@ TEST(Profile, ShearRateStencilBiasOnAnExponentialProfile) {
 // profile made that way, for each of the six conversions.
 TEST(Profile, GrainSizePaperFlowOrLayerAndTheConversions) {
   EXPECT_EQ(ProfileSettings{}.grain_size, io::GrainSize::paper);
+  // the one rule both the averaging and the reader use: a layer without grains (mean diameter 0) takes d_m
+  EXPECT_EQ(io::grain_diameter(true, 1.1e-3, 1e-3), 1.1e-3);
+  EXPECT_EQ(io::grain_diameter(true, 0.0, 1e-3), 1e-3);
+  EXPECT_EQ(io::grain_diameter(false, 1.1e-3, 1e-3), 1e-3);
   Column c;
   c.noise = 0.01;
   c.diameter = [](double z) { return kD * (1.02 + 0.03 * std::sin(z / (5 * kD))); };
