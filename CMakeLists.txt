@@ -54,6 +54,7 @@ add_library(ngf
   src/averaging/blocking.cpp
   src/averaging/profile.cpp
   src/averaging/equilibrium.cpp
+  src/averaging/steadiness.cpp
   src/averaging/selection.cpp
   src/tools/average_command.cpp
   src/io/parameters.cpp

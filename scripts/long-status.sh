@@ -4,8 +4,9 @@
 # Per flow of lammps-inputs/flows.tsv: the finished long chain's profile (ngf-average --check-equilibrium
 # --min-strain 25 over its parts' layer data), else the bundled small-scale profile; then ngf-fit on the
 # 20 (OUTDIR/parameters.tsv, fit-report.md, collapse.tsv) and a Markdown report on stdout: per flow the
-# window, the unflagged layers, their span, lowest I and highest Phi_s, the equilibrium check; then each
-# target of the issue with its number and met / not yet. Exit 0 whatever the targets say (it is a
+# window, the unflagged layers, their span, lowest I and highest Phi_s, the equilibrium check, the drift
+# of Phi_s between the window's halves (ngf-average's steadiness check); then each target of the issue
+# with its number and met / not yet, and F's zero fitted on each half of the long windows (OUTDIR/halves). Exit 0 whatever the targets say (it is a
 # report; the numbers are the point).
 set -euo pipefail
 build=$(cd "$1" && pwd) out=$2 root=${3:-data-samples/long} small=${4:-data-samples/profiles-small}
@@ -29,6 +30,26 @@ done
 "$build/ngf-fit" -q --grain-size paper "${profiles[@]}" -o "$out/parameters.tsv" --report "$out/fit-report.md" \
   --collapse-data "$out/collapse.tsv"
 
+# the same fit on each half of the long chains' windows (strain rule halved with the window, so about the
+# same layers pass; small-scale profiles whole in both): how far F's zero moves while the creeping zones age
+halves=("$out/halves/first" "$out/halves/second")
+mkdir -p "${halves[@]}"
+for f in $flows; do
+  p="$out/$f.profile.tsv"
+  if [ "$(cat "$out/$f.source")" = long ]; then
+    n=$(awk -f "$here/lammps-inputs/table.awk" -f <(printf %s 'END {print meta["averaged_first_frame"] + meta["averaged_frames"]}') "$p")
+    for h in 0 1; do
+      range=$([ $h = 0 ] && echo "0:$((n / 2))" || echo "$((n / 2)):$n")
+      "$build/ngf-average" -q --min-strain 12.5 --frames "$range" "$root/$f"/parts/part-*.bins.h5 -o "${halves[$h]}/$f.profile.tsv"
+    done
+  else
+    cp "$p" "${halves[0]}/" && cp "$p" "${halves[1]}/"
+  fi
+done
+for h in "${halves[@]}"; do
+  "$build/ngf-fit" -q --grain-size paper "$h"/*.profile.tsv -o "$h/parameters.tsv" --report "$h/fit-report.md"
+done
+
 # one row per flow (table.awk reads the profile's metadata and its column header by name)
 row_awk='
   $col["flags"] == 0 {
@@ -39,15 +60,20 @@ row_awk='
   END {
     span = u ? zhi - zlo + meta["layer_width_d"] : 0
     eq = meta["equilibrium_pass"] == "yes" ? "passes" : "fails"
-    printf "%s\t%s\t%s\t%.3g\t%d\t%.3g\t%s\t%s\t%s (zz %.1f %%, xz %.1f %%)\n", meta["flow"], meta["family"], meta["kappa"],
+    # ngf-average steadiness check on Phi_s: unflagged layers shifted > 3 sigma between the halves, and
+    # the mean shift of the creeping zone (profiles made before the check have none)
+    k = "steadiness_packing_fraction_smoothed_"; c = "steadiness_creeping_packing_fraction_smoothed_"
+    st = (k "layers") in meta ? sprintf("%d of %d", meta[k "resolved_layers"], meta[k "layers"]) : "-"
+    if ((k "layers") in meta && meta[c "layers"] > 0) st = st sprintf("; creeping %+.4f (%d of %d)", meta[c "mean_shift"], meta[c "resolved_layers"], meta[c "layers"])
+    printf "%s\t%s\t%s\t%.3g\t%d\t%.3g\t%s\t%s\t%s (zz %.1f %%, xz %.1f %%)\t%s\n", meta["flow"], meta["family"], meta["kappa"],
       window_dv0(), u, span, u ? sprintf("%.2g", Imin) : "-", u ? sprintf("%.3f", phimax) : "-", eq,
-      100 * meta["equilibrium_zz_rms_rel"], 100 * meta["equilibrium_xz_rms_rel"]
+      100 * meta["equilibrium_zz_rms_rel"], 100 * meta["equilibrium_xz_rms_rel"], st
   }'
 rows=$(for f in $flows; do printf '%s\t' "$(cat "$out/$f.source")"; awk -f "$here/lammps-inputs/table.awk" -f <(printf %s "$row_awk") "$out/$f.profile.tsv"; done)
 
-echo "| flow | scale | κ | window (d/V0) | unflagged layers | unflagged span (d) | lowest I | highest Φs | equilibrium (RMS) |"
-echo "|---|---|---|---|---|---|---|---|---|"
-awk -F'\t' '{printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $2, $1, $4, $5, $6, $7, $8, $9, $10}' <<<"$rows"
+echo "| flow | scale | κ | window (d/V0) | unflagged layers | unflagged span (d) | lowest I | highest Φs | equilibrium (RMS) | Φs drift: unflagged layers > 3σ; creeping zone's mean shift |"
+echo "|---|---|---|---|---|---|---|---|---|---|"
+awk -F'\t' '{printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $2, $1, $4, $5, $6, $7, $8, $9, $10, $11}' <<<"$rows"
 
 # the targets
 param() { awk -F'\t' -v k="$1" '$1 == k {print $2, $3}' "$out/parameters.tsv"; }
@@ -67,6 +93,9 @@ read -r n_dense n_dense_slow < <(awk -f "$here/lammps-inputs/table.awk" -f <(pri
 echo "- F(Φ) points with Φs ≥ 0.625: $n_dense, of them with g·d/δv ≤ 0.3: $n_dense_slow (>= 5): $(met $([ "$n_dense_slow" -ge 5 ] && echo 1))"
 read -r zero zero_se < <(param F_zero_phi)
 printf -- "- F = 0 at Φ = %.4f ± %.4f (the paper's curve: 0.6272)\n" "$zero" "$zero_se"
+read -r z1 z1_se < <(awk -F'\t' '$1 == "F_zero_phi" {print $2, $3}' "${halves[0]}/parameters.tsv")
+read -r z2 z2_se < <(awk -F'\t' '$1 == "F_zero_phi" {print $2, $3}' "${halves[1]}/parameters.tsv")
+printf -- "- F = 0 from each half of the long windows: %.4f ± %.4f (first), %.4f ± %.4f (second)\n" "$z1" "$z1_se" "$z2" "$z2_se"
 read -r b b_se < <(param b); read -r mus mus_se < <(param mu_s); read -r mu2 mu2_se < <(param mu_2)
 printf -- "- μ(I): μs = %.4f ± %.4f (0.3704), μ2 = %.3f ± %.3f (0.95), b = %.3f ± %.3f (1.041): |b − 1.041| = %.3f %s\n" \
   "$mus" "$mus_se" "$mu2" "$mu2_se" "$b" "$b_se" "$(awk -v b="$b" 'BEGIN {d = b - 1.041; print (d < 0 ? -d : d)}')" \

@@ -47,7 +47,7 @@ struct ProfileSettings {
   MeanVelocity mean_velocity = MeanVelocity::interpolated;
   std::size_t block_frames = 0;       // 0: chosen from the data
   io::GrainSize grain_size = io::GrainSize::paper;
-  WallSurface wall_surface = WallSurface::mean;  // where heights and the wall exclusion start  // d in I and g d/dv: the flow's d (the paper) or the layer's
+  WallSurface wall_surface = WallSurface::mean;  // where heights and the wall exclusion start
 };
 
 struct Profile {

@@ -102,6 +102,9 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
       throw core::UsageError(s.source + ": the equilibrium check needs the flow's gravity (none in the input's metadata)");
   }
 
+  res.steadiness = check_steadiness(s, p, ps);
+  res.report += format_report(res.steadiness);
+
   // the table
   io::Table t;
   for (const auto& kv : s.attributes)
@@ -147,6 +150,24 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
       meta(pre + "constant_Pa", core::shortest(k.constant));
       meta(pre + "constant", k.fitted ? "fitted" : "imposed");
     }
+  }
+  const auto& st = res.steadiness;
+  if (!st.problem.empty()) meta("steadiness_problem", st.problem);
+  else {
+    meta("steadiness", "the window's second half against its first; resolved: |shift| > 3 sigma; unflagged layers, "
+                       "and creeping: layers flagged only for their strain");
+    meta("steadiness_blocks_per_half", std::to_string(st.blocks_per_half));
+    for (const auto* set : {&st.unflagged, &st.creeping})
+      for (const auto& d : *set) {
+        const std::string pre = std::string("steadiness_") + (set == &st.unflagged ? "" : "creeping_") +
+                                io::quantity_info[d.quantity].name + "_";
+        if (set == &st.unflagged) meta(pre + "shift", d.relative ? "ln(second/first)" : "second - first");
+        meta(pre + "layers", std::to_string(d.layers));
+        meta(pre + "resolved_layers", std::to_string(d.resolved));
+        meta(pre + "expected_by_chance", core::format("%.2f", d.expected_by_chance));
+        meta(pre + "mean_shift", core::shortest(d.mean_shift));
+        meta(pre + "max_sigma", core::shortest(d.max_sigma));
+      }
   }
   t.comments.push_back("# flags: 1 = within the wall exclusion, 2 = strain below min_strain, 4 = fewer grains than "
                        "min_grains; columns *_se are standard errors");

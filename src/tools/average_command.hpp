@@ -9,6 +9,7 @@
 #include "averaging/equilibrium.hpp"
 #include "averaging/profile.hpp"
 #include "averaging/selection.hpp"
+#include "averaging/steadiness.hpp"
 #include "core/progress.hpp"
 #include "core/provenance.hpp"
 
@@ -34,7 +35,8 @@ struct AverageResult {
   averaging::Profile profile;
   averaging::EquilibriumCheck check;
   bool stress_checked = false;
-  std::string report;  // the equilibrium report (text for stderr)
+  averaging::SteadinessCheck steadiness;  // the window's halves against each other
+  std::string report;  // the equilibrium and steadiness reports (text for stderr)
   std::string flow;
 };
 

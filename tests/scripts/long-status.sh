@@ -23,6 +23,12 @@ for f in chute-fv-45 chute-fv-60 chute-fv-75 chute-fv-90; do
   grep -qE "^- $f: 2[6-9] unflagged layers .*: met$" "$work/report.md" || fail "$f: $(grep "^- $f:" "$work/report.md")"
 done
 grep -q "^- F = 0 at Φ = 0\.6[0-9]* ± 0\.00" "$work/report.md" || fail "no F zero with an error below 0.01"
+grep -qE "^- F = 0 from each half of the long windows: 0\.6[0-9]+ ± 0\.00[0-9]+ \(first\), 0\.6[0-9]+ ± 0\.00[0-9]+ \(second\)$" \
+  "$work/report.md" || fail "no F zero from the halves: $(grep '^- F = 0 from' "$work/report.md")"
+# the steadiness column: every long chain's profile has the check (n of m layers)
+if grep -E '^\| [a-z]+-[^ ]+ \| long \|' "$work/report.md" | grep -vqE '\| [0-9]+ of [0-9]+(; creeping [-+][0-9.]+ \([0-9]+ of [0-9]+\))? \|$'; then
+  fail "a long chain without the steadiness check: $(grep -E '^\| [a-z]+-[^ ]+ \| long \|' "$work/report.md" | head -3)"
+fi
 grep -q "^- b measured without the form, the slope of μ(I) through the [0-9]* (I <= 0.015) points: [0-9.]* ± " "$work/report.md" ||
   fail "no small-I slope of mu(I): $(grep '^- b measured' "$work/report.md")"
 echo "long-status: $rows flows, $(grep -c '| long |' "$work/report.md") from long chains"

@@ -15,6 +15,7 @@
 #include "averaging/equilibrium.hpp"
 #include "averaging/profile.hpp"
 #include "averaging/selection.hpp"
+#include "averaging/steadiness.hpp"
 #include "core/error.hpp"
 #include "io/layer_reader.hpp"
 #include "io/profile_format.hpp"
@@ -140,6 +141,7 @@ struct Column {
   double Gx = 0, Gz = 0, P_top = 100, tau_top = 30, shear = 10, noise = 0.01, phi_ar = 0.8;
   std::function<double(double)> velocity;  // vx(z) instead of shear * z
   std::function<double(double)> diameter;  // the layer's mean diameter (default d everywhere)
+  double phi_ramp = 0, velocity_ramp = 0;  // a drift over the series: Phi + ramp (u - 1/2), v (1 + ramp (u - 1/2)), u = i/(frames-1)
   double phi(double z) const { return 0.58 + 0.03 * std::sin(z / (7 * kD)); }
 };
 
@@ -177,10 +179,11 @@ LayerSeries make_series(const Column& c, unsigned seed) {
       const double z = (k + 0.5) * kW;
       const std::size_t j = i * n + k;
       const double noise = c.noise;
-      s.field[B::packing_fraction][j] = c.phi(z) * (1 + 0.1 * noise * state[4 * k]);
+      const double u = static_cast<double>(i) / static_cast<double>(c.frames - 1) - 0.5;
+      s.field[B::packing_fraction][j] = c.phi(z) * (1 + 0.1 * noise * state[4 * k]) + c.phi_ramp * u;
       s.field[B::mean_diameter][j] = c.diameter ? c.diameter(z) : kD;
       s.field[B::grain_count][j] = 50;
-      const double vx = (c.velocity ? c.velocity(z) : c.shear * z) * (1 + noise * state[4 * k + 1]);
+      const double vx = (c.velocity ? c.velocity(z) : c.shear * z) * (1 + noise * state[4 * k + 1]) * (1 + c.velocity_ramp * u);
       s.field[B::velocity_x][j] = vx;
       s.field[B::granular_temperature][j] = 1e-4;
       s.field[B::velocity_square_mean][j] = vx * vx + 1e-4;
@@ -595,4 +598,68 @@ TEST(Profile, WallSurfaceFromTheFaces) {
   s.wall_bottom_face_z.clear();  // layer data from before the faces
   s.wall_top_face_z.clear();
   EXPECT_THROW(compute_profile(s, 0, s.frames(), ps), ngf::core::InputError);
+}
+
+// The steadiness check: a stationary series shifts by > 3 sigma a little more often than the t
+// distribution says (the block errors of an AR(1) series run ~10 % low: RMS shift/sigma 1.15-1.2 here,
+// 35 resolved where 16.8 are expected); a drift of Phi and of the velocity is measured as the exact
+// shift of the halves' means; layers flagged only for their strain are the creeping set; too few
+// blocks is a reason, not a result.
+TEST(Steadiness, StationaryDriftingCreepingAndTooShort) {
+  Column c;
+  c.noise = 0.02;
+  std::size_t resolved = 0, compared = 0;
+  double expected = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const auto s = make_series(c, seed);
+    const Profile p = compute_profile(s, 0, s.frames(), settings());
+    const SteadinessCheck st = check_steadiness(s, p, settings());
+    ASSERT_TRUE(st.problem.empty()) << st.problem;
+    EXPECT_EQ(st.blocks_per_half * 2, p.blocks);
+    ASSERT_EQ(st.unflagged.size(), 4u);
+    for (const auto& d : st.unflagged)
+      if (d.quantity == io::q_packing_fraction_smoothed || d.quantity == io::q_shear_rate) {
+        resolved += d.resolved;
+        compared += d.layers;
+        expected += d.expected_by_chance;
+      }
+    EXPECT_EQ(st.creeping.front().layers, 0u);
+  }
+  EXPECT_EQ(compared, 20u * 2 * 44);  // 60 layers less 8 on each side within the wall exclusion
+  EXPECT_NEAR(expected, 16.8, 0.1);   // t with 2 x (8 - 1) degrees of freedom: 0.95 %
+  EXPECT_LE(resolved, 2.5 * expected);
+  EXPECT_GE(resolved, 0.5 * expected);
+
+  Column drifting = c;
+  drifting.phi_ramp = 0.01;      // Phi rises by 0.01 over the window
+  drifting.velocity_ramp = 0.2;  // the velocity by 20 %
+  const auto s = make_series(drifting, 3);
+  const Profile p = compute_profile(s, 0, s.frames(), settings());
+  const SteadinessCheck st = check_steadiness(s, p, settings());
+  const double n = static_cast<double>(s.frames());
+  const double du = n / (2 * (n - 1));  // halves of n/2 frames: the mean of i/(n-1) differs by this
+  const QuantityDrift& phi = st.unflagged[0];
+  const QuantityDrift& rate = st.unflagged[1];
+  ASSERT_EQ(phi.quantity, io::q_packing_fraction_smoothed);
+  ASSERT_EQ(rate.quantity, io::q_shear_rate);
+  EXPECT_NEAR(phi.mean_shift / (0.01 * du), 1.0, 0.03);  // measured 0.983
+  EXPECT_EQ(phi.resolved, phi.layers);
+  EXPECT_NEAR(rate.mean_shift / std::log((1 + 0.1 * du) / (1 - 0.1 * du)), 1.0, 0.1);  // measured 0.95
+  EXPECT_GT(rate.resolved, 5u);  // measured 11 of 44: the rate is noisier
+
+  auto creeping = settings();  // every layer short of strain: unflagged none, creeping all but the walls'
+  creeping.min_strain = 1e9;
+  const SteadinessCheck sc = check_steadiness(s, compute_profile(s, 0, s.frames(), creeping), creeping);
+  EXPECT_EQ(sc.unflagged[0].layers, 0u);
+  EXPECT_EQ(sc.creeping[0].layers, 44u);
+  EXPECT_EQ(sc.creeping[0].resolved, 44u);
+  EXPECT_NE(format_report(sc).find("creeping zone"), std::string::npos);
+  EXPECT_EQ(format_report(sc).find("unflagged layers:"), std::string::npos);
+
+  auto few = settings();  // 5 blocks: not done, with the reason
+  few.block_frames = 100;
+  const SteadinessCheck sf = check_steadiness(s, compute_profile(s, 0, s.frames(), few), few);
+  EXPECT_NE(sf.problem.find("fewer than 8 blocks (5)"), std::string::npos) << sf.problem;
+  EXPECT_TRUE(sf.unflagged.empty());
+  EXPECT_EQ(format_report(sf), "steadiness check: not done (fewer than 8 blocks (5))\n");
 }
