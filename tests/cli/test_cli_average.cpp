@@ -75,6 +75,12 @@ TEST(CliAverage, Table) {
       {"stdin", avg + " -q - < " + planar_tsv, 0, "\n#layer[1]\tz[m]\tz_over_d[1]\tflags[1]\tpacking_fraction[1]"},
       {"check fails on nothing to check", avg + " --check-equilibrium " + planar_tsv + " -o /dev/null", 3,
        "nothing to check"},
+      {"steadiness in the report", avg + " --check-equilibrium --min-strain 1 " + planar_tsv + " -o /dev/null", 0,
+       ""},
+      {"steadiness in the header", avg + " -q --min-strain 1 " + planar_tsv, 0,
+       "\n# steadiness_packing_fraction_smoothed_shift = second - first\n"},
+      {"steadiness not done", avg + " -q --block-frames 10 " + planar_tsv, 0,
+       "\n# steadiness_problem = fewer than 8 blocks (3)\n"},
   };
   for (const auto& c : cases) {
     const auto r = sh(c.cmd);
@@ -84,6 +90,9 @@ TEST(CliAverage, Table) {
     if (c.code != 0 && c.code != 2) {
       EXPECT_EQ(r.err.rfind("ngf-average: ", 0), 0u) << c.name << ": " << r.err;
     }
+    if (std::string(c.name) == "steadiness in the report")  // after the equilibrium report, on stderr
+      EXPECT_NE(r.err.find("\nsteadiness check: the window's second half against its first (5 blocks, 15 frames each)"),
+                std::string::npos) << r.err;
   }
 }
 
