@@ -5,9 +5,10 @@
 # --min-strain 25 over its parts' layer data), else the bundled small-scale profile; then ngf-fit on the
 # 20 (OUTDIR/parameters.tsv, fit-report.md, collapse.tsv) and a Markdown report on stdout: per flow the
 # window, the unflagged layers, their span, lowest I and highest Phi_s, the equilibrium check, the drift
-# of Phi_s between the window's halves (ngf-average's steadiness check); then each target of the issue
-# with its number and met / not yet, and F's zero fitted on each half of the long windows (OUTDIR/halves). Exit 0 whatever the targets say (it is a
-# report; the numbers are the point).
+# of Phi_s between the window's halves (ngf-average's steadiness check); per family, what the long
+# chains cost (their ledgers) and gained over the small-scale profiles; then each target of the issue
+# with its number and met / not yet, and F's zero also fitted on each half of the long windows
+# (OUTDIR/halves). Exit 0 whatever the targets say (it is a report; the numbers are the point).
 set -euo pipefail
 build=$(cd "$1" && pwd) out=$2 root=${3:-data-samples/long} small=${4:-data-samples/profiles-small}
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -75,6 +76,34 @@ echo "| flow | scale | κ | window (d/V0) | unflagged layers | unflagged span (d
 echo "|---|---|---|---|---|---|---|---|---|---|"
 awk -F'\t' '{printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $2, $1, $4, $5, $6, $7, $8, $9, $10, $11}' <<<"$rows"
 
+# what the long scale buys per family: the long chains' CPU (their ledgers) against what their
+# profiles gain over the same flows' small-scale ones
+buys_awk='
+  $col["flags"] == 0 {u++; I = $col["inertial_number"]; phi = $col["packing_fraction_smoothed"]
+    if (u == 1 || I < Imin) Imin = I; if (u == 1 || phi > phimax) phimax = phi}
+  END {printf "%s\t%d\t%.3g\t%.3f\t%.4g\n", meta["family"], u, u ? Imin : 1e9, u ? phimax : 0, window_dv0()}'
+buys=$(for f in $flows; do
+  [ "$(cat "$out/$f.source")" = long ] || continue
+  cpu=$(awk -F'\t' '!/^#/ {c += $10} END {printf "%.4f", c / 3600}' "$root/$f/ledger.tsv")
+  printf '%s\t%s\t%s\t%s\n' "$cpu" \
+    "$(awk -f "$here/lammps-inputs/table.awk" -f <(printf %s "$buys_awk") "$small/$f.profile.tsv")" \
+    "$(awk -f "$here/lammps-inputs/table.awk" -f <(printf %s "$buys_awk") "$out/$f.profile.tsv" | cut -f2-)"
+done)
+echo
+echo "What the long scale buys (the long chains against the same flows at the small scale; CPU from their ledgers):"
+echo
+echo "| family | long flows | CPU h | window (d/V0), small → long | unflagged layers, small → long | lowest unflagged I | highest unflagged Φs |"
+echo "|---|---|---|---|---|---|---|"
+# fields: cpu, family, small: layers I phi window, long: layers I phi window
+awk -F'\t' '{f = $2; n[f]++; cpu[f] += $1; ls[f] += $3; ll[f] += $7
+    if (!(f in Is) || $4 < Is[f]) Is[f] = $4; if (!(f in Il) || $8 < Il[f]) Il[f] = $8
+    if ($5 > Ps[f]) Ps[f] = $5; if ($9 > Pl[f]) Pl[f] = $9
+    if (!(f in ws) || $6 < ws[f]) ws[f] = $6; if ($6 > Ws[f]) Ws[f] = $6
+    if (!(f in wl) || $10 < wl[f]) wl[f] = $10; if ($10 > Wl[f]) Wl[f] = $10; ct += $1}
+  function range(a, b) { return sprintf("%.3g", a) == sprintf("%.3g", b) ? sprintf("%.3g", a) : sprintf("%.3g–%.3g", a, b) }
+  END {for (f in n) printf "| %s | %d | %.2f | %s → %s | %d → %d | %.2g → %.2g | %.3f → %.3f |\n", f, n[f], cpu[f],
+         range(ws[f], Ws[f]), range(wl[f], Wl[f]), ls[f], ll[f], Is[f], Il[f], Ps[f], Pl[f]
+       printf "~| all | %d | %.2f | | | | |\n", NR, ct}' <<<"$buys" | LC_ALL=C sort | sed 's/^~//'
 # the targets
 param() { awk -F'\t' -v k="$1" '$1 == k {print $2, $3}' "$out/parameters.tsv"; }
 met() { if [ "${1:-0}" = 1 ]; then echo "met"; else echo "not yet"; fi; }

@@ -25,6 +25,9 @@ done
 grep -q "^- F = 0 at Φ = 0\.6[0-9]* ± 0\.00" "$work/report.md" || fail "no F zero with an error below 0.01"
 grep -qE "^- F = 0 from each half of the long windows: 0\.6[0-9]+ ± 0\.00[0-9]+ \(first\), 0\.6[0-9]+ ± 0\.00[0-9]+ \(second\)$" \
   "$work/report.md" || fail "no F zero from the halves: $(grep '^- F = 0 from' "$work/report.md")"
+# what the long scale buys: a row per family with long chains, CPU from their ledgers, and the total
+n_long=$(grep -cE '^\| [a-z]+-[^ ]+ \| long \|' "$work/report.md")
+grep -qE "^\| all \| $n_long \| [0-9]+\.[0-9]{2} \|" "$work/report.md" || fail "no 'what the long scale buys' total over $n_long long chains"
 # the steadiness column: every long chain's profile has the check (n of m layers)
 if grep -E '^\| [a-z]+-[^ ]+ \| long \|' "$work/report.md" | grep -vqE '\| [0-9]+ of [0-9]+(; creeping [-+][0-9.]+ \([0-9]+ of [0-9]+\))? \|$'; then
   fail "a long chain without the steadiness check: $(grep -E '^\| [a-z]+-[^ ]+ \| long \|' "$work/report.md" | head -3)"
