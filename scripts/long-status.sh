@@ -63,9 +63,13 @@ row_awk='
     eq = meta["equilibrium_pass"] == "yes" ? "passes" : "fails"
     # ngf-average steadiness check on Phi_s: unflagged layers shifted > 3 sigma between the halves, and
     # the mean shift of the creeping zone (profiles made before the check have none)
-    k = "steadiness_packing_fraction_smoothed_"; c = "steadiness_creeping_packing_fraction_smoothed_"
-    st = (k "layers") in meta ? sprintf("%d of %d", meta[k "resolved_layers"], meta[k "layers"]) : "-"
-    if ((k "layers") in meta && meta[c "layers"] > 0) st = st sprintf("; creeping %+.4f (%d of %d)", meta[c "mean_shift"], meta[c "resolved_layers"], meta[c "layers"])
+    # (each line: "resolved R of N (E by chance), mean shift S, largest ...")
+    st = "-"
+    if ("steadiness_packing_fraction_smoothed" in meta) {
+      split(meta["steadiness_packing_fraction_smoothed"], a, /[ ,]+/); st = a[2] " of " a[4]
+      split(meta["steadiness_creeping_packing_fraction_smoothed"], c, /[ ,]+/)
+      if (c[4] > 0) st = st sprintf("; creeping %+.4f (%d of %d)", c[10], c[2], c[4])
+    }
     printf "%s\t%s\t%s\t%.3g\t%d\t%.3g\t%s\t%s\t%s (zz %.1f %%, xz %.1f %%)\t%s\n", meta["flow"], meta["family"], meta["kappa"],
       window_dv0(), u, span, u ? sprintf("%.2g", Imin) : "-", u ? sprintf("%.3f", phimax) : "-", eq,
       100 * meta["equilibrium_zz_rms_rel"], 100 * meta["equilibrium_xz_rms_rel"], st

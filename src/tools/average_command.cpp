@@ -154,20 +154,17 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
   const auto& st = res.steadiness;
   if (!st.problem.empty()) meta("steadiness_problem", st.problem);
   else {
-    meta("steadiness", "the window's second half against its first; resolved: |shift| > 3 sigma; unflagged layers, "
-                       "and creeping: layers flagged only for their strain");
-    meta("steadiness_blocks_per_half", std::to_string(st.blocks_per_half));
+    meta("steadiness", "the window's second half against its first (" + std::to_string(st.blocks_per_half) +
+                           " blocks each), per quantity: layers shifted by > 3 sigma, of those compared (how many noise "
+                           "alone gives), the mean shift (ln for rates), the largest in sigma; steadiness_creeping_*: "
+                           "the layers flagged only for their strain");
     for (const auto* set : {&st.unflagged, &st.creeping})
-      for (const auto& d : *set) {
-        const std::string pre = std::string("steadiness_") + (set == &st.unflagged ? "" : "creeping_") +
-                                io::quantity_info[d.quantity].name + "_";
-        if (set == &st.unflagged) meta(pre + "shift", d.relative ? "ln(second/first)" : "second - first");
-        meta(pre + "layers", std::to_string(d.layers));
-        meta(pre + "resolved_layers", std::to_string(d.resolved));
-        meta(pre + "expected_by_chance", core::format("%.2f", d.expected_by_chance));
-        meta(pre + "mean_shift", core::shortest(d.mean_shift));
-        meta(pre + "max_sigma", core::shortest(d.max_sigma));
-      }
+      for (const auto& d : *set)
+        meta(std::string("steadiness_") + (set == &st.unflagged ? "" : "creeping_") + io::quantity_info[d.quantity].name,
+             "resolved " + std::to_string(d.resolved) + " of " + std::to_string(d.layers) + " (" +
+                 core::format("%.2f", d.expected_by_chance) + " by chance), mean shift " + core::format("%+.4g", d.mean_shift) +
+                 ", largest " + core::format("%.2f", d.max_sigma) + " sigma at z = " +
+                 core::format("%.2f", d.z_over_d_at_max) + " d");
   }
   t.comments.push_back("# flags: 1 = within the wall exclusion, 2 = strain below min_strain, 4 = fewer grains than "
                        "min_grains; columns *_se are standard errors");

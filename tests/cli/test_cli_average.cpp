@@ -78,7 +78,7 @@ TEST(CliAverage, Table) {
       {"steadiness in the report", avg + " --check-equilibrium --min-strain 1 " + planar_tsv + " -o /dev/null", 0,
        ""},
       {"steadiness in the header", avg + " -q --min-strain 1 " + planar_tsv, 0,
-       "\n# steadiness_packing_fraction_smoothed_shift = second - first\n"},
+       "\n# steadiness_packing_fraction_smoothed = resolved "},
       {"steadiness not done", avg + " -q --block-frames 10 " + planar_tsv, 0,
        "\n# steadiness_problem = fewer than 8 blocks (3)\n"},
   };
