@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # scripts/long-status.sh on the committed long runs: a row per flow of flows.tsv, each finished chain's
-# profile made from its parts (scale "long"), and the finished chutes' targets met (they were when the
+# profile made from its parts (scale "long"), and the finished chutes' and gravity flows' targets met (they were when the
 # chains finished: 27, 28, 26 and 27 unflagged layers down to I = 9.9e-4, 9e-4, 1.0e-3 and 8e-4).
 #   tests/scripts/long-status.sh SOURCE_DIR BUILD_DIR WORK_DIR
 set -euo pipefail
@@ -21,6 +21,11 @@ done
 for f in chute-fv-45 chute-fv-60 chute-fv-75 chute-fv-90; do
   [ -f "data-samples/long/$f/.done" ] || continue
   grep -qE "^- $f: 2[6-9] unflagged layers .*: met$" "$work/report.md" || fail "$f: $(grep "^- $f:" "$work/report.md")"
+done
+# the finished gravity chains met their span (gravity-P1-V1: 7 d, gravity-P2-V1: 9.5 d when they finished)
+for f in gravity-P1-V0.5 gravity-P1-V1 gravity-P1-V2 gravity-P1-V4 gravity-P2-V1; do
+  [ -f "data-samples/long/$f/.done" ] || continue
+  grep -qE "^- $f: unflagged span [0-9.]+ d \(>= 6\): met$" "$work/report.md" || fail "$f: $(grep "^- $f:" "$work/report.md")"
 done
 grep -q "^- F = 0 at Φ = 0\.6[0-9]* ± 0\.00" "$work/report.md" || fail "no F zero with an error below 0.01"
 grep -qE "^- F = 0 from each half of the long windows: 0\.6[0-9]+ ± 0\.00[0-9]+ \(first\), 0\.6[0-9]+ ± 0\.00[0-9]+ \(second\)$" \
