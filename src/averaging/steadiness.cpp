@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/error.hpp"
 #include "core/format.hpp"
 
 namespace ngf::averaging {
@@ -73,7 +74,14 @@ SteadinessCheck check_steadiness(const io::LayerSeries& s, const Profile& full, 
   c.frames_per_half = c.blocks_per_half * full.block_length;
   const std::size_t end = full.first_frame + full.frames_used, mid = end - c.frames_per_half,
                     start = mid - c.frames_per_half;
-  const Profile a = compute_profile(s, start, mid, half), b = compute_profile(s, mid, end, half);
+  Profile a, b;
+  try {
+    a = compute_profile(s, start, mid, half);
+    b = compute_profile(s, mid, end, half);
+  } catch (const core::InputError& e) {  // a half the whole does not contradict (a layer empty of P in one half)
+    c.problem = std::string("a half could not be averaged: ") + e.what();
+    return c;
+  }
   c.half_window_s = b.window_s;
   // each sigma has blocks - 1 degrees of freedom: the chance of a 3-sigma shift from noise alone
   const double dof = 2.0 * static_cast<double>(c.blocks_per_half - 1);

@@ -662,4 +662,14 @@ TEST(Steadiness, StationaryDriftingCreepingAndTooShort) {
   EXPECT_NE(sf.problem.find("fewer than 8 blocks (5)"), std::string::npos) << sf.problem;
   EXPECT_TRUE(sf.unflagged.empty());
   EXPECT_EQ(format_report(sf), "steadiness check: not done (fewer than 8 blocks (5))\n");
+
+  // a layer in tension over the first half only: the whole averages, the half cannot; a reason, no throw
+  auto torn = make_series(c, 4);
+  const std::size_t L = static_cast<std::size_t>(torn.n_layers);
+  for (std::size_t i = 0; i < torn.frames(); ++i)
+    torn.field[B::stress_contact_zz][i * L + 30] = i < torn.frames() / 2 ? 1000.0 : -1200.0;
+  const Profile pt = compute_profile(torn, 0, torn.frames(), settings());
+  const SteadinessCheck stt = check_steadiness(torn, pt, settings());
+  EXPECT_NE(stt.problem.find("a half could not be averaged: "), std::string::npos) << stt.problem;
+  EXPECT_NE(stt.problem.find("Pa <= 0"), std::string::npos) << stt.problem;
 }
