@@ -83,29 +83,25 @@ echo "|---|---|---|---|---|---|---|---|---|---|"
 awk -F'\t' '{printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $2, $1, $4, $5, $6, $7, $8, $9, $10, $11}' <<<"$rows"
 
 # what the long scale buys per family: the long chains' CPU (their ledgers) against what their
-# profiles gain over the same flows' small-scale ones
-buys_awk='
-  $col["flags"] == 0 {u++; I = $col["inertial_number"]; phi = $col["packing_fraction_smoothed"]
-    if (u == 1 || I < Imin) Imin = I; if (u == 1 || phi > phimax) phimax = phi}
-  END {printf "%s\t%d\t%.3g\t%.3f\t%.4g\n", meta["family"], u, u ? Imin : 1e9, u ? phimax : 0, window_dv0()}'
+# profiles gain over the same flows' small-scale ones (the small profile's row made as the rows above)
 buys=$(for f in $flows; do
   [ "$(cat "$out/$f.source")" = long ] || continue
   cpu=$(awk -F'\t' '!/^#/ {c += $10} END {printf "%.4f", c / 3600}' "$root/$f/ledger.tsv")
-  printf '%s\t%s\t%s\t%s\n' "$cpu" \
-    "$(awk -f "$here/lammps-inputs/table.awk" -f <(printf %s "$buys_awk") "$small/$f.profile.tsv")" \
-    "$(awk -f "$here/lammps-inputs/table.awk" -f <(printf %s "$buys_awk") "$out/$f.profile.tsv" | cut -f2-)"
+  printf '%s\t%s\t%s\n' "$cpu" "$(awk -f "$here/lammps-inputs/table.awk" -f <(printf %s "$row_awk") "$small/$f.profile.tsv")" \
+    "$(awk -F'\t' -v f="$f" '$2 == f' <<<"$rows")"
 done)
 echo
 echo "What the long scale buys (the long chains against the same flows at the small scale; CPU from their ledgers):"
 echo
 echo "| family | long flows | CPU h | window (d/V0), small → long | unflagged layers, small → long | lowest unflagged I | highest unflagged Φs |"
 echo "|---|---|---|---|---|---|---|"
-# fields: cpu, family, small: layers I phi window, long: layers I phi window
-awk -F'\t' '{f = $2; n[f]++; cpu[f] += $1; ls[f] += $3; ll[f] += $7
-    if (!(f in Is) || $4 < Is[f]) Is[f] = $4; if (!(f in Il) || $8 < Il[f]) Il[f] = $8
-    if ($5 > Ps[f]) Ps[f] = $5; if ($9 > Pl[f]) Pl[f] = $9
-    if (!(f in ws) || $6 < ws[f]) ws[f] = $6; if ($6 > Ws[f]) Ws[f] = $6
-    if (!(f in wl) || $10 < wl[f]) wl[f] = $10; if ($10 > Wl[f]) Wl[f] = $10; ct += $1}
+# fields: 1 cpu; the small row 2-11 (3 family, 5 window, 6 layers, 8 lowest I, 9 highest Phi_s: "-" without
+# unflagged layers); the long row 12-22 (its scale first: 16 window, 17 layers, 19 lowest I, 20 highest Phi_s)
+awk -F'\t' '{f = $3; n[f]++; cpu[f] += $1; ls[f] += $6; ll[f] += $17; ct += $1
+    if ($8 != "-" && (!(f in Is) || $8 < Is[f])) Is[f] = $8; if ($19 != "-" && (!(f in Il) || $19 < Il[f])) Il[f] = $19
+    if ($9 != "-" && $9 > Ps[f]) Ps[f] = $9; if ($20 != "-" && $20 > Pl[f]) Pl[f] = $20
+    if (!(f in ws) || $5 < ws[f]) ws[f] = $5; if ($5 > Ws[f]) Ws[f] = $5
+    if (!(f in wl) || $16 < wl[f]) wl[f] = $16; if ($16 > Wl[f]) Wl[f] = $16}
   function range(a, b) { return sprintf("%.3g", a) == sprintf("%.3g", b) ? sprintf("%.3g", a) : sprintf("%.3g–%.3g", a, b) }
   END {for (f in n) printf "| %s | %d | %.2f | %s → %s | %d → %d | %.2g → %.2g | %.3f → %.3f |\n", f, n[f], cpu[f],
          range(ws[f], Ws[f]), range(wl[f], Wl[f]), ls[f], ll[f], Is[f], Il[f], Ps[f], Pl[f]

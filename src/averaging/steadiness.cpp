@@ -18,11 +18,16 @@ constexpr std::pair<Quantity, bool> drift_quantities[] = {{io::q_packing_fractio
                                                           {io::q_velocity_fluctuation, true},
                                                           {io::q_normalized_fluidity, true}};
 
-QuantityDrift drift(Quantity q, bool relative, const Profile& full, const Profile& a, const Profile& b,
-                    unsigned want_flags, double d, double chance_per_layer) {
-  std::map<int, std::size_t> row_a, row_b;  // by input layer (a moving top wall can add or drop one)
-  for (std::size_t k = 0; k < a.layer.size(); ++k) row_a[a.layer[k]] = k;
-  for (std::size_t k = 0; k < b.layer.size(); ++k) row_b[b.layer[k]] = k;
+// each half's row of an input layer (a moving top wall can add or drop one at the top)
+using Rows = std::map<int, std::size_t>;
+Rows rows_of(const Profile& p) {
+  Rows r;
+  for (std::size_t k = 0; k < p.layer.size(); ++k) r[p.layer[k]] = k;
+  return r;
+}
+
+QuantityDrift drift(Quantity q, bool relative, const Profile& full, const Profile& a, const Rows& row_a,
+                    const Profile& b, const Rows& row_b, unsigned want_flags, double d, double chance_per_layer) {
   QuantityDrift r;
   r.quantity = q;
   r.relative = relative;
@@ -82,13 +87,13 @@ SteadinessCheck check_steadiness(const io::LayerSeries& s, const Profile& full, 
     c.problem = std::string("a half could not be averaged: ") + e.what();
     return c;
   }
-  c.half_window_s = b.window_s;
   // each sigma has blocks - 1 degrees of freedom: the chance of a 3-sigma shift from noise alone
   const double dof = 2.0 * static_cast<double>(c.blocks_per_half - 1);
   const double chance = 2 * gsl_cdf_tdist_Q(drift_resolved_sigma, dof);
+  const Rows row_a = rows_of(a), row_b = rows_of(b);
   for (const auto& [q, relative] : drift_quantities) {
-    c.unflagged.push_back(drift(q, relative, full, a, b, 0, ps.d, chance));
-    c.creeping.push_back(drift(q, relative, full, a, b, flag_strain, ps.d, chance));
+    c.unflagged.push_back(drift(q, relative, full, a, row_a, b, row_b, 0, ps.d, chance));
+    c.creeping.push_back(drift(q, relative, full, a, row_a, b, row_b, flag_strain, ps.d, chance));
   }
   return c;
 }

@@ -28,7 +28,6 @@ struct QuantityDrift {
 
 struct SteadinessCheck {
   std::size_t frames_per_half = 0, blocks_per_half = 0;
-  double half_window_s = 0;
   // Phi (smoothed), shear rate, dv, g d/dv, in this order, over each set of layers
   std::vector<QuantityDrift> unflagged, creeping;
   std::string problem;  // why it was not done (too few blocks), empty otherwise

@@ -601,8 +601,8 @@ TEST(Profile, WallSurfaceFromTheFaces) {
 }
 
 // The steadiness check: a stationary series shifts by > 3 sigma a little more often than the t
-// distribution says (the block errors of an AR(1) series run ~10 % low: RMS shift/sigma 1.15-1.2 here,
-// 35 resolved where 16.8 are expected); a drift of Phi and of the velocity is measured as the exact
+// distribution says (the block errors of an AR(1) series run low: 35 resolved where 16.8 are expected;
+// an RMS shift/sigma of 1.15-1.2 was measured once with the halves' profiles); a drift of Phi and of the velocity is measured as the exact
 // shift of the halves' means; layers flagged only for their strain are the creeping set; too few
 // blocks is a reason, not a result.
 TEST(Steadiness, StationaryDriftingCreepingAndTooShort) {
