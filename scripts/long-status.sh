@@ -47,10 +47,8 @@ for f in $flows; do
     cp "$p" "${halves[0]}/" && cp "$p" "${halves[1]}/"
   fi
 done
-for h in "${halves[@]}"; do  # a half's F fit may fail (w -> 0 on the second half once chute-p-90 is long): reported
-  rm -f "$h/parameters.tsv"
-  "$build/ngf-fit" -q --grain-size paper "$h"/*.profile.tsv -o "$h/parameters.tsv" --report "$h/fit-report.md" \
-    2> "$h/fit.err" || true
+for h in "${halves[@]}"; do
+  "$build/ngf-fit" -q --grain-size paper "$h"/*.profile.tsv -o "$h/parameters.tsv" --report "$h/fit-report.md"
 done
 
 # one row per flow (table.awk reads the profile's metadata and its column header by name)
@@ -124,9 +122,9 @@ read -r n_dense n_dense_slow < <(awk -f "$here/lammps-inputs/table.awk" -f <(pri
 echo "- F(Φ) points with Φs ≥ 0.625: $n_dense, of them with g·d/δv ≤ 0.3: $n_dense_slow (>= 5): $(met $([ "$n_dense_slow" -ge 5 ] && echo 1))"
 read -r zero zero_se < <(param F_zero_phi)
 printf -- "- F = 0 at Φ = %.4f ± %.4f (the paper's curve: 0.6272)\n" "$zero" "$zero_se"
-half_zero() {  # F's zero and its error from a half's fit, or why the fit failed
-  if [ -s "$1/parameters.tsv" ]; then awk -F'\t' '$1 == "F_zero_phi" {printf "%.4f ± %.4f", $2, $3}' "$1/parameters.tsv"
-  else printf "no fit (%s)" "$(head -c 300 "$1/fit.err" | head -1)"; fi
+half_zero() {  # F's zero and its error from a half's fit (and whether w ended at its bound 0: a corner)
+  awk -F'\t' '$1 == "F_zero_phi" {printf "%.4f ± %.4f", $2, $3}' "$1/parameters.tsv"
+  ! grep -q '^# F_w_bound' "$1/parameters.tsv" || printf " (w at its bound 0: a corner)"
 }
 echo "- F = 0 from each half of the long windows: $(half_zero "${halves[0]}") (first), $(half_zero "${halves[1]}") (second)"
 read -r b b_se < <(param b); read -r mus mus_se < <(param mu_s); read -r mu2 mu2_se < <(param mu_2)

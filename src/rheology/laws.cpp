@@ -1,9 +1,12 @@
 #include "rheology/laws.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "io/parameters.hpp"
 
 namespace ngf::rheology {
@@ -33,19 +36,20 @@ Model hyperbola_model(int branch) {
   m.name = branch < 0 ? "F(Phi), -sqrt branch" : "F(Phi), +sqrt branch";
   m.parameters = {"F0", "phi_star", "w", "c"};
   const double s = branch < 0 ? -1.0 : 1.0;
+  // u/q and w/q at q = 0 (w = 0 held, a point at the corner): the one-sided values' mean, 0
   m.f = [s](double phi, const std::vector<double>& p, double* g) {
     const double u = phi - p[1], q = std::sqrt(u * u + p[2] * p[2]), c = p[3];
     if (g) {
       g[0] = 1;
-      g[1] = (1 - s * u / q) / c;
-      g[2] = s * p[2] / (q * c);
+      g[1] = (1 - s * (q > 0 ? u / q : 0)) / c;
+      g[2] = s * (q > 0 ? p[2] / q : 0) / c;
       g[3] = -(-u + s * q) / (c * c);
     }
     return p[0] + (-u + s * q) / c;
   };
   m.dfdx = [s](double phi, const std::vector<double>& p) {
     const double u = phi - p[1], q = std::sqrt(u * u + p[2] * p[2]);
-    return (-1 + s * u / q) / p[3];
+    return (-1 + s * (q > 0 ? u / q : 0)) / p[3];
   };
   return m;
 }
@@ -80,16 +84,189 @@ Hyperbola hyperbola_from(const io::ParameterFile& pf) {
   return {pf.value("F0"), pf.value("F_phi_star"), pf.value("F_w"), pf.value("F_c"), pf.value("F_branch") < 0 ? -1 : 1};
 }
 
+namespace {
+
+// The hyperbola with w held: parameters {F0, phi_star, c}.
+Model hyperbola_model_fixed_w(int branch, double w) {
+  const Model full = hyperbola_model(branch);
+  Model m;
+  m.name = full.name + " at w = " + std::to_string(w);
+  m.parameters = {"F0", "phi_star", "c"};
+  auto widen = [w](const std::vector<double>& p) { return std::vector<double>{p[0], p[1], w, p[2]}; };
+  m.f = [full, widen](double phi, const std::vector<double>& p, double* g) {
+    double g4[4];
+    const double v = full.f(phi, widen(p), g ? g4 : nullptr);
+    if (g) g[0] = g4[0], g[1] = g4[1], g[2] = g4[3];
+    return v;
+  };
+  m.dfdx = [full, widen](double phi, const std::vector<double>& p) { return full.dfdx(phi, widen(p)); };
+  return m;
+}
+
+// A three-parameter fit at w held, as the four-parameter one with w's row and column 0.
+FitResult with_w(const FitResult& r3, double w) {
+  FitResult r = r3;
+  r.p = {r3.p[0], r3.p[1], w, r3.p[2]};
+  r.se = {r3.se[0], r3.se[1], 0, r3.se[2]};
+  const std::size_t k[4] = {0, 1, 3, 2};  // index into r3 (3: none)
+  r.covariance.assign(4, std::vector<double>(4, 0.0));
+  for (std::size_t a = 0; a < 4; ++a)
+    for (std::size_t b = 0; b < 4; ++b)
+      if (a != 2 && b != 2) r.covariance[a][b] = r3.covariance[k[a]][k[b]];
+  return r;
+}
+
+// The hyperbola at w held, fitted exactly: at a given phi_star, F = F0 + k h(Phi) with h = -u + branch
+// sqrt(u^2 + w^2) and k = 1/c is linear in (F0, k), so chi^2 is a function of phi_star alone, scanned
+// over the data's range and refined by golden section. (The trust-region solver, near the corner,
+// steps back and forth across the kink in phi_star and often stops unconverged: measured on synthetic
+// corners, half the seeds.) x errors: the effective variance at the first solution, then once more.
+FitResult fit_at_w(int sign, double w, const Dataset& data) {
+  const Model m = hyperbola_model_fixed_w(sign, w);
+  const std::size_t n = data.size();
+  if (n < 4) throw FitError(m.name + ": " + std::to_string(n) + " points for 3 parameters: at least 4 needed");
+  std::vector<double> var(n);
+  for (std::size_t i = 0; i < n; ++i) var[i] = data.sigma_y[i] * data.sigma_y[i];
+  struct Solution {
+    double chi2 = std::numeric_limits<double>::infinity(), F0 = 0, k = 0, phi_star = 0;
+  };
+  auto h = [&](double phi, double phi_star) {
+    const double u = phi - phi_star;
+    return -u + sign * std::sqrt(u * u + w * w);
+  };
+  auto solve = [&](double phi_star) {
+    double S = 0, Sh = 0, Shh = 0, Sy = 0, Shy = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double wt = 1 / var[i], hi = h(data.x[i], phi_star);
+      S += wt, Sh += wt * hi, Shh += wt * hi * hi, Sy += wt * data.y[i], Shy += wt * hi * data.y[i];
+    }
+    Solution s;
+    const double D = S * Shh - Sh * Sh;
+    if (!(D > 1e-12 * S * Shh)) return s;  // every point on one side, on a line of slope 0: no k
+    s.phi_star = phi_star;
+    s.k = (S * Shy - Sh * Sy) / D;
+    s.F0 = (Shh * Sy - Sh * Shy) / D;
+    s.chi2 = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = data.y[i] - s.F0 - s.k * h(data.x[i], phi_star);
+      s.chi2 += r * r / var[i];
+    }
+    return s;
+  };
+  const auto [lo, hi] = std::minmax_element(data.x.begin(), data.x.end());
+  auto minimise = [&] {
+    constexpr int grid = 400;
+    const double a = *lo, step = (*hi - *lo) / grid;
+    Solution best;
+    int jb = -1;
+    for (int j = 0; j <= grid; ++j) {
+      const Solution s = solve(a + j * step);
+      if (s.chi2 < best.chi2) best = s, jb = j;
+    }
+    if (jb < 0) return best;
+    // golden section in the grid cells either side of the best node
+    double x0 = a + std::max(jb - 1, 0) * step, x3 = a + std::min(jb + 1, grid) * step;
+    const double g = 0.5 * (std::sqrt(5.0) - 1);
+    double x1 = x3 - g * (x3 - x0), x2 = x0 + g * (x3 - x0);
+    Solution s1 = solve(x1), s2 = solve(x2);
+    for (int it = 0; it < 100 && x3 - x0 > 1e-12 * (std::abs(x0) + 1); ++it) {
+      if (s1.chi2 < s2.chi2)
+        x3 = x2, x2 = x1, s2 = s1, x1 = x3 - g * (x3 - x0), s1 = solve(x1);
+      else
+        x0 = x1, x1 = x2, s1 = s2, x2 = x0 + g * (x3 - x0), s2 = solve(x2);
+    }
+    for (const Solution& s : {s1, s2})
+      if (s.chi2 < best.chi2) best = s;
+    return best;
+  };
+  Solution s = minimise();
+  if (!data.sigma_x.empty() && std::isfinite(s.chi2) && s.k > 0) {
+    const std::vector<double> p{s.F0, s.phi_star, 1 / s.k};
+    for (std::size_t i = 0; i < n; ++i) {
+      const double sx = m.dfdx(data.x[i], p) * data.sigma_x[i];
+      var[i] = data.sigma_y[i] * data.sigma_y[i] + sx * sx;
+    }
+    s = minimise();
+  }
+  if (!std::isfinite(s.chi2)) throw FitError(m.name + ": the data do not determine F0 and c at any phi_star (one distinct Phi?)");
+  if (!(s.k > 0))
+    throw FitError(m.name + ": F does not fall with Phi past phi_star at its best (c = 1/" + core::shortest(s.k) + ")");
+  return evaluate(m, data, {s.F0, s.phi_star, 1 / s.k});
+}
+
+// The branch after the full fit failed with `why` (see HyperbolaBranches: the corner limit).
+void fit_corner(HyperbolaBranches::Branch& b, const Dataset& F, const std::string& why) {
+  if (F.size() < 4) {  // too few points for any fit: the full fit's error says so
+    b.error = why;
+    return;
+  }
+  const auto [lo, hi] = std::minmax_element(F.x.begin(), F.x.end());
+  const double span = *hi - *lo;
+  constexpr int steps = 200;
+  ScatterFit corner;
+  double chi2_0;
+  // the profile of chi^2 in w at the corner fit's intrinsic scatter, over w up to the data's span in Phi
+  Dataset d;
+  try {
+    corner = fit_with_scatter([&](const Dataset& data, const std::vector<double>&) { return fit_at_w(b.sign, 0, data); }, F, {});
+    d = with_scatter(F, corner.eps);
+    chi2_0 = fit_at_w(b.sign, 0, d).chi2;
+  } catch (const FitError& e) {
+    b.error = why + "; at w = 0: " + e.what();
+    return;
+  }
+  std::vector<double> ws{0}, chi2s{chi2_0};
+  std::vector<std::vector<double>> ps{corner.r.p};
+  std::size_t best = 0;
+  for (int j = 1; j <= steps; ++j) {
+    const double w = span * j / steps;
+    try {
+      const FitResult r = fit_at_w(b.sign, w, d);
+      ws.push_back(w), chi2s.push_back(r.chi2), ps.push_back(r.p);
+    } catch (const FitError&) {
+      continue;  // a w the data cannot be fitted at bounds nothing
+    }
+    if (chi2s.back() < chi2s[best]) best = ws.size() - 1;
+  }
+  if (best > 0) {
+    // the minimum is inside: the full fit once more, from there
+    try {
+      b.fit = fit_with_scatter(hyperbola_model(b.sign), F, {ps[best][0], ps[best][1], ws[best], ps[best][2]});
+      b.ok = true;
+      return;
+    } catch (const FitError& e) {
+      // w = 0 within 95 % (chi^2 is even in w: flat at 0, a minimum near it barely lower): the corner
+      if (chi2_0 - chi2s[best] >= 2.71) {
+        b.error = why + "; again from the profile's minimum at w = " + core::format("%.3g", ws[best]) + ": " + e.what();
+        return;
+      }
+    }
+  }
+  double upper = std::numeric_limits<double>::infinity();
+  for (std::size_t k = best + 1; k < ws.size(); ++k)
+    if (chi2s[k] - chi2s[best] >= 2.71) {
+      upper = ws[k - 1] + (ws[k] - ws[k - 1]) * (chi2s[best] + 2.71 - chi2s[k - 1]) / (chi2s[k] - chi2s[k - 1]);
+      break;
+    }
+  b.fit.r = with_w(corner.r, 0);
+  b.fit.eps = corner.eps;
+  b.ok = true;
+  b.w_at_bound = true;
+  b.w_upper = upper;
+}
+
+}  // namespace
+
 HyperbolaBranches fit_hyperbola_branches(const Dataset& F, const std::vector<double>& start, bool minus, bool plus) {
   HyperbolaBranches out;
   for (int sign : {-1, +1}) {
     if ((sign < 0 && !minus) || (sign > 0 && !plus)) continue;
-    HyperbolaBranches::Branch b{sign, false, {}, ""};
+    HyperbolaBranches::Branch b{sign, false, {}, "", false, 0};
     try {
       b.fit = fit_with_scatter(hyperbola_model(sign), F, start);
       b.ok = true;
     } catch (const FitError& e) {
-      b.error = e.what();
+      fit_corner(b, F, e.what());
     }
     out.branches.push_back(std::move(b));
   }

@@ -65,12 +65,23 @@ Hyperbola hyperbola_from(const io::ParameterFile& pf);
 // F(Phi) fitted on each branch asked for (with intrinsic scatter); the data choose the branch: the one
 // with the smaller intrinsic scatter eps, on a tie the smaller chi^2. A branch whose fit fails keeps
 // its error text.
+// The corner limit: as w -> 0 the hyperbola becomes two straight lines meeting at Phi*, and dF/dw -> 0
+// at every point, so a fit whose data want a sharp corner ends with a singular Jacobian. Then the branch
+// is fitted with w = 0 held (F0, Phi*, c, by an exact 1-d search in Phi*; w's row of the covariance 0)
+// and w's profile chi^2, with the
+// others refitted at each w, bounds it: w_upper is where chi^2 has risen by 2.71 above its minimum
+// (one-sided 95 %). A profile whose minimum is at w > 0 may mean the failure was not the corner: the
+// full fit is tried again from there; if that fails too, the corner stands only when w = 0 is within
+// 95 % of the minimum (chi^2 is even in w, so flat at 0 and a minimum near it barely lower), and the
+// full fit's error otherwise.
 struct HyperbolaBranches {
   struct Branch {
     int sign;
     bool ok = false;
     ScatterFit fit;
     std::string error;
+    bool w_at_bound = false;  // fitted at w = 0 held (the corner limit)
+    double w_upper = 0;       // with w_at_bound: the 95 % upper bound on w (infinity: beyond the profile)
   };
   std::vector<Branch> branches;
   const Branch* best() const;  // throws FitError naming each branch's failure if none was fitted

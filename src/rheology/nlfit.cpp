@@ -58,43 +58,15 @@ struct Matrix {
   ~Matrix() { gsl_matrix_free(m); }
 };
 
-FitResult one_pass(const Model& model, const Dataset& data, const std::vector<double>& start,
-                   const std::vector<double>& sigma) {
-  const std::size_t n = data.size(), np = start.size();
-  Problem pr{&model, &data, sigma, start, std::vector<double>(np)};
-  gsl_multifit_nlinear_fdf fdf{};
-  fdf.f = residuals;
-  fdf.df = jacobian;
-  fdf.fvv = nullptr;
-  fdf.n = n;
-  fdf.p = np;
-  fdf.params = &pr;
-  gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
-  params.scale = gsl_multifit_nlinear_scale_more;
-  Workspace ws{gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, n, np)};
-  if (!ws.w) throw FitError(model.name + ": cannot allocate the GSL workspace");
-  gsl_vector_const_view x0 = gsl_vector_const_view_array(start.data(), np);
-  if (gsl_multifit_nlinear_init(&x0.vector, &fdf, ws.w) != GSL_SUCCESS)
-    throw FitError(model.name + ": the model is not finite at the start values (give a better start)");
-  int info = 0;
-  const int status = gsl_multifit_nlinear_driver(500, 1e-10, 1e-10, 1e-12, nullptr, nullptr, &info, ws.w);
+// chi^2, the covariance and the standard errors at p, from the residuals f and their Jacobian J
+FitResult summarize(const Model& model, const gsl_matrix* J, const gsl_vector* f, const std::vector<double>& p) {
+  const std::size_t n = f->size, np = p.size();
   FitResult r;
-  r.iterations = gsl_multifit_nlinear_niter(ws.w);
-  if (status == GSL_EMAXITER)
-    throw FitError(model.name + ": no convergence in 500 iterations (a poor start, or data the model does not "
-                                "describe)");
-  if (status != GSL_SUCCESS)
-    throw FitError(model.name + ": the trust-region solver failed (" + gsl_strerror(status) +
-                   "); the start or the data put the model out of its domain");
-  const gsl_vector* x = gsl_multifit_nlinear_position(ws.w);
-  const gsl_vector* f = gsl_multifit_nlinear_residual(ws.w);
   gsl_blas_ddot(f, f, &r.chi2);
   r.points = n;
   r.dof = n - np;
-  r.p.resize(np);
-  for (std::size_t j = 0; j < np; ++j) r.p[j] = gsl_vector_get(x, j);
+  r.p = p;
   Matrix cov{gsl_matrix_alloc(np, np)};
-  gsl_matrix* J = gsl_multifit_nlinear_jac(ws.w);
   // rank check: a singular J^T J means some parameter is not determined by the data
   {
     Matrix jtj{gsl_matrix_alloc(np, np)};
@@ -121,6 +93,41 @@ FitResult one_pass(const Model& model, const Dataset& data, const std::vector<do
                      " is not determined by the data (standard error " + std::to_string(r.se[a]) +
                      "): the points do not span the model's features (all on one branch?)");
   }
+  return r;
+}
+
+FitResult one_pass(const Model& model, const Dataset& data, const std::vector<double>& start,
+                   const std::vector<double>& sigma) {
+  const std::size_t n = data.size(), np = start.size();
+  Problem pr{&model, &data, sigma, start, std::vector<double>(np)};
+  gsl_multifit_nlinear_fdf fdf{};
+  fdf.f = residuals;
+  fdf.df = jacobian;
+  fdf.fvv = nullptr;
+  fdf.n = n;
+  fdf.p = np;
+  fdf.params = &pr;
+  gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
+  params.scale = gsl_multifit_nlinear_scale_more;
+  Workspace ws{gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, n, np)};
+  if (!ws.w) throw FitError(model.name + ": cannot allocate the GSL workspace");
+  gsl_vector_const_view x0 = gsl_vector_const_view_array(start.data(), np);
+  if (gsl_multifit_nlinear_init(&x0.vector, &fdf, ws.w) != GSL_SUCCESS)
+    throw FitError(model.name + ": the model is not finite at the start values (give a better start)");
+  int info = 0;
+  const int status = gsl_multifit_nlinear_driver(500, 1e-10, 1e-10, 1e-12, nullptr, nullptr, &info, ws.w);
+  if (status == GSL_EMAXITER)
+    throw FitError(model.name + ": no convergence in 500 iterations (a poor start, or data the model does not "
+                                "describe)");
+  if (status != GSL_SUCCESS)
+    throw FitError(model.name + ": the trust-region solver failed (" + gsl_strerror(status) +
+                   "); the start or the data put the model out of its domain");
+  const gsl_vector* x = gsl_multifit_nlinear_position(ws.w);
+  const gsl_vector* f = gsl_multifit_nlinear_residual(ws.w);
+  std::vector<double> p(np);
+  for (std::size_t j = 0; j < np; ++j) p[j] = gsl_vector_get(x, j);
+  FitResult r = summarize(model, gsl_multifit_nlinear_jac(ws.w), f, p);
+  r.iterations = gsl_multifit_nlinear_niter(ws.w);
   return r;
 }
 
@@ -152,13 +159,37 @@ FitResult fit(const Model& model, const Dataset& data, const std::vector<double>
   return r;
 }
 
+Dataset with_scatter(const Dataset& data, double eps) {
+  Dataset d = data;
+  for (std::size_t i = 0; i < d.size(); ++i) d.sigma_y[i] = std::sqrt(d.sigma_y[i] * d.sigma_y[i] + eps * eps * d.y[i] * d.y[i]);
+  return d;
+}
+
+FitResult evaluate(const Model& model, const Dataset& data, const std::vector<double>& p) {
+  gsl_set_error_handler_off();
+  const std::size_t n = data.size(), np = p.size();
+  if (n < np + 1)
+    throw FitError(model.name + ": " + std::to_string(n) + " points for " + std::to_string(np) +
+                   " parameters: at least " + std::to_string(np + 1) + " needed");
+  Matrix J{gsl_matrix_alloc(n, np)};
+  std::unique_ptr<gsl_vector, void (*)(gsl_vector*)> f(gsl_vector_alloc(n), gsl_vector_free);
+  std::vector<double> grad(np);
+  for (std::size_t i = 0; i < n; ++i) {
+    double sigma = data.sigma_y[i];
+    if (!data.sigma_x.empty() && model.dfdx) sigma = std::hypot(sigma, model.dfdx(data.x[i], p) * data.sigma_x[i]);
+    const double m = model.f(data.x[i], p, grad.data());
+    gsl_vector_set(f.get(), i, (data.y[i] - m) / sigma);
+    for (std::size_t j = 0; j < np; ++j) gsl_matrix_set(J.m, i, j, -grad[j] / sigma);
+  }
+  return summarize(model, J.m, f.get(), p);
+}
+
 ScatterFit fit_with_scatter(const Model& m, const Dataset& data, const std::vector<double>& start) {
-  auto with = [&](double eps, const std::vector<double>& p0) {
-    Dataset d = data;
-    for (std::size_t i = 0; i < d.size(); ++i)
-      d.sigma_y[i] = std::sqrt(d.sigma_y[i] * d.sigma_y[i] + eps * eps * d.y[i] * d.y[i]);
-    return fit(m, d, p0);
-  };
+  return fit_with_scatter([&m](const Dataset& d, const std::vector<double>& p0) { return fit(m, d, p0); }, data, start);
+}
+
+ScatterFit fit_with_scatter(const Fitter& fitter, const Dataset& data, const std::vector<double>& start) {
+  auto with = [&](double eps, const std::vector<double>& p0) { return fitter(with_scatter(data, eps), p0); };
   ScatterFit out;
   out.r = with(0, start);
   if (out.r.chi2_per_dof() <= 1) return out;

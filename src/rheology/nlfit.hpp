@@ -41,13 +41,22 @@ struct FitResult {
 // sigma_y^2 + (df/dx sigma_x)^2 at the fitted parameters (two passes). Throws FitError.
 FitResult fit(const Model& model, const Dataset& data, const std::vector<double>& start);
 
+// The statistics of model at p without fitting (chi^2, covariance, errors, the same checks as fit's;
+// x errors in the effective variance at p): for a fit found by other means than fit's solver.
+FitResult evaluate(const Model& model, const Dataset& data, const std::vector<double>& p);
+
 // The fit with an intrinsic relative scatter eps added to every point's error, eps chosen so that
-// chi^2/dof = 1 (0 if the standard errors alone already explain the residuals).
+// chi^2/dof = 1 (0 if the standard errors alone already explain the residuals). The fitter (data,
+// start) -> result is fit with m, or another solver's.
 struct ScatterFit {
   FitResult r;
   double eps = 0;
 };
+using Fitter = std::function<FitResult(const Dataset& data, const std::vector<double>& start)>;
 ScatterFit fit_with_scatter(const Model& m, const Dataset& data, const std::vector<double>& start);
+ScatterFit fit_with_scatter(const Fitter& fitter, const Dataset& data, const std::vector<double>& start);
+// data with eps * |y| added in quadrature to every sigma_y
+Dataset with_scatter(const Dataset& data, double eps);
 
 // The weighted straight line y = a + s x (weights 1/sigma_y^2; sigma_y empty: equal weights), with
 // standard errors from the weighted covariance scaled by max(1, sqrt(chi2/dof)), as fit's. Throws

@@ -315,6 +315,10 @@ io::ParameterFile parameter_file(const FittedLaws& L) {
       for (int b = a + 1; b < 4; ++b) add(std::string("cov_") + names[a] + "_" + names[b], scaled_cov(r, a, b), 0);
     pf.meta.set("F_form", "F0 + [-(phi - phi_star) + F_branch sqrt((phi - phi_star)^2 + F_w^2)] / F_c");
     pf.meta.set("F_branch_chosen", best.sign < 0 ? "minus (-sqrt)" : "plus (+sqrt)");
+    if (best.w_at_bound)
+      pf.meta.set("F_w_bound", "w at its bound 0 (the data want a sharp corner at phi_star; F_w's error and covariances 0); "
+                               "w < " + (std::isfinite(best.w_upper) ? core::format("%.4g", best.w_upper) : std::string("the data's span in phi")) +
+                               " at 95 % (profile chi^2)");
     pf.meta.set("F_points", std::to_string(r.points));
     pf.meta.set("F_chi2_per_dof", core::shortest(r.chi2_per_dof()));
     pf.meta.set("F_scatter_rel", core::shortest(best.fit.eps));
@@ -383,7 +387,7 @@ std::string fit_report(const FittedLaws& L) {
       rep += std::string(b.sign < 0 ? "−sqrt" : "+sqrt") + " branch: ";
       if (b.ok)
         rep += "χ²/dof " + core::format("%.3g", b.fit.r.chi2_per_dof()) + " with intrinsic scatter " +
-               core::format("%.3g", 100 * b.fit.eps) + " %. ";
+               core::format("%.3g", 100 * b.fit.eps) + " %" + (b.w_at_bound ? ", w at its bound 0 (a sharp corner)" : "") + ". ";
       else
         rep += "failed (" + b.error + "). ";
     }
@@ -391,7 +395,12 @@ std::string fit_report(const FittedLaws& L) {
            "** branch (smaller intrinsic scatter).\n\n| parameter | fit | paper (−sqrt) |\n|---|---|---|\n";
     rep += "| F0 | " + core::format("%.3f", h.F0) + " ± " + core::format("%.3f", r.se[0]) + " | " + core::format("%.1f", ph.F0) + " |\n";
     rep += "| Φ* | " + core::format("%.4f", h.phi_star) + " ± " + core::format("%.4f", r.se[1]) + " | " + core::format("%.2f", ph.phi_star) + " |\n";
-    rep += "| w | " + core::format("%.4f", h.w) + " ± " + core::format("%.4f", r.se[2]) + " | " + core::format("%.4f", ph.w) + " |\n";
+    rep += "| w | " +
+           (best.w_at_bound ? "0, at its bound: a sharp corner (w < " +
+                                  (std::isfinite(best.w_upper) ? core::format("%.4f", best.w_upper) : std::string("the data's span")) +
+                                  " at 95 %, profile χ²)"
+                            : core::format("%.4f", h.w) + " ± " + core::format("%.4f", r.se[2])) +
+           " | " + core::format("%.4f", ph.w) + " |\n";
     rep += "| c | " + core::format("%.4f", h.c) + " ± " + core::format("%.4f", r.se[3]) + " | " + core::format("%.3g", ph.c) + " |\n";
     rep += "| Φ where F = 0 | " +
            (std::isfinite(L.F->zero) ? core::format("%.4f", L.F->zero) + " ± " + core::format("%.4f", L.F->zero_se) : "none") +

@@ -29,9 +29,15 @@ for f in gravity-P1-V1 gravity-P1-V2 gravity-P1-V4 gravity-P2-V1; do
   grep -qE "^- $f: unflagged span [0-9.]+ d \(>= 6\): met$" "$work/report.md" || fail "$f: $(grep "^- $f:" "$work/report.md")"
 done
 grep -q "^- F = 0 at Φ = 0\.6[0-9]* ± 0\.00" "$work/report.md" || fail "no F zero with an error below 0.01"
-# (a half whose fit fails says why: the second half's w -> 0 once chute-p-90 is in, an open problem)
-grep -qE "^- F = 0 from each half of the long windows: 0\.6[0-9]+ ± 0\.00[0-9]+ \(first\), (0\.6[0-9]+ ± 0\.00[0-9]+|no fit \(ngf-fit: .+\)) \(second\)$" \
+# both halves fitted (a half whose w ends at 0, the corner limit, still has its zero), each within 0.002
+# of the whole window's (measured: 0.6441 and 0.6446 against 0.6437, errors 0.0007-0.0008)
+zero_re='0\.6[0-9]+ ± 0\.00[0-9]+( \(w at its bound 0: a corner\))?'
+grep -qE "^- F = 0 from each half of the long windows: $zero_re \(first\), $zero_re \(second\)$" \
   "$work/report.md" || fail "no F zero from the halves: $(grep '^- F = 0 from' "$work/report.md")"
+whole=$(sed -n 's/^- F = 0 at Φ = \(0\.[0-9]*\) ± .*/\1/p' "$work/report.md")
+for h in $(grep '^- F = 0 from each half' "$work/report.md" | grep -oE '0\.6[0-9]+ ±' | tr -d ' ±'); do
+  awk -v a="$h" -v b="$whole" 'BEGIN {d = a - b; exit !(d <= 0.002 && d >= -0.002)}' || fail "a half's F zero $h is more than 0.002 from the whole window's $whole"
+done
 # what the long scale buys: a row per family with long chains, CPU from their ledgers, and the total
 n_long=$(grep -cE '^\| [a-z]+-[^ ]+ \| long \|' "$work/report.md")
 grep -qE "^\| all \| $n_long \| [0-9]+\.[0-9]{2} \|" "$work/report.md" || fail "no 'what the long scale buys' total over $n_long long chains"

@@ -100,8 +100,8 @@ TEST(HyperbolaFit, CoverageOfTheReportedErrors) {
 }
 
 // The branch rule ngf-fit uses (fit_hyperbola_branches): on data drawn from either branch the data's
-// own branch is chosen. (The other branch's fit fails there: it can only bend the other way, and w
-// runs to zero, a singular Jacobian; the scatter comparison below decides when both fit.)
+// own branch is chosen. (The other branch can only bend the other way: its w runs to zero and it is
+// fitted as a sharp corner, with the larger scatter; the scatter comparison decides.)
 TEST(HyperbolaFit, TheDataChooseTheirBranch) {
   const Hyperbola p = paper_hyperbola;
   const std::vector<double> start{p.F0, p.phi_star, p.w, p.c};
@@ -212,4 +212,59 @@ TEST(LineFit, ExactLineAndTextbookErrors) {
   same.x = {1, 1, 1};
   same.y = {1, 2, 3};
   EXPECT_THROW(fit_line(same), FitError);
+}
+
+// The corner limit (w -> 0: two straight lines meeting at Phi*, dF/dw = 0 everywhere, a singular
+// Jacobian): the branch is fitted at w = 0 with w bounded by its profile chi^2, and F's zero stays a
+// number. Seen on real data: the second half of the long windows (scripts/long-status.sh).
+TEST(HyperbolaFit, TheCornerLimitIsFittedAtWZeroWithABound) {
+  const Hyperbola corner{2.0, 0.57, 0.0, 0.075, -1};
+  const Hyperbola p = paper_hyperbola;
+  const std::vector<double> start{p.F0, p.phi_star, p.w, p.c};
+  // nearly exact data (errors 1e-7 relative): the full fit cannot determine w; the corner fit recovers
+  // the rest to its errors
+  {
+    const auto hb = fit_hyperbola_branches(f_data(corner, 3, 150, 1e-7, 0.45, 0.645), start, true, false);
+    const auto* b = hb.best();
+    ASSERT_TRUE(b->w_at_bound) << "the full fit took w = " << b->fit.r.p[2];
+    const double truth[4] = {corner.F0, corner.phi_star, 0, corner.c};
+    for (int k : {0, 1, 3}) EXPECT_NEAR(b->fit.r.p[k], truth[k], 3 * b->fit.r.se[k]) << k;
+    EXPECT_LT(b->fit.r.se[1], 1e-7);
+    EXPECT_EQ(b->fit.r.p[2], 0.0);
+    EXPECT_EQ(b->fit.r.se[2], 0.0);
+    EXPECT_EQ(b->fit.r.covariance[2][1], 0.0);
+    EXPECT_GT(b->fit.r.covariance[1][1], 0.0);
+    // errors of 1e-7: the bound is within the profile's first step (span/200 ~ 1e-3)
+    EXPECT_GT(b->w_upper, 0.0);
+    EXPECT_LT(b->w_upper, 1e-3);
+    const Hyperbola h{b->fit.r.p[0], b->fit.r.p[1], 0.0, b->fit.r.p[3], -1};
+    EXPECT_NEAR(h.zero(), corner.zero(), 1e-6);
+    EXPECT_NEAR(corner.zero(), 0.57 + 0.075 * 2.0 / 2, 1e-12);
+  }
+  // noisy data (5 %): never a failure; a bound when at the corner, a small w otherwise; F's zero near
+  // the truth (its curvature term w^2/(2 c F0) is below 5e-4 for w < 0.02)
+  int at_bound = 0;
+  for (unsigned seed = 20; seed < 32; ++seed) {
+    const auto hb = fit_hyperbola_branches(f_data(corner, seed, 150, 0.05, 0.45, 0.645), start, true, true);
+    const auto* b = hb.best();
+    EXPECT_EQ(b->sign, -1) << "seed " << seed;
+    const double w = std::abs(b->fit.r.p[2]);
+    if (b->w_at_bound) {
+      ++at_bound;
+      EXPECT_TRUE(std::isfinite(b->w_upper)) << "seed " << seed;
+      EXPECT_LT(b->w_upper, 0.02) << "seed " << seed;
+    } else {
+      EXPECT_LT(w, 0.02) << "seed " << seed;
+    }
+    const Hyperbola h{b->fit.r.p[0], b->fit.r.p[1], w, b->fit.r.p[3], -1};
+    EXPECT_NEAR(h.zero(), corner.zero(), 3e-3) << "seed " << seed;
+  }
+  EXPECT_GT(at_bound, 0) << "no seed reached the corner limit: the test no longer tests it";
+  // too few points, or one Phi: an error for each branch, never a crash (no points crashed the corner
+  // fit once: ngf-compare on a profile without collapse points)
+  Dataset one_phi = f_data(corner, 5, 10, 0.05, 0.6, 0.6);
+  for (const Dataset& d : {Dataset{}, f_data(corner, 5, 3), one_phi}) {
+    const auto hb = fit_hyperbola_branches(d, start, true, true);
+    EXPECT_THROW(hb.best(), FitError) << d.size() << " points";
+  }
 }
