@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Run by in.flow (through -var part_hook) after sampled part N is closed, in the run's directory:
-#   part-done.sh N GOAL_WINDOW_DV0 GOAL_MIN_STRAIN GOAL_MAX_SHORT
+#   part-done.sh N GOAL_WINDOW_DV0 GOAL_MIN_STRAIN GOAL_MAX_SHORT [GOAL_MIN_SPAN_D]
 # Turns parts/dump.part-N.txt.zst into layer data parts/part-N.bins.h5 with the ngf-bin named in
 # chain/ngf-bin (written by run-flow.sh from NGF_BIN), removes the dump, then, if GOAL_WINDOW_DV0 > 0,
 # runs the goal check (part-goal.sh), which creates chain/goal_met when sampling may stop. Any failure stops the chain
@@ -19,6 +19,6 @@ rm -f "parts/part-$n.ngf-bin.log"
 # NGF_KEEP_DUMPS (run-flow.sh): the dump kept beside, for binning again with other settings
 if [ -e chain/keep-dumps ]; then mkdir -p parts/kept && mv "$dump" parts/kept/; else rm -f "$dump"; fi
 if awk -v w="${2:-0}" 'BEGIN {exit !(w > 0)}'; then
-  "$(dirname "$0")/part-goal.sh" "$(dirname "$bin")" "$2" "$3" "${4:-0}" > chain/goal.log 2>&1 ||
+  "$(dirname "$0")/part-goal.sh" "$(dirname "$bin")" "$2" "$3" "${4:-0}" "${5:-0}" > chain/goal.log 2>&1 ||
     fail "goal check failed: $(tail -1 chain/goal.log)"
 fi
