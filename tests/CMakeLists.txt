@@ -71,11 +71,15 @@ if(LMP)
   add_test(NAME lammps.restitution
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/restitution.sh ${PROJECT_SOURCE_DIR}/lammps-inputs)
   # one ci flow per family: starts, wall pressure within 5 % of P_wall, complete metadata
-  foreach(flow planar-V1 gravity-P1-V1 chute-fv-90)
+  # (chute-p-90 takes its load from chute-fv-90's run in the same directory: it is loaded from P0 while it
+  # flows, and a chute must flow)
+  foreach(flow planar-V1 gravity-P1-V1 chute-fv-90 chute-p-90)
     add_test(NAME lammps.ci-flow.${flow}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/ci-flow.sh ${PROJECT_SOURCE_DIR}/lammps-inputs ${flow}
                      ${CMAKE_CURRENT_BINARY_DIR}/tmp/lammps)
   endforeach()
+  set_tests_properties(lammps.ci-flow.chute-fv-90 PROPERTIES FIXTURES_SETUP ci_fv90)
+  set_tests_properties(lammps.ci-flow.chute-p-90 PROPERTIES FIXTURES_REQUIRED ci_fv90)
   # a ci run stopped by SIGTERM mid-sampling and resumed gives the uninterrupted run's frames and profile
   add_test(NAME lammps.chain-resume
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/chain-resume.sh ${PROJECT_SOURCE_DIR}/lammps-inputs

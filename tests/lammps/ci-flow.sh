@@ -41,4 +41,23 @@ else
   [ "$pcontact" = "$pmean" ] || fail "a fixed wall has no damping: contact pressure $pcontact Pa differs from $pmean Pa"
   echo "ci-flow $flow: fixed volume, mean top-wall pressure $pmean Pa"
 fi
+# a chute must flow: its mean v_x at the end of the pre-shear above 1 % of sqrt(P0/rho_s) (a first long
+# chute-p-90, loaded at rest, stayed jammed at ~1e-6 m/s; it is now loaded from P0 while it flows)
+family=$(awk '$1 == "family" {print $3}' "$meta")
+p0=$(awk '$1 == "kn_N_per_m" {kn = $3} $1 == "kappa" {k = $3} $1 == "d_m" {d = $3} END {print kn / (k * d)}' "$meta")
+rho=$(awk '$1 == "rho_s_kg_per_m3" {print $3}' "$meta")
+if [ "$family" = chute ]; then
+  vx=$(awk '/Step v_wall_top_z v_wall_pressure v_gap v_strain v_flow_vx *$/ {f = 1; next} /^Loop/ {f = 0} f && /^ +[0-9]/ {v = $6} END {print v}' log.lammps)
+  awk -v v="$vx" -v p="$p0" -v r="$rho" 'BEGIN {exit !(v > 0.01 * sqrt(p / r))}' ||
+    fail "the chute does not flow: mean v_x $vx m/s at the end of the pre-shear (sqrt(P0/rho_s) = $(awk -v p="$p0" -v r="$rho" 'BEGIN {print sqrt(p / r)}') m/s)"
+  echo "ci-flow $flow: flows, mean v_x $vx m/s at the end of the pre-shear"
+fi
+# a load ramp (chute-p-90): pressurised at P0 (the pressurising stage's last wall pressure within 5 %)
+ramp=$(awk '$1 == "P_wall_ramp_steps" {print $3}' "$meta")
+if [ "${ramp:-0}" -gt 0 ]; then
+  pend=$(awk '/Step v_wall_top_z v_wall_pressure v_gap *$/ {f = 1; next} /^Loop/ {if (f) p = last; f = 0} f && /^ +[0-9]/ {last = $3} END {print p}' log.lammps)
+  awk -v p="$pend" -v p0="$p0" 'BEGIN {r = p / p0 - 1; exit !(r < 0.05 && r > -0.05)}' ||
+    fail "a load ramp from P0: the pressurising stage ended at $pend Pa, P0 = $p0 Pa"
+  echo "ci-flow $flow: pressurised at $pend Pa (P0 $p0 Pa), then ramped to P_wall over $ramp steps"
+fi
 echo "ci-flow $flow: $got frames, metadata complete"
