@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The CPU ledger of the long chains: per flow the legs, CPU hours, the stage it stands at and the
 # sampled parts; and the total. Reads every RUNROOT/FLOW/ledger.tsv (run-flow.sh writes one line per
-# leg) and the flow's latest checkpoint state. Markdown on stdout.
+# leg) and the flow's latest checkpoint state, and the ledgers of superseded runs (their data replaced by
+# a rerun; the CPU was spent all the same): RUNROOT/superseded/FLOW.WHY.ledger.tsv. Markdown on stdout.
 #   scripts/ledger.sh [RUNROOT]     (default data-samples/long)
 set -euo pipefail
 root=${1:-data-samples/long}
@@ -20,6 +21,14 @@ for l in "$root"/*/ledger.tsv; do
   if [ -f "$d/.done" ]; then s="done" n_parts=$parts; fi
   read -r legs cpu wall < <(awk -F'\t' '!/^#/ {n++; c += $10; w += $9} END {printf "%d %.3f %.3f\n", n, c / 3600, w / 3600}' "$l")
   printf "| %s | %d | %.2f | %.2f | %s | %d of %s |\n" "$flow" "$legs" "$cpu" "$wall" "$s" "$parts" "$n_parts"
+  total=$(awk -v a="$total" -v b="$cpu" 'BEGIN {print a + b}')
+  wall_total=$(awk -v a="$wall_total" -v b="$wall" 'BEGIN {print a + b}')
+done
+for l in "$root"/superseded/*.ledger.tsv; do
+  [ -e "$l" ] || continue
+  name=$(basename "$l" .ledger.tsv) flow=${name%%.*} why=${name#*.}
+  read -r legs cpu wall < <(awk -F'\t' '!/^#/ {n++; c += $10; w += $9} END {printf "%d %.3f %.3f\n", n, c / 3600, w / 3600}' "$l")
+  printf "| %s (superseded run: %s) | %d | %.2f | %.2f | superseded | - |\n" "$flow" "$why" "$legs" "$cpu" "$wall"
   total=$(awk -v a="$total" -v b="$cpu" 'BEGIN {print a + b}')
   wall_total=$(awk -v a="$wall_total" -v b="$wall" 'BEGIN {print a + b}')
 done
