@@ -49,6 +49,8 @@ add_test(NAME layering.violation-refused
 # the goal that ends a chain's sampling (lammps-inputs/part-goal.sh) on committed parts
 add_test(NAME part-goal COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/part-goal.sh ${PROJECT_SOURCE_DIR}
          $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/part-goal)
+# the long chains' CPU ledger (scripts/ledger.sh), superseded runs counted, on a made-up run root
+add_test(NAME ledger COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/ledger.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/ledger)
 # where the long runs stand (scripts/long-status.sh) on the committed long chains
 add_test(NAME long-status COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/long-status.sh ${PROJECT_SOURCE_DIR}
          $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/long-status)
