@@ -2,7 +2,8 @@
 # The CPU ledger of the long chains: per flow the legs, CPU hours, the stage it stands at and the
 # sampled parts; and the total. Reads every RUNROOT/FLOW/ledger.tsv (run-flow.sh writes one line per
 # leg) and the flow's latest checkpoint state, and the ledgers of superseded runs (their data replaced by
-# a rerun; the CPU was spent all the same): RUNROOT/superseded/FLOW.WHY.ledger.tsv. Markdown on stdout.
+# a rerun; the CPU was spent all the same): RUNROOT/superseded/FLOW.WHY.ledger.tsv (WHY without a dot;
+# FLOW may have one). Markdown on stdout.
 #   scripts/ledger.sh [RUNROOT]     (default data-samples/long)
 set -euo pipefail
 root=${1:-data-samples/long}
@@ -26,7 +27,7 @@ for l in "$root"/*/ledger.tsv; do
 done
 for l in "$root"/superseded/*.ledger.tsv; do
   [ -e "$l" ] || continue
-  name=$(basename "$l" .ledger.tsv) flow=${name%%.*} why=${name#*.}
+  name=$(basename "$l" .ledger.tsv) flow=${name%.*} why=${name##*.}
   read -r legs cpu wall < <(awk -F'\t' '!/^#/ {n++; c += $10; w += $9} END {printf "%d %.3f %.3f\n", n, c / 3600, w / 3600}' "$l")
   printf "| %s (superseded run: %s) | %d | %.2f | %.2f | superseded | - |\n" "$flow" "$why" "$legs" "$cpu" "$wall"
   total=$(awk -v a="$total" -v b="$cpu" 'BEGIN {print a + b}')

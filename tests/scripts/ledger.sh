@@ -1,22 +1,24 @@
 #!/usr/bin/env bash
 # scripts/ledger.sh on a made-up run root: a finished chain (.done, no checkpoint), a chain in its
-# sampling stage (its latest checkpoint's state), and a superseded run's ledger. Each row's legs and
+# sampling stage (its latest checkpoint's state; a dot in its name, as in gravity-P1-V0.5), and two
+# superseded runs' ledgers. Each row's legs and
 # CPU hours, and the total counting the superseded run's CPU.
 #   tests/scripts/ledger.sh SOURCE_DIR WORK_DIR
 set -euo pipefail
 src=$1 work=$2
 fail() { echo "ledger: $*" >&2; exit 1; }
-rm -rf "$work" && mkdir -p "$work/a/parts" "$work/b/chain" "$work/b/parts" "$work/superseded"
+rm -rf "$work" && mkdir -p "$work/a/parts" "$work/b-V0.5/chain" "$work/b-V0.5/parts" "$work/superseded"
 head='#leg\tstarted_utc\thost\tnp\tstart_stage\tstart_part\tend_stage\tend_part\twall_s\tcpu_s\texit\n'
 printf "$head"'leg-001\tt\tvm\t1\t1\t0\t5\t1\t4000\t3600\t143\nleg-002\tt\tvm\t1\t5\t1\t6\t2\t8000\t7200\t0\n' > "$work/a/ledger.tsv"
 touch "$work/a/.done" "$work/a/parts/part-0001.bins.h5" "$work/a/parts/part-0002.bins.h5"
-printf "$head"'leg-001\tt\tvm\t1\t1\t0\t5\t1\t2000\t1800\t143\n' > "$work/b/ledger.tsv"
-printf 'variable chain_stage equal 5\nvariable n_parts equal 4\n' > "$work/b/chain/ckpt_000003.state.lmp"
-touch "$work/b/parts/part-0001.bins.h5"
+printf "$head"'leg-001\tt\tvm\t1\t1\t0\t5\t1\t2000\t1800\t143\n' > "$work/b-V0.5/ledger.tsv"
+printf 'variable chain_stage equal 5\nvariable n_parts equal 4\n' > "$work/b-V0.5/chain/ckpt_000003.state.lmp"
+touch "$work/b-V0.5/parts/part-0001.bins.h5"
 printf "$head"'leg-001\tt\tvm\t1\t1\t0\t6\t3\t9000\t9000\t0\n' > "$work/superseded/a.arrested.ledger.tsv"
+printf "$head"'leg-001\tt\tvm\t1\t1\t0\t6\t3\t1800\t1800\t0\n' > "$work/superseded/b-V0.5.short-span.ledger.tsv"
 out=$("$src/scripts/ledger.sh" "$work")
-for row in '| a | 2 | 3.00 | 3.33 | done | 2 of 2 |' '| b | 1 | 0.50 | 0.56 | sampling | 1 of 4 |' \
-           '| a (superseded run: arrested) | 1 | 2.50 | 2.50 | superseded | - |' '| **total** | | **6.00** | 6.39 | | |'; do
+for row in '| a | 2 | 3.00 | 3.33 | done | 2 of 2 |' '| b-V0.5 | 1 | 0.50 | 0.56 | sampling | 1 of 4 |' \
+           '| a (superseded run: arrested) | 1 | 2.50 | 2.50 | superseded | - |' '| b-V0.5 (superseded run: short-span) | 1 | 0.50 | 0.50 | superseded | - |' '| **total** | | **6.50** | 6.89 | | |'; do
   grep -qxF "$row" <<<"$out" || fail "no row '$row' in:"$'\n'"$out"
 done
 echo "ledger: rows and total pass"

@@ -22,9 +22,9 @@ for f in chute-fv-45 chute-fv-60 chute-fv-75 chute-fv-90; do
   [ -f "data-samples/long/$f/.done" ] || continue
   grep -qE "^- $f: 2[6-9] unflagged layers .*: met$" "$work/report.md" || fail "$f: $(grep "^- $f:" "$work/report.md")"
 done
-# the finished gravity chains met their span (gravity-P1-V1: 7 d, gravity-P2-V1: 9.5 d when they finished)
-# (gravity-P1-V0.5 finished at 5.5 d: the next layer down needs ~2.1e4 d/V0, see the note; not checked)
-for f in gravity-P1-V1 gravity-P1-V2 gravity-P1-V4 gravity-P2-V1; do
+# the finished gravity chains met their span (when they finished: gravity-P1-V1 7 d, gravity-P1-V2 9.5 d,
+# gravity-P1-V4 11.5 d, gravity-P2-V1 9.5 d; gravity-P1-V0.5 samples until 6 d, its span goal)
+for f in gravity-P1-V0.5 gravity-P1-V1 gravity-P1-V2 gravity-P1-V4 gravity-P2-V1; do
   [ -f "data-samples/long/$f/.done" ] || continue
   grep -qE "^- $f: unflagged span [0-9.]+ d \(>= 6\): met$" "$work/report.md" || fail "$f: $(grep "^- $f:" "$work/report.md")"
 done
