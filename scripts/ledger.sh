@@ -10,6 +10,12 @@ root=${1:-data-samples/long}
 echo "| flow | legs | CPU h | wall h | stage now | parts sampled |"
 echo "|---|---|---|---|---|---|"
 total=0 wall_total=0
+# one ledger file: its legs, CPU and wall hours (into legs, cpu, wall), added to the totals
+sum_ledger() {
+  read -r legs cpu wall < <(awk -F'\t' '!/^#/ {n++; c += $10; w += $9} END {printf "%d %.3f %.3f\n", n, c / 3600, w / 3600}' "$1")
+  total=$(awk -v a="$total" -v b="$cpu" 'BEGIN {print a + b}')
+  wall_total=$(awk -v a="$wall_total" -v b="$wall" 'BEGIN {print a + b}')
+}
 for l in "$root"/*/ledger.tsv; do
   [ -e "$l" ] || continue
   d=$(dirname "$l") flow=$(basename "$(dirname "$l")")
@@ -20,17 +26,13 @@ for l in "$root"/*/ledger.tsv; do
   n_parts=$( [ -n "$st" ] && awk '$2 == "n_parts" {print $4}' "$st" || echo 0)
   # a finished chain (its .done stamp) may have dropped its checkpoints: done, every part it sampled
   if [ -f "$d/.done" ]; then s="done" n_parts=$parts; fi
-  read -r legs cpu wall < <(awk -F'\t' '!/^#/ {n++; c += $10; w += $9} END {printf "%d %.3f %.3f\n", n, c / 3600, w / 3600}' "$l")
+  sum_ledger "$l"
   printf "| %s | %d | %.2f | %.2f | %s | %d of %s |\n" "$flow" "$legs" "$cpu" "$wall" "$s" "$parts" "$n_parts"
-  total=$(awk -v a="$total" -v b="$cpu" 'BEGIN {print a + b}')
-  wall_total=$(awk -v a="$wall_total" -v b="$wall" 'BEGIN {print a + b}')
 done
 for l in "$root"/superseded/*.ledger.tsv; do
   [ -e "$l" ] || continue
   name=$(basename "$l" .ledger.tsv) flow=${name%.*} why=${name##*.}
-  read -r legs cpu wall < <(awk -F'\t' '!/^#/ {n++; c += $10; w += $9} END {printf "%d %.3f %.3f\n", n, c / 3600, w / 3600}' "$l")
+  sum_ledger "$l"
   printf "| %s (superseded run: %s) | %d | %.2f | %.2f | superseded | - |\n" "$flow" "$why" "$legs" "$cpu" "$wall"
-  total=$(awk -v a="$total" -v b="$cpu" 'BEGIN {print a + b}')
-  wall_total=$(awk -v a="$wall_total" -v b="$wall" 'BEGIN {print a + b}')
 done
 printf "| **total** | | **%.2f** | %.2f | | |\n" "$total" "$wall_total"

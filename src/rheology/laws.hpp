@@ -28,6 +28,8 @@ constexpr MuI paper_mu_i{0.3704, 0.95 - 0.3704, (0.95 - 0.3704) / 1.041};
 // branch -1: nearly constant at low Phi, linear decrease above Phi*, zero near random close packing
 // (the curve the paper's text describes); +1: the printed formula (never vanishes, flat at high Phi).
 Model hyperbola_model(int branch);
+// the bracket of the hyperbola, -u + branch sqrt(u^2 + w^2), u = Phi - Phi*: F = F0 + bracket / c
+inline double hyperbola_bracket(double u, double w, int branch) { return -u + branch * std::sqrt(u * u + w * w); }
 struct Hyperbola {
   double F0, phi_star, w, c;
   int branch;

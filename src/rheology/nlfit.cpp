@@ -131,31 +131,35 @@ FitResult one_pass(const Model& model, const Dataset& data, const std::vector<do
   return r;
 }
 
+void require_points(const Model& model, std::size_t n, std::size_t np) {
+  if (n < np + 1)
+    throw FitError(model.name + ": " + std::to_string(n) + " points for " + std::to_string(np) +
+                   " parameters: at least " + std::to_string(np + 1) + " needed");
+}
+
 }  // namespace
+
+std::vector<double> effective_sigma(const Model& model, const Dataset& data, const std::vector<double>& p) {
+  std::vector<double> sigma = data.sigma_y;
+  if (!data.sigma_x.empty() && model.dfdx)
+    for (std::size_t i = 0; i < data.size(); ++i) sigma[i] = std::hypot(sigma[i], model.dfdx(data.x[i], p) * data.sigma_x[i]);
+  return sigma;
+}
 
 FitResult fit(const Model& model, const Dataset& data, const std::vector<double>& start) {
   gsl_set_error_handler_off();  // GSL errors become FitError, never abort()
   const std::size_t n = data.size(), np = start.size();
   if (data.y.size() != n || data.sigma_y.size() != n || (!data.sigma_x.empty() && data.sigma_x.size() != n))
     throw FitError(model.name + ": inconsistent data arrays");
-  if (n < np + 1)
-    throw FitError(model.name + ": " + std::to_string(n) + " points for " + std::to_string(np) +
-                   " parameters: at least " + std::to_string(np + 1) + " needed");
+  require_points(model, n, np);
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(data.x[i]) || !std::isfinite(data.y[i]))
       throw FitError(model.name + ": point " + std::to_string(i) + " is not finite");
     if (!(data.sigma_y[i] > 0) || !std::isfinite(data.sigma_y[i]))
       throw FitError(model.name + ": point " + std::to_string(i) + " has no positive standard error");
   }
-  std::vector<double> sigma = data.sigma_y;
-  FitResult r = one_pass(model, data, start, sigma);
-  if (!data.sigma_x.empty() && model.dfdx) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const double s = model.dfdx(data.x[i], r.p) * data.sigma_x[i];
-      sigma[i] = std::sqrt(data.sigma_y[i] * data.sigma_y[i] + s * s);
-    }
-    r = one_pass(model, data, r.p, sigma);
-  }
+  FitResult r = one_pass(model, data, start, data.sigma_y);
+  if (!data.sigma_x.empty() && model.dfdx) r = one_pass(model, data, r.p, effective_sigma(model, data, r.p));
   return r;
 }
 
@@ -168,18 +172,15 @@ Dataset with_scatter(const Dataset& data, double eps) {
 FitResult evaluate(const Model& model, const Dataset& data, const std::vector<double>& p) {
   gsl_set_error_handler_off();
   const std::size_t n = data.size(), np = p.size();
-  if (n < np + 1)
-    throw FitError(model.name + ": " + std::to_string(n) + " points for " + std::to_string(np) +
-                   " parameters: at least " + std::to_string(np + 1) + " needed");
+  require_points(model, n, np);
   Matrix J{gsl_matrix_alloc(n, np)};
   std::unique_ptr<gsl_vector, void (*)(gsl_vector*)> f(gsl_vector_alloc(n), gsl_vector_free);
   std::vector<double> grad(np);
+  const std::vector<double> sigma = effective_sigma(model, data, p);
   for (std::size_t i = 0; i < n; ++i) {
-    double sigma = data.sigma_y[i];
-    if (!data.sigma_x.empty() && model.dfdx) sigma = std::hypot(sigma, model.dfdx(data.x[i], p) * data.sigma_x[i]);
     const double m = model.f(data.x[i], p, grad.data());
-    gsl_vector_set(f.get(), i, (data.y[i] - m) / sigma);
-    for (std::size_t j = 0; j < np; ++j) gsl_matrix_set(J.m, i, j, -grad[j] / sigma);
+    gsl_vector_set(f.get(), i, (data.y[i] - m) / sigma[i]);
+    for (std::size_t j = 0; j < np; ++j) gsl_matrix_set(J.m, i, j, -grad[j] / sigma[i]);
   }
   return summarize(model, J.m, f.get(), p);
 }

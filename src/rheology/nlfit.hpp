@@ -41,6 +41,10 @@ struct FitResult {
 // sigma_y^2 + (df/dx sigma_x)^2 at the fitted parameters (two passes). Throws FitError.
 FitResult fit(const Model& model, const Dataset& data, const std::vector<double>& start);
 
+// Each point's sigma_y with its x error in quadrature through the model's slope at p (the effective
+// variance sigma_y^2 + (df/dx sigma_x)^2); sigma_y when there are no x errors or no slope.
+std::vector<double> effective_sigma(const Model& model, const Dataset& data, const std::vector<double>& p);
+
 // The statistics of model at p without fitting (chi^2, covariance, errors, the same checks as fit's;
 // x errors in the effective variance at p): for a fit found by other means than fit's solver.
 FitResult evaluate(const Model& model, const Dataset& data, const std::vector<double>& p);

@@ -62,6 +62,11 @@ double propagate(const FitResult& r, F&& f) {
   return std::sqrt(std::max(0.0, v));
 }
 
+// the 95 % bound on w of a branch fitted at the corner limit
+std::string w_upper_text(const rheology::HyperbolaBranches::Branch& b, const char* fmt) {
+  return "w < " + (std::isfinite(b.w_upper) ? core::format(fmt, b.w_upper) : std::string("the data's span in phi")) + " at 95 %";
+}
+
 // RMS of log residuals of y about the values m (points with y > 0 and m > 0), per family and overall.
 LogRms log_rms(const std::vector<Point>& pts, const std::vector<double>& y, const std::vector<double>& model) {
   LogRms o;
@@ -316,9 +321,8 @@ io::ParameterFile parameter_file(const FittedLaws& L) {
     pf.meta.set("F_form", "F0 + [-(phi - phi_star) + F_branch sqrt((phi - phi_star)^2 + F_w^2)] / F_c");
     pf.meta.set("F_branch_chosen", best.sign < 0 ? "minus (-sqrt)" : "plus (+sqrt)");
     if (best.w_at_bound)
-      pf.meta.set("F_w_bound", "w at its bound 0 (the data want a sharp corner at phi_star; F_w's error and covariances 0); "
-                               "w < " + (std::isfinite(best.w_upper) ? core::format("%.4g", best.w_upper) : std::string("the data's span in phi")) +
-                               " at 95 % (profile chi^2)");
+      pf.meta.set("F_w_bound", "w at its bound 0 (the data want a sharp corner at phi_star; F_w's error and covariances 0); " +
+                                   w_upper_text(best, "%.4g") + " (profile chi^2)");
     pf.meta.set("F_points", std::to_string(r.points));
     pf.meta.set("F_chi2_per_dof", core::shortest(r.chi2_per_dof()));
     pf.meta.set("F_scatter_rel", core::shortest(best.fit.eps));
@@ -396,9 +400,7 @@ std::string fit_report(const FittedLaws& L) {
     rep += "| F0 | " + core::format("%.3f", h.F0) + " ± " + core::format("%.3f", r.se[0]) + " | " + core::format("%.1f", ph.F0) + " |\n";
     rep += "| Φ* | " + core::format("%.4f", h.phi_star) + " ± " + core::format("%.4f", r.se[1]) + " | " + core::format("%.2f", ph.phi_star) + " |\n";
     rep += "| w | " +
-           (best.w_at_bound ? "0, at its bound: a sharp corner (w < " +
-                                  (std::isfinite(best.w_upper) ? core::format("%.4f", best.w_upper) : std::string("the data's span")) +
-                                  " at 95 %, profile χ²)"
+           (best.w_at_bound ? "0, at its bound: a sharp corner (" + w_upper_text(best, "%.4f") + ", profile χ²)"
                             : core::format("%.4f", h.w) + " ± " + core::format("%.4f", r.se[2])) +
            " | " + core::format("%.4f", ph.w) + " |\n";
     rep += "| c | " + core::format("%.4f", h.c) + " ± " + core::format("%.4f", r.se[3]) + " | " + core::format("%.3g", ph.c) + " |\n";
