@@ -1,6 +1,6 @@
 // ngf-fit, ngf-pde-solve and ngf-compare from the command line: bad-input tables, the chain on the
-// 20 bundled small-scale profiles with physical sanity checks, and ngf-compare on constructed inputs
-// with known answers.
+// 20 bundled small-scale profiles with physical sanity checks, issue 14's targets on the 20 long-scale
+// ones, and ngf-compare on constructed inputs with known answers.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -482,4 +482,90 @@ TEST(CliFit, FailedEquilibriumAndLargeIAreLeftOut) {
   EXPECT_NE(r.find("I > 0.3 (not used): planar-V9 (I = 0.547)"), std::string::npos) << r.substr(0, 600);
   EXPECT_NE(r.find("5 points (flow, families planar)"), std::string::npos);
   EXPECT_EQ(sh(fit + " -q --mu-max-I -1 " + all_profiles() + " -o -").code, 2) << "a negative limit is a usage error";
+}
+
+// Issue 14's targets, from the 20 bundled long-scale profiles (data-samples/profiles-long, made by
+// `make reproduce SCALE=long && make bundle-profiles SCALE=long`) by our own tools: every flow has unflagged
+// layers; each chute at least 26 of them and one at I <= 1.5e-3; each gravity flow an unflagged span of
+// at least 6 d and the family one layer at I <= 2e-3; at least 5 collapse points at Phi_s >= 0.625 with
+// g d/dv <= 0.3, so that F's zero is measured (its error below 0.002); b within 0.1 of the paper's 1.041.
+TEST(CliFit, TheLongProfilesMeetTheirTargets) {
+  const std::string dir = samples + "/profiles-long";
+  ASSERT_TRUE(fs::is_directory(dir)) << dir;
+  std::size_t flows = 0;
+  double gravity_lowest_I = 1;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string path = e.path().string();
+    if (path.size() < 12 || path.substr(path.size() - 12) != ".profile.tsv") continue;
+    ++flows;
+    const Tsv t = parse_tsv(slurp(e.path()));
+    const std::string flow = t.meta.at("flow"), family = t.meta.at("family");
+    const auto flags = t.column("flags"), I = t.column("inertial_number"), z = t.column("z_over_d");
+    ASSERT_EQ(flags.size(), I.size()) << path;
+    std::size_t unflagged = 0;
+    double lowest_I = 1, z_lo = 1e9, z_hi = -1e9;
+    for (std::size_t k = 0; k < flags.size(); ++k) {
+      if (flags[k] != 0) continue;
+      ++unflagged;
+      lowest_I = std::min(lowest_I, I[k]);
+      z_lo = std::min(z_lo, z[k]);
+      z_hi = std::max(z_hi, z[k]);
+    }
+    EXPECT_GT(unflagged, 0u) << flow;
+    const double span_d = z_hi - z_lo + std::stod(t.meta.at("layer_width_m")) / std::stod(t.meta.at("d_m"));
+    if (family == "chute") {
+      EXPECT_GE(unflagged, 26u) << flow;
+      EXPECT_LE(lowest_I, 1.5e-3) << flow;
+    } else if (family == "gravity") {
+      EXPECT_GE(span_d, 6 - 1e-9) << flow;
+      gravity_lowest_I = std::min(gravity_lowest_I, lowest_I);
+    }
+  }
+  EXPECT_EQ(flows, 20u);
+  EXPECT_LE(gravity_lowest_I, 2e-3);
+
+  const auto collapse = (tmp() / "long-collapse.tsv").string();
+  const auto r = sh(fit + " -q " + dir + "/*.profile.tsv --collapse-data " + collapse + " -o -");
+  ASSERT_EQ(r.code, 0) << r.err;
+  // a parameter's value (column 0) or standard error (1)
+  auto value = [&](const std::string& name, int column) {
+    std::istringstream in(r.out);
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind(name + "\t", 0) == 0) {
+        std::istringstream ls(line);
+        std::string n;
+        double v = 0, se = 0;
+        ls >> n >> v >> se;
+        return column == 0 ? v : se;
+      }
+    ADD_FAILURE() << "no parameter " << name;
+    return 0.0;
+  };
+  const auto points = columns(slurp(collapse));
+  const auto &phi = points.at("packing_fraction_smoothed"), &gn = points.at("normalized_fluidity");
+  std::size_t dense_slow = 0;
+  for (std::size_t i = 0; i < phi.size(); ++i) dense_slow += phi[i] >= 0.625 && gn[i] <= 0.3;
+  EXPECT_GE(dense_slow, 5u);
+  EXPECT_EQ(value("F_branch", 0), -1);
+  EXPECT_GT(value("F_zero_phi", 0), 0.63);
+  EXPECT_LT(value("F_zero_phi", 0), 0.66);
+  EXPECT_LT(value("F_zero_phi", 1), 0.002);
+  EXPECT_NEAR(value("b", 0), 1.041, 0.1);
+  EXPECT_NEAR(value("mu_s", 0), 0.3704, 0.005);
+
+  // with the creeping zones resolved, the gravity flows and the chutes test the nonlocal model (the PDE
+  // beats the local and straight-line baselines by 2x) and fix A (measured: 0.390 +- 0.015 and 0.427 +-
+  // 0.017, the paper's 0.44); overall RMS |ln| 0.118 against the PDE and 0.155 against F(Phi) dv/d
+  const auto params = (tmp() / "long-parameters.tsv").string(), summary = (tmp() / "long-summary.tsv").string();
+  ASSERT_EQ(sh(fit + " -q " + dir + "/*.profile.tsv -o " + params).code, 0);
+  const auto c = sh(cmp + " -q --params " + params + " " + dir + "/*.profile.tsv -o " + summary);
+  ASSERT_EQ(c.code, 0) << c.err;
+  const auto h = header(slurp(summary));
+  EXPECT_EQ(h.at("family_chute_tests_nonlocal"), "yes");
+  EXPECT_EQ(h.at("family_gravity_tests_nonlocal"), "yes");
+  EXPECT_NEAR(std::stod(h.at("family_chute_best_A")), 0.427, 0.04);
+  EXPECT_LT(std::stod(h.at("family_chute_best_A_se")), 0.03);
+  EXPECT_NEAR(std::stod(h.at("family_gravity_best_A")), 0.390, 0.04);
+  EXPECT_LT(std::stod(h.at("overall_rms_ln_op_pde")), 0.14);
+  EXPECT_LT(std::stod(h.at("overall_rms_ln_op_micro")), 0.18);
 }

@@ -18,7 +18,7 @@ for d in data-samples/long/*/; do
     grep -qE "^\| $f \| long \|" "$work/report.md" || fail "$f is done but not reported from its long chain"
   fi
 done
-for f in chute-fv-45 chute-fv-60 chute-fv-75 chute-fv-90; do
+for f in chute-fv-45 chute-fv-60 chute-fv-75 chute-fv-90 chute-p-90; do
   [ -f "data-samples/long/$f/.done" ] || continue
   grep -qE "^- $f: 2[6-9] unflagged layers .*: met$" "$work/report.md" || fail "$f: $(grep "^- $f:" "$work/report.md")"
 done
@@ -29,6 +29,12 @@ for f in gravity-P1-V0.5 gravity-P1-V1 gravity-P1-V2 gravity-P1-V4 gravity-P2-V1
   grep -qE "^- $f: unflagged span [0-9.]+ d \(>= 6\): met$" "$work/report.md" || fail "$f: $(grep "^- $f:" "$work/report.md")"
 done
 grep -q "^- F = 0 at Φ = 0\.6[0-9]* ± 0\.00" "$work/report.md" || fail "no F zero with an error below 0.01"
+# with every flow long, the dense end of F(Φ) is measured: at least 5 unflagged points at Φs >= 0.625
+# with g·d/δv <= 0.3 (issue 14's target)
+if [ "$(grep -cE '^\| [a-z]+-[^ ]+ \| long \|' "$work/report.md")" -eq "$flows" ]; then
+  grep -qE "^- F\(Φ\) points with Φs ≥ 0\.625: [0-9]+, of them with g·d/δv ≤ 0\.3: [0-9]+ \(>= 5\): met$" "$work/report.md" ||
+    fail "every flow long, but: $(grep '^- F(Φ) points' "$work/report.md")"
+fi
 # both halves fitted (a half whose w ends at 0, the corner limit, still has its zero), each within 0.002
 # of the whole window's (measured: 0.6441 and 0.6446 against 0.6437, errors 0.0007-0.0008)
 zero_re='0\.6[0-9]+ ± 0\.00[0-9]+( \(w at its bound 0: a corner\))?'
