@@ -117,7 +117,8 @@ FitResult with_w(const FitResult& r3, double w) {
 // sqrt(u^2 + w^2) and k = 1/c is linear in (F0, k), so chi^2 is a function of phi_star alone, scanned
 // over the data's range and refined by golden section. (The trust-region solver, near the corner,
 // steps back and forth across the kink in phi_star and often stops unconverged: on synthetic corners,
-// w = 0 with 5 % errors, the full fit failed for 17 of 40 seeds before this fit existed.) x errors: the effective variance at the first solution, then once more.
+// w = 0 with 5 % errors, the full fit failed for 17 of 40 seeds before this fit existed.) x errors: the
+// effective variance at the first solution, then once more.
 FitResult fit_at_w(int sign, double w, const Dataset& data) {
   const Model m = hyperbola_model_fixed_w(sign, w);
   const std::size_t n = data.size();

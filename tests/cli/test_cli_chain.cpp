@@ -19,7 +19,8 @@ const std::string profiles_dir = samples + "/profiles-small";
 
 std::string all_profiles() { return profiles_dir + "/*.profile.tsv"; }
 
-std::map<std::string, double> parameters(const std::string& text) {
+// a parameter file's values by name (standard_error: their standard errors instead)
+std::map<std::string, double> parameters(const std::string& text, bool standard_error = false) {
   std::map<std::string, double> p;
   std::istringstream in(text);
   std::string line;
@@ -27,9 +28,9 @@ std::map<std::string, double> parameters(const std::string& text) {
     if (line.empty() || line[0] == '#') continue;
     std::istringstream ls(line);
     std::string name;
-    double v;
-    ls >> name >> v;
-    p[name] = v;
+    double v = 0, se = 0;
+    ls >> name >> v >> se;
+    p[name] = standard_error ? se : v;
   }
   return p;
 }
@@ -524,40 +525,26 @@ TEST(CliFit, TheLongProfilesMeetTheirTargets) {
   EXPECT_EQ(flows, 20u);
   EXPECT_LE(gravity_lowest_I, 2e-3);
 
-  const auto collapse = (tmp() / "long-collapse.tsv").string();
-  const auto r = sh(fit + " -q " + dir + "/*.profile.tsv --collapse-data " + collapse + " -o -");
+  const auto collapse = (tmp() / "long-collapse.tsv").string(), params = (tmp() / "long-parameters.tsv").string();
+  const auto r = sh(fit + " -q " + dir + "/*.profile.tsv --collapse-data " + collapse + " -o " + params);
   ASSERT_EQ(r.code, 0) << r.err;
-  // a parameter's value (column 0) or standard error (1)
-  auto value = [&](const std::string& name, int column) {
-    std::istringstream in(r.out);
-    for (std::string line; std::getline(in, line);)
-      if (line.rfind(name + "\t", 0) == 0) {
-        std::istringstream ls(line);
-        std::string n;
-        double v = 0, se = 0;
-        ls >> n >> v >> se;
-        return column == 0 ? v : se;
-      }
-    ADD_FAILURE() << "no parameter " << name;
-    return 0.0;
-  };
+  const auto value = parameters(slurp(params)), error = parameters(slurp(params), true);
   const auto points = columns(slurp(collapse));
   const auto &phi = points.at("packing_fraction_smoothed"), &gn = points.at("normalized_fluidity");
   std::size_t dense_slow = 0;
   for (std::size_t i = 0; i < phi.size(); ++i) dense_slow += phi[i] >= 0.625 && gn[i] <= 0.3;
   EXPECT_GE(dense_slow, 5u);
-  EXPECT_EQ(value("F_branch", 0), -1);
-  EXPECT_GT(value("F_zero_phi", 0), 0.63);
-  EXPECT_LT(value("F_zero_phi", 0), 0.66);
-  EXPECT_LT(value("F_zero_phi", 1), 0.002);
-  EXPECT_NEAR(value("b", 0), 1.041, 0.1);
-  EXPECT_NEAR(value("mu_s", 0), 0.3704, 0.005);
+  EXPECT_EQ(value.at("F_branch"), -1);
+  EXPECT_GT(value.at("F_zero_phi"), 0.63);
+  EXPECT_LT(value.at("F_zero_phi"), 0.66);
+  EXPECT_LT(error.at("F_zero_phi"), 0.002);
+  EXPECT_NEAR(value.at("b"), 1.041, 0.1);
+  EXPECT_NEAR(value.at("mu_s"), 0.3704, 0.005);
 
   // with the creeping zones resolved, the gravity flows and the chutes test the nonlocal model (the PDE
   // beats the local and straight-line baselines by 2x) and fix A (measured: 0.390 +- 0.015 and 0.427 +-
   // 0.017, the paper's 0.44); overall RMS |ln| 0.118 against the PDE and 0.155 against F(Phi) dv/d
-  const auto params = (tmp() / "long-parameters.tsv").string(), summary = (tmp() / "long-summary.tsv").string();
-  ASSERT_EQ(sh(fit + " -q " + dir + "/*.profile.tsv -o " + params).code, 0);
+  const auto summary = (tmp() / "long-summary.tsv").string();
   const auto c = sh(cmp + " -q --params " + params + " " + dir + "/*.profile.tsv -o " + summary);
   ASSERT_EQ(c.code, 0) << c.err;
   const auto h = header(slurp(summary));

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # scripts/long-status.sh on the committed long runs: a row per flow of flows.tsv, each finished chain's
 # profile made from its parts (scale "long"), and the finished chutes' and gravity flows' targets met (they were when the
-# chains finished: 27, 28, 26 and 27 unflagged layers down to I = 9.9e-4, 9e-4, 1.0e-3 and 8e-4).
+# chains finished: fv-45, fv-60, fv-75, fv-90 and p-90 27, 28, 26, 27 and 27 unflagged layers down to
+# I = 9.9e-4, 9.2e-4, 1.0e-3, 8.2e-4 and 8.6e-4).
 #   tests/scripts/long-status.sh SOURCE_DIR BUILD_DIR WORK_DIR
 set -euo pipefail
 src=$1 build=$2 work=$3
