@@ -45,6 +45,7 @@ add_library(ngf
   src/io/header.cpp
   src/io/flow_family.cpp
   src/io/atomic_file.cpp
+  src/io/file_identity.cpp
   src/io/layer_writer.cpp
   src/io/layer_reader.cpp
   src/io/layer_schema.cpp

@@ -38,6 +38,7 @@ ngf_cli_test(ngf_cli_tests cli/test_cli.cpp ${HDF5_C_LIBRARIES})
 target_include_directories(ngf_cli_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 ngf_cli_test(ngf_cli_average_tests cli/test_cli_average.cpp)
 ngf_cli_test(ngf_cli_chain_tests cli/test_cli_chain.cpp)
+ngf_cli_test(ngf_cli_guard_tests cli/test_cli_guard.cpp)
 
 # the library's layers (README, Layout): no include runs up them; and the check refuses a tree where one does
 set(NGF_LAYERING ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh)

@@ -1,4 +1,5 @@
 #include "tools/accuracy.hpp"
+#include "io/file_identity.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -211,6 +212,7 @@ std::string format_accuracy(const std::vector<Accuracy>& a, const io::Table& t, 
 }
 
 void run_accuracy(const AccuracyOptions& opt, const core::Provenance& prov) {
+  io::refuse_outputs_onto_inputs({{opt.table, opt.reference, opt.parameters}, {opt.output}, {}});
   const io::Table t = io::read_table(opt.table);
   io::Table ref;
   if (!opt.reference.empty()) ref = io::read_table(opt.reference);

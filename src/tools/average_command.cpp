@@ -1,4 +1,5 @@
 #include "tools/average_command.hpp"
+#include "io/file_identity.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -25,6 +26,7 @@ namespace {
 AverageResult run_average(const AverageOptions& opt, const core::Provenance& prov,
                           const core::ProgressFn& progress) {
   if (opt.inputs.empty()) throw core::UsageError("no input given");
+  io::refuse_outputs_onto_inputs({opt.inputs, {opt.output}, {}});
   std::vector<io::LayerSeries> parts;
   core::Progress pr;
   std::vector<std::uint64_t> sizes;

@@ -1,4 +1,5 @@
 #include "tools/bin_command.hpp"
+#include "io/file_identity.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -123,6 +124,11 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
 BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
                    std::function<void(const core::Progress&)> progress) {
   if (opt.inputs.empty()) throw core::UsageError("no input dump files given");
+  {
+    io::RunFiles files{dump::expand_inputs(opt.inputs), {opt.output}, {}};
+    if (!opt.meta.empty()) files.inputs.push_back(opt.meta);
+    io::refuse_outputs_onto_inputs(files);
+  }
   if (!(opt.layer_width_d > 0)) throw core::UsageError("the layer width must be positive");
   std::optional<io::Header> meta;
   if (!opt.meta.empty()) meta = io::read_metadata(opt.meta);

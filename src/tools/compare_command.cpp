@@ -1,4 +1,5 @@
 #include "tools/compare_command.hpp"
+#include "io/file_identity.hpp"
 #include "tools/comparison.hpp"
 
 #include <algorithm>
@@ -432,6 +433,13 @@ std::string comparison_report(const Comparison& c) {
   return rep;
 }
 
+// What write_figures writes into its directory: these names, and per flow and family names with these
+// endings (known only once the profiles are read).
+static std::vector<std::string> figure_names() {
+  return {"collapse.dat", "mu_I.dat", "alternatives.dat", "F_curve.dat", "mu_I_curve.dat", "figures.gp"};
+}
+static std::vector<std::string> figure_endings() { return {".dat", ".png", ".gp"}; }
+
 std::vector<std::string> write_figures(const Comparison& c, const std::string& figures_dir) {
   const auto& flows = c.flows;
   const auto& fam_A = c.fam_A;
@@ -656,6 +664,13 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
                            const core::ProgressFn& progress) {
   if (opt.profiles.empty()) throw core::UsageError("no profiles given");
   if (opt.parameters.empty()) throw core::UsageError("no parameter file (ngf-fit's output) given");
+  {
+    io::RunFiles files{opt.profiles, {opt.output, opt.report}, {}};
+    files.inputs.push_back(opt.parameters);
+    files.inputs.insert(files.inputs.end(), opt.pde.begin(), opt.pde.end());
+    if (!opt.figures.empty()) files.output_dirs.push_back({opt.figures, figure_names(), figure_endings()});
+    io::refuse_outputs_onto_inputs(files);
+  }
   const io::ParameterFile pf = io::read_parameters(opt.parameters);
   std::vector<io::ProfileFile> profiles;
   for (const auto& path : opt.profiles) {

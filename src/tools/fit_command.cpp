@@ -1,4 +1,5 @@
 #include "tools/fit_command.hpp"
+#include "io/file_identity.hpp"
 #include "tools/fitted_laws.hpp"
 
 #include "rheology/points.hpp"
@@ -478,6 +479,7 @@ io::Table collapse_table(const FittedLaws& L) {
 // ------------------------------------------------------------------ the tool
 FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
   if (opt.profiles.empty()) throw core::UsageError("no profiles given");
+  io::refuse_outputs_onto_inputs({opt.profiles, {opt.output, opt.report, opt.collapse_data}, {}});
   std::vector<io::ProfileFile> profiles;
   for (const auto& path : opt.profiles) {
     profiles.push_back(io::read_profile(path));

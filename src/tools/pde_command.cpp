@@ -1,4 +1,5 @@
 #include "tools/pde_command.hpp"
+#include "io/file_identity.hpp"
 
 #include "pde/profile_problem.hpp"
 
@@ -51,6 +52,7 @@ ProfileSolution solve_profile(const io::ProfileFile& pf, const PdeOptions& opt) 
 }
 
 PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
+  io::refuse_outputs_onto_inputs({{opt.profile, opt.parameters}, {opt.output}, {}});
   io::ProfileFile pf = io::read_profile(opt.profile);
   if (opt.grain_size) pf.use_grain_size(*opt.grain_size);
   const io::Table& t = pf.table;
