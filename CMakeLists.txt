@@ -62,6 +62,7 @@ add_library(ngf
   src/rheology/nlfit.cpp
   src/rheology/points.cpp
   src/rheology/laws.cpp
+  src/rheology/f_diagnostics.cpp
   src/tools/fit_command.cpp
   src/pde/fluidity_pde.cpp
   src/tools/pde_command.cpp

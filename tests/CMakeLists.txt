@@ -7,6 +7,7 @@ add_executable(ngf_unit_tests
   unit/test_reader.cpp
   unit/test_averaging.cpp
   unit/test_rheology.cpp
+  unit/test_f_diagnostics.cpp
   unit/test_pde.cpp
   unit/test_accuracy.cpp
   unit/test_core.cpp

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -128,6 +129,53 @@ std::vector<double> cubic_smoother(const std::vector<double>& x, const std::vect
   return out;
 }
 
+// F per family, each family against the others' F at equal Phi (binned), and the ln I dependence
+std::string family_report(const rheology::FamilyComparison& c, const std::optional<rheology::LnIDependence>& all,
+                          const std::vector<std::pair<io::FlowFamily, std::optional<rheology::LnIDependence>>>& per) {
+  auto gm = [](const rheology::GroupedMean& g) {
+    return core::format("%+.3f", g.mean) + (g.points >= 2 ? " ± " + core::format("%.3f", g.se) : std::string()) + " (" +
+           std::to_string(g.points) + " points, " + std::to_string(g.flows) + " flows)";
+  };
+  std::string rep = "## F per family, and each family against the others' F at equal Φ\n\n"
+                    "| family | points | Φ range | F0 | Φ* | w | c | branch | zero |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& f : c.fits) {
+    rep += std::string("| ") + io::family_name(f.family) + " | " + std::to_string(f.points) + " | " + core::format("%.4f", f.phi_min) +
+           "–" + core::format("%.4f", f.phi_max) + " | ";
+    if (!f.ok) {
+      rep += "not fitted: " + f.error + " | | | | | |\n";
+      continue;
+    }
+    const double z = f.law.zero();
+    rep += core::format("%.3f", f.law.F0) + " | " + core::format("%.4f", f.law.phi_star) + " | " + core::format("%.4f", f.law.w) +
+           " | " + core::format("%.4f", f.law.c) + " | " + (f.law.branch < 0 ? "−sqrt" : "+sqrt") + " | " +
+           (!std::isfinite(z) ? std::string("none") : z > f.phi_max ? "> " + core::format("%.4f", f.phi_max) + " (beyond its data)"
+                                                                    : core::format("%.4f", z)) + " |\n";
+  }
+  rep += "\nln(g·d/δv / F_other(Φ)) of each family's points against another family's F, where that family has data "
+         "(error: the standard error across flows, the independent units):\n\n"
+         "| family | against F of | all | by Φ bin |\n|---|---|---|---|\n";
+  for (const auto& r : c.residuals) {
+    std::string bins;
+    for (const auto& b : r.bins)
+      bins += (bins.empty() ? "" : "; ") + core::format("%.2f", b.phi_lo) + "–" + core::format("%.2f", b.phi_hi) + ": " +
+              core::format("%+.3f", b.residual.mean) +
+              (b.residual.points >= 2 ? " ± " + core::format("%.3f", b.residual.se) : std::string()) + " (" +
+              std::to_string(b.residual.points) + ")";
+    rep += std::string("| ") + io::family_name(r.family) + " | " + io::family_name(r.against) + " | " + gm(r.overall) +
+           " | " + bins + " |\n";
+  }
+  auto slope = [](const std::optional<rheology::LnIDependence>& d) {
+    if (!d) return std::string("too few points");
+    return core::format("%+.3f", d->slope) + " ± " + core::format("%.3f", d->se) + " (residuals), ± " +
+           core::format("%.3f", d->se_jackknife) + " (delete-one-flow jackknife); " + std::to_string(d->points) + " points in " +
+           std::to_string(d->bins) + " Φ bins of 0.005, " + std::to_string(d->flows) + " flows";
+  };
+  rep += "\nThe partial dependence of ln(g·d/δv) on ln I at fixed Φ (within-bin least squares; 0 if g·d/δv is a function "
+         "of Φ alone):\n\n| points | d ln(g·d/δv) / d ln I |\n|---|---|\n| all | " + slope(all) + " |\n";
+  for (const auto& [fam, d] : per) rep += std::string("| ") + io::family_name(fam) + " | " + slope(d) + " |\n";
+  return rep + "\n";
+}
+
 std::string rms_row(const std::string& name, const LogRms& r) {
   std::string s = "| " + name;
   for (int k : {4, 0, 1, 2}) s += " | " + (r.n[k] ? core::format("%.3f", r.rms[k]) + " (" + std::to_string(r.n[k]) + ")" : "—");
@@ -227,6 +275,30 @@ FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& op
       return Hyperbola{p[0], p[1], std::abs(p[2]), p[3], best->sign}.zero();
     })
                                       : 0.0;
+    f.zero_check = rheology::assess_zero(pts, f.zero);
+    // the branch by the other criterion: the unweighted RMS of ln residuals
+    f.branch_by_scatter = best->sign;
+    double best_rms = std::numeric_limits<double>::infinity();
+    for (const auto& b : f.branches.branches) {
+      double rms = std::nan("");
+      if (b.ok) {
+        const auto& p = b.fit.r.p;
+        const Hyperbola h{p[0], p[1], std::abs(p[2]), p[3], b.sign};
+        std::vector<double> gn, model;
+        for (const auto& q : pts) gn.push_back(q.gn), model.push_back(h(q.phi));
+        rms = log_rms(pts, gn, model).rms[4];
+        if (rms < best_rms) best_rms = rms, f.branch_by_ln_rms = b.sign;
+      }
+      f.ln_rms.push_back(rms);
+    }
+    f.families = rheology::compare_families(pts, start);
+    f.ln_I = rheology::ln_I_dependence(pts);
+    for (const auto& fam : f.families.fits) {
+      std::vector<Point> own;
+      for (const auto& q : pts)
+        if (q.family == fam.family) own.push_back(q);
+      f.ln_I_family.emplace_back(fam.family, rheology::ln_I_dependence(own));
+    }
     // the comparison of the supplement, as RMS of log residuals
     Collapses& c = f.collapses;
     const std::size_t n = pts.size();
@@ -316,6 +388,27 @@ io::ParameterFile parameter_file(const FittedLaws& L) {
     add("F_c", h.c, r.se[3]);
     add("F_branch", best.sign, 0);
     if (std::isfinite(L.F->zero)) add("F_zero_phi", L.F->zero, L.F->zero_se);
+    const auto& z = L.F->zero_check;
+    add("F_zero_beyond_data", z.beyond_data ? 1 : 0, 0);
+    add("F_densest_phi", z.densest_phi, 0);
+    add("F_at_densest_phi", z.densest_gn, z.densest_gn_se);
+    pf.meta.set("F_zero", z.beyond_data
+                              ? "beyond the data: the densest points (phi >= " + core::format("%.4f", z.densest_phi - 0.005) +
+                                    ") have g d/dv = " + core::format("%.3f", z.densest_gn) + " +- " +
+                                    core::format("%.3f", z.densest_gn_se) + "; the zero is a bound, phi_0 > " +
+                                    core::format("%.4f", z.densest_phi) + " (F_zero_phi is the fit's extrapolation)"
+                              : "inside the data (F_zero_phi below the densest phi " + core::format("%.4f", z.densest_phi) + ")");
+    for (std::size_t k = 0; k < L.F->branches.branches.size(); ++k)
+      add(std::string("F_ln_rms_") + (L.F->branches.branches[k].sign < 0 ? "minus" : "plus"), L.F->ln_rms[k], 0);
+    add("F_branch_by_ln_rms", L.F->branch_by_ln_rms, 0);
+    pf.meta.set("F_branch_criteria", std::string("intrinsic scatter: ") + (L.F->branch_by_scatter < 0 ? "minus" : "plus") +
+                                         " (used); RMS of ln residuals: " + (L.F->branch_by_ln_rms < 0 ? "minus" : "plus") +
+                                         (L.F->branch_by_scatter == L.F->branch_by_ln_rms ? " (agree)" : " (disagree)"));
+    for (const auto& r : L.F->families.residuals)
+      add(std::string("F_offset_") + io::family_name(r.family) + "_vs_" + io::family_name(r.against), r.overall.mean, r.overall.se);
+    if (const auto& d = L.F->ln_I) add("F_lnI_slope", d->slope, std::max(d->se, d->se_jackknife));
+    for (const auto& [fam, d] : L.F->ln_I_family)
+      if (d) add(std::string("F_lnI_slope_") + io::family_name(fam), d->slope, std::max(d->se, d->se_jackknife));
     const char* names[] = {"F0", "F_phi_star", "F_w", "F_c"};
     for (int a = 0; a < 4; ++a)
       for (int b = a + 1; b < 4; ++b) add(std::string("cov_") + names[a] + "_" + names[b], scaled_cov(r, a, b), 0);
@@ -396,8 +489,16 @@ std::string fit_report(const FittedLaws& L) {
       else
         rep += "failed (" + b.error + "). ";
     }
-    rep += "The data choose the **" + std::string(best.sign < 0 ? "−sqrt" : "+sqrt") +
-           "** branch (smaller intrinsic scatter).\n\n| parameter | fit | paper (−sqrt) |\n|---|---|---|\n";
+    auto branch_name = [](int sign) { return std::string(sign < 0 ? "−sqrt" : "+sqrt"); };
+    rep += "The data choose the **" + branch_name(best.sign) + "** branch by the smaller intrinsic scatter (the fit used below)";
+    std::string rms_text;
+    for (std::size_t k = 0; k < L.F->branches.branches.size(); ++k)
+      if (std::isfinite(L.F->ln_rms[k]))
+        rms_text += (rms_text.empty() ? "" : ", ") + branch_name(L.F->branches.branches[k].sign) + " " +
+                    core::format("%.3f", L.F->ln_rms[k]);
+    rep += "; by the RMS of ln residuals (" + rms_text + ") the **" + branch_name(L.F->branch_by_ln_rms) + "** branch" +
+           (L.F->branch_by_ln_rms == L.F->branch_by_scatter ? ": the criteria agree" : ": **the criteria disagree**") +
+           ".\n\n| parameter | fit | paper (−sqrt) |\n|---|---|---|\n";
     rep += "| F0 | " + core::format("%.3f", h.F0) + " ± " + core::format("%.3f", r.se[0]) + " | " + core::format("%.1f", ph.F0) + " |\n";
     rep += "| Φ* | " + core::format("%.4f", h.phi_star) + " ± " + core::format("%.4f", r.se[1]) + " | " + core::format("%.2f", ph.phi_star) + " |\n";
     rep += "| w | " +
@@ -405,9 +506,22 @@ std::string fit_report(const FittedLaws& L) {
                             : core::format("%.4f", h.w) + " ± " + core::format("%.4f", r.se[2])) +
            " | " + core::format("%.4f", ph.w) + " |\n";
     rep += "| c | " + core::format("%.4f", h.c) + " ± " + core::format("%.4f", r.se[3]) + " | " + core::format("%.3g", ph.c) + " |\n";
+    const auto& z = L.F->zero_check;
     rep += "| Φ where F = 0 | " +
-           (std::isfinite(L.F->zero) ? core::format("%.4f", L.F->zero) + " ± " + core::format("%.4f", L.F->zero_se) : "none") +
+           (z.beyond_data
+                ? "beyond the data: > " + core::format("%.4f", z.densest_phi) + " (the fit extrapolates to " +
+                      (std::isfinite(L.F->zero) ? core::format("%.4f", L.F->zero) + " ± " + core::format("%.4f", L.F->zero_se)
+                                                : std::string("no zero")) + ")"
+                : core::format("%.4f", L.F->zero) + " ± " + core::format("%.4f", L.F->zero_se)) +
            " | " + core::format("%.4f", ph.zero()) + " |\n\n";
+    rep += "F at the dense end: the " + std::to_string(z.densest_points) + " points within 0.005 of the densest Φ (" +
+           core::format("%.4f", z.densest_phi) + ", " + std::to_string(z.densest_flows) + " flows) have g·d/δv = " +
+           core::format("%.3f", z.densest_gn) + " ± " + core::format("%.3f", z.densest_gn_se) +
+           " (standard error across flows). " +
+           (z.beyond_data ? "F has not fallen to 0 inside the data: its zero lies beyond Φ = " + core::format("%.4f", z.densest_phi) +
+                                " and is a bound, not a measurement.\n\n"
+                          : "The fitted zero lies inside the data.\n\n");
+    rep += family_report(L.F->families, L.F->ln_I, L.F->ln_I_family);
     // the homogeneous planar flows, one bulk point each, in order of I: F(Phi) in simple shear, where
     // Phi follows I; a point off the curve by many of its own errors is the data disagreeing with F(Phi)
     std::vector<std::size_t> planar;  // indices into L.points (and the collapses' F_fit, F_paper)

@@ -10,6 +10,7 @@
 #include "io/parameters.hpp"
 #include "io/profile_format.hpp"
 #include "io/table.hpp"
+#include "rheology/f_diagnostics.hpp"
 #include "rheology/laws.hpp"
 #include "rheology/nlfit.hpp"
 #include "rheology/points.hpp"
@@ -67,6 +68,15 @@ struct FFit {
   std::size_t best = 0;  // index into branches.branches
   rheology::Hyperbola law;
   double zero = 0, zero_se = 0;  // Phi where F = 0 (NaN: none)
+  rheology::ZeroAssessment zero_check;  // inside the data, or beyond the densest point (a bound)
+  // the branch by each criterion: the smaller intrinsic scatter (the one used) and the smaller RMS of
+  // ln residuals (unweighted); ln_rms per branch (index as branches.branches; NaN: not fitted)
+  std::vector<double> ln_rms;
+  int branch_by_scatter = 0, branch_by_ln_rms = 0;
+  rheology::FamilyComparison families;  // F per family, each family against the others' F
+  // d ln(g d/dv)/d ln I at fixed Phi: all points, then per family (nullopt: too few points)
+  std::optional<rheology::LnIDependence> ln_I;
+  std::vector<std::pair<io::FlowFamily, std::optional<rheology::LnIDependence>>> ln_I_family;
   Collapses collapses;
 };
 

@@ -541,6 +541,22 @@ TEST(CliFit, TheLongProfilesMeetTheirTargets) {
   EXPECT_NEAR(value.at("b"), 1.041, 0.1);
   EXPECT_NEAR(value.at("mu_s"), 0.3704, 0.005);
 
+  // what the data show, no more (issue 30): the densest unflagged chute layers have not fallen, so F's
+  // zero is beyond the data, a bound (the densest Phi, 0.641, with F there 0.29 +- 0.02 measured); the
+  // two branch criteria disagree (scatter: minus; RMS of ln: plus, 0.133 against 0.155); at equal Phi the
+  // gravity layers lie above the chutes' F (+0.029 +- 0.015 overall, +0.05 to +0.11 at 0.57-0.59) and
+  // ln(g d/dv) rises with ln I at fixed Phi (+0.12 over all points, +0.28 in the gravity flows)
+  EXPECT_EQ(value.at("F_zero_beyond_data"), 1);
+  EXPECT_LT(value.at("F_densest_phi"), value.at("F_zero_phi"));
+  EXPECT_GT(value.at("F_at_densest_phi"), 3 * error.at("F_at_densest_phi"));
+  EXPECT_EQ(value.at("F_branch_by_ln_rms"), 1);
+  EXPECT_LT(value.at("F_ln_rms_plus"), value.at("F_ln_rms_minus"));
+  EXPECT_NE(header(slurp(params)).at("F_branch_criteria").find("(disagree)"), std::string::npos);
+  EXPECT_GT(value.at("F_offset_gravity_vs_chute"), 0);
+  EXPECT_LT(value.at("F_offset_chute_vs_gravity"), 0);
+  EXPECT_GT(value.at("F_lnI_slope_gravity"), 3 * error.at("F_lnI_slope_gravity"));
+  EXPECT_GT(value.at("F_lnI_slope"), 3 * error.at("F_lnI_slope"));
+
   // with the creeping zones resolved, the gravity flows and the chutes test the nonlocal model (the PDE
   // beats the local and straight-line baselines by 2x) and fix A (measured: 0.390 +- 0.015 and 0.427 +-
   // 0.017, the paper's 0.44); overall RMS |ln| 0.118 against the PDE and 0.155 against F(Phi) dv/d

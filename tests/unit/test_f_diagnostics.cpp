@@ -1,0 +1,114 @@
+// rheology/f_diagnostics: F's zero against the data, F per family and the families' offsets, the ln I
+// dependence at fixed Phi, on constructed points whose answers are known exactly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "rheology/f_diagnostics.hpp"
+
+using namespace ngf::rheology;
+using ngf::io::FlowFamily;
+
+namespace {
+const Hyperbola F{2.0, 0.58, 0.0124, 0.048, -1};  // the paper's curve, zero at 0.6272
+
+Point point(double phi, double gn, FlowFamily fam, int flow, double I = 0.01) {
+  Point p{};
+  p.phi = phi;
+  p.phi_se = 1e-4;
+  p.gn = gn;
+  p.gn_se = 0.01 * gn;
+  p.I = I;
+  p.family = fam;
+  p.flow = flow;
+  return p;
+}
+// flows of one family on F times a factor, Phi from lo to hi
+std::vector<Point> family(FlowFamily fam, int first_flow, int flows, double lo, double hi, double factor, int per_flow = 12) {
+  std::vector<Point> v;
+  for (int f = 0; f < flows; ++f)
+    for (int k = 0; k < per_flow; ++k) {
+      const double phi = lo + (hi - lo) * (k + 0.5 * f / flows) / per_flow;
+      v.push_back(point(phi, factor * F(phi), fam, first_flow + f));
+    }
+  return v;
+}
+}  // namespace
+
+TEST(FDiagnostics, GroupedMeanTakesFlowsAsTheUnits) {
+  // two flows, means 1 and 3, four points each: pooled mean 2; cluster-robust se = |3-1|/2 = 1
+  const GroupedMean g = grouped_mean({0.9, 1.1, 0.9, 1.1, 2.9, 3.1, 2.9, 3.1}, {0, 0, 0, 0, 1, 1, 1, 1});
+  EXPECT_DOUBLE_EQ(g.mean, 2.0);
+  EXPECT_NEAR(g.se, 1.0, 1e-12);
+  EXPECT_EQ(g.flows, 2u);
+  // one flow: the points' standard error
+  const GroupedMean one = grouped_mean({1, 2, 3}, {5, 5, 5});
+  EXPECT_NEAR(one.se, 1.0 / std::sqrt(3.0), 1e-12);
+}
+
+TEST(FDiagnostics, ZeroBeyondTheDensestPointIsABound) {
+  // data that stop at Phi = 0.62, where F = 2 + (-0.04 - sqrt(0.04^2 + w^2))/0.048 > 0: the zero (0.6272) is beyond
+  std::vector<Point> pts = family(FlowFamily::family_chute, 0, 3, 0.55, 0.62, 1.0);
+  const ZeroAssessment z = assess_zero(pts, F.zero());
+  EXPECT_TRUE(z.beyond_data);
+  EXPECT_LE(z.densest_phi, 0.62);
+  EXPECT_GT(z.densest_gn, 0.1);
+  EXPECT_NEAR(z.densest_gn, F(z.densest_phi), 0.05);
+  // data past the zero: measured inside
+  pts.push_back(point(0.630, 0.01, FlowFamily::family_chute, 9));
+  EXPECT_FALSE(assess_zero(pts, F.zero()).beyond_data);
+  // no zero at all (the +sqrt branch): beyond
+  EXPECT_TRUE(assess_zero(pts, std::nan("")).beyond_data);
+}
+
+TEST(FDiagnostics, AFamilyOffsetIsMeasuredAtEqualPhi) {
+  // gravity 8 % above the chutes' F everywhere: its residual against the chutes' F is ln 1.08 in every bin,
+  // and the chutes' against gravity's is -ln 1.08; gravity spans less Phi, so the chutes are compared only there
+  std::vector<Point> pts = family(FlowFamily::family_chute, 0, 4, 0.54, 0.625, 1.0);
+  const auto grav = family(FlowFamily::family_gravity, 10, 4, 0.56, 0.61, 1.08);
+  pts.insert(pts.end(), grav.begin(), grav.end());
+  const FamilyComparison c = compare_families(pts, {2.0, 0.58, 0.012, 0.048});
+  ASSERT_EQ(c.fits.size(), 2u);
+  for (const auto& f : c.fits) EXPECT_TRUE(f.ok) << f.error;
+  ASSERT_EQ(c.residuals.size(), 2u);
+  for (const auto& r : c.residuals) {
+    const double expect = r.family == FlowFamily::family_gravity ? std::log(1.08) : -std::log(1.08);
+    EXPECT_NEAR(r.overall.mean, expect, 2e-3) << ngf::io::family_name(r.family);
+    EXPECT_EQ(r.overall.flows, 4u);
+    for (const auto& b : r.bins) EXPECT_NEAR(b.residual.mean, expect, 5e-3);
+    if (r.family == FlowFamily::family_chute)
+      for (const auto& b : r.bins) EXPECT_TRUE(b.phi_hi > 0.56 - 1e-9 && b.phi_lo < 0.61 + 1e-9);
+  }
+  // a family too small to fit says why, and nothing is compared against it
+  std::vector<Point> few = family(FlowFamily::family_chute, 0, 4, 0.54, 0.625, 1.0);
+  few.push_back(point(0.58, 1.5, FlowFamily::family_planar, 20));
+  const FamilyComparison c2 = compare_families(few, {2.0, 0.58, 0.012, 0.048});
+  for (const auto& f : c2.fits)
+    if (f.family == FlowFamily::family_planar) EXPECT_NE(f.error.find("too few"), std::string::npos);
+  for (const auto& r : c2.residuals) EXPECT_NE(r.against, FlowFamily::family_planar);
+}
+
+TEST(FDiagnostics, LnIDependenceAtFixedPhi) {
+  // g d/dv = F(Phi) I^0.2 with I varying independently of Phi: the within-bin slope is 0.2 exactly
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Point> pts;
+  for (int f = 0; f < 6; ++f)
+    for (int k = 0; k < 20; ++k) {
+      const double phi = 0.55 + 0.06 * u(rng), I = std::exp(-8 + 6 * u(rng));
+      pts.push_back(point(phi, F(phi) * std::pow(I, 0.2), FlowFamily::family_chute, f, I));
+    }
+  auto d = ln_I_dependence(pts, 0.0005);  // narrow bins: F barely changes inside one
+  ASSERT_TRUE(d);
+  EXPECT_NEAR(d->slope, 0.2, 0.01);
+  EXPECT_EQ(d->flows, 6u);
+  EXPECT_GT(d->se_jackknife, 0);
+  // no I dependence: slope 0 within its error
+  for (auto& p : pts) p.gn = F(p.phi);
+  d = ln_I_dependence(pts, 0.0005);
+  ASSERT_TRUE(d);
+  EXPECT_LT(std::abs(d->slope), 0.01);
+  // too few points
+  EXPECT_FALSE(ln_I_dependence({pts[0], pts[1]}));
+}
