@@ -46,6 +46,7 @@ add_library(ngf
   src/io/flow_family.cpp
   src/io/atomic_file.cpp
   src/io/file_identity.cpp
+  src/io/headline_format.cpp
   src/io/layer_writer.cpp
   src/io/layer_reader.cpp
   src/io/layer_schema.cpp
@@ -69,6 +70,7 @@ add_library(ngf
   src/pde/profile_problem.cpp
   src/tools/compare_command.cpp
   src/tools/accuracy.cpp
+  src/tools/systematics.cpp
 )
 target_include_directories(ngf PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(ngf PRIVATE ${HDF5_INCLUDE_DIRS})
@@ -83,7 +85,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_G
 endif()
 target_compile_options(ngf PRIVATE ${NGF_WARNINGS})
 
-set(NGF_TOOLS ngf-bin ngf-average ngf-fit ngf-pde-solve ngf-compare ngf-accuracy)
+set(NGF_TOOLS ngf-bin ngf-average ngf-fit ngf-pde-solve ngf-compare ngf-accuracy ngf-systematics)
 foreach(tool ${NGF_TOOLS})
   add_executable(${tool} apps/${tool}.cpp)
   target_link_libraries(${tool} PRIVATE ngf CLI11::CLI11)

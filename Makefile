@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO    := results/demo
 SAMPLES := planar-V1 gravity-P1-V1 chute-fv-60
 
-.PHONY: bundle-figures long-status ledger all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study bundle-accuracy
+.PHONY: systematics bundle-systematics bundle-figures long-status ledger all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study bundle-accuracy
 # the chain's intermediate files (LAMMPS stamps, layer data) are results, not temporaries: keep them
 .SECONDARY:
 
@@ -44,6 +44,9 @@ demo: build
 	$(BUILD)/ngf-compare -q --params $(DEMO)/parameters.tsv $$(for p in $(DEMO)/pde/*.pde.tsv; do printf -- '--pde %s ' $$p; done) \
 	  $(PROFILES_DEMO) \
 	  -o $(DEMO)/summary.tsv --report $(DEMO)/report.md --figures $(DEMO)/figures
+	@if [ -f data-samples/systematics/cost.tsv ]; then \
+	  gnuplot -e "data='data-samples/systematics/cost.tsv'; out='$(DEMO)/figures/cost.png'" studies/systematics/cost.gp && \
+	  echo "demo: $(DEMO)/figures/cost.png (the headline numbers against CPU hours, data-samples/systematics/cost.tsv)"; fi
 	@echo "demo: $(DEMO)/report.md, $(DEMO)/fit-report.md, figures in $(DEMO)/figures/"
 
 test: build
@@ -86,6 +89,17 @@ bench-lammps: deps
 # tools over them; tables, plot and report in results/accuracy/README.md. Finished runs are kept.
 accuracy-study: build
 	$(MAKE) -C studies/accuracy -j $(JOBS) OUT=$(abspath results/accuracy) BUILD=$(abspath $(BUILD))
+
+# every headline number with its systematic error, the window's halves and the cost curve (issue 30;
+# studies/systematics/run.sh: the 20 long chains' committed parts through the tools over each analysis
+# variant, ~3.5 min here, no LAMMPS); bundle-systematics keeps its tables in data-samples/systematics
+systematics: build
+	studies/systematics/run.sh $(BUILD) results/systematics
+SYSTEMATICS_FILES := analysis.tsv analysis.md windows.tsv windows.md cost.tsv cost-notes.md
+bundle-systematics: systematics
+	@mkdir -p data-samples/systematics
+	@for f in $(SYSTEMATICS_FILES); do cp results/systematics/$$f data-samples/systematics/$$f; done
+	@echo "bundle-systematics: data-samples/systematics/"
 
 # the last study's report and plot, kept in the repository (results/ is not)
 bundle-accuracy: results/accuracy/README.md

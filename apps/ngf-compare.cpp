@@ -18,9 +18,15 @@ int main(int argc, char** argv) {
   app.add_option("--pde", o.pde, "an ngf-pde-solve output (repeat per flow; flows without one are solved here)")
       ->allow_extra_args(false);
   ngf::apps::add_number(app, "--A", o.A, "nonlocal amplitude for the flows solved here", ngf::apps::Sign::nonnegative);
+  ngf::apps::add_number(app, "--a-min", o.a_min, "the best-fit A's scan: from this A (0: from the local solution)",
+                        ngf::apps::Sign::nonnegative);
+  ngf::apps::add_number(app, "--a-max", o.a_max, "the best-fit A's scan: up to this A", ngf::apps::Sign::positive);
+  ngf::apps::add_number(app, "--a-step", o.a_step, "the best-fit A's scan: step", ngf::apps::Sign::positive);
   ngf::apps::add_output(app, o.output, "summary TSV");
   app.add_option("--report", o.report, "Markdown report file");
   app.add_option("--figures", o.figures, "directory for the PNG figures (with their data and gnuplot script)");
+  app.add_option("--headline", o.headline, "also write the quoted numbers (fit and comparison) for ngf-systematics");
+  app.add_option("--label", o.label, "the headline's label (the analysis variant; default: the headline file's stem)");
   ngf::apps::add_number(app, "--max-log-error", o.max_log_error, "exit 3 if an overall RMS |ln(g_a/g_b)| exceeds this",
                         ngf::apps::Sign::positive);
   ngf::apps::add_grain_size(app, o.grain_size, "re-express the profiles' I and g d/dv with this d: paper (d_m in I, the layer's in g d/dv), flow (d_m) or layer (default: as averaged)");

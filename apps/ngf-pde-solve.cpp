@@ -55,6 +55,12 @@ int main(int argc, char** argv) {
   ngf::apps::add_quiet(app, quiet, "no convergence line on stderr");
   return ngf::apps::run_tool(app, "ngf-pde-solve", argc, argv, [&](const ngf::core::Provenance& prov) {
     const auto s = ngf::tools::run_pde(o, prov);
-    if (!quiet) std::fputs(("ngf-pde-solve: " + s.report).c_str(), stderr);
+    if (quiet) return;
+    // each line of the report as the tool's own ("ngf-pde-solve: ...")
+    for (std::size_t a = 0, b; a < s.report.size(); a = b + 1) {
+      b = s.report.find('\n', a);
+      if (b == std::string::npos) b = s.report.size();
+      std::fprintf(stderr, "ngf-pde-solve: %s\n", s.report.substr(a, b - a).c_str());
+    }
   });
 }

@@ -8,6 +8,8 @@ add_executable(ngf_unit_tests
   unit/test_averaging.cpp
   unit/test_rheology.cpp
   unit/test_f_diagnostics.cpp
+  unit/test_systematics.cpp
+  unit/test_pde_profiles.cpp
   unit/test_pde.cpp
   unit/test_accuracy.cpp
   unit/test_core.cpp
@@ -29,6 +31,7 @@ function(ngf_cli_test name source)
     NGF_PDE="$<TARGET_FILE:ngf-pde-solve>"
     NGF_COMPARE="$<TARGET_FILE:ngf-compare>"
     NGF_ACCURACY="$<TARGET_FILE:ngf-accuracy>"
+    NGF_SYSTEMATICS="$<TARGET_FILE:ngf-systematics>"
     NGF_SAMPLES="${PROJECT_SOURCE_DIR}/data-samples"
     NGF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
@@ -53,6 +56,10 @@ add_test(NAME part-goal COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/part-goal.sh
          $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/part-goal)
 # the long chains' CPU ledger (scripts/ledger.sh), superseded runs counted, on a made-up run root
 add_test(NAME ledger COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/ledger.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/ledger)
+# the systematics command reproduces its bundled tables (docs/systematics.md; ~3.5 min)
+add_test(NAME systematics COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/systematics.sh ${PROJECT_SOURCE_DIR}
+         $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/systematics)
+set_tests_properties(systematics PROPERTIES TIMEOUT 900)
 # where the long runs stand (scripts/long-status.sh) on the committed long chains
 add_test(NAME long-status COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/long-status.sh ${PROJECT_SOURCE_DIR}
          $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/long-status)

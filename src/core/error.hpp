@@ -19,6 +19,7 @@ enum class Remedy {
   give_binary_columns,   // an old binary dump without column names
   fewer_block_frames,    // blocks too long for the frames
   other_solver,          // Newton did not converge
+  newton_solver,         // the transient route cannot represent g (it underflows): Newton works on ln g
   rebin_with_velocity_square,  // the layer data lack a field the chosen mean velocity needs
 };
 

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/format.hpp"
+
 namespace ngf::pde {
 
 const char* to_string(Method m) { return m == Method::newton ? "newton" : "transient"; }
@@ -233,6 +235,14 @@ class System {
   std::vector<Row> rows_;
 };
 
+// ln of the decay factor per node of a (g_l - 2 g + g_r)/h^2 = c1 g (c1 >= 0): acosh(1 + c1 h^2/(2a)),
+// in a form that keeps its precision when c1 h^2/a is tiny (resolved) or huge (A -> 0)
+double discrete_decay(double c1, double a, double h) {
+  const double x = c1 * h * h / std::max(a, 1e-300);  // (h/xi)^2
+  if (x < 1e-8) return std::sqrt(x);
+  return 2 * std::asinh(0.5 * std::sqrt(x));  // = acosh(1 + x/2)
+}
+
 std::vector<double> start_values(const Problem& p, const Coefficients& c, bool flat,
                                  const std::vector<double>& gl) {
   const std::size_t n = p.z.size();
@@ -255,10 +265,14 @@ std::vector<double> start_values(const Problem& p, const Coefficients& c, bool f
       }
     std::fill(u.begin(), u.end(), k ? s / k : std::log(ref));
   } else {
-    // the local solution, spread by diffusion: sweeping from each end, ln g may fall by at most
-    // h/xi per node, xi = sqrt(a/|c1|) the nonlocal length (the exact decay rate of the linearised
-    // equation where mu < mu_s). Where the local solution vanishes or is tiny next to its
-    // neighbours this gives the cosh-like creeping profile the solution has, so Newton starts close.
+    // the local solution, spread by diffusion: sweeping from each end, ln g may fall by at most the
+    // decay per node of the discrete linearised equation where mu < mu_s, a (g_l - 2 g + g_r)/h^2 =
+    // c1 g: g_r/g = 1/q with q + 1/q = 2 + c1 h^2/a, ln q = acosh(1 + c1 h^2/(2a)). That is h/xi
+    // (xi = sqrt(a/|c1|), the nonlocal length) where the grid resolves xi, and 2 ln(h/xi) where it
+    // does not (A -> 0): the continuum's h/xi there would start Newton hundreds of e-folds below the
+    // discrete solution, with overflowing ratios and a singular matrix. Where the local solution
+    // vanishes or is tiny next to its neighbours this gives the cosh-like creeping profile the
+    // solution has, so Newton starts close.
     // The envelope of the two sweeps is the start (the local solution where it dominates); both run
     // in place over the known values (a value the forward sweep raised only ever lowers a backward
     // one below it, so the envelope is the same).
@@ -266,11 +280,11 @@ std::vector<double> start_values(const Problem& p, const Coefficients& c, bool f
     for (std::size_t i = 0; i < n; ++i) u[i] = gl[i] > 0 ? std::log(gl[i]) : none;
     if (p.bottom.kind == Boundary::dirichlet) u.front() = std::log(p.bottom.g);
     if (p.top.kind == Boundary::dirichlet) u.back() = std::log(p.top.g);
-    auto rate = [&](std::size_t i) { return std::sqrt(std::max(std::abs(c.c1[i]), 1e-300) / std::max(c.a[i], 1e-300)); };
-    for (std::size_t i = 1; i < n; ++i) u[i] = std::max(u[i], u[i - 1] - (p.z[i] - p.z[i - 1]) * rate(i));
+    auto drop = [&](std::size_t i, double h) { return discrete_decay(std::abs(c.c1[i]), c.a[i], h); };
+    for (std::size_t i = 1; i < n; ++i) u[i] = std::max(u[i], u[i - 1] - drop(i, p.z[i] - p.z[i - 1]));
     bool any = std::isfinite(u[n - 1]);
     for (std::size_t i = n - 1; i-- > 0;) {
-      u[i] = std::max(u[i], u[i + 1] - (p.z[i + 1] - p.z[i]) * rate(i));
+      u[i] = std::max(u[i], u[i + 1] - drop(i, p.z[i + 1] - p.z[i]));
       any = any || std::isfinite(u[i]);
     }
     if (!any) std::fill(u.begin(), u.end(), std::log(ref));
@@ -367,7 +381,14 @@ Solution transient(const System& sys, const Problem& p, const Coefficients& c, c
                    const std::vector<double>& gl) {
   const std::size_t n = sys.size();
   std::vector<double> u = start_values(p, c, opt.flat_start, gl), g(n), ge(n), F(n), S(n);
-  for (std::size_t i = 0; i < n; ++i) g[i] = std::exp(u[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    g[i] = std::exp(u[i]);
+    // the steps work on g itself: a start below the smallest double has no positive g to step
+    if (!(g[i] >= std::numeric_limits<double>::min()))
+      throw core::Error("PDE transient: g falls below 1e-308 in the creeping zone (ln g = " + core::format("%.4g", u[i]) +
+                            " at " + node_at(p, i) + "), which time stepping on g cannot represent",
+                        core::Remedy::newton_solver);
+  }
   double rate = 0;  // fastest reaction rate: the first step resolves it
   for (std::size_t i = 0; i < n; ++i) rate = std::max(rate, std::abs(c.c1[i]) + c.c2[i] * g[i]);
   double dt = 0.1 / std::max(rate, 1e-300);
@@ -436,6 +457,24 @@ std::vector<double> local_from(const Coefficients& c) {
 
 std::vector<double> local_solution(const Problem& p, const Material& m) { return local_from(coefficients(p, m)); }
 
+namespace {
+Resolution resolution(const Problem& p, const Coefficients& c, const Material& m) {
+  Resolution r;
+  if (!(m.A > 0)) return r;
+  r.applies = true;
+  r.min_ratio = std::numeric_limits<double>::infinity();
+  const std::size_t n = p.z.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (c.c1[i] == 0) continue;  // mu = mu_s: no decay, an infinite length
+    const double xi = std::sqrt(c.a[i] / std::abs(c.c1[i]));
+    const double h = std::max(i > 0 ? p.z[i] - p.z[i - 1] : 0.0, i + 1 < n ? p.z[i + 1] - p.z[i] : 0.0);
+    if (xi / h < r.min_ratio) r.min_ratio = xi / h, r.width = xi, r.spacing = h, r.node = i;
+    if (c.c1[i] > 0) r.ln_g_error += h / xi - discrete_decay(c.c1[i], c.a[i], h);
+  }
+  return r;
+}
+}  // namespace
+
 Solution solve(const Problem& p, const Material& m, const SolveOptions& opt) {
   const Coefficients c = coefficients(p, m);
   for (const Boundary* b : {&p.bottom, &p.top})
@@ -457,6 +496,7 @@ Solution solve(const Problem& p, const Material& m, const SolveOptions& opt) {
   } else {
     s = opt.method == Method::newton ? newton(sys, p, c, opt, gl) : transient(sys, p, c, opt, gl);
   }
+  s.resolution = resolution(p, c, m);
   s.residual = sys.g_residual(s.g);  // of the g equation itself, 1/s
   s.g_local = std::move(gl);
   return s;

@@ -40,12 +40,33 @@ struct SolveOptions {
   double dt_growth = 1.3;    // transient: factor per converging step; 1 = fixed time step (the plain route)
 };
 
+// Whether the grid resolves the nonlocal boundary layers: their width at node i is the nonlocal length
+// xi_i = sqrt(a_i/|c1_i|) = A d sqrt((mu_2 - mu)/(delta_mu |mu_s - mu|)) (the decay length of the
+// linearised equation about the local solution, on both sides of mu_s); the grid resolves them where
+// xi_i >= the node spacing there. Where it does not (A -> 0), the discrete solution in a creeping zone
+// decays by (h/xi)^2 per node, not e^(h/xi): ln g there depends on the grid, the flowing layers away
+// from the layers' edges do not.
+// The grid's error in ln g accumulates across a creeping zone: the discrete decay per node is
+// theta = 2 asinh(h/(2 xi)) = h/xi - (h/xi)^3/24 + ..., the continuum's h/xi, so ln g's error there is at
+// most the sum of (h/xi - theta) over the creeping nodes (an a-priori bound, checked against refined
+// grids in ctest). The grid resolves the boundary layers when xi >= h at every node and that bound is
+// at most 0.05 (5 % in g).
+struct Resolution {
+  bool applies = false;     // false for A = 0 (the local solution has no boundary layers, only jumps)
+  double min_ratio = 0;     // min over nodes of xi_i / h_i
+  double width = 0, spacing = 0;  // xi and h at that node, m
+  std::size_t node = 0;
+  double ln_g_error = 0;    // the bound above
+  bool resolved() const { return !applies || (min_ratio >= 1 && ln_g_error <= 0.05); }
+};
+
 struct Solution {
   std::vector<double> g, log_g, g_local, residual;  // residual of the g equation at the nodes, 1/s
   int iterations = 0;
   double residual_norm = 0;  // final max scaled residual
   bool continuation = false;  // pseudo-transient continuation was needed
   std::string log;            // one line per phase, for the header
+  Resolution resolution;
 };
 
 // The homogeneous mu(I) solution: sqrt(P/(rho_s d^2)) delta_mu (mu - mu_s)/(b mu (mu_2 - mu)) where

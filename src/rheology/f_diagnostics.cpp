@@ -39,7 +39,7 @@ GroupedMean grouped_mean(const std::vector<double>& values, const std::vector<in
   return g;
 }
 
-ZeroAssessment assess_zero(const std::vector<Point>& points, double zero, double band) {
+ZeroAssessment assess_zero(const std::vector<Point>& points, double zero, double band, double dense_phi) {
   ZeroAssessment z;
   if (points.empty()) return z;
   z.densest_phi = points.front().phi;
@@ -57,10 +57,18 @@ ZeroAssessment assess_zero(const std::vector<Point>& points, double zero, double
   z.densest_points = m.points;
   z.densest_flows = m.flows;
   z.beyond_data = !std::isfinite(zero) || zero > z.densest_phi;
+  z.dense_phi = dense_phi;
+  gn.clear();
+  flow.clear();
+  for (const auto& p : points)
+    if (p.phi >= dense_phi) gn.push_back(p.gn), flow.push_back(p.flow);
+  const GroupedMean d = grouped_mean(gn, flow);
+  z.dense = {d.mean, d.se, d.points, d.flows};
   return z;
 }
 
-FamilyComparison compare_families(const std::vector<Point>& points, const std::vector<double>& start, double bin_width) {
+FamilyComparison compare_families(const std::vector<Point>& points, const std::vector<double>& start, double bin_width,
+                                  double window_lo, double window_hi) {
   FamilyComparison c;
   std::set<int> families;
   for (const auto& p : points) families.insert(static_cast<int>(p.family));
@@ -92,8 +100,8 @@ FamilyComparison compare_families(const std::vector<Point>& points, const std::v
       FamilyResiduals r;
       r.family = a.family;
       r.against = b.family;
-      std::vector<double> all;
-      std::vector<int> all_flow;
+      std::vector<double> all, win;
+      std::vector<int> all_flow, win_flow;
       std::map<long, std::pair<std::vector<double>, std::vector<int>>> bins;
       for (const auto& p : points) {
         if (p.family != a.family || p.phi < b.phi_min || p.phi > b.phi_max) continue;
@@ -102,12 +110,14 @@ FamilyComparison compare_families(const std::vector<Point>& points, const std::v
         const double res = std::log(p.gn / F);
         all.push_back(res);
         all_flow.push_back(p.flow);
+        if (p.phi >= window_lo && p.phi <= window_hi) win.push_back(res), win_flow.push_back(p.flow);
         auto& bin = bins[static_cast<long>(std::floor(p.phi / bin_width))];
         bin.first.push_back(res);
         bin.second.push_back(p.flow);
       }
       if (all.empty()) continue;
       r.overall = grouped_mean(all, all_flow);
+      r.window = grouped_mean(win, win_flow);
       for (const auto& [k, v] : bins)
         r.bins.push_back({static_cast<double>(k) * bin_width, static_cast<double>(k + 1) * bin_width, grouped_mean(v.first, v.second)});
       c.residuals.push_back(r);

@@ -22,8 +22,15 @@ struct ZeroAssessment {
   double densest_gn = 0, densest_gn_se = 0;  // mean g d/dv of the points within band of densest_phi
   std::size_t densest_points = 0, densest_flows = 0;
   bool beyond_data = false;  // the fitted zero lies above densest_phi (or the branch has none)
+  // the mean g d/dv of the points with Phi >= dense_phi (the dense end as a number that does not need
+  // the fitted form), standard error across flows; points 0 where there are none
+  double dense_phi = 0;
+  struct Mean {
+    double mean = 0, se = 0;
+    std::size_t points = 0, flows = 0;
+  } dense;
 };
-ZeroAssessment assess_zero(const std::vector<Point>& points, double zero, double band = 0.005);
+ZeroAssessment assess_zero(const std::vector<Point>& points, double zero, double band = 0.005, double dense_phi = 0.63);
 
 // Mean and standard error over groups: each flow's mean first, then the mean of those with the
 // standard error across flows (one flow: the layers' standard error, flagged).
@@ -51,6 +58,7 @@ struct FamilyResidualBin {
 struct FamilyResiduals {
   io::FlowFamily family, against;
   GroupedMean overall;  // every point in the overlap
+  GroupedMean window;   // the points with Phi in the window asked for (points 0: none)
   std::vector<FamilyResidualBin> bins;
 };
 struct FamilyComparison {
@@ -58,7 +66,7 @@ struct FamilyComparison {
   std::vector<FamilyResiduals> residuals;  // each ordered pair of fitted families with an overlap
 };
 FamilyComparison compare_families(const std::vector<Point>& points, const std::vector<double>& start,
-                                  double bin_width = 0.01);
+                                  double bin_width = 0.01, double window_lo = 0.57, double window_hi = 0.59);
 
 // d ln(g d/dv) / d ln I at fixed Phi: the within-bin least-squares slope (each Phi bin its own
 // intercept), with the standard error from the residuals and a delete-one-flow jackknife error (the

@@ -1,5 +1,6 @@
 #include "tools/compare_command.hpp"
 #include "io/file_identity.hpp"
+#include "io/headline_format.hpp"
 #include "tools/comparison.hpp"
 
 #include <algorithm>
@@ -154,7 +155,10 @@ Comparison compare_flows(std::vector<io::ProfileFile> profiles, const io::Parame
         std::size_t nl = 0;
         for (std::size_t r = 0; r < t.rows(); ++r) {
           if (flags[r] != 0 || !interior(z[r]) || !(g[r] > 0)) continue;
-          const double gp = core::interpolate(ps.problem.z, ps.solution.g, z[r]);
+          double gp = core::interpolate(ps.problem.z, ps.solution.g, z[r]);
+          // A = 0, the local solution: zero where mu <= mu_s, floored as the local baseline is, so that
+          // S(0) sums the same layers as every other A (skipping them would make S(0) look small)
+          if (A == 0) gp = std::max(gp, local_floor);
           if (!(gp > 0)) continue;
           const double lr = std::log(g[r] / gp);
           S += lr * lr;
@@ -297,6 +301,21 @@ Comparison compare_flows(std::vector<io::ProfileFile> profiles, const io::Parame
 
 bool tests_nonlocal(const Pairs& p) {
   return p.op_pde.n && kBeats * p.op_pde.rms() < p.op_local.rms() && kBeats * p.op_pde.rms() < p.op_line.rms();
+}
+
+io::ParameterFile headline_table(const Comparison& c, const io::ParameterFile& fit) {
+  io::ParameterFile h;
+  h.meta.set("parameters", c.parameters_source);
+  for (const char* n : io::headline_fit_parameters)
+    if (const io::Parameter* p = fit.find(n)) h.parameters.push_back(*p);
+  auto add = [&](const std::string& family, const AProfile& A, const Pairs& pairs) {
+    if (std::isfinite(A.best) && std::isfinite(A.se)) h.parameters.push_back({io::headline_A(family), A.best, A.se, "1"});
+    if (pairs.op_pde.n) h.parameters.push_back({io::headline_pde_rms(family), pairs.op_pde.rms(), 0, "1"});
+    if (pairs.op_micro.n) h.parameters.push_back({io::headline_micro_rms(family), pairs.op_micro.rms(), 0, "1"});
+  };
+  for (int k = 0; k < 4; ++k) add(io::family_name(k), c.fam_A[k], c.fam[k]);
+  add("all", c.all_A, c.all);
+  return h;
 }
 
 io::Table summary_table(const Comparison& c) {
@@ -665,7 +684,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   if (opt.profiles.empty()) throw core::UsageError("no profiles given");
   if (opt.parameters.empty()) throw core::UsageError("no parameter file (ngf-fit's output) given");
   {
-    io::RunFiles files{opt.profiles, {opt.output, opt.report}, {}};
+    io::RunFiles files{opt.profiles, {opt.output, opt.report, opt.headline}, {}};
     files.inputs.push_back(opt.parameters);
     files.inputs.insert(files.inputs.end(), opt.pde.begin(), opt.pde.end());
     if (!opt.figures.empty()) files.output_dirs.push_back({opt.figures, figure_names(), figure_endings()});
@@ -683,6 +702,9 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   settings.A = opt.A;
   settings.a_profile = opt.a_profile;
   settings.a_min = opt.a_min;
+  if (opt.a_profile && !(opt.a_max > opt.a_min))
+    throw core::UsageError("the A scan needs its largest A above its smallest (" + core::shortest(opt.a_min) + " to " +
+                           core::shortest(opt.a_max) + ")");
   settings.a_max = opt.a_max;
   settings.a_step = opt.a_step;
   settings.max_log_error = opt.max_log_error;
@@ -700,6 +722,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   }
   io::write_table(opt.output, summary_table(c), prov);
   if (!opt.report.empty()) io::write_text_output(opt.report, sum.report);
+  if (!opt.headline.empty()) io::write_headline(opt.headline, headline_table(c, pf), opt.label, prov);
   return sum;
 }
 

@@ -24,6 +24,8 @@ struct CompareOptions {
   std::string output = "-";           // summary TSV
   std::string report;                 // Markdown
   std::string figures;                // directory for PNGs, data and gnuplot scripts ("" = none)
+  std::string headline;               // headline file: the quoted numbers, for ngf-systematics ("" = none)
+  std::string label;                  // the headline's variant label ("" = the file name's stem)
   double max_log_error = -1;          // > 0: fail (exit 3) when an overall RMS |ln g_a/g_b| exceeds it
 };
 

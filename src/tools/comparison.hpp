@@ -170,6 +170,8 @@ Comparison compare_flows(std::vector<io::ProfileFile> profiles, const io::Parame
 
 // Renderers.
 io::Table summary_table(const Comparison& c);
+// The quoted numbers: the fit's (from its parameter file) and the comparison's A and RMS per family.
+io::ParameterFile headline_table(const Comparison& c, const io::ParameterFile& fit);
 std::string comparison_report(const Comparison& c);
 // Data files, the gnuplot script and its PNGs in dir; returns the PNGs' paths.
 std::vector<std::string> write_figures(const Comparison& c, const std::string& dir);

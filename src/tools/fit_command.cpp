@@ -275,7 +275,7 @@ FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& op
       return Hyperbola{p[0], p[1], std::abs(p[2]), p[3], best->sign}.zero();
     })
                                       : 0.0;
-    f.zero_check = rheology::assess_zero(pts, f.zero);
+    f.zero_check = rheology::assess_zero(pts, f.zero, 0.005, opt.F_dense_phi);
     // the branch by the other criterion: the unweighted RMS of ln residuals
     f.branch_by_scatter = best->sign;
     double best_rms = std::numeric_limits<double>::infinity();
@@ -291,7 +291,7 @@ FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& op
       }
       f.ln_rms.push_back(rms);
     }
-    f.families = rheology::compare_families(pts, start);
+    f.families = rheology::compare_families(pts, start, 0.01, opt.F_offset_window_lo, opt.F_offset_window_hi);
     f.ln_I = rheology::ln_I_dependence(pts);
     for (const auto& fam : f.families.fits) {
       std::vector<Point> own;
@@ -404,8 +404,18 @@ io::ParameterFile parameter_file(const FittedLaws& L) {
     pf.meta.set("F_branch_criteria", std::string("intrinsic scatter: ") + (L.F->branch_by_scatter < 0 ? "minus" : "plus") +
                                          " (used); RMS of ln residuals: " + (L.F->branch_by_ln_rms < 0 ? "minus" : "plus") +
                                          (L.F->branch_by_scatter == L.F->branch_by_ln_rms ? " (agree)" : " (disagree)"));
-    for (const auto& r : L.F->families.residuals)
-      add(std::string("F_offset_") + io::family_name(r.family) + "_vs_" + io::family_name(r.against), r.overall.mean, r.overall.se);
+    if (z.dense.points) add("F_mean_gn_dense", z.dense.mean, z.dense.se);
+    pf.meta.set("F_mean_gn_dense", "the mean g d/dv of the " + std::to_string(z.dense.points) + " points (" +
+                                       std::to_string(z.dense.flows) + " flows) with phi >= " +
+                                       core::shortest(L.settings.F_dense_phi) + ", standard error across flows");
+    for (const auto& r : L.F->families.residuals) {
+      const std::string n = std::string("F_offset_") + io::family_name(r.family) + "_vs_" + io::family_name(r.against);
+      add(n, r.overall.mean, r.overall.se);
+      if (r.window.points) add(n + "_window", r.window.mean, r.window.se);
+    }
+    pf.meta.set("F_offset", "F_offset_A_vs_B: the mean ln(g d/dv / F_B(phi)) of family A's points where B has data "
+                            "(F_B: F fitted to B alone), standard error across flows; _window: phi in " +
+                                core::shortest(L.settings.F_offset_window_lo) + "-" + core::shortest(L.settings.F_offset_window_hi));
     if (const auto& d = L.F->ln_I) add("F_lnI_slope", d->slope, std::max(d->se, d->se_jackknife));
     for (const auto& [fam, d] : L.F->ln_I_family)
       if (d) add(std::string("F_lnI_slope_") + io::family_name(fam), d->slope, std::max(d->se, d->se_jackknife));

@@ -35,6 +35,10 @@ struct FitSettings {
   // b measured without the form: the weighted line through the mu(I) points with I <= this; its slope
   // is what b is at I -> 0 (mu = mu_s + b I + O(I^2))
   double mu_small_I_max = 0.015;
+  // F's dense end without the form: the mean g d/dv of the points with Phi >= this
+  double F_dense_phi = 0.63;
+  // the families' offsets at equal Phi also over this window (the gravity-chute offset: 0.57-0.59)
+  double F_offset_window_lo = 0.57, F_offset_window_hi = 0.59;
   bool fit_mu = true, fit_f = true;
 };
 

@@ -95,6 +95,24 @@ PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
   meta("continuation", s.continuation ? "yes" : "no");
   meta("convergence", s.log);
   meta("solve_seconds", core::shortest(seconds));
+  const Resolution& res = s.resolution;
+  const std::string resolution_text =
+      !res.applies ? std::string("A = 0: the local solution has no boundary layers")
+                   : "the smallest nonlocal length xi = " + core::format("%.3g", res.width / d_flow) + " d (at z = " +
+                         core::format("%.4g", pr.z[res.node] / d_flow) + " d) against the node spacing " +
+                         core::format("%.3g", res.spacing / d_flow) + " d there; the grid's error in ln g across the "
+                         "creeping zone at most " + core::format("%.2g", res.ln_g_error) +
+                         (res.resolved() ? ": the grid resolves the boundary layers"
+                                         : ": the grid does not resolve them; ln g where mu < mu_s depends on the grid "
+                                           "(a finer grid lowers the bound as the spacing squared), the flowing "
+                                           "layers away from mu_s do not");
+  meta("boundary_layers", resolution_text);
+  if (res.applies) {
+    meta("boundary_layer_width_min_d", core::shortest(res.width / d_flow));
+    meta("boundary_layer_node_spacing_d", core::shortest(res.spacing / d_flow));
+    meta("creeping_ln_g_grid_error_bound", core::shortest(res.ln_g_error));
+  }
+  meta("boundary_layers_resolved", res.resolved() ? "yes" : "no");
   std::vector<double> zd(n);
   for (std::size_t i = 0; i < n; ++i) zd[i] = pr.z[i] / d_flow;
   bool finite_log = true;
@@ -109,6 +127,7 @@ PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
   std::snprintf(b, sizeof b, "%s: %zu nodes, %d iterations, scaled residual %.3g, %.3g s\n", sum.solution.log.c_str(), n,
                 sum.solution.iterations, sum.solution.residual_norm, seconds);
   sum.report = b;
+  if (!res.resolved()) sum.report += "warning: " + resolution_text + "\n";
   return sum;
 }
 

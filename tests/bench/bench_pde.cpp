@@ -70,4 +70,25 @@ BENCHMARK_CAPTURE(run, transient_fixed_dt, Method::transient, 1.0, true)
     ->RangeMultiplier(10)
     ->Range(100, 10000)
     ->Unit(benchmark::kMillisecond);
+// The solve time across A on the chute-like profile at 1000 nodes (issue 29): it must not blow up as
+// A -> 0, where the boundary layers shrink below the node spacing. A is the benchmark's argument in
+// units of 1e-6 (1e-6 .. 50).
+void across_A(benchmark::State& st) {
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  const Problem p = chute(1000);
+  Material m;
+  m.A = static_cast<double>(st.range(0)) * 1e-6;
+  int iterations = 0;
+  for (auto _ : st) {
+    const Solution s = solve(p, m, SolveOptions{});
+    iterations = s.iterations;
+    benchmark::DoNotOptimize(s.g.data());
+  }
+  st.counters["iterations"] = iterations;
+  st.counters["A"] = m.A;
+}
+BENCHMARK(across_A)->Arg(1)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(440000)->Arg(5000000)->Arg(50000000)
+    ->Unit(benchmark::kMicrosecond);
+
 BENCHMARK_MAIN();

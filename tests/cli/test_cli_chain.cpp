@@ -489,7 +489,8 @@ TEST(CliFit, FailedEquilibriumAndLargeIAreLeftOut) {
 // `make reproduce SCALE=long && make bundle-profiles SCALE=long`) by our own tools: every flow has unflagged
 // layers; each chute at least 26 of them and one at I <= 1.5e-3; each gravity flow an unflagged span of
 // at least 6 d and the family one layer at I <= 2e-3; at least 5 collapse points at Phi_s >= 0.625 with
-// g d/dv <= 0.3, so that F's zero is measured (its error below 0.002); b within 0.1 of the paper's 1.041.
+// g d/dv <= 0.3 (issue 14's target; the fitted zero's statistical error below 0.002, though the zero lies beyond the data:
+// a bound, checked below); b within 0.1 of the paper's 1.041.
 TEST(CliFit, TheLongProfilesMeetTheirTargets) {
   const std::string dir = samples + "/profiles-long";
   ASSERT_TRUE(fs::is_directory(dir)) << dir;
@@ -571,4 +572,44 @@ TEST(CliFit, TheLongProfilesMeetTheirTargets) {
   EXPECT_NEAR(std::stod(h.at("family_gravity_best_A")), 0.390, 0.04);
   EXPECT_LT(std::stod(h.at("overall_rms_ln_op_pde")), 0.14);
   EXPECT_LT(std::stod(h.at("overall_rms_ln_op_micro")), 0.18);
+}
+
+// ngf-systematics end to end: ngf-compare's headline of the 20 long profiles as the baseline, and a
+// variant made from it by hand with known shifts (b +0.05, A_chute -0.02): the table gives exactly those.
+TEST(CliSystematics, TableAndAKnownShift) {
+  const std::string sys = NGF_SYSTEMATICS, dir = samples + "/profiles-long";
+  const auto params = (tmp() / "sys-parameters.tsv").string(), base = (tmp() / "sys-base.headline.tsv").string();
+  ASSERT_EQ(sh(fit + " -q " + dir + "/*.profile.tsv -o " + params).code, 0);
+  const auto c = sh(cmp + " -q --params " + params + " " + dir + "/*.profile.tsv -o /dev/null --headline " + base + " --label long");
+  ASSERT_EQ(c.code, 0) << c.err;
+  const auto h = parameters(slurp(base));
+  for (const char* q : {"mu_s", "b", "F_zero_phi", "F_zero_beyond_data", "F_mean_gn_dense", "F_offset_gravity_vs_chute_window",
+                        "A_chute", "A_gravity", "pde_rms_chute", "pde_rms_all"})
+    EXPECT_TRUE(h.count(q)) << q;
+  const auto variant = (tmp() / "sys-variant.headline.tsv").string();
+  sh("awk -F'\\t' 'BEGIN {OFS = \"\\t\"; CONVFMT = \"%.17g\"} $1 == \"b\" {$2 += 0.05} $1 == \"A_chute\" {$2 -= 0.02} "
+     "/^# headline_label/ {$0 = \"# headline_label = shifted\"} {print}' " + base + " > " + variant);
+  const auto out = (tmp() / "sys.tsv").string();
+  const auto r = sh(sys + " " + base + " " + variant + " -o " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("| b | "), std::string::npos) << r.err;
+  const Tsv t = parse_tsv(slurp(out));
+  const auto spread = t.column("spread_rms"), shift = t.column("max_shift");
+  for (std::size_t i = 0; i < spread.size(); ++i) {
+    const std::string q = t.meta.at("quantity_" + std::to_string(i));
+    const double expect = q == "b" ? 0.05 : q == "A_chute" ? -0.02 : 0.0;
+    EXPECT_NEAR(shift[i], expect, 1e-9) << q;
+    EXPECT_NEAR(spread[i], std::abs(expect), 1e-9) << q;
+  }
+  run_table(
+      {
+          {"help", sys + " --help", 0, "Compare the headline numbers"},
+          {"no input", sys, 2, "ngf-systematics: headlines is required"},
+          {"only a baseline", sys + " " + base, 2, "a baseline and at least one variant are needed"},
+          {"not a headline", sys + " " + params + " " + base, 1, "not a headline file"},
+          {"one label twice", sys + " " + base + " " + base, 2, "label 'long' is used twice"},
+          {"series needs numbers", sys + " --series " + base, 2, "label 'long' is not a number"},
+          {"output onto an input", sys + " " + base + " " + variant + " -o " + variant, 2, "refusing to write over an input"},
+      },
+      "ngf-systematics");
 }

@@ -30,7 +30,8 @@ class Guard : public ::testing::Test {
  protected:
   fs::path d;
   void SetUp() override {
-    d = tmp() / "guard";
+    // one directory per test: ctest runs the tests of this binary in parallel
+    d = tmp() / (std::string("guard-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(d);
     fs::create_directories(d / "sub");
     fs::create_directories(d / "figs");

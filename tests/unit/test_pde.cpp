@@ -281,3 +281,60 @@ TEST(Pde, BadBoundaryValues) {
   p.P[3] = 0;
   EXPECT_THROW(solve(p, m, SolveOptions{}), ngf::core::InputError);
 }
+
+// The near-local limit (issue 29): a linear problem with a known boundary-layer solution. mu = 0 makes
+// the g^2 term vanish (c2 = b mu ... = 0) and c1 = delta_mu mu_s/mu_2 > 0, so between two Dirichlet ends g0
+// the discrete equation a (g_l - 2 g + g_r)/h^2 = c1 g has the exact solution
+// g_i = g0 cosh((i - N/2) theta)/cosh(N theta/2), cosh theta = 1 + h^2/(2 xi^2), xi = sqrt(a/c1) = A d
+// sqrt(mu_2/(delta_mu mu_s)), for any A: theta -> h/xi where the grid resolves xi (the continuum's
+// cosh(z/xi)), theta -> 2 ln(h/xi) where it does not. Newton on ln g must find it for every A down to
+// 1e-6, where g falls by thousands of e-folds (far below the smallest double), and say whether the grid
+// resolves the layers.
+TEST(Pde, BoundaryLayerOfTheLinearProblemForEveryA) {
+  const std::size_t n = 41;
+  const double L = 20 * kD, h = L / (n - 1), g0 = 100;
+  for (double A : {1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 0.1, 0.44, 5.0, 50.0}) {
+    Material m;
+    m.A = A;
+    auto p = uniform(n, L, 0.0, 62.5);
+    p.bottom = p.top = {Boundary::dirichlet, g0};
+    const double xi = A * kD * std::sqrt(m.mu_2 / ((m.mu_2 - m.mu_s) * m.mu_s));
+    const double theta = 2 * std::asinh(h / (2 * xi));  // acosh(1 + h^2/(2 xi^2))
+    const auto s = solve(p, m, SolveOptions{});
+    EXPECT_LE(s.iterations, 20) << "A " << A;
+    const double half = (n - 1) / 2.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      // ln of the exact discrete solution, without overflow: ln cosh(x) = |x| + ln((1 + e^-2|x|)/2)
+      auto lncosh = [](double x) { x = std::abs(x); return x + std::log1p(std::exp(-2 * x)) - std::log(2.0); };
+      const double exact = std::log(g0) + lncosh((i - half) * theta) - lncosh(half * theta);
+      EXPECT_NEAR(s.log_g[i], exact, 1e-9 * (1 + std::abs(exact))) << "A " << A << " node " << i;
+    }
+    EXPECT_NEAR(s.resolution.width, xi, 1e-12 * xi);
+    EXPECT_EQ(s.resolution.resolved(), xi >= h && s.resolution.ln_g_error <= 0.05) << "A " << A;
+    // the bound on the grid's error in ln g holds against the continuum's cosh((z - L/2)/xi)/cosh(L/(2 xi))
+    auto lncosh = [](double x) { x = std::abs(x); return x + std::log1p(std::exp(-2 * x)) - std::log(2.0); };
+    for (std::size_t i = 0; i < n; ++i) {
+      const double continuum = std::log(g0) + lncosh((p.z[i] - L / 2) / xi) - lncosh(L / (2 * xi));
+      EXPECT_LE(std::abs(s.log_g[i] - continuum), s.resolution.ln_g_error * (1 + 1e-9) + 1e-9) << "A " << A << " node " << i;
+    }
+    if (A <= 1e-4) EXPECT_LT(s.log_g[n / 2], -300) << "g at the centre falls by hundreds of e-folds";
+  }
+}
+
+// The transient route works on g: where g underflows it refuses, naming Newton, instead of "losing
+// positivity".
+TEST(Pde, TransientRefusesWhatItCannotRepresent) {
+  Material m;
+  m.A = 1e-5;  // 17.5 e-folds per node over 100 nodes to the centre: ln g ~ -1750
+  auto p = uniform(201, 20 * kD, 0.0, 62.5);
+  p.bottom = p.top = {Boundary::dirichlet, 100};
+  SolveOptions o;
+  o.method = Method::transient;
+  try {
+    solve(p, m, o);
+    FAIL() << "expected a refusal";
+  } catch (const ngf::core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("which time stepping on g cannot represent"), std::string::npos) << e.what();
+    EXPECT_EQ(e.remedy(), ngf::core::Remedy::newton_solver);
+  }
+}
