@@ -41,6 +41,7 @@ inline std::string remedy_hint(core::Remedy r) {
     case core::Remedy::fewer_block_frames: return "; give a smaller --block-frames";
     case core::Remedy::other_solver: return "; try --method transient or a finer grid (--refine)";
     case core::Remedy::newton_solver: return "; use --method newton";
+    case core::Remedy::allow_gaps: return "; give the missing part, or --allow-gaps to average across the gap";
     case core::Remedy::rebin_with_velocity_square: return "; rerun ngf-bin, or use --mean-velocity interpolated";
   }
   return "";

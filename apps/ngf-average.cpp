@@ -63,6 +63,8 @@ int main(int argc, char** argv) {
   ngf::apps::add_choice(app, "--wall-surface", ps.wall_surface,
                         {{"mean", ngf::averaging::WallSurface::mean}, {"face", ngf::averaging::WallSurface::face}},
                         "heights and the wall exclusion from: mean (z+R of the wall's grains) or face (what the flowing grains touch)");
+  app.add_flag("--allow-gaps", o.allow_gaps,
+               "average parts of a chain with one missing between them (refused by default; the gap is recorded)");
   ngf::apps::add_grain_size(app, ps.grain_size,
                             "d in I and g d/dv: paper (the flow's mean diameter d_m in I, each layer's cross-section-"
                             "weighted mean in g d/dv, as the paper), flow (d_m in both) or layer (the layer's in both)");

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   app.add_option("--pde", o.pde, "an ngf-pde-solve output (repeat per flow; flows without one are solved here)")
       ->allow_extra_args(false);
   ngf::apps::add_number(app, "--A", o.A, "nonlocal amplitude for the flows solved here", ngf::apps::Sign::nonnegative);
+  bool no_a_profile = false;
+  app.add_flag("--no-a-profile", no_a_profile, "skip the best-fit A scan (every flow solved at each A): faster, no best-fit A");
   ngf::apps::add_number(app, "--a-min", o.a_min, "the best-fit A's scan: from this A (0: from the local solution)",
                         ngf::apps::Sign::nonnegative);
   ngf::apps::add_number(app, "--a-max", o.a_max, "the best-fit A's scan: up to this A", ngf::apps::Sign::positive);
@@ -33,6 +35,7 @@ int main(int argc, char** argv) {
   ngf::apps::add_quiet(app, quiet, "no report or progress on stderr");
   int status = 0;
   const int rc = ngf::apps::run_tool(app, "ngf-compare", argc, argv, [&](const ngf::core::Provenance& prov) {
+    o.a_profile = !no_a_profile;
     const auto s = ngf::tools::run_compare(o, prov, ngf::apps::progress_printer("ngf-compare", quiet));
     ngf::apps::progress_done(quiet);
     if (!quiet) std::fputs(s.report.c_str(), stderr);

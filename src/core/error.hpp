@@ -21,6 +21,7 @@ enum class Remedy {
   other_solver,          // Newton did not converge
   newton_solver,         // the transient route cannot represent g (it underflows): Newton works on ln g
   rebin_with_velocity_square,  // the layer data lack a field the chosen mean velocity needs
+  allow_gaps,            // parts of a chain with one missing between them
 };
 
 class Error : public std::runtime_error {

@@ -10,6 +10,7 @@
 #include <numeric>
 
 #include "core/error.hpp"
+#include "core/number.hpp"
 #include "io/hdf5_util.hpp"
 #include "io/table.hpp"
 
@@ -238,7 +239,19 @@ void LayerSeries::append_frame(const LayerSeries& from, std::size_t i) {
                       from.field[f].begin() + static_cast<std::ptrdiff_t>((i + 1) * L));
 }
 
-LayerSeries merge_layer_series(std::vector<LayerSeries> parts) {
+namespace {
+// the frame interval of a series in timesteps: its metadata's, else the smallest spacing of its frames
+std::int64_t frame_interval(const LayerSeries& s) {
+  if (const std::string* v = s.attributes.find("dump_interval_steps"))
+    if (const auto x = core::to_number(*v); x && *x > 0) return static_cast<std::int64_t>(*x);
+  std::int64_t m = 0;
+  for (std::size_t i = 1; i < s.frames(); ++i)
+    if (const auto d = s.timestep[i] - s.timestep[i - 1]; d > 0 && (m == 0 || d < m)) m = d;
+  return m;
+}
+}  // namespace
+
+LayerSeries merge_layer_series(std::vector<LayerSeries> parts, bool allow_gaps) {
   if (parts.empty()) throw core::UsageError("no layer data given");
   if (parts.size() == 1) return std::move(parts.front());
   const LayerSeries& a = parts.front();
@@ -265,10 +278,28 @@ LayerSeries merge_layer_series(std::vector<LayerSeries> parts) {
   std::sort(parts.begin(), parts.end(), [](const LayerSeries& x, const LayerSeries& y) {
     return (x.frames() ? x.timestep.front() : 0) < (y.frames() ? y.timestep.front() : 0);
   });
+  // a part missing between two others: the series is not continuous
+  std::string gaps;
+  for (std::size_t p = 1; p < parts.size(); ++p) {
+    const LayerSeries &x = parts[p - 1], &y = parts[p];
+    if (!x.frames() || !y.frames()) continue;
+    const std::int64_t step = std::max(frame_interval(x), frame_interval(y));
+    const std::int64_t jump = y.timestep.front() - x.timestep.back();
+    if (step > 0 && 2 * jump > 3 * step) {
+      const std::string what = y.source + " starts at timestep " + std::to_string(y.timestep.front()) + ", " +
+                               std::to_string(jump / step - 1) + " frames after " + x.source + " ended (timestep " +
+                               std::to_string(x.timestep.back()) + ", frames every " + std::to_string(step) + " steps)";
+      if (!allow_gaps)
+        throw core::InputError(what + ": a part is missing between them; the window would not be continuous",
+                               core::Remedy::allow_gaps);
+      gaps += (gaps.empty() ? "" : "; ") + what;
+    }
+  }
   LayerSeries out;
   out.source = parts.front().source;
   for (std::size_t p = 1; p < parts.size(); ++p) out.source += "+" + parts[p].source;
   out.attributes = parts.front().attributes;
+  if (!gaps.empty()) out.attributes.set("gaps", gaps + " (averaged across, as asked)");
   out.layer_width = parts.front().layer_width;
   out.n_layers = parts.front().n_layers;
   for (const LayerSeries& s : parts) {

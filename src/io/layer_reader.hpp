@@ -39,7 +39,10 @@ LayerSeries read_layer_series(const std::string& path);
 LayerSeries read_layer_series(ByteSource& src);
 
 // Concatenates parts of one run in timestep order. Parts must share the flow and the layer grid;
-// frames repeated at a part boundary (same timestep) are kept once; overlapping parts are an error.
-LayerSeries merge_layer_series(std::vector<LayerSeries> parts);
+// frames repeated at a part boundary (same timestep) are kept once; overlapping parts are an error. A
+// gap between consecutive parts (the next starts more than 1.5 frame intervals after the previous one
+// ends: a part missing) is an error naming both parts and the frames missing, unless allow_gaps; then
+// it is recorded in the attributes ("gaps").
+LayerSeries merge_layer_series(std::vector<LayerSeries> parts, bool allow_gaps = false);
 
 }  // namespace ngf::io

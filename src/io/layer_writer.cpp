@@ -199,7 +199,11 @@ class Hdf5Writer final : public LayerWriter {
     write_batch(next_);
     frame_ds_.clear();
     field_ds_.clear();
-    if (H5Fclose(f_.id) < 0) throw core::IoError(file_.final_path() + ": HDF5 close failed");
+    if (H5Fclose(f_.id) < 0) {
+      f_.id = -1;  // HDF5 keeps a file whose close failed; it is not closed again here
+      const std::string cause = h5::first_cause();
+      throw core::IoError(file_.final_path() + ": HDF5 close failed" + (cause.empty() ? "" : " (" + cause + ")"));
+    }
     f_.id = -1;
     file_.commit();
   }
@@ -250,6 +254,13 @@ class Hdf5Writer final : public LayerWriter {
   };
 
   void write_batch(Batch& b) {
+    try {
+      write_batch_unnamed(b);
+    } catch (const core::IoError& e) {  // the file it was writing, then HDF5's first cause
+      throw core::IoError(file_.final_path() + ": " + e.what());
+    }
+  }
+  void write_batch_unnamed(Batch& b) {
     const hsize_t m = b.ts.size();
     if (m == 0) return;
     append(frame_ds_[0], 1, H5T_NATIVE_INT64, b.ts.data(), m);
@@ -279,6 +290,7 @@ class Hdf5Writer final : public LayerWriter {
     cv_.notify_all();
   }
   void flusher_loop() {
+    h5::silence_errors();  // this thread's error stack too
     std::unique_lock lk(mu_);
     for (;;) {
       cv_.wait(lk, [&] { return busy_ || stopping_; });

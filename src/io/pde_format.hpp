@@ -30,6 +30,12 @@ inline constexpr const char* pde_ln_fluidity_column = "ln_fluidity_pde";  // opt
 inline constexpr const char* pde_format_key = "pde_format";  // the metadata line naming the format
 inline constexpr const char* pde_format_tag = "ngf-pde 1";
 
+// The material the solution was made with, in the metadata (the writer and PdeFile's accessors).
+inline constexpr const char* pde_key_A = "A";
+inline constexpr const char* pde_key_mu_s = "mu_s";
+inline constexpr const char* pde_key_mu_2 = "mu_2";
+inline constexpr const char* pde_key_b = "b";
+
 // The writer's side: the columns in order (ln_g empty: no ln g column).
 void set_pde_columns(Table& t, std::array<std::vector<double>, pde_column_count> cols, std::vector<double> ln_g);
 
@@ -40,6 +46,11 @@ class PdeFile {
   const std::string& source() const { return table.source; }
   const std::vector<double>& column(PdeColumn c) const { return table.data[c]; }
   const std::string& flow() const { return table.meta.text("flow"); }
+  // the material it was solved with (InputError naming the file when a key is missing)
+  double A() const { return table.meta.number(pde_key_A); }
+  double mu_s() const { return table.meta.number(pde_key_mu_s); }
+  double mu_2() const { return table.meta.number(pde_key_mu_2); }
+  double b() const { return table.meta.number(pde_key_b); }
 };
 // Throws InputError naming the file if it is not ngf-pde-solve output of this version.
 PdeFile read_pde(const std::string& path);

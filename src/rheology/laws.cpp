@@ -71,14 +71,30 @@ void require(const io::ParameterFile& pf, std::initializer_list<const char*> key
 }
 }  // namespace
 
+namespace {
+// a derived row that is present must follow from the fitted ones (a file edited by hand, or put
+// together from two fits, says one thing in one row and another in the next: refused, not guessed)
+void require_consistent(const io::ParameterFile& pf, const char* name, double derived, const std::string& from) {
+  const io::Parameter* p = pf.find(name);
+  if (p && !(std::abs(p->value - derived) <= 1e-6 * (std::abs(derived) + 1e-12)))
+    throw core::InputError(pf.source + ": " + name + " = " + core::shortest(p->value) + " but " + from + " = " +
+                           core::shortest(derived) + ": the rows disagree (edited, or from two fits?)");
+}
+}  // namespace
+
 MuI mu_i_from(const io::ParameterFile& pf) {
   require(pf, {"mu_s", "delta_mu", "I0"}, "mu(I)");
-  return {pf.value("mu_s"), pf.value("delta_mu"), pf.value("I0")};
+  const MuI m{pf.value("mu_s"), pf.value("delta_mu"), pf.value("I0")};
+  require_consistent(pf, "mu_2", m.mu_2(), "mu_s + delta_mu");
+  require_consistent(pf, "b", m.b(), "delta_mu / I0");
+  return m;
 }
 
 Hyperbola hyperbola_from(const io::ParameterFile& pf) {
   require(pf, {"F0", "F_phi_star", "F_w", "F_c", "F_branch"}, "F(Phi)");
-  return {pf.value("F0"), pf.value("F_phi_star"), pf.value("F_w"), pf.value("F_c"), pf.value("F_branch") < 0 ? -1 : 1};
+  const Hyperbola h{pf.value("F0"), pf.value("F_phi_star"), pf.value("F_w"), pf.value("F_c"), pf.value("F_branch") < 0 ? -1 : 1};
+  if (std::isfinite(h.zero())) require_consistent(pf, "F_zero_phi", h.zero(), "the zero of F0, F_phi_star, F_w, F_c");
+  return h;
 }
 
 namespace {

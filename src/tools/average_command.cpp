@@ -42,7 +42,7 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
     pr.bytes_done += sizes[k];
     if (progress) progress(pr);
   }
-  io::LayerSeries merged = io::merge_layer_series(std::move(parts));
+  io::LayerSeries merged = io::merge_layer_series(std::move(parts), opt.allow_gaps);
   if (merged.frames() == 0) throw core::InputError(merged.source + ": no frames");
   const io::LayerSeries* series = &merged;
 

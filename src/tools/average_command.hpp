@@ -29,6 +29,7 @@ struct AverageOptions {
   double wall_pressure = -1;        // Pa, overrides the metadata (< 0: from it)
   bool check_equilibrium = false;   // make a failed check an error
   double tolerance = 0.02;
+  bool allow_gaps = false;          // average parts of a chain with one missing between them (recorded)
 };
 
 struct AverageResult {

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <tuple>
 #include <optional>
 
 #include "core/error.hpp"
@@ -59,9 +60,27 @@ Comparison compare_flows(std::vector<io::ProfileFile> profiles, const io::Parame
     return pde::solve_profile(prof, pde::material_from(mu_fit, A, prof.rho_s()), pde::Interval{}, pde::SolveOptions{});
   };
 
-  // PDE solutions given as files, by flow
+  // PDE solutions given as files, by flow: each of a flow among the profiles, one per flow, made with the
+  // parameters given here (a solution of another flow, or of another mu(I) or A, is refused: used or
+  // ignored, it would be a silent wrong answer)
   std::map<std::string, const io::PdeFile*> given;
-  for (const auto& t : pde_files) given.emplace(t.flow(), &t);
+  std::map<std::string, std::string> profile_of;
+  for (const auto& prof : profiles) profile_of.emplace(prof.flow(), prof.table.source);
+  const double mu_2_fit = mu_fit.mu_2(), b_fit = mu_fit.b();
+  for (const auto& t : pde_files) {
+    if (!profile_of.count(t.flow()))
+      throw core::InputError(t.source() + ": a PDE solution of flow '" + t.flow() + "', which none of the profiles is");
+    if (!given.emplace(t.flow(), &t).second)
+      throw core::InputError(t.source() + ": a second PDE solution of flow '" + t.flow() + "' (the first: " +
+                             given.at(t.flow())->source() + ")");
+    auto differs = [](double a, double b) { return !(std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b))); };
+    for (const auto& [name, there, here] : {std::tuple{"mu_s", t.mu_s(), mu_fit.mu_s}, std::tuple{"mu_2", t.mu_2(), mu_2_fit},
+                                            std::tuple{"b", t.b(), b_fit}, std::tuple{"A", t.A(), opt.A}})
+      if (differs(there, here))
+        throw core::InputError(t.source() + ": solved with " + name + " = " + core::shortest(there) + ", not the " +
+                               core::shortest(here) + " given here (" + (std::string(name) == "A" ? "the comparison's A" : pf.source) +
+                               "): solve it again with these parameters, or leave it out");
+  }
 
   auto& flows = c.flows;
   std::vector<std::optional<io::ProfileFile>> kept;  // per flow with an A profile: to solve again at the fitted A

@@ -75,10 +75,10 @@ PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
   meta(io::pde_format_key, io::pde_format_tag);
   meta("profile", t.source);
   meta("equation", "0 = A^2 d^2 g'' - delta_mu (mu_s - mu)/(mu_2 - mu) g - b sqrt(rho_s d^2/P) mu g^2");
-  meta("A", core::shortest(m.A));
-  meta("mu_s", core::shortest(m.mu_s));
-  meta("mu_2", core::shortest(m.mu_2));
-  meta("b", core::shortest(m.b));
+  meta(io::pde_key_A, core::shortest(m.A));
+  meta(io::pde_key_mu_s, core::shortest(m.mu_s));
+  meta(io::pde_key_mu_2, core::shortest(m.mu_2));
+  meta(io::pde_key_b, core::shortest(m.b));
   meta("material_from", source);
   meta("interval_d", core::shortest(pr.z.front() / d_flow) + " to " + core::shortest(pr.z.back() / d_flow));
   meta("nodes", std::to_string(n));

@@ -387,3 +387,23 @@ TEST(Cli, EveryNumberOptionTakesTheOneNumberRule) {
   }
   EXPECT_GE(options, 27u);  // 27 when written
 }
+
+// Out of space (issue 34): the layer data onto a 100 KB filesystem (a tmpfs in a mount namespace of the
+// test's own: unshare -m as root, -rm otherwise) end in one line naming the file and the operating
+// system's reason, exit 1, no HDF5 diagnostics, no crash (before: HDF5's error stack, then SIGSEGV in
+// HDF5's exit handler), and nothing left on the filesystem; with one thread and two.
+TEST(Cli, OutOfSpaceIsOneLineAndNoCrash) {
+  const fs::path mnt = tmp() / "small-fs";
+  fs::create_directories(mnt);
+  const std::string ns = ::geteuid() == 0 ? "unshare -m" : "unshare -rm";
+  if (sh(ns + " sh -c 'mount -t tmpfs -o size=100k tmpfs " + mnt.string() + "'").code != 0)
+    GTEST_SKIP() << "no mount namespace here (neither root nor user namespaces): the test cannot make its filesystem";
+  for (const char* threads : {"1", "2"}) {
+    const auto r = sh(ns + " sh -c 'mount -t tmpfs -o size=100k tmpfs " + mnt.string() + " && { " + std::string(NGF_BIN) +
+                      " -j " + threads + " " + sample("planar-V1") + " -o " + mnt.string() + "/out.h5; rc=$?; ls -A " +
+                      mnt.string() + "; exit $rc; }'");
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_EQ(r.err, "ngf-bin: " + mnt.string() + "/out.h5: HDF5: write failed (No space left on device)\n") << threads;
+    EXPECT_EQ(r.out, "") << "left on the filesystem: " << r.out;
+  }
+}

@@ -230,3 +230,20 @@ TEST(CliAccuracy, TableAndStridedSelections) {
     EXPECT_LT(std::abs(s[4]), 3 * s[5]) << field;  // and no bias beyond the errors
   }
 }
+
+// A chain's parts with one missing between them (issue 34): refused naming both parts and the frames
+// missing, with the remedy; --allow-gaps averages across it and records the gap in the profile.
+TEST(CliAverage, AMissingPartIsRefused) {
+  const std::string whole = bins("planar-V1", ".tsv");
+  const std::string p1 = (tmp() / "gap-part1.tsv").string(), p3 = (tmp() / "gap-part3.tsv").string();
+  sh("awk -F'\\t' '/^#/ || $1 < 10' " + whole + " > " + p1);
+  sh("awk -F'\\t' '/^#/ || $1 >= 20' " + whole + " > " + p3);
+  const auto r = sh(avg + " -q " + p1 + " " + p3 + " -o /dev/null");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find(p3 + " starts at timestep"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("10 frames after " + p1 + " ended"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--allow-gaps"), std::string::npos) << r.err;
+  const auto g = sh(avg + " -q --allow-gaps " + p1 + " " + p3);
+  ASSERT_EQ(g.code, 0) << g.err;
+  EXPECT_NE(g.out.find("# gaps = "), std::string::npos) << "the gap is recorded in the profile";
+}

@@ -613,3 +613,37 @@ TEST(CliSystematics, TableAndAKnownShift) {
       },
       "ngf-systematics");
 }
+
+// Downstream inputs that contradict themselves or each other are refused with one line naming the file
+// and the contradiction (issue 34): a --pde solution of another flow, two solutions of one flow, one made
+// with another mu(I) or A; a parameter file whose derived rows disagree with the fitted ones.
+TEST(CliCompare, ContradictoryInputsAreRefused) {
+  const std::string dir = samples + "/profiles-long", c60 = dir + "/chute-fv-60.profile.tsv", pv1 = dir + "/planar-V1.profile.tsv";
+  const auto params = (tmp() / "contra-params.tsv").string();
+  ASSERT_EQ(sh(fit + " -q " + dir + "/*.profile.tsv -o " + params).code, 0);
+  const auto pde_pv1 = (tmp() / "contra-pv1.pde.tsv").string(), pde_c60 = (tmp() / "contra-c60.pde.tsv").string(),
+             pde_c60_A = (tmp() / "contra-c60-A.pde.tsv").string(), pde_c60_paper = (tmp() / "contra-c60-paper.pde.tsv").string();
+  ASSERT_EQ(sh(pde + " -q --params " + params + " " + pv1 + " -o " + pde_pv1).code, 0);
+  ASSERT_EQ(sh(pde + " -q --params " + params + " " + c60 + " -o " + pde_c60).code, 0);
+  ASSERT_EQ(sh(pde + " -q --params " + params + " --A 0.6 " + c60 + " -o " + pde_c60_A).code, 0);
+  ASSERT_EQ(sh(pde + " -q " + c60 + " -o " + pde_c60_paper).code, 0);  // the paper's mu(I)
+  // mu_2 edited below mu_s; b edited
+  const auto mu2 = (tmp() / "contra-mu2.tsv").string(), bed = (tmp() / "contra-b.tsv").string();
+  sh("awk -F'\\t' 'BEGIN {OFS = \"\\t\"} $1 == \"mu_2\" {$2 = 0.2} {print}' " + params + " > " + mu2);
+  sh("awk -F'\\t' 'BEGIN {OFS = \"\\t\"} $1 == \"b\" {$2 = 1.5} {print}' " + params + " > " + bed);
+  const std::string base = cmp + " -q --no-a-profile --params " + params + " " + c60 + " -o /dev/null";
+  run_table(
+      {
+          {"pde of another flow", base + " --pde " + pde_pv1, 1, "a PDE solution of flow 'planar-V1', which none of the profiles is"},
+          {"two pde of one flow", base + " --pde " + pde_c60 + " --pde " + pde_c60_A, 1, "a second PDE solution of flow 'chute-fv-60'"},
+          {"pde at another A", base + " --pde " + pde_c60_A, 1, "solved with A = 0.6, not the 0.44 given here"},
+          {"pde with another mu(I)", base + " --pde " + pde_c60_paper, 1, "solved with mu_s = 0.3704, not the"},
+          {"pde that fits", base + " --pde " + pde_c60, 0, ""},
+          {"b row edited (compare)", cmp + " -q --no-a-profile --params " + bed + " " + c60 + " -o /dev/null", 1,
+           "contra-b.tsv: b = 1.5 but delta_mu / I0 = 0.95879"},
+      },
+      "ngf-compare");
+  run_table({{"mu_2 row edited", pde + " --params " + mu2 + " " + c60 + " -o /dev/null", 1,
+              "contra-mu2.tsv: mu_2 = 0.2 but mu_s + delta_mu = 0.9863"}},
+            "ngf-pde-solve");
+}

@@ -442,6 +442,22 @@ TEST(LayerSeries, MergeChecksPartsAndDropsRepeatedFrames) {
   auto other_grid = b;
   other_grid.layer_width *= 2;
   EXPECT_THROW(ngf::io::merge_layer_series({a, other_grid}), ngf::core::InputError);
+  // a part missing between two (issue 34): refused, naming both parts and the frames missing; with
+  // allow_gaps merged and recorded
+  auto c3 = b;
+  for (auto& t : c3.timestep) t += 7000;  // starts at b's end (14000): after a (ends 7000), 6 frames are missing
+  c3.source = "c";
+  try {
+    ngf::io::merge_layer_series({a, c3});
+    ADD_FAILURE() << "a gap was accepted";
+  } catch (const ngf::core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("c starts at timestep 14000, 6 frames after"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("a part is missing between them"), std::string::npos) << e.what();
+    EXPECT_EQ(e.remedy(), ngf::core::Remedy::allow_gaps);
+  }
+  EXPECT_NO_THROW(ngf::io::merge_layer_series({a, b, c3}));  // with b in between: continuous
+  const auto g = ngf::io::merge_layer_series({a, c3}, true);
+  EXPECT_NE(g.attributes.find("gaps")->find("frames after"), std::string::npos);
 }
 
 TEST(Selection, ThinningKeepsEveryStrideThFrameWhole) {

@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# The cell study's table (issue 30, section 1): each run of runs.tsv against its base, from their
+# committed layer data (data-samples/cell-study/ID/parts, data-samples/long/chute-fv-90/parts).
+#   studies/cell/analyse.sh BUILD OUT          (make cell-study: BUILD=build, OUT=results/cell-study)
+# Per run: its profile (ngf-average --check-equilibrium --min-strain 25 on the parts so far; a run still
+# sampling is marked "interim" with its window), the flow's own numbers (the densest unflagged Phi_s, the
+# mean g d/dv of its unflagged layers at Phi_s >= 0.63, its best-fit A and PDE RMS from ngf-compare), and
+# the 20-flow headline with the run's profile in place of chute-fv-90's (ngf-fit, ngf-compare --headline);
+# then ngf-systematics of each run against its base (OUT/shifts.md; OUT/flow.md: the flow's own numbers).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+build=$(cd "${1:?usage: analyse.sh BUILD OUT}" && pwd) out=${2:?usage: analyse.sh BUILD OUT}
+mkdir -p "$out/headlines"
+out=$(cd "$out" && pwd)
+awkt() { awk -f "$root/lammps-inputs/table.awk" -f <(printf %s "$1") "${@:2}"; }
+profiles=$root/data-samples/profiles-long
+
+# headline NAME PROFILE: the 20 long profiles with PROFILE as chute-fv-90's, fitted and compared
+headline() {
+  local name=$1 p=$2 dir=$out/$1
+  mkdir -p "$dir/profiles"
+  cp "$profiles"/*.profile.tsv "$dir/profiles/"
+  cp "$p" "$dir/profiles/chute-fv-90.profile.tsv"
+  "$build/ngf-fit" -q "$dir/profiles"/*.profile.tsv -o "$dir/parameters.tsv"
+  "$build/ngf-compare" -q --params "$dir/parameters.tsv" "$dir/profiles"/*.profile.tsv -o "$dir/summary.tsv" \
+    --headline "$out/headlines/$name.headline.tsv" --label "$name"
+}
+# the flow's own numbers, a Markdown row: window, unflagged layers, densest Phi_s, g d/dv at Phi_s >= 0.63, A, PDE RMS
+flow_row() {
+  local name=$1 p=$2 summary=$3 state=$4
+  local own
+  own=$(awkt '$col["flags"] == 0 {u++; phi = $col["packing_fraction_smoothed"]; if (phi > m) m = phi
+                 if (phi >= 0.63) {n++; s += $col["normalized_fluidity"]; s2 += $col["normalized_fluidity"]^2}}
+               END {d = n ? sprintf("%.3f ± %.3f (%d)", s / n, (n > 1 ? sqrt((s2 - s * s / n) / (n - 1) / n) : 0), n) : "none"
+                    printf "%.3g | %d | %.4f | %s", window_dv0(), u, m, d}' "$p")
+  local idx A rms
+  idx=$(awkt '/^# flow_[0-9]+ = chute-fv-90 / {split($0, a, " "); sub(/^flow_/, "", a[2]); print a[2]}' "$summary")
+  A=$(awkt -v k="flow_${idx}_best_A" 'END {print (k in meta) ? meta[k] : "none"}' "$summary")
+  rms=$(awkt -v i="$idx" '$col["flow"] == i {printf "%.3f", $col["rms_ln_op_pde"]}' "$summary")
+  echo "| $name | $state | $own | $A | $rms |"
+}
+
+{
+  echo "| run | state | window (d/V0) | unflagged layers | densest unflagged Φs | g·d/δv at Φs ≥ 0.63 (layers) | A of the flow | PDE RMS \|ln\| (A = 0.44) |"
+  echo "|---|---|---|---|---|---|---|---|"
+} > "$out/flow.md"
+headline long-chute-fv-90 "$profiles/chute-fv-90.profile.tsv"
+flow_row "long/chute-fv-90 (base)" "$profiles/chute-fv-90.profile.tsv" "$out/long-chute-fv-90/summary.tsv" done >> "$out/flow.md"
+ids=()
+while IFS=$'\t' read -r id flow base factor args; do
+  d=$root/data-samples/cell-study/$id
+  [ -e "$d/parts/part-0001.bins.h5" ] || { echo "| $id | not sampled yet | | | | | | |" >> "$out/flow.md"; continue; }
+  state=$([ -f "$d/.done" ] || grep -q '^CHAIN_DONE' "$d/log.lammps" 2> /dev/null && echo done || echo "interim ($(ls "$d"/parts/part-*.bins.h5 | wc -l) parts)")
+  rc=0
+  "$build/ngf-average" -q --check-equilibrium --min-strain 25 "$d"/parts/part-*.bins.h5 -o "$out/$id.profile.tsv" 2> "$out/$id.log" || rc=$?
+  [ "$rc" = 0 ] || [ "$rc" = 3 ] || { cat "$out/$id.log" >&2; exit 1; }
+  headline "$id" "$out/$id.profile.tsv"
+  flow_row "$id" "$out/$id.profile.tsv" "$out/$id/summary.tsv" "$state" >> "$out/flow.md"
+  ids+=("$id")
+done < <(awk -F'\t' '!/^#/ && $1 != "id"' "$here/runs.tsv")
+# each run against the base it differs from in one factor
+: > "$out/shifts.md"
+for id in "${ids[@]}"; do
+  base=$(awk -F'\t' -v i="$id" '$1 == i {print $3}' "$here/runs.tsv")
+  b=$([ "$base" = long/chute-fv-90 ] && echo long-chute-fv-90 || echo "$base")
+  [ -f "$out/headlines/$b.headline.tsv" ] || { echo "## $id: its base $b has no data yet" >> "$out/shifts.md"; continue; }
+  { echo "## $id against $b"; echo; "$build/ngf-systematics" -q "$out/headlines/$b.headline.tsv" "$out/headlines/$id.headline.tsv" -o "$out/$id.shifts.tsv" --report -; echo; } >> "$out/shifts.md"
+done
+echo "cell-study: $out/flow.md, $out/shifts.md" >&2
