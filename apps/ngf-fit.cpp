@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
                         ngf::apps::Sign::positive);
   app.add_flag("--include-failed-equilibrium", o.include_failed_equilibrium,
                "also fit the flows whose profile failed its equilibrium check (left out by default)");
+  app.add_flag("--strict", o.strict,
+               "refuse a mu(I) whose form the data do not determine (default: fit its linear limit mu_s + b I and say so)");
   app.add_flag("--no-mu", no_mu, "skip the mu(I) fit");
   app.add_flag("--no-f", no_f, "skip the F(Phi) fit");
   ngf::apps::add_grain_size(app, o.grain_size, "re-express the profiles' I and g d/dv with this d: paper (d_m in I, the layer's in g d/dv), flow (d_m) or layer (default: as averaged)");

@@ -3,6 +3,7 @@
 // height, the DEM's mu, P and d it was solved with, the three fluidities, the residual, the PDE's shear
 // rate and velocity beside the DEM's, and ln g where it is representable. The format's one owner.
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -49,7 +50,11 @@ class PdeFile {
   // the material it was solved with (InputError naming the file when a key is missing)
   double A() const { return table.meta.number(pde_key_A); }
   double mu_s() const { return table.meta.number(pde_key_mu_s); }
-  double mu_2() const { return table.meta.number(pde_key_mu_2); }
+  // "inf": solved with the linear mu(I)'s limit
+  double mu_2() const {
+    const std::string* v = table.meta.find(pde_key_mu_2);
+    return v && *v == "inf" ? INFINITY : table.meta.number(pde_key_mu_2);
+  }
   double b() const { return table.meta.number(pde_key_b); }
 };
 // Throws InputError naming the file if it is not ngf-pde-solve output of this version.

@@ -122,7 +122,8 @@ Coefficients coefficients(const Problem& p, const Material& m) {
       throw core::InputError(node_at(p, i) + ": pressure " + std::to_string(p.P[i]) + " Pa must be > 0");
     if (!(p.d[i] > 0)) throw core::InputError(node_at(p, i) + ": grain diameter must be > 0");
     c.a[i] = m.A * m.A * p.d[i] * p.d[i];
-    c.c1[i] = dmu * (m.mu_s - p.mu[i]) / (m.mu_2 - p.mu[i]);
+    // mu_2 infinite: the linear mu(I)'s limit, delta_mu/(mu_2 - mu) -> 1 at fixed b
+    c.c1[i] = std::isfinite(m.mu_2) ? dmu * (m.mu_s - p.mu[i]) / (m.mu_2 - p.mu[i]) : m.mu_s - p.mu[i];
     c.c2[i] = m.b * p.mu[i] * std::sqrt(m.rho_s * p.d[i] * p.d[i] / p.P[i]);
   }
   return c;

@@ -11,6 +11,21 @@
 
 namespace ngf::rheology {
 
+Model mu_i_linear_model() {
+  Model m;
+  m.name = "mu(I), linear";
+  m.parameters = {"mu_s", "b"};
+  m.f = [](double I, const std::vector<double>& p, double* g) {
+    if (g) {
+      g[0] = 1;
+      g[1] = I;
+    }
+    return p[0] + p[1] * I;
+  };
+  m.dfdx = [](double, const std::vector<double>& p) { return p[1]; };
+  return m;
+}
+
 Model mu_i_model() {
   Model m;
   m.name = "mu(I)";
@@ -83,6 +98,10 @@ void require_consistent(const io::ParameterFile& pf, const char* name, double de
 }  // namespace
 
 MuI mu_i_from(const io::ParameterFile& pf) {
+  if (const std::string* form = pf.meta.find(mu_form_key); form && form->rfind(mu_form_linear, 0) == 0) {
+    require(pf, {"mu_s", "b"}, "mu(I)");
+    return MuI::linear_law(pf.value("mu_s"), pf.value("b"));
+  }
   require(pf, {"mu_s", "delta_mu", "I0"}, "mu(I)");
   const MuI m{pf.value("mu_s"), pf.value("delta_mu"), pf.value("I0")};
   require_consistent(pf, "mu_2", m.mu_2(), "mu_s + delta_mu");

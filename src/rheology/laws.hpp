@@ -15,11 +15,17 @@ namespace ngf::rheology {
 
 // mu(I) = mu_s + delta_mu / (I0 / I + 1); parameters {mu_s, delta_mu, I0}.
 Model mu_i_model();
+// Its linear limit, mu = mu_s + b I (delta_mu, I0 -> infinity at b = delta_mu/I0 fixed): what the data
+// determine when they do not reach the form's curvature; parameters {mu_s, b}.
+Model mu_i_linear_model();
 struct MuI {
   double mu_s, delta_mu, I0;
-  double mu_2() const { return mu_s + delta_mu; }
-  double b() const { return delta_mu / I0; }
-  double operator()(double I) const { return mu_s + delta_mu * I / (I0 + I); }
+  double b_linear = 0;  // the linear limit's b (delta_mu and I0 infinite: linear())
+  bool linear() const { return !std::isfinite(I0); }
+  double mu_2() const { return linear() ? INFINITY : mu_s + delta_mu; }
+  double b() const { return linear() ? b_linear : delta_mu / I0; }
+  double operator()(double I) const { return linear() ? mu_s + b_linear * I : mu_s + delta_mu * I / (I0 + I); }
+  static MuI linear_law(double mu_s, double b) { return {mu_s, INFINITY, INFINITY, b}; }
 };
 // The paper's values: b = 1.041, mu_s = 0.3704, mu_2 = 0.95 (so I0 = delta_mu / b ~ 0.557).
 constexpr MuI paper_mu_i{0.3704, 0.95 - 0.3704, (0.95 - 0.3704) / 1.041};
@@ -60,8 +66,12 @@ inline double normalized_velocity_fluctuation(double dv, double P, double rho_s)
 constexpr double power_law_phi_c = 0.63, power_law_exponent = 0.75;
 
 // The fitted laws from an ngf-fit parameter file; throw InputError naming the file and the missing
-// parameter (a file without that fit).
+// parameter (a file without that fit). A parameter file with the linear mu(I) (mu_form linear: mu_s
+// and b only) gives MuI::linear_law.
 MuI mu_i_from(const io::ParameterFile& pf);
+// the parameter file's metadata key naming mu(I)'s form, and its value's start for the linear limit
+inline constexpr const char* mu_form_key = "mu_form";
+inline constexpr const char* mu_form_linear = "linear";
 Hyperbola hyperbola_from(const io::ParameterFile& pf);
 
 // F(Phi) fitted on each branch asked for (with intrinsic scatter); the data choose the branch: the one

@@ -232,14 +232,37 @@ FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& op
       throw FitError("mu(I): " + std::to_string(mu.size()) + " points (families " + joined(opt.mu_families) +
                      "): at least 4 needed for 3 parameters; give more flows, or use every layer's point");
     MuFit m;
-    m.fit = fit_with_scatter(mu_i_model(), mu, start);
-    const FitResult& r = m.fit.r;
-    if (!(r.p[1] > 0) || !(r.p[2] > 0))
-      throw FitError("mu(I): the fit ended at delta_mu = " + core::shortest(r.p[1]) + ", I0 = " + core::shortest(r.p[2]) +
-                     " (must be > 0): the data do not span enough I, or a poor start");
-    m.law = MuI{r.p[0], r.p[1], r.p[2]};
-    m.mu_2_se = std::sqrt(scaled_cov(r, 0, 0) + scaled_cov(r, 1, 1) + 2 * scaled_cov(r, 0, 1));
-    m.b_se = propagate(r, [](const std::vector<double>& p) { return p[1] / p[2]; });
+    // the form's three parameters, unless the data determine only mu_s and the slope b = delta_mu/I0:
+    // a singular Jacobian, a delta_mu or I0 that is not positive, or both known to less than their own
+    // size (they grow together along the form's linear part). Then the linear limit mu = mu_s + b I is
+    // fitted and delta_mu, I0 and mu_2 are reported as undetermined (strict: an error, as before).
+    std::string degenerate;
+    try {
+      m.fit = fit_with_scatter(mu_i_model(), mu, start);
+      const FitResult& r = m.fit.r;
+      if (!(r.p[1] > 0) || !(r.p[2] > 0))
+        degenerate = "the fit ended at delta_mu = " + core::shortest(r.p[1]) + ", I0 = " + core::shortest(r.p[2]) + " (must be > 0)";
+      else if (r.se[1] > r.p[1] && r.se[2] > r.p[2])
+        degenerate = "delta_mu = " + core::format("%.3g", r.p[1]) + " ± " + core::format("%.3g", r.se[1]) + " and I0 = " +
+                     core::format("%.3g", r.p[2]) + " ± " + core::format("%.3g", r.se[2]) + " are undetermined";
+    } catch (const FitError& e) {
+      degenerate = e.what();
+    }
+    if (!degenerate.empty() && opt.strict)
+      throw FitError("mu(I): " + degenerate + ": the data do not determine the form (the points lie on its linear part)");
+    if (degenerate.empty()) {
+      const FitResult& r = m.fit.r;
+      m.law = MuI{r.p[0], r.p[1], r.p[2]};
+      m.mu_2_se = std::sqrt(scaled_cov(r, 0, 0) + scaled_cov(r, 1, 1) + 2 * scaled_cov(r, 0, 1));
+      m.b_se = propagate(r, [](const std::vector<double>& p) { return p[1] / p[2]; });
+    } else {
+      m.fit = fit_with_scatter(rheology::mu_i_linear_model(), mu, {start[0], start[1] / start[2]});
+      const FitResult& r = m.fit.r;
+      m.law = MuI::linear_law(r.p[0], r.p[1]);
+      m.b_se = r.se[1];
+      m.mu_2_se = std::nan("");
+      m.linear_reason = degenerate;
+    }
     Dataset small;
     for (std::size_t i = 0; i < mu.size(); ++i)
       if (mu.x[i] <= opt.mu_small_I_max) {
@@ -358,13 +381,22 @@ io::ParameterFile parameter_file(const FittedLaws& L) {
     const FitResult& r = L.mu->fit.r;
     const MuI pm = paper_mu_i;
     add("mu_s", r.p[0], r.se[0]);
-    add("delta_mu", r.p[1], r.se[1]);
-    add("I0", r.p[2], r.se[2]);
-    add("mu_2", L.mu->law.mu_2(), L.mu->mu_2_se);
-    add("b", L.mu->law.b(), L.mu->b_se);
-    const char* names[] = {"mu_s", "delta_mu", "I0"};
-    for (int a = 0; a < 3; ++a)
-      for (int b = a + 1; b < 3; ++b) add(std::string("cov_") + names[a] + "_" + names[b], scaled_cov(r, a, b), 0);
+    if (L.mu->law.linear()) {
+      add("b", L.mu->law.b(), L.mu->b_se);
+      add("cov_mu_s_b", scaled_cov(r, 0, 1), 0);
+      pf.meta.set(rheology::mu_form_key, std::string(rheology::mu_form_linear) +
+                                             ": mu = mu_s + b I; delta_mu, I0 and mu_2 undetermined (" + L.mu->linear_reason +
+                                             "); the later tools take the form's linear limit (mu_2 infinite)");
+    } else {
+      add("delta_mu", r.p[1], r.se[1]);
+      add("I0", r.p[2], r.se[2]);
+      add("mu_2", L.mu->law.mu_2(), L.mu->mu_2_se);
+      add("b", L.mu->law.b(), L.mu->b_se);
+      const char* names[] = {"mu_s", "delta_mu", "I0"};
+      for (int a = 0; a < 3; ++a)
+        for (int b = a + 1; b < 3; ++b) add(std::string("cov_") + names[a] + "_" + names[b], scaled_cov(r, a, b), 0);
+      pf.meta.set(rheology::mu_form_key, "mu_s + delta_mu / (I0/I + 1)");
+    }
     pf.meta.set("mu_points", std::to_string(r.points) + " (" + to_string(L.settings.mu_points) + ", families " +
                                  joined(L.settings.mu_families) + ")");
     if (const auto& s = L.mu->small_I) {
@@ -459,9 +491,17 @@ std::string fit_report(const FittedLaws& L) {
            " iterations, χ²/dof = " + core::format("%.3g", r.chi2_per_dof()) + " with an intrinsic scatter of " +
            core::format("%.3g", 100 * L.mu->fit.eps) + " % of μ added to the standard errors.\n\n| parameter | fit | paper |\n|---|---|---|\n";
     rep += "| μs | " + core::format("%.4f", r.p[0]) + " ± " + core::format("%.4f", r.se[0]) + " | " + core::format("%.4g", pm.mu_s) + " |\n";
-    rep += "| μ2 | " + core::format("%.4f", L.mu->law.mu_2()) + " ± " + core::format("%.4f", L.mu->mu_2_se) + " | " + core::format("%.3g", pm.mu_2()) + " |\n";
-    rep += "| I0 | " + core::format("%.4f", r.p[2]) + " ± " + core::format("%.4f", r.se[2]) + " | " + core::format("%.3g", pm.I0) + " |\n";
+    if (L.mu->law.linear()) {
+      rep += "| μ2 | undetermined | " + core::format("%.3g", pm.mu_2()) + " |\n| I0 | undetermined | " + core::format("%.3g", pm.I0) + " |\n";
+    } else {
+      rep += "| μ2 | " + core::format("%.4f", L.mu->law.mu_2()) + " ± " + core::format("%.4f", L.mu->mu_2_se) + " | " + core::format("%.3g", pm.mu_2()) + " |\n";
+      rep += "| I0 | " + core::format("%.4f", r.p[2]) + " ± " + core::format("%.4f", r.se[2]) + " | " + core::format("%.3g", pm.I0) + " |\n";
+    }
     rep += "| b = Δμ/I0 | " + core::format("%.4f", L.mu->law.b()) + " ± " + core::format("%.4f", L.mu->b_se) + " | " + core::format("%.4g", pm.b()) + " |\n\n";
+    if (L.mu->law.linear())
+      rep += "**The form is degenerate on these data** (" + L.mu->linear_reason + "): they determine μs and the slope b only, "
+             "and its linear limit μ = μs + b I was fitted. Δμ, I0 and μ2 are undetermined; the PDE takes the limit "
+             "(μ2 → ∞ at fixed b). Longer or faster flows reach the curvature; the strict fit refuses such data.\n\n";
     // b without the form, and each point against the fit and the paper: where a b off the paper's comes from
     const std::string small_max = core::shortest(opt.mu_small_I_max);
     if (const auto& s = L.mu->small_I)

@@ -40,6 +40,9 @@ struct FitSettings {
   // the families' offsets at equal Phi also over this window (the gravity-chute offset: 0.57-0.59)
   double F_offset_window_lo = 0.57, F_offset_window_hi = 0.59;
   bool fit_mu = true, fit_f = true;
+  // a mu(I) whose form the data do not determine (delta_mu and I0 growing together: the points on the
+  // form's linear part) is an error, not fitted as its linear limit
+  bool strict = false;
 };
 
 // RMS of log residuals about a model or collapse, per family (0..3) and overall (4).
@@ -50,7 +53,8 @@ struct LogRms {
 };
 
 struct MuFit {
-  rheology::ScatterFit fit;  // p = mu_s, delta_mu, I0
+  rheology::ScatterFit fit;  // p = mu_s, delta_mu, I0; or, for the linear limit, mu_s, b
+  std::string linear_reason;  // non-empty: the form was degenerate and the linear limit was fitted (why)
   rheology::MuI law;
   double mu_2_se = 0, b_se = 0;
   rheology::Dataset data;          // the points fitted (x = I, y = mu)

@@ -647,3 +647,44 @@ TEST(CliCompare, ContradictoryInputsAreRefused) {
               "contra-mu2.tsv: mu_2 = 0.2 but mu_s + delta_mu = 0.9863"}},
             "ngf-pde-solve");
 }
+
+// A mu(I) whose form the data do not determine (issue 29): the 10 long planar profiles with mu set to
+// 0.38 + 0.5 I in every unflagged layer (a linear law: delta_mu and I0 grow together without bound).
+// Before, ngf-fit "converged" to mu_2 = 22.8 +- 116 and I0 = 44 +- 231 and handed that mu_2 to the PDE;
+// now it fits the linear limit, says which combination the data determine, reports delta_mu, I0 and
+// mu_2 as undetermined, and the later tools run on it (the PDE in the limit mu_2 -> infinity);
+// --strict refuses.
+TEST(CliFit, ALinearMuOfIIsFittedAsTheFormsLimit) {
+  const std::string dir = (tmp() / "linear-mu").string();
+  sh("mkdir -p " + dir);
+  for (const auto& e : fs::directory_iterator(profiles_dir)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("planar-", 0) == 0)
+      sh("awk -F'\\t' 'BEGIN {OFS = \"\\t\"; CONVFMT = \"%.17g\"} /^#layer/ {for (i = 1; i <= NF; i++) {n = $i; sub(/\\[.*/, \"\", n); "
+         "sub(/^#/, \"\", n); c[n] = i}} /^#/ {print; next} {if ($c[\"flags\"] == 0) $c[\"friction_coefficient\"] = 0.38 + 0.5 * "
+         "$c[\"inertial_number\"]; print}' " + e.path().string() + " > " + dir + "/" + n);
+  }
+  const auto params = dir + "/parameters.tsv";
+  const auto r = sh(fit + " --no-f " + dir + "/planar-*.tsv -o " + params);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("The form is degenerate on these data"), std::string::npos) << r.err;
+  const auto p = parameters(slurp(params)), se = parameters(slurp(params), true);
+  EXPECT_NEAR(p.at("b"), 0.5, 3 * se.at("b"));
+  EXPECT_NEAR(p.at("mu_s"), 0.38, 3 * se.at("mu_s"));
+  EXPECT_LT(se.at("b"), 0.02);
+  EXPECT_EQ(p.count("mu_2") + p.count("delta_mu") + p.count("I0"), 0u) << "undetermined: not reported as numbers";
+  EXPECT_EQ(header(slurp(params)).at("mu_form").rfind("linear: mu = mu_s + b I", 0), 0u);
+  const auto strict = sh(fit + " --strict --no-f " + dir + "/planar-*.tsv -o /dev/null");
+  EXPECT_EQ(strict.code, 1);
+  EXPECT_NE(strict.err.find("the data do not determine the form"), std::string::npos) << strict.err;
+  // the later tools on what is determined
+  const auto pdeout = dir + "/v1.pde.tsv";
+  const auto s = sh(pde + " -q --params " + params + " " + dir + "/planar-V1.profile.tsv -o " + pdeout);
+  ASSERT_EQ(s.code, 0) << s.err;
+  EXPECT_EQ(header(slurp(pdeout)).at("mu_2"), "inf");
+  const auto both = dir + "/both.tsv";
+  ASSERT_EQ(sh(fit + " -q " + dir + "/planar-*.tsv " + profiles_dir + "/chute-*.tsv " + profiles_dir + "/gravity-*.tsv -o " + both).code, 0);
+  const auto c = sh(cmp + " -q --no-a-profile --params " + both + " --pde " + pdeout + " " + dir + "/planar-V1.profile.tsv " +
+                    profiles_dir + "/chute-fv-60.profile.tsv -o /dev/null");
+  EXPECT_EQ(c.code, 0) << c.err;
+}

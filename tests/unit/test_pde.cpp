@@ -338,3 +338,18 @@ TEST(Pde, TransientRefusesWhatItCannotRepresent) {
     EXPECT_EQ(e.remedy(), ngf::core::Remedy::newton_solver);
   }
 }
+
+// The linear mu(I)'s limit (mu_2 infinite at fixed b, issue 29): c1 = mu_s - mu, and the homogeneous
+// solution is the linear law's, g = sqrt(P/(rho_s d^2)) (mu - mu_s)/(b mu).
+TEST(Pde, LinearMuOfILimit) {
+  Material m;
+  m.mu_2 = INFINITY;
+  m.b = 0.5;
+  const double mu = 0.45, P = 62.5;
+  auto p = uniform(21, 10 * kD, mu, P);
+  const double g = std::sqrt(P / (m.rho_s * kD * kD)) * (mu - m.mu_s) / (m.b * mu);
+  p.bottom = p.top = {Boundary::dirichlet, g};
+  const auto s = solve(p, m, SolveOptions{});
+  for (double x : s.g) EXPECT_NEAR(x / g, 1.0, 1e-10);
+  for (double x : local_solution(p, m)) EXPECT_NEAR(x / g, 1.0, 1e-12);
+}
