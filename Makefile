@@ -124,7 +124,7 @@ samples: build
 #   the others in results/SCALE.
 SCALE ?= small
 NP    ?= 1
-RUN   := results/$(SCALE)
+RUN   ?= results/$(SCALE)
 LRUN_long := data-samples/long
 LRUN  := $(or $(LRUN_$(SCALE)),$(RUN))
 FLOWS := $(shell awk -F'\t' '!/^\#/ && $$1 != "name" {print $$1}' lammps-inputs/flows.tsv)

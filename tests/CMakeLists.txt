@@ -102,6 +102,11 @@ if(LMP)
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/foreign.sh ${CMAKE_CURRENT_SOURCE_DIR}/lammps/foreign
                      ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/lammps ${case})
   endforeach()
+  # the Makefile route from LAMMPS to the report (make reproduce SCALE=ci, in a directory of its own)
+  add_test(NAME lammps.reproduce-ci
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/reproduce-ci.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/tmp/reproduce-ci)
+  set_tests_properties(lammps.reproduce-ci PROPERTIES TIMEOUT 2400 PROCESSORS 2)
   # the batch-cluster route: a single-node Slurm cluster started by the test runs a ci flow as a chain
   # of one-minute legs; skipped (77) where the daemons cannot be started; RUN_SERIAL: it needs a core
   add_test(NAME lammps.slurm-chain

@@ -103,9 +103,12 @@ PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
                          core::format("%.3g", res.spacing / d_flow) + " d there; the grid's error in ln g across the "
                          "creeping zone at most " + core::format("%.2g", res.ln_g_error) +
                          (res.resolved() ? ": the grid resolves the boundary layers"
-                                         : ": the grid does not resolve them; ln g where mu < mu_s depends on the grid "
-                                           "(a finer grid lowers the bound as the spacing squared), the flowing "
-                                           "layers away from mu_s do not");
+                          : res.min_ratio >= 1
+                              ? ": the boundary layers are wider than the node spacing, but ln g's grid error accumulates "
+                                "across the creeping zone beyond 0.05: ln g there depends on the grid at that level (a finer "
+                                "grid lowers the bound as the spacing squared), the flowing layers do not"
+                              : ": the grid does not resolve them; ln g where mu < mu_s depends on the grid (a finer grid "
+                                "lowers the bound as the spacing squared), the flowing layers away from mu_s do not");
   meta("boundary_layers", resolution_text);
   if (res.applies) {
     meta("boundary_layer_width_min_d", core::shortest(res.width / d_flow));
