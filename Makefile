@@ -206,6 +206,10 @@ ledger:
 	@scripts/ledger.sh data-samples/long > data-samples/.ledger.md
 	@awk 'FNR == NR {t = t $$0 "\n"; next} /^<!-- ledger/ {print; printf "%s", t; skip = 1; next} /^<!-- \/ledger/ {skip = 0} !skip' \
 	  data-samples/.ledger.md data-samples/README.md > data-samples/README.md.tmp && mv data-samples/README.md.tmp data-samples/README.md
+	@if [ -d data-samples/cell-study ]; then scripts/ledger.sh data-samples/cell-study > data-samples/.ledger.md && \
+	  awk 'FNR == NR {t = t $$0 "\n"; next} /^<!-- cell-ledger/ {print; printf "%s", t; skip = 1; next} /^<!-- \/cell-ledger/ {skip = 0} !skip' \
+	  data-samples/.ledger.md data-samples/README.md > data-samples/README.md.tmp && mv data-samples/README.md.tmp data-samples/README.md; fi
+	@rm -f data-samples/.ledger.md
 	@rm -f data-samples/.ledger.md
 
 clean:

@@ -75,7 +75,7 @@ FitResult summarize(const Model& model, const gsl_matrix* J, const gsl_vector* f
     for (std::size_t j = 0; j < np; ++j) maxd = std::max(maxd, gsl_matrix_get(jtj.m, j, j));
     for (std::size_t j = 0; j < np; ++j)
       if (!(gsl_matrix_get(jtj.m, j, j) > 1e-14 * maxd))
-        throw FitError(model.name + ": the data do not constrain " + model.parameters[j] +
+        throw UndeterminedError(model.name + ": the data do not constrain " + model.parameters[j] +
                        " (singular Jacobian; too few distinct points, or all on one branch)");
   }
   gsl_multifit_nlinear_covar(J, 1e-12, cov.m);
@@ -86,11 +86,11 @@ FitResult summarize(const Model& model, const gsl_matrix* J, const gsl_vector* f
     for (std::size_t b = 0; b < np; ++b) r.covariance[a][b] = gsl_matrix_get(cov.m, a, b);
     r.se[a] = std::sqrt(r.covariance[a][a] * scale);
     if (!std::isfinite(r.p[a]) || !std::isfinite(r.se[a]) || !(r.covariance[a][a] > 0))
-      throw FitError(model.name + ": parameter " + model.parameters[a] +
-                     " has no finite value or error (singular Jacobian: the data do not determine it)");
+      throw UndeterminedError(model.name + ": parameter " + model.parameters[a] +
+                              " has no finite value or error (singular Jacobian: the data do not determine it)");
     if (r.se[a] > 1e3 * std::max(std::abs(r.p[a]), 1e-12))
-      throw FitError(model.name + ": parameter " + model.parameters[a] + " = " + std::to_string(r.p[a]) +
-                     " is not determined by the data (standard error " + std::to_string(r.se[a]) +
+      throw UndeterminedError(model.name + ": parameter " + model.parameters[a] + " = " + std::to_string(r.p[a]) +
+                              " is not determined by the data (standard error " + std::to_string(r.se[a]) +
                      "): the points do not span the model's features (all on one branch?)");
   }
   return r;

@@ -15,6 +15,12 @@ class FitError : public core::Error {
  public:
   using core::Error::Error;
 };
+// The data do not determine a parameter (a singular Jacobian, an error far beyond the value): the
+// model has more parameters than the data constrain, which a caller may answer with a simpler model.
+class UndeterminedError : public FitError {
+ public:
+  using FitError::FitError;
+};
 
 struct Dataset {
   std::vector<double> x, y, sigma_x, sigma_y;  // sigma_x may be empty (no x errors)

@@ -245,7 +245,7 @@ FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& op
       else if (r.se[1] > r.p[1] && r.se[2] > r.p[2])
         degenerate = "delta_mu = " + core::format("%.3g", r.p[1]) + " ± " + core::format("%.3g", r.se[1]) + " and I0 = " +
                      core::format("%.3g", r.p[2]) + " ± " + core::format("%.3g", r.se[2]) + " are undetermined";
-    } catch (const FitError& e) {
+    } catch (const rheology::UndeterminedError& e) {  // (no convergence from a poor start stays an error)
       degenerate = e.what();
     }
     if (!degenerate.empty() && opt.strict)
@@ -299,6 +299,23 @@ FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& op
     })
                                       : 0.0;
     f.zero_check = rheology::assess_zero(pts, f.zero, 0.005, opt.F_dense_phi);
+    {  // the corner with data on both sides, or a line over the data (F0 and Phi* undetermined)
+      std::size_t below = 0, above = 0;
+      for (const auto& q : pts) below += q.phi < f.law.phi_star, above += q.phi > f.law.phi_star;
+      const std::size_t need = std::max<std::size_t>(3, pts.size() / 20);
+      if (below < need || above < need) {
+        const bool high = below < need;  // the data lie above the corner
+        // dF/dPhi away from the corner: (-1 + branch) / c above it, (-1 - branch) / c below
+        const double k = high ? -1.0 + f.law.branch : -1.0 - f.law.branch;
+        f.slope = k / f.law.c;
+        f.slope_se = std::abs(k) * r.se[3] / (f.law.c * f.law.c);
+        f.one_sided = std::to_string(high ? below : above) + " of " + std::to_string(pts.size()) + " points lie " +
+                      (high ? "below" : "above") + " the corner Phi* = " + core::format("%.4f", f.law.phi_star) +
+                      ": the data determine F's slope on their side (" + core::format("%.3g", f.slope) + " +- " +
+                      core::format("%.2g", f.slope_se) + ") and its zero, not F0 and Phi*";
+        if (opt.strict) throw FitError("F(Phi): " + f.one_sided);
+      }
+    }
     // the branch by the other criterion: the unweighted RMS of ln residuals
     f.branch_by_scatter = best->sign;
     double best_rms = std::numeric_limits<double>::infinity();
@@ -421,6 +438,11 @@ io::ParameterFile parameter_file(const FittedLaws& L) {
     add("F_branch", best.sign, 0);
     if (std::isfinite(L.F->zero)) add("F_zero_phi", L.F->zero, L.F->zero_se);
     const auto& z = L.F->zero_check;
+    if (!L.F->one_sided.empty()) {
+      pf.meta.set("F_undetermined", "F0 and F_phi_star: " + L.F->one_sided + "; the rows give the fitted curve, "
+                                    "which the later tools use over the data's range");
+      add("F_slope_over_data", L.F->slope, L.F->slope_se);
+    }
     add("F_zero_beyond_data", z.beyond_data ? 1 : 0, 0);
     add("F_densest_phi", z.densest_phi, 0);
     add("F_at_densest_phi", z.densest_gn, z.densest_gn_se);
@@ -557,6 +579,8 @@ std::string fit_report(const FittedLaws& L) {
            " | " + core::format("%.4f", ph.w) + " |\n";
     rep += "| c | " + core::format("%.4f", h.c) + " ± " + core::format("%.4f", r.se[3]) + " | " + core::format("%.3g", ph.c) + " |\n";
     const auto& z = L.F->zero_check;
+    if (!L.F->one_sided.empty())
+      rep += "**F0 and Φ\\* are undetermined**: " + L.F->one_sided + ". The curve is what the later tools use, over the data's range.\n\n";
     rep += "| Φ where F = 0 | " +
            (z.beyond_data
                 ? "beyond the data: > " + core::format("%.4f", z.densest_phi) + " (the fit extrapolates to " +

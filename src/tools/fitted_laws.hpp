@@ -41,7 +41,8 @@ struct FitSettings {
   double F_offset_window_lo = 0.57, F_offset_window_hi = 0.59;
   bool fit_mu = true, fit_f = true;
   // a mu(I) whose form the data do not determine (delta_mu and I0 growing together: the points on the
-  // form's linear part) is an error, not fitted as its linear limit
+  // form's linear part) is an error, not fitted as its linear limit; F points on one side of the corner
+  // are an error, not reported with F0 and Phi* undetermined
   bool strict = false;
 };
 
@@ -77,6 +78,11 @@ struct FFit {
   rheology::Hyperbola law;
   double zero = 0, zero_se = 0;  // Phi where F = 0 (NaN: none)
   rheology::ZeroAssessment zero_check;  // inside the data, or beyond the densest point (a bound)
+  // non-empty: the points lie on one side of the corner (fewer than max(3, 5 %) on the other), which
+  // determines F's slope there and its zero but not F0 and Phi* (the fit puts the corner at a data edge
+  // or lets it wander): why, and the slope over the data with its error
+  std::string one_sided;
+  double slope = 0, slope_se = 0;
   // the branch by each criterion: the smaller intrinsic scatter (the one used) and the smaller RMS of
   // ln residuals (unweighted); ln_rms per branch (index as branches.branches; NaN: not fitted)
   std::vector<double> ln_rms;

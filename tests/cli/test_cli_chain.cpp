@@ -657,7 +657,7 @@ TEST(CliCompare, ContradictoryInputsAreRefused) {
 TEST(CliFit, ALinearMuOfIIsFittedAsTheFormsLimit) {
   const std::string dir = (tmp() / "linear-mu").string();
   sh("mkdir -p " + dir);
-  for (const auto& e : fs::directory_iterator(profiles_dir)) {
+  for (const auto& e : fs::directory_iterator(samples + "/profiles-long")) {
     const std::string n = e.path().filename().string();
     if (n.rfind("planar-", 0) == 0)
       sh("awk -F'\\t' 'BEGIN {OFS = \"\\t\"; CONVFMT = \"%.17g\"} /^#layer/ {for (i = 1; i <= NF; i++) {n = $i; sub(/\\[.*/, \"\", n); "
@@ -683,8 +683,41 @@ TEST(CliFit, ALinearMuOfIIsFittedAsTheFormsLimit) {
   ASSERT_EQ(s.code, 0) << s.err;
   EXPECT_EQ(header(slurp(pdeout)).at("mu_2"), "inf");
   const auto both = dir + "/both.tsv";
-  ASSERT_EQ(sh(fit + " -q " + dir + "/planar-*.tsv " + profiles_dir + "/chute-*.tsv " + profiles_dir + "/gravity-*.tsv -o " + both).code, 0);
+  ASSERT_EQ(sh(fit + " -q " + dir + "/planar-*.tsv " + samples + "/profiles-long/chute-*.tsv " + samples + "/profiles-long/gravity-*.tsv -o " + both).code, 0);
   const auto c = sh(cmp + " -q --no-a-profile --params " + both + " --pde " + pdeout + " " + dir + "/planar-V1.profile.tsv " +
-                    profiles_dir + "/chute-fv-60.profile.tsv -o /dev/null");
+                    samples + "/profiles-long/chute-fv-60.profile.tsv -o /dev/null");
   EXPECT_EQ(c.code, 0) << c.err;
+}
+
+// F points on one side of the corner only (issue 29): the 5 long chutes with their layers below
+// Phi_s = 0.6 flagged and g d/dv set to the line 2 - 2 (Phi - 0.57)/0.075 (3 % ripple), the -sqrt
+// branch's part above Phi* = 0.57. The data determine the slope (-26.67) and the zero (0.645), not F0 and
+// Phi*: ngf-fit says so (F_undetermined, F_slope_over_data) and --strict refuses. The long data are not
+// one-sided (no F_undetermined).
+TEST(CliFit, FPointsOnOneSideOfTheCornerAreSaidToBe) {
+  const std::string dir = (tmp() / "one-sided").string();
+  sh("mkdir -p " + dir);
+  for (const auto& e : fs::directory_iterator(samples + "/profiles-long")) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("chute-", 0) == 0)
+      sh("awk -F'\\t' 'BEGIN {OFS = \"\\t\"; CONVFMT = \"%.17g\"} /^#layer/ {for (i = 1; i <= NF; i++) {n = $i; sub(/\\[.*/, \"\", n); "
+         "sub(/^#/, \"\", n); c[n] = i}} /^#/ {print; next} {p = $c[\"packing_fraction_smoothed\"]; if ($c[\"flags\"] == 0) "
+         "{if (p < 0.6) $c[\"flags\"] = 2; else $c[\"normalized_fluidity\"] = (2 - 2 * (p - 0.57) / 0.075) * (1 + 0.03 * sin(1e4 * p))}; "
+         "print}' " + e.path().string() + " > " + dir + "/" + n);
+  }
+  const auto params = dir + "/parameters.tsv";
+  const auto r = sh(fit + " --no-mu " + dir + "/chute-*.tsv -o " + params);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("F0 and Φ\\* are undetermined"), std::string::npos) << r.err;
+  const auto h = header(slurp(params));
+  ASSERT_TRUE(h.count("F_undetermined"));
+  const auto p = parameters(slurp(params)), se = parameters(slurp(params), true);
+  EXPECT_NEAR(p.at("F_slope_over_data"), -2 / 0.075, 3 * se.at("F_slope_over_data"));
+  EXPECT_NEAR(p.at("F_zero_phi"), 0.645, 0.005);
+  const auto strict = sh(fit + " --strict --no-mu " + dir + "/chute-*.tsv -o /dev/null");
+  EXPECT_EQ(strict.code, 1);
+  EXPECT_NE(strict.err.find("not F0 and Phi*"), std::string::npos) << strict.err;
+  const auto all = (tmp() / "one-sided-long.tsv").string();
+  ASSERT_EQ(sh(fit + " -q " + samples + "/profiles-long/*.profile.tsv -o " + all).code, 0);
+  EXPECT_FALSE(header(slurp(all)).count("F_undetermined"));
 }

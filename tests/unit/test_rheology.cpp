@@ -268,3 +268,4 @@ TEST(HyperbolaFit, TheCornerLimitIsFittedAtWZeroWithABound) {
     EXPECT_THROW(hb.best(), FitError) << d.size() << " points";
   }
 }
+
