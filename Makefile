@@ -52,14 +52,15 @@ demo: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# the whole ctest suite under AddressSanitizer + UndefinedBehaviorSanitizer (LAMMPS tests excluded:
-# they test lmp, not our code; a sanitizer report exits 99, which no test expects); CI runs it after
-# make test
+# the whole ctest suite under AddressSanitizer + UndefinedBehaviorSanitizer; a sanitizer report exits 99,
+# which no test expects; CI runs it after make test. Excluded: the LAMMPS tests (they test lmp, not our
+# code) and the systematics reproduction (the bundled numbers to 1e-8, which a sanitizer build's other
+# optimisation need not meet, and ~15 min there; its code runs in the other tests)
 test-asan: deps
 	cmake --preset asan
 	cmake --build build-asan -j $(JOBS)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:exitcode=99 UBSAN_OPTIONS=halt_on_error=1:exitcode=99:print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS) -E lammps
+	  ctest --output-on-failure -j $(JOBS) -E "lammps|^systematics$$"
 
 # libFuzzer on the dump and table readers (clang, ASan + UBSan); not part of CI
 FUZZ_SECONDS ?= 600
