@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO    := results/demo
 SAMPLES := planar-V1 gravity-P1-V1 chute-fv-60
 
-.PHONY: systematics bundle-systematics bundle-figures long-status ledger all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study bundle-accuracy
+.PHONY: cell-study systematics bundle-systematics bundle-figures long-status ledger all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study bundle-accuracy
 # the chain's intermediate files (LAMMPS stamps, layer data) are results, not temporaries: keep them
 .SECONDARY:
 
@@ -96,6 +96,9 @@ accuracy-study: build
 # variant, ~3.5 min here, no LAMMPS); bundle-systematics keeps its tables in data-samples/systematics
 systematics: build
 	studies/systematics/run.sh $(BUILD) results/systematics
+# the cell study's table from its committed chains (studies/cell/README.md; ~1 min, no LAMMPS)
+cell-study: build
+	studies/cell/analyse.sh $(BUILD) results/cell-study
 SYSTEMATICS_FILES := analysis.tsv analysis.md windows.tsv windows.md cost.tsv cost-notes.md
 bundle-systematics: systematics
 	@mkdir -p data-samples/systematics

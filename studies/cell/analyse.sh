@@ -13,7 +13,12 @@ root=$(cd "$here/../.." && pwd)
 build=$(cd "${1:?usage: analyse.sh BUILD OUT}" && pwd) out=${2:?usage: analyse.sh BUILD OUT}
 mkdir -p "$out/headlines"
 out=$(cd "$out" && pwd)
-awkt() { awk -f "$root/lammps-inputs/table.awk" -f <(printf %s "$1") "${@:2}"; }
+# awkt [-v NAME=VALUE ...] PROGRAM FILE...: awk over our tables (table.awk first)
+awkt() {
+  local vars=()
+  while [ "$1" = -v ]; do vars+=(-v "$2"); shift 2; done
+  awk "${vars[@]}" -f "$root/lammps-inputs/table.awk" -f <(printf %s "$1") "${@:2}"
+}
 profiles=$root/data-samples/profiles-long
 
 # headline NAME PROFILE: the 20 long profiles with PROFILE as chute-fv-90's, fitted and compared
@@ -30,14 +35,17 @@ headline() {
 flow_row() {
   local name=$1 p=$2 summary=$3 state=$4
   local own
+  # (names unlike table.awk's own: it uses k, n, i and x)
   own=$(awkt '$col["flags"] == 0 {u++; phi = $col["packing_fraction_smoothed"]; if (phi > m) m = phi
-                 if (phi >= 0.63) {n++; s += $col["normalized_fluidity"]; s2 += $col["normalized_fluidity"]^2}}
-               END {d = n ? sprintf("%.3f ± %.3f (%d)", s / n, (n > 1 ? sqrt((s2 - s * s / n) / (n - 1) / n) : 0), n) : "none"
+                 if (phi >= 0.63) {cnt++; tot += $col["normalized_fluidity"]; tot2 += $col["normalized_fluidity"]^2}}
+               END {d = cnt ? sprintf("%.3f ± %.3f (%d)", tot / cnt, (cnt > 1 ? sqrt((tot2 - tot * tot / cnt) / (cnt - 1) / cnt) : 0), cnt) : "no layer"
                     printf "%.3g | %d | %.4f | %s", window_dv0(), u, m, d}' "$p")
   local idx A rms
-  idx=$(awkt '/^# flow_[0-9]+ = chute-fv-90 / {split($0, a, " "); sub(/^flow_/, "", a[2]); print a[2]}' "$summary")
-  A=$(awkt -v k="flow_${idx}_best_A" 'END {print (k in meta) ? meta[k] : "none"}' "$summary")
-  rms=$(awkt -v i="$idx" '$col["flow"] == i {printf "%.3f", $col["rms_ln_op_pde"]}' "$summary")
+  # the flow's index in the summary (its "flow_N = chute-fv-90 (chute)" line), its best-fit A and PDE RMS
+  idx=$(awkt 'END {for (key in meta) if (key ~ /^flow_[0-9]+$/ && meta[key] ~ /^chute-fv-90 /) {sub(/^flow_/, "", key); print key}}' "$summary")
+  [ -n "$idx" ] || { echo "analyse.sh: no chute-fv-90 in $summary" >&2; exit 1; }
+  A=$(awkt -v want="flow_${idx}_best_A" 'END {if (!(want in meta)) {print "none"; exit}; split(meta[want], a, / \+- /); printf "%.3f ± %.3f", a[1], a[2]}' "$summary")
+  rms=$(awkt -v want="$idx" '$col["flow"] == want {printf "%.3f", $col["rms_ln_op_pde"]}' "$summary")
   echo "| $name | $state | $own | $A | $rms |"
 }
 
