@@ -107,8 +107,9 @@ PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
                               ? ": the boundary layers are wider than the node spacing, but ln g's grid error accumulates "
                                 "across the creeping zone beyond 0.05: ln g there depends on the grid at that level (a finer "
                                 "grid lowers the bound as the spacing squared), the flowing layers do not"
-                              : ": the grid does not resolve them; ln g where mu < mu_s depends on the grid (a finer grid "
-                                "lowers the bound as the spacing squared), the flowing layers away from mu_s do not");
+                              : std::string(": the grid does not resolve them; g within a few xi of that node depends on the grid") +
+                                    (res.ln_g_error > 0 ? ", and ln g across the creeping zone" : "") +
+                                    " (a finer grid resolves them), the layers away from it do not");
   meta("boundary_layers", resolution_text);
   if (res.applies) {
     meta("boundary_layer_width_min_d", core::shortest(res.width / d_flow));
