@@ -34,14 +34,31 @@ main() {
   exec 9> "$out/chain/lock"
   flock -n 9 || die "another leg is running in $out (chain/lock)"
 
-  # the checkpoint to go on from: the newest whose state file (written after its restart) exists
+  # the checkpoint to go on from: the newest whose state file (written after its restart) exists and
+  # whose restart matches the checksum in it (checkpoints from before the checksums: the restart exists)
+  intact() {  # STATE: its restart file is there and, where the state has a checksum, matches it
+    local r=${1%.state.lmp}.restart.bin want
+    [ -s "$r" ] || return 1
+    want=$(awk '$1 == "variable" && $2 == "chain_restart_sha256" {print $4}' "$1")
+    [ -z "$want" ] || [ "$(sha256sum "$r" | cut -c1-64)" = "$want" ]
+  }
   latest_checkpoint() {
     local s
     for s in $(ls -r "$1"/chain/ckpt_*.state.lmp 2>/dev/null); do
-      [ -s "${s%.state.lmp}.restart.bin" ] && { basename "$s" .state.lmp; return; }
+      intact "$s" && { basename "$s" .state.lmp; return; }
     done
     echo none
   }
+  # a damaged newest checkpoint (its restart missing, cut short or changed): set aside, said in the log
+  # and the ledger, and the chain goes on from the one before (at most one more restart interval lost)
+  damaged=
+  for st in $(ls -r "$out"/chain/ckpt_*.state.lmp 2>/dev/null); do
+    intact "$st" && break
+    b=${st%.state.lmp}
+    mv "$st" "$b.state.damaged"
+    [ ! -e "$b.restart.bin" ] || mv "$b.restart.bin" "$b.restart.damaged"
+    damaged+="${damaged:+ }$(basename "$b")"
+  done
   # a finished chain needs no checkpoint (its restart files may be gone): nothing to do
   if grep -q '^CHAIN_DONE' "$out/log.lammps" 2> /dev/null && grep -q '^MEAN_TOP_WALL_PRESSURE' "$out/log.lammps"; then exit 0; fi
   resume=$(latest_checkpoint "$out")
@@ -107,6 +124,11 @@ main() {
   leg=$(( (${#legs[@]} > rows ? ${#legs[@]} : rows) + 1 ))
   legname=$(printf 'leg-%03d' "$leg")
   [ -s "$out/ledger.tsv" ] || printf '#leg\tstarted_utc\thost\tnp\tstart_stage\tstart_part\tend_stage\tend_part\twall_s\tcpu_s\texit\n' > "$out/ledger.tsv"
+  if [ -n "$damaged" ]; then
+    note="checkpoint $damaged damaged (restart missing, cut short or not its checksum): set aside as chain/*.damaged; $legname resumes from $resume"
+    printf '# %s\n' "$note" >> "$out/ledger.tsv"
+    echo "run-flow.sh: $flow: $note" >&2
+  fi
   stage0=$([ "$resume" = none ] && echo 1 || state_value chain_stage)
   part0=$([ "$resume" = none ] && echo 0 || state_value chain_part)
   started=$(date -u +%Y-%m-%dT%H:%M:%SZ)

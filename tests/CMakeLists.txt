@@ -95,6 +95,11 @@ if(LMP)
   add_test(NAME lammps.chain-resume
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/chain-resume.sh ${PROJECT_SOURCE_DIR}/lammps-inputs
                    ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/lammps)
+  # a damaged newest checkpoint (cut short, one byte flipped): set aside by its checksum, the chain goes
+  # on from the one before and gives the uninterrupted run's frames and profile
+  add_test(NAME lammps.chain-damaged
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/chain-damaged.sh ${PROJECT_SOURCE_DIR}/lammps-inputs
+                   ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/lammps)
   # ngf-bin on dumps of decks that are not ours: flat planes with the gradient along y, and grain walls
   # with the top wall below the box's mid-plane; profiles checked against the decks' own wall forces
   foreach(case couette-y tall-box)
