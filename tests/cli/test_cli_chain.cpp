@@ -62,11 +62,15 @@ void run_table(const std::vector<Case>& cases, const std::string& tool) {
   }
 }
 
+// An awk filter over a profile: BODY runs on each data row with c["name"] the column of each name, the
+// row printed after it (numbers at full precision).
+std::string edit_rows(const std::string& body) {
+  return "awk -F'\\t' 'BEGIN {OFS = \"\\t\"; CONVFMT = \"%.17g\"} /^#layer/ {for (i = 1; i <= NF; i++) {n = $i; "
+         "sub(/\\[.*/, \"\", n); sub(/^#/, \"\", n); c[n] = i}} /^#/ {print; next} {" + body + "; print}'";
+}
 // An awk filter that rewrites column NAME of a profile's data rows with EXPR (unflagged rows only).
 std::string edit_column(const std::string& name, const std::string& expr) {
-  return "awk -F'\\t' 'BEGIN {OFS = \"\\t\"} /^#layer/ {for (i = 1; i <= NF; i++) {n = $i; sub(/\\[.*/, \"\", n); "
-         "sub(/^#/, \"\", n); c[n] = i}} /^#/ {print; next} {if ($c[\"flags\"] == 0) $c[\"" +
-         name + "\"] = " + expr + "; print}'";
+  return edit_rows("if ($c[\"flags\"] == 0) $c[\"" + name + "\"] = " + expr);
 }
 
 }  // namespace
@@ -660,9 +664,7 @@ TEST(CliFit, ALinearMuOfIIsFittedAsTheFormsLimit) {
   for (const auto& e : fs::directory_iterator(samples + "/profiles-long")) {
     const std::string n = e.path().filename().string();
     if (n.rfind("planar-", 0) == 0)
-      sh("awk -F'\\t' 'BEGIN {OFS = \"\\t\"; CONVFMT = \"%.17g\"} /^#layer/ {for (i = 1; i <= NF; i++) {n = $i; sub(/\\[.*/, \"\", n); "
-         "sub(/^#/, \"\", n); c[n] = i}} /^#/ {print; next} {if ($c[\"flags\"] == 0) $c[\"friction_coefficient\"] = 0.38 + 0.5 * "
-         "$c[\"inertial_number\"]; print}' " + e.path().string() + " > " + dir + "/" + n);
+      sh(edit_column("friction_coefficient", "0.38 + 0.5 * $c[\"inertial_number\"]") + " " + e.path().string() + " > " + dir + "/" + n);
   }
   const auto params = dir + "/parameters.tsv";
   const auto r = sh(fit + " --no-f " + dir + "/planar-*.tsv -o " + params);
@@ -700,10 +702,9 @@ TEST(CliFit, FPointsOnOneSideOfTheCornerAreSaidToBe) {
   for (const auto& e : fs::directory_iterator(samples + "/profiles-long")) {
     const std::string n = e.path().filename().string();
     if (n.rfind("chute-", 0) == 0)
-      sh("awk -F'\\t' 'BEGIN {OFS = \"\\t\"; CONVFMT = \"%.17g\"} /^#layer/ {for (i = 1; i <= NF; i++) {n = $i; sub(/\\[.*/, \"\", n); "
-         "sub(/^#/, \"\", n); c[n] = i}} /^#/ {print; next} {p = $c[\"packing_fraction_smoothed\"]; if ($c[\"flags\"] == 0) "
-         "{if (p < 0.6) $c[\"flags\"] = 2; else $c[\"normalized_fluidity\"] = (2 - 2 * (p - 0.57) / 0.075) * (1 + 0.03 * sin(1e4 * p))}; "
-         "print}' " + e.path().string() + " > " + dir + "/" + n);
+      sh(edit_rows("p = $c[\"packing_fraction_smoothed\"]; if ($c[\"flags\"] == 0) {if (p < 0.6) $c[\"flags\"] = 2; else "
+                   "$c[\"normalized_fluidity\"] = (2 - 2 * (p - 0.57) / 0.075) * (1 + 0.03 * sin(1e4 * p))}") +
+         " " + e.path().string() + " > " + dir + "/" + n);
   }
   const auto params = dir + "/parameters.tsv";
   const auto r = sh(fit + " --no-mu " + dir + "/chute-*.tsv -o " + params);
