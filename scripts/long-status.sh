@@ -121,7 +121,14 @@ read -r n_dense n_dense_slow < <(awk -f "$here/lammps-inputs/table.awk" -f <(pri
   END {print d + 0, s + 0}') "$out/collapse.tsv")
 echo "- F(Φ) points with Φs ≥ 0.625: $n_dense, of them with g·d/δv ≤ 0.3: $n_dense_slow (>= 5): $(met $([ "$n_dense_slow" -ge 5 ] && echo 1))"
 read -r zero zero_se < <(param F_zero_phi)
-printf -- "- F = 0 at Φ = %.4f ± %.4f (the paper's curve: 0.6272)\n" "$zero" "$zero_se"
+read -r beyond _ < <(param F_zero_beyond_data); read -r densest _ < <(param F_densest_phi)
+read -r at_densest at_densest_se < <(param F_at_densest_phi)
+if [ "${beyond%%.*}" = 1 ]; then  # a zero beyond the densest point is extrapolated: a bound, not a measurement
+  printf -- "- F = 0 at Φ = %.4f ± %.4f, the fit's extrapolation beyond the data: the densest unflagged Φs is %.4f, where g·d/δv is still %.3f ± %.3f, so the zero is a bound (> %.4f), not a measurement (the paper's curve: 0.6272)\n" \
+    "$zero" "$zero_se" "$densest" "$at_densest" "$at_densest_se" "$densest"
+else
+  printf -- "- F = 0 at Φ = %.4f ± %.4f, inside the data (the paper's curve: 0.6272)\n" "$zero" "$zero_se"
+fi
 half_zero() {  # F's zero and its error from a half's fit (and whether w ended at its bound 0: a corner)
   awk -F'\t' '$1 == "F_zero_phi" {printf "%.4f ± %.4f", $2, $3}' "$1/parameters.tsv"
   ! grep -q '^# F_w_bound' "$1/parameters.tsv" || printf " (w at its bound 0: a corner)"

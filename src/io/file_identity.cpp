@@ -69,8 +69,6 @@ std::string quoted(const std::string& p) {
 
 }  // namespace
 
-bool same_file(const std::string& a, const std::string& b) { return identify(a) == identify(b); }
-
 void refuse_outputs_onto_inputs(const RunFiles& files) {
   struct Named {
     std::string path;
@@ -84,19 +82,22 @@ void refuse_outputs_onto_inputs(const RunFiles& files) {
   }
   for (const auto& p : files.outputs)
     if (!p.empty() && !is_stream(p)) outputs.push_back({p, identify(p)});
+  // an input, or another output, in such a directory with a name the run may write there
   for (const auto& d : files.output_dirs) {
-    for (const auto& n : d.names) outputs.push_back({d.path + "/" + n, identify(d.path + "/" + n)});
-    // an input in that directory whose name the run may write there
     const auto dir = real(d.path);
-    for (const auto& i : inputs) {
-      const auto r = real(i.path);
-      if (!dir || !r || dir_of(*r) != *dir) continue;
-      const std::string n = name_of(*r);
+    if (!dir) continue;  // not there yet: nothing in it to write over
+    auto check = [&](const std::string& path, const char* what) {
+      const auto r = real(path);
+      const std::string where = r ? *r : (real(dir_of(path)).value_or(dir_of(path)) + "/" + name_of(path));
+      if (dir_of(where) != *dir) return;
+      const std::string n = name_of(where);
       for (const auto& e : d.endings)
         if (n.size() >= e.size() && n.compare(n.size() - e.size(), e.size(), e) == 0)
-          throw core::UsageError("the input '" + i.path + "' is in the output directory '" + d.path +
-                                 "', where files ending in " + e + " are written: refusing to write over an input");
-    }
+          throw core::UsageError(std::string("the ") + what + " '" + path + "' is in the output directory '" + d.path +
+                                 "', where files ending in " + e + " are written: refusing to write over it");
+    };
+    for (const auto& i : inputs) check(i.path, "input");
+    for (const auto& o : outputs) check(o.path, "output");
   }
   // standard output, when it is a regular file (a shell redirection): a write there goes into that file
   bool stdout_written = false;

@@ -11,11 +11,10 @@ namespace ngf::io {
 struct RunFiles {
   std::vector<std::string> inputs;
   std::vector<std::string> outputs;
-  // directories the run writes files into: the names it will write there, and the endings of names it
-  // may write (those that depend on data not read yet, e.g. a flow's name)
+  // directories the run writes files into, with the endings of the names it may write there (the names
+  // themselves may depend on data not read yet, e.g. a flow's name)
   struct Directory {
     std::string path;
-    std::vector<std::string> names;
     std::vector<std::string> endings;
   };
   std::vector<Directory> output_dirs;
@@ -25,9 +24,5 @@ struct RunFiles {
 // outputs are the same file. Standard output counts as an output: redirected into an input file
 // ("> input" after the shell has opened it, ">> input"), it is refused too.
 void refuse_outputs_onto_inputs(const RunFiles& files);
-
-// True when a and b name the same file (both must exist), or, where one does not exist yet, the same
-// directory entry after resolving links.
-bool same_file(const std::string& a, const std::string& b);
 
 }  // namespace ngf::io

@@ -124,8 +124,10 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
 BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
                    std::function<void(const core::Progress&)> progress) {
   if (opt.inputs.empty()) throw core::UsageError("no input dump files given");
+  // the dumps a pattern names, once: checked against the outputs, then read
+  const std::vector<std::string> dumps = dump::expand_inputs(opt.inputs);
   {
-    io::RunFiles files{dump::expand_inputs(opt.inputs), {opt.output}, {}};
+    io::RunFiles files{dumps, {opt.output}, {}};
     if (!opt.meta.empty()) files.inputs.push_back(opt.meta);
     io::refuse_outputs_onto_inputs(files);
   }
@@ -161,7 +163,7 @@ BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
   ro.require_stress = !opt.no_stress;
   ro.binary_columns = opt.binary_columns;
   ro.normal_axis = opt.normal_axis;
-  dump::DumpSeries series(opt.inputs, ro);
+  dump::DumpSeries series(dumps, ro);
   BinAnalysis an(opt, prov, s, std::move(meta));
   analysis::LoopOptions lo;
   lo.threads = opt.threads;

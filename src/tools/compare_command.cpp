@@ -471,11 +471,7 @@ std::string comparison_report(const Comparison& c) {
   return rep;
 }
 
-// What write_figures writes into its directory: these names, and per flow and family names with these
-// endings (known only once the profiles are read).
-static std::vector<std::string> figure_names() {
-  return {"collapse.dat", "mu_I.dat", "alternatives.dat", "F_curve.dat", "mu_I_curve.dat", "figures.gp"};
-}
+// What write_figures writes into its directory: files with these endings (the names follow the flows).
 static std::vector<std::string> figure_endings() { return {".dat", ".png", ".gp"}; }
 
 std::vector<std::string> write_figures(const Comparison& c, const std::string& figures_dir) {
@@ -706,7 +702,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
     io::RunFiles files{opt.profiles, {opt.output, opt.report, opt.headline}, {}};
     files.inputs.push_back(opt.parameters);
     files.inputs.insert(files.inputs.end(), opt.pde.begin(), opt.pde.end());
-    if (!opt.figures.empty()) files.output_dirs.push_back({opt.figures, figure_names(), figure_endings()});
+    if (!opt.figures.empty()) files.output_dirs.push_back({opt.figures, figure_endings()});
     io::refuse_outputs_onto_inputs(files);
   }
   const io::ParameterFile pf = io::read_parameters(opt.parameters);

@@ -317,7 +317,6 @@ FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& op
       }
     }
     // the branch by the other criterion: the unweighted RMS of ln residuals
-    f.branch_by_scatter = best->sign;
     double best_rms = std::numeric_limits<double>::infinity();
     for (const auto& b : f.branches.branches) {
       double rms = std::nan("");
@@ -455,9 +454,9 @@ io::ParameterFile parameter_file(const FittedLaws& L) {
     for (std::size_t k = 0; k < L.F->branches.branches.size(); ++k)
       add(std::string("F_ln_rms_") + (L.F->branches.branches[k].sign < 0 ? "minus" : "plus"), L.F->ln_rms[k], 0);
     add("F_branch_by_ln_rms", L.F->branch_by_ln_rms, 0);
-    pf.meta.set("F_branch_criteria", std::string("intrinsic scatter: ") + (L.F->branch_by_scatter < 0 ? "minus" : "plus") +
+    pf.meta.set("F_branch_criteria", std::string("intrinsic scatter: ") + (L.F->branch_by_scatter() < 0 ? "minus" : "plus") +
                                          " (used); RMS of ln residuals: " + (L.F->branch_by_ln_rms < 0 ? "minus" : "plus") +
-                                         (L.F->branch_by_scatter == L.F->branch_by_ln_rms ? " (agree)" : " (disagree)"));
+                                         (L.F->branch_by_scatter() == L.F->branch_by_ln_rms ? " (agree)" : " (disagree)"));
     if (z.dense.points) add("F_mean_gn_dense", z.dense.mean, z.dense.se);
     pf.meta.set("F_mean_gn_dense", "the mean g d/dv of the " + std::to_string(z.dense.points) + " points (" +
                                        std::to_string(z.dense.flows) + " flows) with phi >= " +
@@ -569,7 +568,7 @@ std::string fit_report(const FittedLaws& L) {
         rms_text += (rms_text.empty() ? "" : ", ") + branch_name(L.F->branches.branches[k].sign) + " " +
                     core::format("%.3f", L.F->ln_rms[k]);
     rep += "; by the RMS of ln residuals (" + rms_text + ") the **" + branch_name(L.F->branch_by_ln_rms) + "** branch" +
-           (L.F->branch_by_ln_rms == L.F->branch_by_scatter ? ": the criteria agree" : ": **the criteria disagree**") +
+           (L.F->branch_by_ln_rms == L.F->branch_by_scatter() ? ": the criteria agree" : ": **the criteria disagree**") +
            ".\n\n| parameter | fit | paper (−sqrt) |\n|---|---|---|\n";
     rep += "| F0 | " + core::format("%.3f", h.F0) + " ± " + core::format("%.3f", r.se[0]) + " | " + core::format("%.1f", ph.F0) + " |\n";
     rep += "| Φ* | " + core::format("%.4f", h.phi_star) + " ± " + core::format("%.4f", r.se[1]) + " | " + core::format("%.2f", ph.phi_star) + " |\n";

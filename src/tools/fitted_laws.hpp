@@ -83,10 +83,11 @@ struct FFit {
   // or lets it wander): why, and the slope over the data with its error
   std::string one_sided;
   double slope = 0, slope_se = 0;
-  // the branch by each criterion: the smaller intrinsic scatter (the one used) and the smaller RMS of
-  // ln residuals (unweighted); ln_rms per branch (index as branches.branches; NaN: not fitted)
+  // the branch by the other criterion than the one used (intrinsic scatter: branches.branches[best]):
+  // the smaller RMS of ln residuals (unweighted); ln_rms per branch (as branches.branches; NaN: not fitted)
   std::vector<double> ln_rms;
-  int branch_by_scatter = 0, branch_by_ln_rms = 0;
+  int branch_by_ln_rms = 0;
+  int branch_by_scatter() const { return branches.branches[best].sign; }
   rheology::FamilyComparison families;  // F per family, each family against the others' F
   // d ln(g d/dv)/d ln I at fixed Phi: all points, then per family (nullopt: too few points)
   std::optional<rheology::LnIDependence> ln_I;

@@ -31,7 +31,6 @@ Systematics systematics(const io::HeadlineFile& baseline, const std::vector<io::
     for (std::size_t k = 0; k < variants.size(); ++k) {
       const io::Parameter* q = variants[k].table.find(p.name);
       r.variant.push_back(q ? q->value : std::nan(""));
-      r.variant_se.push_back(q ? q->standard_error : std::nan(""));
       if (!q) continue;
       const double d = q->value - p.value;
       sum2 += d * d;

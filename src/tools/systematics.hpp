@@ -17,7 +17,6 @@ struct SystematicsRow {
   std::string quantity, unit;
   double value = 0, se = 0;          // the baseline's
   std::vector<double> variant;        // each variant's value (NaN: the variant lacks the quantity)
-  std::vector<double> variant_se;
   double spread_rms = 0;              // RMS of (variant - baseline) over the variants that have it
   double max_shift = 0;               // the largest |variant - baseline|, signed
   std::size_t max_shift_variant = 0;  // index into Systematics::variants

@@ -14,8 +14,9 @@ rm -rf "$work" && mkdir -p "$work"
 export NGF_BIN=$build/ngf-bin
 a=$work/uninterrupted b=$work/stopped
 "$inputs/run-flow.sh" $flow ci "$a" > "$work/a.out" 2>&1 || { cat "$work/a.out"; fail "uninterrupted run failed"; }
-grep -q '^variable chain_restart_sha256 string [0-9a-f]\{64\}$' "$a"/chain/ckpt_*.state.lmp 2> /dev/null ||
-  grep -q 'chain_restart_sha256' "$a/log.lammps" || fail "no checksum in the checkpoints' state files"
+# the state files carried a checksum (the finished chain dropped its checkpoints: LAMMPS logged each
+# state's lines with the values substituted)
+grep -Eq '^variable chain_restart_sha256 string [0-9a-f]{64}$' "$a/log.lammps" || fail "no checksum in the checkpoints' state files"
 
 # stopped once part 1's layer data exist and part 2 has begun (waiting on the files, not on time)
 "$inputs/run-flow.sh" $flow ci "$b" > "$work/b1.out" 2>&1 &

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 
@@ -74,6 +75,19 @@ TEST(PdeProfiles, EveryAEveryGridEveryLongProfile) {
       for (std::size_t i : flowing) w = std::max(w, std::abs(sol.at({A, 1}).solution.log_g[i] - std::log(zero.solution.g[i])));
       worst.push_back(w);
     }
+    // what the README quotes (ctest -R PdeProfiles -V prints it): per flow the distance from the local
+    // solution in the flowing layers and ln g at the creeping zone's deepest layer, A = 1e-2 .. 1e-6
+    std::string line = f.substr(f.find_last_of('/') + 1) + ": max |ln g_A - ln g_0| (flowing), A = 1e-6 .. 1e-3:";
+    char num[32];
+    for (double w : worst) std::snprintf(num, sizeof num, " %.2g", w), line += num;
+    line += "; lowest ln g (creeping), A = 1e-2 .. 1e-6:";
+    for (double A : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6}) {
+      double lowest = 0;
+      for (std::size_t i = 0; i < p.z.size(); ++i)
+        if (zero.solution.g[i] == 0) lowest = std::min(lowest, sol.at({A, 1}).solution.log_g[i]);
+      std::snprintf(num, sizeof num, " %.1f", lowest), line += num;
+    }
+    std::printf("%s\n", line.c_str());
     if (!flowing.empty()) {
       EXPECT_LT(worst[0], 1e-6) << f << ": A = 1e-6 is the local solution in the flowing layers";
       for (std::size_t k = 1; k < worst.size(); ++k)
