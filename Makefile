@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO    := results/demo
 SAMPLES := planar-V1 gravity-P1-V1 chute-fv-60
 
-.PHONY: cell-study systematics bundle-systematics bundle-figures long-status ledger all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study bundle-accuracy
+.PHONY: bench-gate cell-study systematics bundle-systematics bundle-figures long-status ledger all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study bundle-accuracy
 # the chain's intermediate files (LAMMPS stamps, layer data) are results, not temporaries: keep them
 .SECONDARY:
 
@@ -55,12 +55,13 @@ test: build
 # the whole ctest suite under AddressSanitizer + UndefinedBehaviorSanitizer; a sanitizer report exits 99,
 # which no test expects; CI runs it after make test. Excluded: the LAMMPS tests (they test lmp, not our
 # code) and the systematics reproduction (the bundled numbers to 1e-8, which a sanitizer build's other
-# optimisation need not meet, and ~15 min there; its code runs in the other tests)
+# optimisation need not meet, and ~15 min there; its code runs in the other tests) and the RSS gate (a
+# sanitizer's shadow memory is not ngf-bin's)
 test-asan: deps
 	cmake --preset asan
 	cmake --build build-asan -j $(JOBS)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:exitcode=99 UBSAN_OPTIONS=halt_on_error=1:exitcode=99:print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS) -E "lammps|^systematics$$"
+	  ctest --output-on-failure -j $(JOBS) -E "lammps|^systematics$$|^bench-gate-rss$$"
 
 # libFuzzer on the dump and table readers (clang, ASan + UBSan); not part of CI
 FUZZ_SECONDS ?= 600
@@ -70,9 +71,14 @@ fuzz: build
 # every benchmark (~40 min; run it on an idle machine): our tools, then LAMMPS
 bench: bench-tools bench-lammps
 
+# ngf-bin against the parse floor on two dump shapes, interleaved; fails on a slowdown, a lost second
+# thread or memory that grows with the file (issue 28; ~2 min, on an idle machine)
+bench-gate: build
+	tests/bench/bench-gate.sh $(BUILD)
+
 # the reader microbenchmark, the PDE solver (Newton against time stepping), ngf-bin's throughput on
 # text/gz/zst/binary beside cat, a bare parsing loop, numpy and MDAnalysis (~5 min)
-bench-tools: build
+bench-tools: build bench-gate
 	$(BUILD)/tests/bench/ngf_bench_reader
 	tests/bench/bench-pde.sh $(BUILD)
 	tests/bench/bench-ngf-bin.sh $(BUILD)

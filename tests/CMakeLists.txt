@@ -60,6 +60,17 @@ add_test(NAME ledger COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/ledger.sh ${PRO
 add_test(NAME systematics COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/systematics.sh ${PROJECT_SOURCE_DIR}
          $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/systematics)
 set_tests_properties(systematics PROPERTIES TIMEOUT 900)
+# ngf-bin's memory is bounded whatever the dump's size (issue 28): the gate's RSS check on its 210 and
+# 393 MB dumps (tests/bench/bench-gate.sh; the timing gate itself is make bench-gate, on an idle machine)
+add_test(NAME bench-gate-rss COMMAND ${CMAKE_COMMAND} -E env RSS_ONLY=1 ${PROJECT_SOURCE_DIR}/tests/bench/bench-gate.sh
+         $<TARGET_FILE_DIR:ngf-bin> ${CMAKE_CURRENT_BINARY_DIR}/tmp/bench-gate)
+# CI cannot pass on a skip (issue 34): .ci/run's check of the ctest log refuses a skipped, unrun or
+# missing test (made-up logs against this build's suite)
+add_test(NAME ci-check-ctest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/ci-check-ctest.sh ${PROJECT_SOURCE_DIR}
+         ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/ci-check-ctest)
+# the bundled long profiles are what ngf-average makes of the committed parts (issue 34)
+add_test(NAME long-profiles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/long-profiles.sh ${PROJECT_SOURCE_DIR}
+         $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/long-profiles)
 # where the long runs stand (scripts/long-status.sh) on the committed long chains
 add_test(NAME long-status COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/long-status.sh ${PROJECT_SOURCE_DIR}
          $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/long-status)
@@ -118,6 +129,11 @@ if(LMP)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/slurm-chain.sh ${PROJECT_SOURCE_DIR}/lammps-inputs
                    ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/lammps)
   set_tests_properties(lammps.slurm-chain PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+else()
+  # without lmp the LAMMPS tests cannot be registered: one test says so, skipped, and failed in CI
+  add_test(NAME lammps.not-installed
+           COMMAND sh -c "echo 'no lmp at configure time: the LAMMPS tests were not registered (apt-get install lammps)'; [ \"$CI\" = true ] && exit 1; exit 77")
+  set_tests_properties(lammps.not-installed PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 if(NGF_BUILD_BENCH)

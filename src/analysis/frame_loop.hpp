@@ -81,11 +81,11 @@ void run_frame_loop(dump::DumpSeries& series, FrameAnalysis<Result>& analysis, c
   std::vector<std::unique_ptr<Slot>> spare;
   bool closing = false;
   // Frames in flight: enough to ride out the scheduler's time slices (with 2 per worker the two cores
-  // sat idle ~10 % of a bench run), but rows copied from a stream (not mapped) are bounded in bytes.
+  // sat idle ~10 % of a bench run), bounded in bytes too (the blocks that hold them stay in memory).
   const std::size_t max_window = static_cast<std::size_t>(8 * workers + 2);
   const std::size_t min_window = static_cast<std::size_t>(2 * workers + 2);
   constexpr std::size_t max_buffered_bytes = std::size_t{256} << 20;
-  std::size_t buffered_bytes = 0;  // of rows copied into the window's frames
+  std::size_t buffered_bytes = 0;  // of the window's frames' rows
 
   std::vector<std::thread> pool;
   for (int w = 0; w < workers; ++w) {
@@ -131,7 +131,7 @@ void run_frame_loop(dump::DumpSeries& series, FrameAnalysis<Result>& analysis, c
       s = std::move(window.front());
       window.pop_front();
     }
-    buffered_bytes -= s->raw.body.size();
+    buffered_bytes -= s->raw.text().size();
     if (s->error) std::rethrow_exception(s->error);
     analysis.collect(std::move(*s->result));
     s->result.reset();
@@ -149,7 +149,7 @@ void run_frame_loop(dump::DumpSeries& series, FrameAnalysis<Result>& analysis, c
         s = std::make_unique<Slot>();
       }
       if (!series.next(s->raw)) break;
-      buffered_bytes += s->raw.body.size();
+      buffered_bytes += s->raw.text().size();
       {
         std::lock_guard lk(mu);
         todo.push_back(s.get());

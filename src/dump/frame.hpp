@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/number.hpp"
+
 namespace ngf::dump {
 
 struct Box {
@@ -56,6 +58,7 @@ struct Frame {
     bool valid = false;
     std::vector<double> id, type;  // integers as parsed, checked after the row loop
     std::vector<double*> dest;     // destination per column, nullptr = check only
+    std::vector<core::ColumnHint> hints;  // per column, for core::scan_number
     std::string boundary_in, boundary_out;  // the box's boundary text and its permutation (axis x or y)
   } cache;
 };

@@ -1,6 +1,7 @@
 #include "dump/reader.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <string_view>
@@ -47,24 +48,24 @@ bool parse_double(std::string_view s, double& v) {
   return x.has_value();
 }
 
-constexpr std::size_t kBlock = 1 << 20;
+constexpr std::size_t kBlock = std::size_t{8} << 20;  // bytes per block of text (a frame larger gets a larger one)
+constexpr std::size_t kRead = std::size_t{1} << 20;   // bytes per read(): scanned while still in the cache
+constexpr std::size_t kSpareBlocks = 2;                // free blocks kept for reuse
 constexpr std::size_t kMaxHeaderLine = 1 << 16;
 
 // ---------------------------------------------------------------- text
+// The text is read into blocks that frames share: a frame's rows are handed on in place (a view and a
+// reference to their block), so the parsing threads read the bytes read() put there, with no copy
+// through this thread, and memory is the blocks that frames in flight hold, whatever the file's size
+// (a memory mapping made the file's every page count in RSS and cost a page fault per 4 KiB in this
+// thread's newline search). Blocks no frame holds any more are reused: fresh memory is faulted in too.
 class TextScanner final : public Scanner {
  public:
   TextScanner(std::unique_ptr<io::ByteSource> src, const ReaderOptions& opt) : src_(std::move(src)), opt_(opt) {
-    buf_.resize(kBlock);
-    base_ = buf_.data();
+    block_ = take_block(kBlock);
+    base_ = block_->data();
   }
-  // the whole file in memory: frames are handed on in place (RawFrame::rows)
-  TextScanner(std::unique_ptr<io::ByteSource> src, std::shared_ptr<const io::MappedFile> map, const ReaderOptions& opt)
-      : src_(std::move(src)), opt_(opt), map_(std::move(map)) {
-    base_ = map_->data();
-    end_ = map_->size();
-    eof_ = true;
-  }
-  std::uint64_t bytes_in() const override { return map_ ? pos_ : src_->bytes_in(); }
+  std::uint64_t bytes_in() const override { return src_->bytes_in(); }
 
   bool next(RawFrame& raw) override {
     raw.kind = RawFrame::Kind::text;
@@ -155,16 +156,49 @@ class TextScanner final : public Scanner {
     return v;
   }
 
-  bool fill() {
+  // not a std::vector: its zeroing of 8 MiB per block showed in the profile
+  struct Block {
+    explicit Block(std::size_t n) : bytes(new char[n]), size(n) {}
+    char* data() { return bytes.get(); }
+    std::unique_ptr<char[]> bytes;
+    std::size_t size;
+  };
+
+  // A block of at least n bytes that no frame holds: a spare one if there is one, else a new one.
+  std::shared_ptr<Block> take_block(std::size_t n) {
+    for (auto it = blocks_.begin(); it != blocks_.end(); ++it)
+      if (it->use_count() == 1 && (*it)->size >= n) {
+        // the last frame that held it was released by a worker thread: its reads happen before ours
+        std::atomic_thread_fence(std::memory_order_acquire);
+        return *it;
+      }
+    std::size_t spare = 0;  // free blocks too small for n: dropped beyond a few
+    for (auto it = blocks_.begin(); it != blocks_.end();)
+      if (it->use_count() == 1 && ++spare > kSpareBlocks)
+        it = blocks_.erase(it);
+      else
+        ++it;
+    blocks_.push_back(std::make_shared<Block>(n));
+    return blocks_.back();
+  }
+
+  // Reads more bytes after end_, keeping the bytes from keep on (a frame's rows so far, or the unread
+  // rest); moves them to the start of another block when this one is full. False at the end of input.
+  bool fill(std::size_t keep) {
     if (eof_) return false;
-    if (pos_ > 0) {
-      std::memmove(buf_.data(), buf_.data() + pos_, end_ - pos_);
-      end_ -= pos_;
-      pos_ = 0;
+    if (end_ == block_->size) {
+      const std::size_t kept = end_ - keep;
+      std::shared_ptr<Block> next = take_block(std::max(kBlock, 2 * kept));
+      std::memcpy(next->data(), base_ + keep, kept);
+      block_ = std::move(next);
+      base_ = block_->data();
+      pos_ -= keep;
+      end_ = kept;
+      moved_ = keep;
+    } else {
+      moved_ = 0;
     }
-    if (end_ == buf_.size()) buf_.resize(buf_.size() * 2);
-    base_ = buf_.data();
-    std::size_t got = src_->read(buf_.data() + end_, buf_.size() - end_);
+    const std::size_t got = src_->read(block_->data() + end_, std::min(kRead, block_->size - end_));
     if (got == 0) {
       eof_ = true;
       return false;
@@ -172,6 +206,7 @@ class TextScanner final : public Scanner {
     end_ += got;
     return true;
   }
+  bool fill() { return fill(pos_); }
 
   // Next line without its '\n'; a final line without '\n' counts.
   bool getline(std::string_view& out) {
@@ -200,56 +235,58 @@ class TextScanner final : public Scanner {
     }
   }
 
-  // Copies natoms rows into raw.body, counting newlines with memchr.
+  // Hands on natoms rows in place, counting newlines with memchr.
   void read_rows(RawFrame& raw) {
     const FrameHeader& h = raw.header;
     raw.body.clear();
-    raw.mapping.reset();
+    raw.rows_owner.reset();
     raw.rows = nullptr;
     raw.rows_size = 0;
+    std::size_t start = pos_;  // the frame's first row, in the current block
     std::int64_t remaining = h.natoms;
+    bool last_unterminated = false;
     while (remaining > 0) {
-      if (pos_ == end_ && !fill()) break;
-      const char* b = base_ + pos_;
       const char* e = base_ + end_;
-      const char* p = b;
+      const char* p = base_ + pos_;
       while (remaining > 0) {
         const void* nl = std::memchr(p, '\n', e - p);
         if (!nl) break;
         p = static_cast<const char*>(nl) + 1;
         --remaining;
       }
-      if (map_ && remaining == 0 && raw.body.empty()) {  // all rows in the mapping: hand them on in place
-        raw.mapping = map_;
-        raw.rows = b;
-        raw.rows_size = static_cast<std::size_t>(p - b);
-      } else {
-        raw.body.insert(raw.body.end(), b, p);
-      }
-      pos_ += p - b;
-      if (remaining > 0 && pos_ < end_) {
-        // an incomplete last row stays in the buffer until more bytes arrive
-        if (!fill()) {
-          // final row without a newline
-          raw.body.insert(raw.body.end(), base_ + pos_, base_ + end_);
-          raw.body.push_back('\n');
+      pos_ = static_cast<std::size_t>(p - base_);
+      if (remaining == 0) break;
+      if (!fill(start)) {
+        if (remaining == 1 && end_ > pos_) {  // a final row without its newline
           pos_ = end_;
-          --remaining;
+          remaining = 0;
+          last_unterminated = true;
         }
+        break;
       }
+      start -= moved_;
     }
     if (remaining > 0)
       throw InputError(h.where() + ": truncated frame at timestep " + std::to_string(h.timestep) + ": expected " +
                        std::to_string(h.natoms) + " atom rows, found " + std::to_string(h.natoms - remaining));
+    if (last_unterminated) {  // rare: copied, to give the row its newline
+      raw.body.assign(base_ + start, base_ + pos_);
+      raw.body.push_back('\n');
+    } else {
+      raw.rows_owner = block_;
+      raw.rows = base_ + start;
+      raw.rows_size = pos_ - start;
+    }
     line_ += h.natoms;
   }
 
   std::unique_ptr<io::ByteSource> src_;
   ReaderOptions opt_;
-  std::shared_ptr<const io::MappedFile> map_;  // set: the bytes are the mapping's, buf_ unused
-  std::vector<char> buf_;
-  const char* base_ = nullptr;  // buf_.data() or the mapping
+  std::vector<std::shared_ptr<Block>> blocks_;  // every block made, in use by frames or spare
+  std::shared_ptr<Block> block_;                // the one being read into
+  const char* base_ = nullptr;                  // block_->data()
   std::size_t pos_ = 0, end_ = 0;
+  std::size_t moved_ = 0;  // by how much the last fill() shifted offsets (0: same block)
   std::int64_t line_ = 0;
   bool eof_ = false;
   bool started_ = false;
@@ -483,8 +520,6 @@ std::unique_ptr<Scanner> open_scanner(const std::string& path, const ReaderOptio
   auto src = io::open_source(path);
   if (src->compression() == io::Compression::none && ends_with(path, ".bin"))
     return std::make_unique<BinaryScanner>(std::move(src), opt);
-  if (src->compression() == io::Compression::none)
-    if (auto map = io::MappedFile::open(path)) return std::make_unique<TextScanner>(std::move(src), std::move(map), opt);
   return std::make_unique<TextScanner>(std::move(src), opt);
 }
 
@@ -535,6 +570,8 @@ void parse_frame(const RawFrame& raw, const ReaderOptions& opt, Frame& f) {
   }
   auto& dest = pc.dest;
   dest.assign(ncol, nullptr);
+  pc.hints.assign(ncol, core::ColumnHint{});  // each column tries the fast path again in each frame
+  core::ColumnHint* const hints = pc.hints.data();
   dest[m.id] = pc.id.data();
   dest[m.type] = pc.type.data();
   dest[m.diameter >= 0 ? m.diameter : m.radius] = f.diameter.data();  // radius doubled below
@@ -572,7 +609,7 @@ void parse_frame(const RawFrame& raw, const ReaderOptions& opt, Frame& f) {
           throw InputError(core::at(h.source, line) + ": expected " + std::to_string(ncol) + " columns, found " +
                            std::to_string(c));
         double x;
-        const char* q = core::scan_number(p, e, x);
+        const char* q = dest[c] ? core::scan_number(p, e, x, hints[c]) : core::check_number(p, e, hints[c]);
         if (!q || (q < e && !(*q == ' ' || *q == '\t' || *q == '\n' || *q == '\r'))) {
           const char* t = p;
           while (t < e && !(*t == ' ' || *t == '\t' || *t == '\n' || *t == '\r')) ++t;

@@ -1,7 +1,7 @@
 #pragma once
 // Frame-by-frame LAMMPS dump reading, split in two so that frames can be parsed in parallel:
 // a Scanner cuts the stream into raw frames (header parsed, atom rows as bytes), and parse_frame
-// turns a raw frame into a Frame. Memory is O(one frame) per frame in flight.
+// turns a raw frame into a Frame. Memory is O(one frame) per frame in flight, whatever the stream's size.
 #include <memory>
 #include <string>
 #include <string_view>
@@ -16,9 +16,9 @@ struct RawFrame {
   enum class Kind { text, binary };
   FrameHeader header;
   Kind kind = Kind::text;
-  std::vector<char> body;  // text: natoms rows; binary: natoms*ncols doubles
-  // text from a mapped file: the rows in place (body unused), and the mapping kept alive with them
-  std::shared_ptr<const io::MappedFile> mapping;
+  std::vector<char> body;  // binary: natoms*ncols doubles; text: the rows, when not held in place
+  // text: the rows in place in the scanner's block (body unused), the block kept alive with them
+  std::shared_ptr<const void> rows_owner;
   const char* rows = nullptr;
   std::size_t rows_size = 0;
   std::string_view text() const {

@@ -1,7 +1,6 @@
 #include "io/byte_source.hpp"
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <zlib.h>
@@ -13,7 +12,6 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "io/atomic_file.hpp"
 
 namespace ngf::io {
 namespace {
@@ -210,25 +208,6 @@ class ZstdSource final : public ByteSource {
 };
 
 }  // namespace
-
-MappedFile::~MappedFile() { ::munmap(const_cast<char*>(data_), size_); }
-
-std::shared_ptr<const MappedFile> MappedFile::open(const std::string& path) {
-  if (path == "-") return nullptr;
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return nullptr;  // the stream path reports the error
-  struct stat st;
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_size == 0) {
-    ::close(fd);
-    return nullptr;
-  }
-  void* p = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
-  ::close(fd);
-  if (p == MAP_FAILED) return nullptr;
-  note_mapped_input(path);
-  ::madvise(p, static_cast<std::size_t>(st.st_size), MADV_SEQUENTIAL);
-  return std::shared_ptr<const MappedFile>(new MappedFile(static_cast<const char*>(p), static_cast<std::size_t>(st.st_size)));
-}
 
 namespace {
 std::unique_ptr<ByteSource> detect(std::unique_ptr<FdReader> fd, const std::string& name) {

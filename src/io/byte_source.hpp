@@ -48,23 +48,4 @@ class PeekedSource : public ByteSource {
 // Everything left in src, refusing more than limit bytes ("larger than … MiB: not <what>").
 std::string read_all(ByteSource& src, std::size_t limit, const std::string& what);
 
-// A regular file mapped read-only into memory, so that the threads that parse its frames read the
-// page cache directly (no copy of each frame through the reading thread: with two threads that copy
-// and the cache traffic after it cost a fifth more CPU time than one thread).
-class MappedFile {
- public:
-  MappedFile(const MappedFile&) = delete;
-  MappedFile& operator=(const MappedFile&) = delete;
-  ~MappedFile();
-  const char* data() const { return data_; }
-  std::size_t size() const { return size_; }
-  // Maps path if it is a non-empty regular file; nullptr otherwise (stdin, a pipe, an empty file).
-  static std::shared_ptr<const MappedFile> open(const std::string& path);
-
- private:
-  MappedFile(const char* data, std::size_t size) : data_(data), size_(size) {}
-  const char* data_;
-  std::size_t size_;
-};
-
 }  // namespace ngf::io

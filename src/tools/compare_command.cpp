@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <tuple>
 #include <optional>
@@ -684,7 +685,13 @@ std::vector<std::string> write_figures(const Comparison& c, const std::string& f
     write_file(dir / "figures.gp", gp);
     const int rc = core::run_program({"gnuplot", "figures.gp"}, dir.string(), (dir / "gnuplot.log").string());
     if (rc == 127) throw core::IoError(dir.string() + ": gnuplot could not be started (is it installed?)");
-    if (rc != 0) throw core::IoError(dir.string() + ": gnuplot failed with status " + std::to_string(rc) + " (see gnuplot.log there)");
+    if (rc != 0) {  // the directory is a staging one, removed with the failure: the log goes in the message
+      std::ifstream log(dir / "gnuplot.log");
+      std::string line, last;
+      while (std::getline(log, line))
+        if (!line.empty()) last = line;
+      throw core::IoError("gnuplot failed with status " + std::to_string(rc) + (last.empty() ? "" : ": " + last.substr(0, 200)));
+    }
     for (const auto& p : pngs) {
       if (!fs::exists(dir / p) || fs::file_size(dir / p) == 0) throw core::IoError((dir / p).string() + ": not written by gnuplot");
       written.push_back((dir / p).string());
@@ -730,14 +737,18 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   sum.pass = c.pass;
   sum.failure = c.failure;
   sum.report = comparison_report(c);
+  io::OutputSet outputs;  // the summary, report, headline and figures together or none
   if (!opt.figures.empty()) {
-    sum.figures = write_figures(c, opt.figures);
+    const fs::path staging = outputs.stage_directory(opt.figures);
+    for (const auto& p : write_figures(c, staging.string()))  // named by where they will be
+      sum.figures.push_back((fs::path(opt.figures) / fs::path(p).filename()).string());
     sum.report += "\n## Figures\n\n";
     for (const auto& p : sum.figures) sum.report += "- `" + p + "`\n";
   }
   io::write_table(opt.output, summary_table(c), prov);
   if (!opt.report.empty()) io::write_text_output(opt.report, sum.report);
   if (!opt.headline.empty()) io::write_headline(opt.headline, headline_table(c, pf), opt.label, prov);
+  outputs.commit();
   return sum;
 }
 

@@ -675,9 +675,11 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
   const FittedLaws L = fit_laws(std::move(profiles), opt);
   FitSummary sum;
   sum.report = fit_report(L);
+  io::OutputSet outputs;  // parameters, report and collapse data together or none (a Makefile target stays undone)
   if (!opt.collapse_data.empty() && L.F) io::write_table(opt.collapse_data, collapse_table(L), prov);
   io::write_parameters(opt.output, parameter_file(L), prov);
   if (!opt.report.empty()) io::write_text_output(opt.report, sum.report);
+  outputs.commit();
   return sum;
 }
 

@@ -160,8 +160,10 @@ std::string run_systematics(const SystematicsOptions& opt, const core::Provenanc
   }
   const Systematics s = systematics(in.front(), std::vector<io::HeadlineFile>(in.begin() + 1, in.end()));
   const std::string rep = systematics_report(s);
+  io::OutputSet outputs;  // the table and the report together or neither
   io::write_table(opt.output, systematics_table(s), prov);
   if (!opt.report.empty()) io::write_text_output(opt.report, rep);
+  outputs.commit();
   return rep;
 }
 

@@ -2,6 +2,8 @@
 // stdout/stderr; plus end-to-end physics on the bundled samples and atomic output on failure.
 #include <algorithm>
 #include <gtest/gtest.h>
+
+#include <cstdlib>
 #include <hdf5.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -396,8 +398,12 @@ TEST(Cli, OutOfSpaceIsOneLineAndNoCrash) {
   const fs::path mnt = tmp() / "small-fs";
   fs::create_directories(mnt);
   const std::string ns = ::geteuid() == 0 ? "unshare -m" : "unshare -rm";
-  if (sh(ns + " sh -c 'mount -t tmpfs -o size=100k tmpfs " + mnt.string() + "'").code != 0)
+  if (sh(ns + " sh -c 'mount -t tmpfs -o size=100k tmpfs " + mnt.string() + "'").code != 0) {
+    // in CI a skip would pass a set-up that tests nothing: it fails there
+    if (const char* ci = std::getenv("CI"); ci && std::string(ci) == "true")
+      FAIL() << "CI=true: no mount namespace here (neither root nor user namespaces), and CI may not skip";
     GTEST_SKIP() << "no mount namespace here (neither root nor user namespaces): the test cannot make its filesystem";
+  }
   for (const char* threads : {"1", "2"}) {
     const auto r = sh(ns + " sh -c 'mount -t tmpfs -o size=100k tmpfs " + mnt.string() + " && { " + std::string(NGF_BIN) +
                       " -j " + threads + " " + sample("planar-V1") + " -o " + mnt.string() + "/out.h5; rc=$?; ls -A " +

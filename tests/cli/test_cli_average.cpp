@@ -43,7 +43,8 @@ struct Case {
   const char* name;
   std::string cmd;
   int code;
-  std::string expect;  // in stderr for failures, in stdout otherwise
+  std::string expect;       // in stderr for failures, in stdout otherwise; never empty
+  std::string expect_err{};  // also in stderr, whatever the exit code
 };
 
 }  // namespace
@@ -75,24 +76,25 @@ TEST(CliAverage, Table) {
       {"stdin", avg + " -q - < " + planar_tsv, 0, "\n#layer[1]\tz[m]\tz_over_d[1]\tflags[1]\tpacking_fraction[1]"},
       {"check fails on nothing to check", avg + " --check-equilibrium " + planar_tsv + " -o /dev/null", 3,
        "nothing to check"},
-      {"steadiness in the report", avg + " --check-equilibrium --min-strain 1 " + planar_tsv + " -o /dev/null", 0,
-       ""},
+      {"steadiness in the report", avg + " --check-equilibrium --min-strain 1 " + planar_tsv + " -o -", 0,
+       "# ngf-average 0.1.0\n# command: ",  // after the equilibrium report, on stderr
+       "\nsteadiness check: the window's second half against its first (5 blocks, 15 frames each)"},
       {"steadiness in the header", avg + " -q --min-strain 1 " + planar_tsv, 0,
        "\n# steadiness_packing_fraction_smoothed = resolved "},
       {"steadiness not done", avg + " -q --block-frames 10 " + planar_tsv, 0,
        "\n# steadiness_problem = fewer than 8 blocks (3)\n"},
   };
   for (const auto& c : cases) {
+    ASSERT_FALSE(c.expect.empty()) << c.name << ": a case must expect something (an empty string is found anywhere)";
     const auto r = sh(c.cmd);
     EXPECT_EQ(r.code, c.code) << c.name << "\n" << r.err;
     const std::string& where = c.code == 0 ? r.out : r.err;
     EXPECT_NE(where.find(c.expect), std::string::npos) << c.name << ": expected '" << c.expect << "' in\n" << where;
+    if (!c.expect_err.empty())
+      EXPECT_NE(r.err.find(c.expect_err), std::string::npos) << c.name << ": expected '" << c.expect_err << "' in\n" << r.err;
     if (c.code != 0 && c.code != 2) {
       EXPECT_EQ(r.err.rfind("ngf-average: ", 0), 0u) << c.name << ": " << r.err;
     }
-    if (std::string(c.name) == "steadiness in the report")  // after the equilibrium report, on stderr
-      EXPECT_NE(r.err.find("\nsteadiness check: the window's second half against its first (5 blocks, 15 frames each)"),
-                std::string::npos) << r.err;
   }
 }
 
@@ -213,18 +215,26 @@ TEST(CliAccuracy, TableAndStridedSelections) {
     const std::string& where = c.code == 0 ? r.out : r.err;
     EXPECT_NE(where.find(c.expect), std::string::npos) << c.name << ": expected '" << c.expect << "' in\n" << where;
   }
+  // one field's row: layers, relative_se_median, value, value_se, bias, bias_se, rms, max, rms_z; a run
+  // that fails, a row of another field or a short row fail the test (they read as zeros before)
   auto row = [&](const std::string& table, const std::string& field) {
-    const auto r = sh(acc + " --fields " + field + " -r " + all + " " + table + " | grep -v '^#'");
-    std::istringstream in(r.out);
+    const auto r = sh(acc + " --fields " + field + " -r " + all + " " + table + " -o " + (tmp() / "acc-row.tsv").string());
+    EXPECT_EQ(r.code, 0) << field << ": " << r.err;
+    const auto t = sh("grep -v '^#' " + (tmp() / "acc-row.tsv").string());
+    std::istringstream in(t.out);
     std::string name;
-    std::vector<double> v(9);
+    std::vector<double> v(9, std::nan(""));
     in >> name;
+    EXPECT_EQ(name, field) << t.out;
     for (double& x : v) in >> x;
-    return v;  // layers, relative_se_median, value, value_se, bias, bias_se, rms, max, rms_z
+    EXPECT_TRUE(bool(in)) << field << ": fewer than 9 numbers in '" << t.out << "'";
+    for (double x : v) EXPECT_TRUE(std::isfinite(x)) << field << ": " << t.out;
+    return v;
   };
   for (const std::string field : {"packing_fraction", "velocity_fluctuation", "pressure"}) {
     const auto self = row(all, field), h = row(half, field), s = row(sixth, field);
-    EXPECT_EQ(self[4], 0) << field;
+    EXPECT_EQ(self[4], 0) << field;  // against itself: no bias, and noise of its own
+    EXPECT_GT(self[1], 0) << field;
     EXPECT_GE(h[1], 0.9 * self[1]) << field;  // fewer frames of the same window: no less noise
     EXPECT_GE(s[1], h[1] * 0.9) << field;
     EXPECT_LT(std::abs(s[4]), 3 * s[5]) << field;  // and no bias beyond the errors

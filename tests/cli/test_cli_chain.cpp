@@ -3,6 +3,8 @@
 // ones, and ngf-compare on constructed inputs with known answers.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -331,6 +333,42 @@ TEST(CliCompare, ChainOnTheTwentyBundledFlows) {
   EXPECT_LT(std::stod(h.at("overall_rms_ln_op_pde")), 0.18);
 }
 
+// A run that fails after its first output leaves none of them (issue 34): ngf-fit whose report cannot be
+// written keeps no parameter file or collapse data (a Makefile would take the target as made), and
+// ngf-compare whose last output fails leaves no figures directory, no summary, no staging directory; a
+// successful run into an existing figures directory replaces its files.
+TEST(CliCompare, AFailedRunLeavesNoneOfItsOutputs) {
+  const auto dir = tmp() / "all-or-nothing";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string params = (dir / "parameters.tsv").string(), collapse = (dir / "collapse.tsv").string();
+  auto r = sh(fit + " -q " + all_profiles() + " -o " + params + " --collapse-data " + collapse + " --report " +
+              (dir / "missing" / "r.md").string());
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("missing/r.md: cannot create output"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(params)) << "a failed run left its parameter file";
+  EXPECT_FALSE(fs::exists(collapse)) << "a failed run left its collapse data";
+  ASSERT_EQ(sh(fit + " -q " + all_profiles() + " -o " + params).code, 0);
+  const auto figures = dir / "figures", summary = dir / "summary.tsv";
+  r = sh(cmp + " -q --params " + params + " " + all_profiles() + " --figures " + figures.string() + " -o " +
+         summary.string() + " --headline " + (dir / "missing" / "h.tsv").string());
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_FALSE(fs::exists(figures)) << "a failed run left its figures directory";
+  EXPECT_FALSE(fs::exists(summary)) << "a failed run left its summary";
+  std::size_t left = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++left;
+  EXPECT_EQ(left, 1u) << "only the parameter file: no temporary or staging files";
+  // into an existing directory with an old figure: replaced, and the directory's other files kept
+  fs::create_directories(figures);
+  std::ofstream(figures / "collapse.png") << "old";
+  std::ofstream(figures / "notes.txt") << "mine";
+  r = sh(cmp + " -q --params " + params + " " + all_profiles() + " --figures " + figures.string() + " -o " + summary.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_GT(fs::file_size(figures / "collapse.png"), 10000u);
+  EXPECT_EQ(slurp(figures / "notes.txt"), "mine");
+  EXPECT_TRUE(fs::exists(summary));
+}
+
 namespace {
 // A chute-like profile (flowing at both walls, creeping between: mu from 0.55 down to 0 and back) whose
 // g_op is given per layer; the rest of its columns consistent with it.
@@ -543,8 +581,8 @@ TEST(CliFit, TheLongProfilesMeetTheirTargets) {
   EXPECT_GT(value.at("F_zero_phi"), 0.63);
   EXPECT_LT(value.at("F_zero_phi"), 0.66);
   EXPECT_LT(error.at("F_zero_phi"), 0.002);
-  EXPECT_NEAR(value.at("b"), 1.041, 0.1);
-  EXPECT_NEAR(value.at("mu_s"), 0.3704, 0.005);
+  EXPECT_NEAR(value.at("b"), 1.041, 0.1);        // the paper's b (its fit of the planar flows)
+  EXPECT_NEAR(value.at("mu_s"), 0.3704, 0.005);  // the paper's mu_s, from the same fit
 
   // what the data show, no more (issue 30): the densest unflagged chute layers have not fallen, so F's
   // zero is beyond the data, a bound (the densest Phi, 0.641, with F there 0.29 +- 0.02 measured); the
@@ -571,8 +609,14 @@ TEST(CliFit, TheLongProfilesMeetTheirTargets) {
   const auto h = header(slurp(summary));
   EXPECT_EQ(h.at("family_chute_tests_nonlocal"), "yes");
   EXPECT_EQ(h.at("family_gravity_tests_nonlocal"), "yes");
-  EXPECT_NEAR(std::stod(h.at("family_chute_best_A")), 0.427, 0.04);
+  // the paper's A = 0.44, within 0.05 (about twice our statistical and systematic errors, 0.017 and 0.019)
+  EXPECT_NEAR(std::stod(h.at("family_chute_best_A")), 0.44, 0.05);
   EXPECT_LT(std::stod(h.at("family_chute_best_A_se")), 0.03);
+  // the steady PDE reproduces g better than the microscopic formula it is built on does (the paper's
+  // Fig. 4: the PDE's profiles lie on the DEM's)
+  EXPECT_LT(std::stod(h.at("overall_rms_ln_op_pde")), std::stod(h.at("overall_rms_ln_op_micro")));
+  // pinned for regression, not targets: this run's values (gravity A 0.390, 0.05 below the paper's: the
+  // open question of issue 30), RMS |ln| 0.118 against the PDE and 0.155 against F(Phi) dv/d
   EXPECT_NEAR(std::stod(h.at("family_gravity_best_A")), 0.390, 0.04);
   EXPECT_LT(std::stod(h.at("overall_rms_ln_op_pde")), 0.14);
   EXPECT_LT(std::stod(h.at("overall_rms_ln_op_micro")), 0.18);

@@ -4,11 +4,16 @@
 # of one minute cannot finish it, submitted by lammps-inputs/slurm-chain.sh as 6 legs + the finishing job.
 # Checks: the first leg was cut by its wall time (SIGTERM from --signal) and a later one resumed; the
 # chain finished; the finishing job's profile equals that of the same run made directly (run-flow.sh);
-# the layer data have every frame. Exit 77 (ctest: skipped) where the daemons cannot be started.
+# the layer data have every frame. Exit 77 (ctest: skipped) only where a program is not installed or the
+# test is not root, and not even then in CI (CI=true): a skip there would pass a route that was not tested.
+# A daemon that is installed and does not start, or a node that does not come up, is a failure with its log.
 # Usage: slurm-chain.sh LAMMPS_INPUTS_DIR BUILD_DIR WORKDIR
 set -euo pipefail
 inputs=$(cd "$1" && pwd) build=$(cd "$2" && pwd) work=$3/slurm-chain
-skip() { echo "slurm-chain: SKIPPED: $*"; exit 77; }
+skip() {
+  if [ "${CI:-}" = true ]; then echo "slurm-chain: FAILED (CI=true may not skip): $*"; exit 1; fi
+  echo "slurm-chain: SKIPPED: $*"; exit 77
+}
 fail() { echo "slurm-chain: $*"; [ -n "${conf:-}" ] && tail -5 "$work/slurmctld.log" "$work/slurmd.log" 2>/dev/null; exit 1; }
 [ "$(id -u)" -eq 0 ] || skip "needs root to start slurmctld, slurmd and munged"
 for b in slurmctld slurmd munged sbatch scontrol sinfo; do command -v $b > /dev/null || skip "no $b (apt-get install slurm-wlm munge)"; done
@@ -23,7 +28,8 @@ dd if=/dev/urandom of="$work/munge/munge.key" bs=1024 count=1 status=none
 chown munge: "$work/munge/munge.key" && chmod 400 "$work/munge/munge.key"
 sock=$work/munge/munge.socket
 runuser -u munge -- munged --key-file "$work/munge/munge.key" --socket "$sock" --pid-file "$work/munge/munged.pid" \
-  --log-file "$work/munge/munged.log" --seed-file "$work/munge/munged.seed" --force || skip "munged does not start"
+  --log-file "$work/munge/munged.log" --seed-file "$work/munge/munged.seed" --force ||
+  { tail -5 "$work/munge/munged.log" 2> /dev/null; fail "munged is installed and does not start (its log above)"; }
 pids+=("$(cat "$work/munge/munged.pid")")
 
 host=$(hostname -s)
@@ -63,12 +69,12 @@ export SLURM_CONF=$conf
 slurmctld -D -f "$conf" > "$work/slurmctld.out" 2>&1 & pids+=($!)
 slurmd -D -f "$conf" > "$work/slurmd.out" 2>&1 & pids+=($!)
 up=0
-for _ in $(seq 100); do
+for _ in $(seq 300); do  # up to 60 s
   state=$(sinfo -h -N -o %T 2> /dev/null | head -1 || true)
   [ "$state" = idle ] && { up=1; break; }
   sleep 0.2
 done
-[ $up -eq 1 ] || skip "the Slurm node did not come up (state '${state:-none}'): $(tail -1 "$work/slurmctld.log" 2> /dev/null)"
+[ $up -eq 1 ] || fail "the Slurm node did not come up within 60 s (state '${state:-none}'); the daemons' logs:"
 echo "slurm-chain: single-node cluster up (slurm $(sinfo -V | awk '{print $2}'), node $host)"
 
 flow=planar-V1

@@ -2,7 +2,12 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/number.hpp"
@@ -28,6 +33,43 @@ TEST(Number, OneRuleForEveryField) {
   const std::string row = "3.25 4";
   EXPECT_EQ(core::scan_number(row.data(), row.data() + row.size(), x), row.data() + 4);
   EXPECT_EQ(x, 3.25);
+}
+
+// scan_number's fast path (Clinger's) gives fast_float's double, bit for bit, and stops where it stops,
+// on the forms dumps are written in and on the edges of the fast path (19/20 digits, 2^53, 10^±22);
+// check_number accepts the same fields and ends at the same place.
+TEST(Number, FastPathIsFastFloatBitForBit) {
+  std::mt19937_64 rng(7);
+  std::vector<std::string> fields = {"0",     "-0",        "1e22",  "1e23", "1e-22",  "1e-23",  "9007199254740992",
+                                     "9007199254740993", "1234567890123456789", "12345678901234567890", "0.1e1",
+                                     "1.5e+03", "-2.5E-7", "1.", ".5", "1e", "1e+", "1.5.3", "7e0004", "7e00004", "00012",
+                                     "5.86981e-07", "0.000765412", "2.8066365773548652e-02", "1e299", "9e299", "1e300", "1e308",
+                                     "2e308", "1e400", "-1e-299", "1e-300", "1e-400", "123456789012345678901234567890.5",
+                                     "nan", "inf", "-", "-.", "e5", "1e5000"};
+  const char* formats[] = {"%g", "%.6g", "%.9g", "%.15g", "%.17g", "%.3e", "%.10e", "%f", "%.0f", "%.20g"};
+  for (int i = 0; i < 20000; ++i) {
+    const double mag = std::ldexp(1.0, static_cast<int>(rng() % 120) - 80);
+    const double v = (static_cast<double>(rng() % 2000001) / 1e6 - 1.0) * mag;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, formats[i % 10], v);
+    fields.emplace_back(buf);
+  }
+  for (const auto& f : fields) {
+    for (const std::string& text : {f, f + " 3", f + "\n", f + "x"}) {
+      const char* b = text.data();
+      const char* e = b + text.size();
+      double ours = -1, theirs = -1;
+      const char* q = core::scan_number(b, e, ours);
+      const auto r = fast_float::from_chars(b, e, theirs);
+      const bool ok = r.ec == std::errc() && std::isfinite(theirs);
+      ASSERT_EQ(q != nullptr, ok) << "'" << text << "'";
+      core::ColumnHint hint;
+      EXPECT_EQ(core::check_number(b, e, hint), q) << "'" << text << "'";  // accepts what is parsed, ends where it ends
+      if (!ok) continue;
+      EXPECT_EQ(q, r.ptr) << "'" << text << "'";
+      EXPECT_EQ(std::memcmp(&ours, &theirs, sizeof ours), 0) << "'" << text << "': " << ours << " vs " << theirs;
+    }
+  }
 }
 
 TEST(Header, OrderedEntriesAndErrorsNamingTheSource) {

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <deque>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -125,6 +126,52 @@ TEST(Reader, BytesInMemoryGiveTheFramesOfTheFile) {
     FAIL();
   } catch (const ngf::core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("mem.dump:32: expected 16 columns, found 10"), std::string::npos) << e.what();
+  }
+}
+
+// Frames are handed on in place, in blocks the scanner reuses once no frame holds them: frames held
+// while later ones are read (the frame loop's window) keep their own rows, through block changes, a
+// frame larger than a block, and a final row without its newline, from a file and through zstd.
+TEST(Reader, FramesHeldWhileLaterOnesAreReadKeepTheirRows) {
+  auto frame_of = [](long step, int natoms) {
+    std::string o = "ITEM: TIMESTEP\n" + std::to_string(step) + "\nITEM: NUMBER OF ATOMS\n" + std::to_string(natoms) +
+                    "\nITEM: BOX BOUNDS pp pp ff\n0 0.01\n0 0.01\n0 0.02\nITEM: ATOMS " + kCols + "\n";
+    const std::string tail = " 0 -0.2 -1e-9 -1e-9 -2e-9 0 1e-10 0\n";
+    for (int i = 0; i < natoms; ++i)
+      o += std::to_string(i + 1) + " 1 0.0008 6.7e-07 0.001 0.002 0.0" + std::to_string(i + 1) + " " +
+           std::to_string(step) + tail;
+    return o;
+  };
+  std::vector<int> sizes;
+  for (int k = 0; k < 30; ++k) sizes.push_back(3000 + 7919 * k % 41000);
+  sizes.insert(sizes.begin() + 12, 120000);  // ~11 MB: more than a block
+  std::string text;
+  for (std::size_t k = 0; k < sizes.size(); ++k) text += frame_of(long(k), sizes[k]);
+  text.pop_back();  // the last row without its newline
+  for (const std::string& path : {write("blocks.txt", text), write("blocks.zst", zstd(text))}) {
+    ReaderOptions opt;
+    DumpSeries series({path}, opt);
+    std::deque<RawFrame> held;
+    std::size_t checked = 0;
+    auto check_oldest = [&] {
+      Frame f;
+      parse_frame(held.front(), opt, f);
+      const std::size_t k = checked++;
+      ASSERT_EQ(f.size(), static_cast<std::size_t>(sizes[k])) << path << " frame " << k;
+      EXPECT_EQ(f.header.timestep, long(k));
+      EXPECT_EQ(f.vx.front(), double(k));
+      EXPECT_EQ(f.vx.back(), double(k)) << path << " frame " << k;
+      EXPECT_EQ(f.id.back(), sizes[k]);
+      held.pop_front();
+    };
+    for (;;) {
+      RawFrame raw;
+      if (!series.next(raw)) break;
+      held.push_back(std::move(raw));
+      if (held.size() > 10) check_oldest();  // ~20 MB held: frames in two or three blocks
+    }
+    while (!held.empty()) check_oldest();
+    EXPECT_EQ(checked, sizes.size()) << path;
   }
 }
 
