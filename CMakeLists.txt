@@ -91,7 +91,37 @@ foreach(tool ${NGF_TOOLS})
   target_link_libraries(${tool} PRIVATE ngf CLI11::CLI11)
   target_compile_options(${tool} PRIVATE ${NGF_WARNINGS})
 endforeach()
-install(TARGETS ${NGF_TOOLS} RUNTIME DESTINATION bin)
+include(GNUInstallDirs)
+install(TARGETS ${NGF_TOOLS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# the decks, so that an installed toolkit can run the flows (share/ngf-tools/lammps-inputs/run-flow.sh)
+install(DIRECTORY lammps-inputs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ngf-tools/lammps-inputs USE_SOURCE_PERMISSIONS)
+# a manual page per tool, made from its --help and --version at build time (Debian's help2man) with the
+# examples in docs/man/TOOL.h2m
+set(NGF_NAME_ngf-bin "LAMMPS dumps to per-frame layer sums")
+set(NGF_NAME_ngf-average "layer data to a steady profile with errors and checks")
+set(NGF_NAME_ngf-fit "fit mu(I) and the hyperbola F(Phi) to the profiles of many flows")
+set(NGF_NAME_ngf-pde-solve "the steady NGF fluidity of one profile")
+set(NGF_NAME_ngf-compare "the three fluidities per flow and family, report and figures")
+set(NGF_NAME_ngf-accuracy "a profile's noise and its difference from a reference run")
+set(NGF_NAME_ngf-systematics "the spread of the headline numbers over analysis variants")
+find_program(HELP2MAN help2man)
+if(HELP2MAN)
+  set(NGF_MAN_PAGES)
+  foreach(tool ${NGF_TOOLS})
+    set(page ${CMAKE_BINARY_DIR}/man/${tool}.1)
+    add_custom_command(OUTPUT ${page}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/man
+      COMMAND ${HELP2MAN} --no-info --name "${NGF_NAME_${tool}}" --include ${PROJECT_SOURCE_DIR}/docs/man/${tool}.h2m
+              --output ${page} $<TARGET_FILE:${tool}>
+      DEPENDS ${tool} ${PROJECT_SOURCE_DIR}/docs/man/${tool}.h2m
+      COMMENT "man page ${tool}.1" VERBATIM)
+    list(APPEND NGF_MAN_PAGES ${page})
+  endforeach()
+  add_custom_target(man-pages ALL DEPENDS ${NGF_MAN_PAGES})
+  install(FILES ${NGF_MAN_PAGES} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(WARNING "help2man not found: no manual pages (scripts/install-deps installs it)")
+endif()
 
 if(NGF_BUILD_TESTS)
   enable_testing()

@@ -117,7 +117,7 @@ bundle-accuracy: results/accuracy/README.md
 	cp results/accuracy/accuracy-cost.png docs/figures/accuracy-cost.png
 
 install: build
-	cmake --install $(BUILD)
+	cmake --install $(BUILD) $(if $(PREFIX),--prefix $(PREFIX))
 
 # Regenerates data-samples/ from the decks (ci scale, ~10 s per flow).
 samples: build

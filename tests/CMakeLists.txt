@@ -71,6 +71,14 @@ add_test(NAME ci-check-ctest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/ci-chec
 # the bundled long profiles are what ngf-average makes of the committed parts (issue 34)
 add_test(NAME long-profiles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/long-profiles.sh ${PROJECT_SOURCE_DIR}
          $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/long-profiles)
+# make install into a temporary prefix: the tools, their manual pages, the decks; a tool and a deck run
+# from there (issue 27)
+add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/install.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+         ${CMAKE_CURRENT_BINARY_DIR}/tmp/install)
+# the Python recipes of docs/formats.md, run as written on bundled outputs (pandas, h5py)
+add_test(NAME python-recipe COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/python-recipe.sh ${PROJECT_SOURCE_DIR}
+         $<TARGET_FILE_DIR:ngf-fit> ${CMAKE_CURRENT_BINARY_DIR}/tmp/python-recipe)
+set_tests_properties(python-recipe PROPERTIES SKIP_RETURN_CODE 77)
 # where the long runs stand (scripts/long-status.sh) on the committed long chains
 add_test(NAME long-status COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/long-status.sh ${PROJECT_SOURCE_DIR}
          $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/long-status)
@@ -111,6 +119,12 @@ if(LMP)
   add_test(NAME lammps.chain-damaged
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/chain-damaged.sh ${PROJECT_SOURCE_DIR}/lammps-inputs
                    ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/lammps)
+  # SIGKILL of lmp mid-part, of lmp inside a checkpoint's write, of the whole leg: the resumed chain has
+  # every frame once, the uninterrupted run's profile, and redoes at most one restart interval
+  add_test(NAME lammps.chain-crash
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/chain-crash.sh ${PROJECT_SOURCE_DIR}/lammps-inputs
+                   ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/lammps)
+  set_tests_properties(lammps.chain-crash PROPERTIES TIMEOUT 1800)
   # ngf-bin on dumps of decks that are not ours: flat planes with the gradient along y, and grain walls
   # with the top wall below the box's mid-plane; profiles checked against the decks' own wall forces
   foreach(case couette-y tall-box)

@@ -67,12 +67,33 @@ while IFS=$'\t' read -r id flow base factor args; do
   flow_row "$id" "$out/$id.profile.tsv" "$out/$id/summary.tsv" "$state" >> "$out/flow.md"
   ids+=("$id")
 done < <(awk -F'\t' '!/^#/ && $1 != "id"' "$here/runs.tsv")
-# each run against the base it differs from in one factor
+# each run against the base it differs from in one factor, over the same window: a run still sampling
+# is compared with its base cut to as many parts (the parts of both cover the same stretch of time:
+# run.sh scales every step count with sqrt(kappa), so part k of each is the same span in d/V0)
+dir_of() { [ "$1" = long/chute-fv-90 ] && echo "$root/data-samples/long/chute-fv-90" || echo "$root/data-samples/cell-study/$1"; }
+nparts() { ls "$1"/parts/part-*.bins.h5 2> /dev/null | wc -l; }
+# cut NAME DIR N: the headline of DIR's first N parts, as NAME (and its flow row)
+cut() {
+  local name=$1 d=$2 n=$3 rc=0
+  [ -f "$out/headlines/$name.headline.tsv" ] && return 0
+  mapfile -t ps < <(ls "$d"/parts/part-*.bins.h5 | head -n "$n")
+  "$build/ngf-average" -q --check-equilibrium --min-strain 25 "${ps[@]}" -o "$out/$name.profile.tsv" 2> "$out/$name.log" || rc=$?
+  [ "$rc" = 0 ] || [ "$rc" = 3 ] || { cat "$out/$name.log" >&2; exit 1; }
+  headline "$name" "$out/$name.profile.tsv"
+  flow_row "$name" "$out/$name.profile.tsv" "$out/$name/summary.tsv" "cut to $n parts" >> "$out/flow.md"
+}
 : > "$out/shifts.md"
 for id in "${ids[@]}"; do
   base=$(awk -F'\t' -v i="$id" '$1 == i {print $3}' "$here/runs.tsv")
   b=$([ "$base" = long/chute-fv-90 ] && echo long-chute-fv-90 || echo "$base")
   [ -f "$out/headlines/$b.headline.tsv" ] || { echo "## $id: its base $b has no data yet" >> "$out/shifts.md"; continue; }
-  { echo "## $id against $b"; echo; "$build/ngf-systematics" -q "$out/headlines/$b.headline.tsv" "$out/headlines/$id.headline.tsv" -o "$out/$id.shifts.tsv" --report -; echo; } >> "$out/shifts.md"
+  nr=$(nparts "$(dir_of "$id")") nb=$(nparts "$(dir_of "$base")")
+  n=$((nr < nb ? nr : nb))
+  left=$b right=$id
+  if [ "$nb" -gt "$n" ]; then left=$b@$n; cut "$left" "$(dir_of "$base")" "$n"; fi
+  if [ "$nr" -gt "$n" ]; then right=$id@$n; cut "$right" "$(dir_of "$id")" "$n"; fi
+  { echo "## $id against $b, both over their first $n parts"; echo
+    "$build/ngf-systematics" -q "$out/headlines/$left.headline.tsv" "$out/headlines/$right.headline.tsv" -o "$out/$id.shifts.tsv" --report -
+    echo; } >> "$out/shifts.md"
 done
 echo "cell-study: $out/flow.md, $out/shifts.md" >&2

@@ -286,6 +286,8 @@ TEST(CliCompare, ExactAgreementGivesZeroAndAKnownFactorIsReported) {
       {
           {"no params", cmp + " " + exact, 2, "--params is required"},
           {"params without F", cmp + " --params " + exact + " " + exact, 1, "data before the '#parameter"},
+          {"A scan upside down", cmp + " --params " + params + " --a-min 0.5 --a-max 0.2 " + exact + " -o /dev/null", 2,
+           "the A scan needs its largest A above its smallest (0.5 to 0.2)"},
       },
       "ngf-compare");
 }
