@@ -8,6 +8,8 @@
 #include <thread>
 
 #include "app_common.hpp"
+#include "averaging/selection.hpp"
+#include "core/number.hpp"
 #include "tools/bin_command.hpp"
 
 int main(int argc, char** argv) {
@@ -63,12 +65,59 @@ int main(int argc, char** argv) {
   app.add_flag("--no-stress", o.no_stress, "dumps have no per-atom stress; skip the stress");
   ngf::apps::add_word_list(app, "--binary-columns", o.binary_columns, {},
                            "column names for old binary dumps without a column header, a,b,...");
+  // frame selection, as in ngf-average (but a stream's frames are not counted in advance: no negative index)
+  using Range = ngf::tools::BinOptions;
+  auto frames = ngf::apps::add_parsed(
+      app, "--frames", "A:B[:S]", "expected FIRST:LAST[:STRIDE], integers >= 0, STRIDE >= 1 (e.g. 100: or :50 or ::5)",
+      [](const std::string& t, std::string&) -> std::optional<Range::IndexRange> {
+        const auto f = ngf::averaging::parse_frame_spec(t);
+        if (!f || (f->first && *f->first < 0) || (f->last && *f->last < 0)) return std::nullopt;
+        return Range::IndexRange{f->first.value_or(0), f->last ? std::optional<std::int64_t>(*f->last) : std::nullopt,
+                                 static_cast<std::int64_t>(f->stride)};
+      },
+      [&o](const Range::IndexRange& r) { o.frames = r; },
+      "frames FIRST:LAST[:STRIDE] of the input (0-based, LAST exclusive, every STRIDE-th)");
+  ngf::apps::add_parsed(
+      app, "--timesteps", "T0:T1", "expected T0:T1, integer timesteps (e.g. 10000:)",
+      [](const std::string& t, std::string&) -> std::optional<Range::TimestepRange> {
+        const auto colon = t.find(':');
+        if (colon == std::string::npos) return std::nullopt;
+        Range::TimestepRange r;
+        for (int side = 0; side < 2; ++side) {
+          const std::string part = side ? t.substr(colon + 1) : t.substr(0, colon);
+          if (part.empty()) continue;
+          const auto v = ngf::core::to_integer<std::int64_t>(part);
+          if (!v) return std::nullopt;
+          (side ? r.last : r.first) = *v;
+        }
+        return r;
+      },
+      [&o](const Range::TimestepRange& r) { o.timesteps = r; }, "frames with T0 <= timestep <= T1");
+  ngf::apps::add_parsed(
+      app, "--time-window", "T0:T1", "expected T0:T1 in seconds (e.g. 0.5:)",
+      [](const std::string& t, std::string&) { return ngf::averaging::parse_time_window(t); },
+      [&o](const ngf::averaging::TimeWindow& w) { o.time_window = Range::TimeRange{w.t0, w.t1}; },
+      "frames with T0 <= time <= T1 (s; without ITEM: TIME, timestep * dt)")
+      ->excludes(frames);
+  ngf::apps::add_choice(app, "--units", o.units, {{"si", ngf::core::Units::si}, {"lj", ngf::core::Units::lj}},
+                        "the dump's unit system: si, or LAMMPS's lj (lengths in sigma, times in tau; every output "
+                        "labelled so, rho_s from the grains' mass unless --rho-s); default: the dump's ITEM: UNITS, else si");
   ngf::apps::add_number(app, "-j,--threads", o.threads, "worker threads", Sign::positive);
   ngf::apps::add_quiet(app, quiet, "no progress on stderr");
   return ngf::apps::run_tool(app, "ngf-bin", argc, argv, [&](const ngf::core::Provenance& prov) {
+    // the selection as asked, for the output's header (the command line has it too, in the provenance)
+    for (const char* name : {"--frames", "--timesteps", "--time-window"})
+      if (app.count(name))
+        o.selection_text += (o.selection_text.empty() ? "" : ", ") + std::string(name + 2) + " " + app[name]->as<std::string>();
     auto progress = ngf::apps::progress_printer("ngf-bin", quiet);
     auto sum = ngf::tools::run_bin(o, prov, progress);
     ngf::apps::progress_done(quiet);
+    if (!quiet && sum.without_grains > 0)
+      std::fprintf(stderr, "ngf-bin: %lld frames without grains skipped (before the first grains; recorded in the output)\n",
+                   static_cast<long long>(sum.without_grains));
+    if (!quiet && sum.not_selected > 0)
+      std::fprintf(stderr, "ngf-bin: %lld frames selected, %lld left out by the selection\n",
+                   static_cast<long long>(sum.frames), static_cast<long long>(sum.not_selected));
     if (!quiet && ::isatty(2))
       std::fprintf(stderr, "ngf-bin: %lld frames, %d layers%s\n", static_cast<long long>(sum.frames), sum.n_layers,
                    sum.skipped ? " (repeated frames at file starts skipped)" : "");

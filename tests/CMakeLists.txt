@@ -127,7 +127,7 @@ if(LMP)
   set_tests_properties(lammps.chain-crash PROPERTIES TIMEOUT 1800)
   # ngf-bin on dumps of decks that are not ours: flat planes with the gradient along y, and grain walls
   # with the top wall below the box's mid-plane; profiles checked against the decks' own wall forces
-  foreach(case couette-y tall-box)
+  foreach(case couette-y tall-box pour-flatwall pour-2d)
     add_test(NAME lammps.foreign.${case}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/foreign.sh ${CMAKE_CURRENT_SOURCE_DIR}/lammps/foreign
                      ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/lammps ${case})

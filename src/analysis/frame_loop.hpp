@@ -18,12 +18,21 @@
 
 namespace ngf::analysis {
 
+// The frames before the first the analysis can use (a pour's, before its first grains): left out,
+// counted, and told to the analysis before it begins.
+struct LeadingFrames {
+  std::int64_t count = 0;
+  std::int64_t first_timestep = 0, last_timestep = 0;
+};
+
 template <class Result>
 class FrameAnalysis {
  public:
   virtual ~FrameAnalysis() = default;
-  // Called once, on the first frame, before any analyse().
-  virtual void begin(const dump::Frame& first) = 0;
+  // Whether a frame before the first one used has nothing to analyse (it is then left out).
+  virtual bool nothing_to_analyse(const dump::Frame&) const { return false; }
+  // Called once, on the first frame it can use, before any analyse(); leading: the frames left out before it.
+  virtual void begin(const dump::Frame& first, const LeadingFrames& leading) = 0;
   // Thread-safe: called concurrently on different frames.
   virtual Result analyse(const dump::Frame& frame) const = 0;
   // Called in frame order on the calling thread.
@@ -36,20 +45,51 @@ using core::Progress;
 struct LoopOptions {
   int threads = 1;
   std::function<void(const Progress&)> progress;  // called on the calling thread; may be empty
+  // a selection of frames by their header and their index in the input (0-based): false leaves the
+  // frame out before it is parsed; empty: every frame
+  std::function<bool(const dump::FrameHeader&, std::int64_t index)> select;
+};
+
+// What the loop left out, for the output's header and the user.
+struct LoopCounts {
+  std::int64_t used = 0;         // frames analysed
+  std::int64_t not_selected = 0; // left out by the selection
+  LeadingFrames leading;         // left out before the first usable frame
 };
 
 template <class Result>
-void run_frame_loop(dump::DumpSeries& series, FrameAnalysis<Result>& analysis, const LoopOptions& opt) {
+LoopCounts run_frame_loop(dump::DumpSeries& series, FrameAnalysis<Result>& analysis, const LoopOptions& opt) {
   const dump::ReaderOptions& ropt = series.options();
   dump::RawFrame raw;
   dump::Frame frame;
-  if (!series.next(raw)) throw core::InputError("no frames in the input");
+  LoopCounts counts;
+  std::int64_t index = -1;
+  auto next = [&](dump::RawFrame& r) {  // the next selected frame
+    while (series.next(r)) {
+      ++index;
+      if (!opt.select || opt.select(r.header, index)) return true;
+      ++counts.not_selected;
+    }
+    return false;
+  };
+  if (!next(raw)) throw core::InputError(index < 0 ? "no frames in the input" : "the selection leaves no frame of the input");
   dump::parse_frame(raw, ropt, frame);
-  analysis.begin(frame);
+  LeadingFrames& lead = counts.leading;
+  while (analysis.nothing_to_analyse(frame)) {
+    if (lead.count++ == 0) lead.first_timestep = frame.header.timestep;
+    lead.last_timestep = frame.header.timestep;
+    if (!next(raw))
+      throw core::InputError(frame.header.source + ": none of the " + std::to_string(lead.count) +
+                             " frames has grains to analyse (timesteps " + std::to_string(lead.first_timestep) + " to " +
+                             std::to_string(lead.last_timestep) + ")");
+    dump::parse_frame(raw, ropt, frame);
+  }
+  analysis.begin(frame, lead);
   Progress prog;
   prog.bytes_total = series.bytes_total();
   auto report = [&] {
     ++prog.frames;
+    ++counts.used;
     if (!opt.progress) return;
     prog.bytes_done = series.bytes_done();
     opt.progress(prog);
@@ -59,13 +99,13 @@ void run_frame_loop(dump::DumpSeries& series, FrameAnalysis<Result>& analysis, c
 
   const int workers = opt.threads > 1 ? opt.threads : 0;
   if (workers == 0) {
-    while (series.next(raw)) {
+    while (next(raw)) {
       dump::parse_frame(raw, ropt, frame);
       analysis.collect(analysis.analyse(frame));
       report();
     }
     analysis.finish();
-    return;
+    return counts;
   }
 
   struct Slot {
@@ -148,7 +188,7 @@ void run_frame_loop(dump::DumpSeries& series, FrameAnalysis<Result>& analysis, c
       } else {
         s = std::make_unique<Slot>();
       }
-      if (!series.next(s->raw)) break;
+      if (!next(s->raw)) break;
       buffered_bytes += s->raw.text().size();
       {
         std::lock_guard lk(mu);
@@ -170,6 +210,7 @@ void run_frame_loop(dump::DumpSeries& series, FrameAnalysis<Result>& analysis, c
   }
   stop();
   analysis.finish();
+  return counts;
 }
 
 }  // namespace ngf::analysis

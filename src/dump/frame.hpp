@@ -21,6 +21,7 @@ struct FrameHeader {
   double time = 0.0;
   std::int64_t natoms = 0;
   Box box;
+  std::string units;                 // "ITEM: UNITS" (dump_modify units yes): lj, si, metal, ...; empty if absent
   std::vector<std::string> columns;  // names from "ITEM: ATOMS"
   std::string source;                // file name for messages
   std::int64_t line = 0;             // line of the frame's first header item (text), 0 for binary

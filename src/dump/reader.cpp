@@ -99,7 +99,7 @@ class TextScanner final : public Scanner {
           throw InputError(core::at(h.source, line_) + ": expected a finite time, found '" + clip(v) + "'");
         h.has_time = true;
       } else if (item.rfind("UNITS", 0) == 0) {
-        value_line(h, "UNITS");
+        h.units = std::string(core::strip_blanks(value_line(h, "UNITS")));
       } else if (item.rfind("NUMBER OF ATOMS", 0) == 0) {
         std::string_view v = value_line(h, "NUMBER OF ATOMS");
         if (!parse_int(v, h.natoms) || h.natoms < 0)
@@ -359,6 +359,7 @@ class BinaryScanner final : public Scanner {
       if (len < 0 || len > 4096) bad(h, "implausible unit-style length");
       std::string units(static_cast<std::size_t>(len), '\0');
       read_exact(h, units.data(), units.size());
+      h.units = units;
       char tflag;
       read_exact(h, &tflag, 1);
       if (tflag) {

@@ -4,11 +4,13 @@
 
 #include "core/error.hpp"
 #include "core/number.hpp"
+#include "core/units.hpp"
 #include "io/byte_source.hpp"
 
 namespace ngf::io {
 
-void Header::set(const std::string& key, std::string value) {
+void Header::set(const std::string& key_in, std::string value) {
+  const std::string key = core::canonical_key(key_in);
   for (auto& [k, v] : entries_)
     if (k == key) {
       v = std::move(value);
@@ -40,9 +42,14 @@ std::vector<int> Header::integers(const std::string& key) const {
   return parse_int_list(text(key), source + ": '" + key + "'");
 }
 
+std::string Header::key_as_written(const std::string& key) const {
+  const std::string* u = find("units");
+  return u && *u == "lj" ? core::key_in_units(key, core::Units::lj) : key;
+}
+
 std::string Header::lines() const {
   std::string s;
-  for (const auto& [k, v] : entries_) s += "# " + k + " = " + v + "\n";
+  for (const auto& [k, v] : entries_) s += "# " + key_as_written(k) + " = " + v + "\n";
   return s;
 }
 

@@ -2,7 +2,8 @@
 // The one key/value header of the project's files: the flow metadata files of lammps-inputs, the
 // "# key = value" lines of tables and parameter files, the attributes of the layer data. Kept in the
 // order written; a key set twice keeps its first place and takes the last value. Errors name the
-// source, so a missing or malformed entry points at the file it came from.
+// source, so a missing or malformed entry points at the file it came from. Keys are kept by their SI
+// names (d_m): a key read in its lj form (d_sigma, from a file with units = lj) is stored as d_m.
 #include <array>
 #include <initializer_list>
 #include <string>
@@ -34,7 +35,10 @@ class Header {
     std::erase_if(entries_, [&](const Entry& e) { return pred(e.first); });
   }
   // The entries as the files' header lines, "# key = value\n" each (parse_header_entry reads them back).
+  // In a header with units = lj, a key named for its SI unit is written in lj's (d_m as d_sigma).
   std::string lines() const;
+  // key as the files write it (lines(), the layer data's attributes): its unit in this header's units
+  std::string key_as_written(const std::string& key) const;
   const std::vector<Entry>& entries() const { return entries_; }
   bool empty() const { return entries_.empty(); }
   std::vector<Entry>::const_iterator begin() const { return entries_.begin(); }

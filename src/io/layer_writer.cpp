@@ -14,6 +14,7 @@
 #include <cstring>
 
 #include "core/error.hpp"
+#include "core/units.hpp"
 #include "core/number.hpp"
 #include "io/atomic_file.hpp"
 #include "io/hdf5_util.hpp"
@@ -22,6 +23,12 @@ namespace ngf::io {
 
 namespace {
 
+
+// a unit as this file's header's unit system writes it
+std::string unit_in(const LayerFileHeader& h, const char* si) {
+  const std::string* u = h.attributes.find("units");
+  return core::unit_label(si, u && *u == "lj" ? core::Units::lj : core::Units::si);
+}
 
 bool ends_with(const std::string& s, const std::string& suf) {
   return s.size() >= suf.size() && s.compare(s.size() - suf.size(), suf.size(), suf) == 0;
@@ -41,9 +48,10 @@ class TsvWriter final : public LayerWriter {
     std::string s = h.provenance.header();
     s += "# format = ngf-layers-tsv 1\n";
     s += h.attributes.lines();
-    s += "#frame\ttimestep\ttime[s]\twall_bottom_z[m]\twall_top_z[m]\twall_bottom_face_z[m]\twall_top_face_z[m]"
-         "\tflow_grains\tlayer\tz[m]";
-    for (const auto& f : field_info) s += std::string("\t") + f.name + "[" + f.unit + "]";
+    const std::string m = unit_in(h, "m");
+    s += "#frame\ttimestep\ttime[" + unit_in(h, "s") + "]\twall_bottom_z[" + m + "]\twall_top_z[" + m +
+         "]\twall_bottom_face_z[" + m + "]\twall_top_face_z[" + m + "]\tflow_grains\tlayer\tz[" + m + "]";
+    for (const auto& f : field_info) s += std::string("\t") + f.name + "[" + unit_in(h, f.unit) + "]";
     s += "\n";
     put(s);
   }
@@ -143,10 +151,11 @@ class Hdf5Writer final : public LayerWriter {
     attr_text(f_, "provenance", h.provenance.header());
     attr_text(f_, "command", h.provenance.command_line);
     for (const auto& [k, v] : h.attributes) {
+      const std::string name = h.attributes.key_as_written(k);
       if (const auto x = core::to_number(v))
-        attr_number(f_, k, *x);
+        attr_number(f_, name, *x);
       else
-        attr_text(f_, k, v);
+        attr_text(f_, name, v);
     }
     H5Handle gf(check(H5Gcreate2(f_, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group frames"), H5Gclose);
     H5Handle gl(check(H5Gcreate2(f_, "layers", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group layers"), H5Gclose);
@@ -158,19 +167,19 @@ class Hdf5Writer final : public LayerWriter {
       H5Handle ds(check(H5Dcreate2(gl, "z", H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "z"),
                   H5Dclose);
       check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, z.data()), "write z");
-      attr_text(ds, "unit", "m");
+      attr_text(ds, "unit", unit("m"));
       attr_text(ds, "description", "layer centre height above the grid origin (frames/origin_z)");
     }
     // order as in flush()
     frame_ds_.push_back(make(gf, "timestep", 1, H5T_NATIVE_INT64, "1"));
     frame_ds_.push_back(make(gf, "flow_grains", 1, H5T_NATIVE_INT64, "1"));
-    frame_ds_.push_back(make(gf, "time", 1, H5T_NATIVE_DOUBLE, "s"));
-    frame_ds_.push_back(make(gf, "wall_bottom_z", 1, H5T_NATIVE_DOUBLE, "m"));
-    frame_ds_.push_back(make(gf, "wall_top_z", 1, H5T_NATIVE_DOUBLE, "m"));
-    frame_ds_.push_back(make(gf, "origin_z", 1, H5T_NATIVE_DOUBLE, "m"));
-    frame_ds_.push_back(make(gf, "wall_bottom_face_z", 1, H5T_NATIVE_DOUBLE, "m"));
-    frame_ds_.push_back(make(gf, "wall_top_face_z", 1, H5T_NATIVE_DOUBLE, "m"));
-    for (const auto& fi : field_info) field_ds_.push_back(make(gl, fi.name, 2, H5T_NATIVE_DOUBLE, fi.unit));
+    frame_ds_.push_back(make(gf, "time", 1, H5T_NATIVE_DOUBLE, unit("s")));
+    frame_ds_.push_back(make(gf, "wall_bottom_z", 1, H5T_NATIVE_DOUBLE, unit("m")));
+    frame_ds_.push_back(make(gf, "wall_top_z", 1, H5T_NATIVE_DOUBLE, unit("m")));
+    frame_ds_.push_back(make(gf, "origin_z", 1, H5T_NATIVE_DOUBLE, unit("m")));
+    frame_ds_.push_back(make(gf, "wall_bottom_face_z", 1, H5T_NATIVE_DOUBLE, unit("m")));
+    frame_ds_.push_back(make(gf, "wall_top_face_z", 1, H5T_NATIVE_DOUBLE, unit("m")));
+    for (const auto& fi : field_info) field_ds_.push_back(make(gl, fi.name, 2, H5T_NATIVE_DOUBLE, unit(fi.unit)));
   }
 
   void write(const LayerFrame& fr) override {
@@ -209,7 +218,8 @@ class Hdf5Writer final : public LayerWriter {
   }
 
  private:
-  H5Handle make(hid_t group, const char* name, int rank, hid_t type, const char* unit) {
+  std::string unit(const char* si) const { return unit_in(header_, si); }
+  H5Handle make(hid_t group, const char* name, int rank, hid_t type, const std::string& unit) {
     hsize_t dims[2] = {0, static_cast<hsize_t>(header_.n_layers)};
     hsize_t maxd[2] = {H5S_UNLIMITED, static_cast<hsize_t>(header_.n_layers)};
     hsize_t chunk[2] = {kChunkFrames, static_cast<hsize_t>(header_.n_layers)};

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "core/error.hpp"
+#include "core/units.hpp"
 #include "core/number.hpp"
 #include "io/atomic_file.hpp"
 #include "io/byte_source.hpp"
@@ -168,9 +169,11 @@ void write_table(const std::string& path, const Table& t, const core::Provenance
   for (const auto& c : t.comments) s += (c.rfind("#", 0) == 0 ? c : "# " + c) + "\n";
   s += t.meta.lines();
   s += "#";
+  const std::string* units = t.meta.find("units");  // an lj run's columns are labelled in lj units
+  const core::Units u = units && *units == "lj" ? core::Units::lj : core::Units::si;
   for (std::size_t c = 0; c < t.columns.size(); ++c) {
     s += (c ? "\t" : "") + t.columns[c].name;
-    if (!t.columns[c].unit.empty()) s += "[" + t.columns[c].unit + "]";
+    if (!t.columns[c].unit.empty()) s += "[" + core::unit_label(t.columns[c].unit, u) + "]";
   }
   s += "\n";
   const std::size_t rows = t.data.empty() ? 0 : t.data[0].size();

@@ -31,8 +31,79 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
               std::optional<io::Header> meta)
       : opt_(opt), prov_(prov), base_(std::move(base)), meta_(std::move(meta)) {}
 
-  void begin(const dump::Frame& first) override {
+  // The unit system: as asked, else the dump's ITEM: UNITS, else the metadata's (SI when it says none:
+  // our decks' metadata are SI); a dump or metadata that says otherwise than asked is refused.
+  core::Units resolve_units(const dump::Frame& f) const {
+    std::optional<core::Units> dump_units;
+    if (!f.header.units.empty()) {
+      dump_units = core::parse_units(f.header.units);
+      if (!dump_units)
+        throw core::InputError(f.header.where() + ": the dump's units are '" + f.header.units +
+                               "': only si and lj are supported (the labels of every output depend on them)");
+    }
+    const core::Units meta_units = meta_ && meta_->has("units") ? core::parse_units(meta_->text("units")).value_or(core::Units::si)
+                                                               : core::Units::si;
+    if (opt_.units && dump_units && *opt_.units != *dump_units)
+      throw core::UsageError(f.header.where() + ": the dump says its units are " + f.header.units + ", not the " +
+                             core::units_name(*opt_.units) + " asked for");
+    const core::Units u = opt_.units ? *opt_.units : dump_units ? *dump_units : meta_units;
+    if (meta_ && u != meta_units)
+      throw core::UsageError(opt_.meta + ": the metadata are in " + core::units_name(meta_units) + " units, the run in " +
+                             core::units_name(u));
+    return u;
+  }
+  // rho_s in lj units, from the grains' own mass and diameter (a dump without masses cannot give it)
+  double density_of_grains(const dump::Frame& f) const {
+    if (f.mass.empty())
+      throw core::InputError(f.header.where() + ": lj units: the solid density has no SI default; the dump has no mass "
+                             "column to take it from, so it must be given",
+                             core::Remedy::give_solid_density);
+    double sum = 0;
+    for (std::size_t i = 0; i < f.size(); ++i) sum += f.mass[i] / (M_PI / 6 * f.diameter[i] * f.diameter[i] * f.diameter[i]);
+    return sum / static_cast<double>(f.size());
+  }
+
+  // a frame with no grains to bin: no atoms yet (a pour's first frames), or only wall grains
+  // A box no thicker than its largest grain across the layers (dimension 2, or a monolayer): the
+  // packing fraction and the stresses here are those of a 3-D packing (sphere volumes, per volume), and
+  // in a slab one grain thick they would be numbers without meaning (a "packing fraction" of 0.42-0.51
+  // where the disks cover 0.84-0.87 of the area). Refused, until the method's 2-D form is built.
+  void refuse_two_dimensional(const dump::Frame& f) const {
+    double largest = 0;
+    for (double di : f.diameter) largest = std::max(largest, di);
+    static const char* const axis_name[3] = {"x", "y", "z"};
+    const auto p = dump::axis_permutation(opt_.normal_axis);
+    for (int a = 0; a < 2; ++a) {
+      const double thick = f.header.box.length(a);
+      const auto& v = a == 0 ? f.vx : f.vy;
+      // LAMMPS's dimension 2 keeps every grain in the plane: no velocity across it, ever
+      const bool planar = thick < 2 * largest && std::all_of(v.begin(), v.end(), [](double x) { return x == 0; });
+      if (planar || thick <= largest * (1 + 1e-9))
+        throw core::InputError(f.header.where() + ": the box is " + core::shortest(thick) + " thick along " + axis_name[p[a]] +
+                               (planar ? " and no grain moves along it: a 2-D simulation (LAMMPS dimension 2)"
+                                       : ", no more than its largest grain (" + core::shortest(largest) + "): a monolayer") +
+                               ", whose area fractions and stresses per area the 3-D method here does not compute (not supported)");
+    }
+  }
+
+  bool nothing_to_analyse(const dump::Frame& f) const override {
+    const auto& c = base_.classes;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const int t = f.type[i];
+      auto in = [t](const std::vector<int>& v) { return std::find(v.begin(), v.end(), t) != v.end(); };
+      if (!c.flow_types.empty() ? in(c.flow_types) : !(in(c.wall_types) || in(c.bottom_wall_types) || in(c.top_wall_types)))
+        return false;
+    }
+    return true;
+  }
+
+  void begin(const dump::Frame& first, const analysis::LeadingFrames& leading) override {
+    leading_ = leading;
+    refuse_two_dimensional(first);
     BinSettings s = base_;
+    const core::Units units = resolve_units(first);
+    if (units == core::Units::lj && !(opt_.rho_s > 0) && !(meta_ && meta_->has("rho_s_kg_per_m3")))
+      s.rho_s = density_of_grains(first);  // no SI default in lj units: the grains' own
     s.classes = resolve_wall_types(s.classes, first);
     double d = opt_.d;
     if (d <= 0 && meta_ && meta_->has("d_m")) d = meta_->number("d_m");
@@ -74,6 +145,7 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
       a.set("bottom_wall_types", s.classes.bottom_wall_types.empty() ? "none" : join(s.classes.bottom_wall_types));
       a.set("top_wall_types", s.classes.top_wall_types.empty() ? "none" : join(s.classes.top_wall_types));
     }
+    if (units == core::Units::lj) a.set("units", "lj");  // absent: SI
     a.set("d_m", core::shortest(d));
     a.set("rho_s_kg_per_m3", core::shortest(s.rho_s));
     a.set("box_x_m", core::shortest(first.header.box.length(0)));
@@ -98,6 +170,11 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
       a.set("gravity_m_per_s2", core::shortest(gl[0]) + " " + core::shortest(gl[1]) + " " + core::shortest(gl[2]));
       a.set("gravity_dump_frame_m_per_s2", meta_->text("gravity_m_per_s2"));
     }
+    if (leading.count > 0)
+      a.set("frames_without_grains_skipped", std::to_string(leading.count) + " (timesteps " +
+                                                 std::to_string(leading.first_timestep) + " to " +
+                                                 std::to_string(leading.last_timestep) + ", before the first grains)");
+    if (!opt_.selection_text.empty()) a.set("frame_selection", opt_.selection_text);
     if (meta_)  // the flow's metadata, carried forward for later tools (keys set above win)
       for (const auto& entry : meta_->entries())
         if (!a.has(entry.first)) a.set(entry.first, entry.second);
@@ -108,6 +185,7 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
   void collect(LayerFrame&& r) override { writer_->write(r); }
   void finish() override { writer_->close(); }
   int n_layers() const { return n_layers_; }
+  const analysis::LeadingFrames& leading() const { return leading_; }
 
  private:
   const BinOptions& opt_;
@@ -117,7 +195,29 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
   std::optional<LayerBinner> binner_;
   std::unique_ptr<io::LayerWriter> writer_;
   int n_layers_ = 0;
+  analysis::LeadingFrames leading_;
 };
+
+// The frame selection: by index in the input (0-based, last exclusive), by timestep (inclusive) and by
+// time (s, inclusive; a frame without ITEM: TIME at timestep * dt).
+std::function<bool(const dump::FrameHeader&, std::int64_t)> frame_selection(const BinOptions& opt, double dt) {
+  if (!opt.frames && !opt.timesteps && !opt.time_window) return {};
+  if (opt.time_window && !(dt > 0))
+    throw core::UsageError("a time window needs the frames' times: the dump has no ITEM: TIME here and no time step is known");
+  return [opt, dt](const dump::FrameHeader& h, std::int64_t index) {
+    if (const auto& f = opt.frames) {
+      if (index < f->first || (f->last && index >= *f->last) || (index - f->first) % f->stride != 0) return false;
+    }
+    if (const auto& t = opt.timesteps) {
+      if ((t->first && h.timestep < *t->first) || (t->last && h.timestep > *t->last)) return false;
+    }
+    if (const auto& w = opt.time_window) {
+      const double time = h.has_time ? h.time : static_cast<double>(h.timestep) * dt;
+      if ((w->t0 && time < *w->t0) || (w->t1 && time > *w->t1)) return false;
+    }
+    return true;
+  };
+}
 
 }  // namespace
 
@@ -168,8 +268,15 @@ BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
   analysis::LoopOptions lo;
   lo.threads = opt.threads;
   lo.progress = std::move(progress);
-  analysis::run_frame_loop(series, an, lo);
-  return BinSummary{series.frames_read(), series.frames_skipped(), an.n_layers()};
+  lo.select = frame_selection(opt, s.dt);
+  const analysis::LoopCounts counts = analysis::run_frame_loop(series, an, lo);
+  BinSummary sum;
+  sum.frames = counts.used;
+  sum.skipped = series.frames_skipped();
+  sum.not_selected = counts.not_selected;
+  sum.without_grains = counts.leading.count;
+  sum.n_layers = an.n_layers();
+  return sum;
 }
 
 }  // namespace ngf::tools

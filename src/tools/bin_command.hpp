@@ -1,11 +1,14 @@
 #pragma once
 // ngf-bin's job as a library call: dumps -> per-frame layer data.
+#include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/progress.hpp"
 #include "core/provenance.hpp"
+#include "core/units.hpp"
 
 #include "binning/layers.hpp"
 
@@ -31,10 +34,30 @@ struct BinOptions {
   std::vector<std::string> binary_columns;
   int threads = 1;
   int normal_axis = 2;              // the dump's axis the layers are normal to (0 x, 1 y, 2 z)
+  // frame selection (any of them; a frame must pass each given): by index in the input, by timestep, by time
+  struct IndexRange {
+    std::int64_t first = 0;
+    std::optional<std::int64_t> last;  // exclusive
+    std::int64_t stride = 1;
+  };
+  struct TimestepRange {
+    std::optional<std::int64_t> first, last;  // inclusive
+  };
+  struct TimeRange {
+    std::optional<double> t0, t1;  // s, inclusive
+  };
+  std::optional<IndexRange> frames;
+  std::optional<TimestepRange> timesteps;
+  std::optional<TimeRange> time_window;
+  std::string selection_text;  // the selection as asked, for the output's header
+  std::optional<core::Units> units;  // empty: the dump's ITEM: UNITS, else the metadata's, else SI
 };
 
 struct BinSummary {
-  std::int64_t frames = 0, skipped = 0;
+  std::int64_t frames = 0;          // binned
+  std::int64_t skipped = 0;         // repeated frames at file starts
+  std::int64_t not_selected = 0;    // left out by the selection
+  std::int64_t without_grains = 0;  // before the first grains (a pour's first frames)
   int n_layers = 0;
 };
 

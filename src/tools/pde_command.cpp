@@ -68,7 +68,7 @@ PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
   const auto& gdem = ps.fluidity_dem;
   const auto& rate = ps.shear_rate_pde;
   io::Table out;
-  for (const char* k : {"flow", "family", "top_bc", "d_m", "rho_s_kg_per_m3", "P_wall_Pa", "V_wall_m_per_s",
+  for (const char* k : {"flow", "family", "top_bc", "units", "d_m", "rho_s_kg_per_m3", "P_wall_Pa", "V_wall_m_per_s",
                         "gravity_m_per_s2", "scale"})
     if (t.meta.find(k)) out.meta.set(k, *t.meta.find(k));
   auto meta = [&](const std::string& k, const std::string& v2) { out.meta.set(k, v2); };

@@ -11,7 +11,11 @@
 #              silently): ngf-bin --wall-types 2,3 puts the walls where the deck says they are, and
 #              the profile's sigma_zz equals minus the flow's mean force on the wall per area (the
 #              load, plus the damping of the wall's mean velocity as it still rises).
-# Usage: foreign.sh FOREIGN_DECK_DIR BUILD_DIR WORKDIR [couette-y|tall-box ...]
+#   pour-flatwall  LAMMPS's examples/granular/in.pour.flatwall (lj units, a pour onto a flat floor):
+#              the empty first frame skipped and counted, grains per frame, the grains' volume from the
+#              layers, rho_s from the grains' mass, every label in lj units, a --timesteps selection.
+#   pour-2d    LAMMPS's examples/pour/in.pour.2d: refused as 2-D with one line.
+# Usage: foreign.sh FOREIGN_DECK_DIR BUILD_DIR WORKDIR [couette-y|tall-box|pour-flatwall|pour-2d ...]
 # (NGF_FOREIGN_REUSE=1 reuses a finished LAMMPS run in WORKDIR instead of running the deck again)
 set -euo pipefail
 fail() { echo "foreign $name: $*"; exit 1; }
@@ -90,6 +94,53 @@ main() {
       cols flags,velocity_x profile.tsv | awk -v v="$v" '$1 == 0 && ($2 <= 0 || $2 >= v) {bad++} END {exit bad > 0}' ||
         fail "a bulk layer moves faster than the top wall or backwards"
       echo "foreign $name: walls found at the deck's heights (bottom $gotb m, top $got m, below the box's mid-plane $zhi/2 m), sigma_zz $szz Pa (load -$p)"
+      ;;
+    pour-flatwall)
+      # LAMMPS's own example: a pour (its first frame empty), lj units, a flat floor; checked against
+      # what the deck printed at every dump (grains.txt: step, grains, their volume)
+      [ -s grains.txt ] || fail "the deck wrote no grains.txt"
+      "$build/ngf-bin" --units lj --walls 0,30 --dt 0.001 --weight slab dump.flatwall.txt.zst -o bins.h5 2> bin.err ||
+        fail "ngf-bin refused the pour: $(cat bin.err)"
+      empty=$(awk '!/^#/ && $2 == 0' grains.txt | wc -l)
+      [ "$empty" -ge 1 ] || fail "the deck's first dumps were not empty: not the case tested"
+      case $(h5attr bins.h5 frames_without_grains_skipped) in "$empty (timesteps 0 to "*) ;;
+        *) fail "frames_without_grains_skipped '$(h5attr bins.h5 frames_without_grains_skipped)', the deck's empty dumps: $empty" ;; esac
+      grep -q "$empty frames without grains skipped" bin.err || fail "the skipped frames were not said on stderr: $(cat bin.err)"
+      h5col() { h5dump -m %.12g -y -w 0 -A 0 -d "$2" "$1" | sed -n '/DATA {/,/}/p' | sed '1d;$d' | tr ',' '\n' | awk 'NF {print $1}'; }
+      # the grains in each frame, the deck's count at its step (the pour adds 926 ... 3000)
+      paste <(h5col bins.h5 /frames/timestep) <(h5col bins.h5 /frames/flow_grains) > frames.txt
+      awk 'NR == FNR {n[$1] = $2; next} !/^#/ && $2 > 0 && n[$1] != $2 {bad++} END {exit bad > 0}' frames.txt grains.txt ||
+        fail "grains per frame differ from the deck's (ngf-bin: $(tr '\n' ' ' < frames.txt))"
+      [ "$(wc -l < frames.txt)" -eq "$(awk '!/^#/ && $2 > 0' grains.txt | wc -l)" ] || fail "frames binned: $(wc -l < frames.txt), the deck's non-empty dumps: $(awk '!/^#/ && $2 > 0' grains.txt | wc -l)"
+      # the grains' volume in the last frame: sum of phi * area * layer width, slab weighting (exact)
+      dz=$(h5attr bins.h5 layer_width_sigma)
+      vol=$(h5dump -m %.12g -y -w 0 -A 0 -d /layers/packing_fraction bins.h5 | sed -n '/DATA {/,/}/p' | sed '1d;$d' | tr ',' '\n' |
+            awk -v n="$(h5attr bins.h5 n_layers)" -v dz="$dz" 'NF {v[NR] = $1; m = NR} END {for (k = m - n + 1; k <= m; k++) s += v[k]; printf "%.9g", s * 20 * 20 * dz}')
+      want=$(awk '!/^#/ {v = $3} END {print v}' grains.txt)
+      within "$vol" "$want" 1e-4 || fail "the grains' volume from the layers, $vol sigma^3, the deck's $want"
+      # the solid density from the grains' mass and diameter (no SI default in lj units): the deck's dens 1
+      within "$(h5attr bins.h5 rho_s_mass_per_sigma3)" 1 1e-5 || fail "rho_s $(h5attr bins.h5 rho_s_mass_per_sigma3), the deck's 1"
+      # every label in lj units, none in SI
+      "$build/ngf-average" -q --frames -5: --min-strain 0 bins.h5 -o profile.tsv
+      grep -q '^# units = lj$' profile.tsv || fail "the profile does not say units = lj"
+      if grep -E '^#' profile.tsv | grep -vE '^# (ngf-average|command:)' | grep -qE '\[(m|s|Pa|kg[^]]*|m/s[^]]*|1/s)\]|_(m|Pa|kg_per_m3|m_per_s2?|s) = '; then
+        fail "an SI label in an lj profile: $(grep -E '^#' profile.tsv | grep -oE '\[(m|s|Pa)\]|[a-z_]+_(m|Pa|s) = ' | head -3 | tr '\n' ' ')"
+      fi
+      grep -q 'z\[sigma\]' profile.tsv && grep -q 'stress_zz\[epsilon/sigma^3\]' profile.tsv || fail "no z[sigma] or stress_zz[epsilon/sigma^3] column"
+      # a selection by timestep: the frames from step 2000 on
+      "$build/ngf-bin" -q --units lj --walls 0,30 --dt 0.001 --timesteps 2000: dump.flatwall.txt.zst -o sel.h5
+      [ "$(h5col sel.h5 /frames/timestep | head -1)" = 2000 ] && [ "$(h5col sel.h5 /frames/timestep | wc -l)" -eq "$(awk '!/^#/ && $1 >= 2000' grains.txt | wc -l)" ] ||
+        fail "--timesteps 2000: gave timesteps $(h5col sel.h5 /frames/timestep | tr '\n' ' ')"
+      [ "$(h5attr sel.h5 frame_selection)" = "timesteps 2000:" ] || fail "frame_selection '$(h5attr sel.h5 frame_selection)'"
+      echo "foreign $name: $empty empty frame skipped and said, grains per frame as the deck's ($(head -1 frames.txt | cut -f2) ... $(tail -1 frames.txt | cut -f2)), volume $vol sigma^3 (deck $want), rho_s 1, every label lj"
+      ;;
+    pour-2d)
+      # LAMMPS's own 2-D pour: refused with one line, not a silent sphere-volume fraction
+      rc=0; "$build/ngf-bin" --axis y --walls 0,50 --dt 0.001 --rho-s 1 dump.pour2d.txt.zst -o bins.h5 2> bin.err || rc=$?
+      [ $rc -eq 1 ] || fail "exit $rc on a 2-D dump, expected 1 (a refusal): $(cat bin.err)"
+      grep -q "a 2-D simulation (LAMMPS dimension 2)" bin.err && [ "$(wc -l < bin.err)" -le 2 ] || fail "not the 2-D refusal: $(cat bin.err)"
+      [ ! -e bins.h5 ] || fail "an output was left behind"
+      echo "foreign $name: refused: $(grep -o 'the box is.*' bin.err | cut -c1-90)..."
       ;;
     *) fail "unknown case" ;;
     esac

@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "core/number.hpp"
+#include "core/units.hpp"
 #include "io/byte_source.hpp"
 #include "io/header.hpp"
 #include "io/parameters.hpp"
@@ -70,6 +71,37 @@ TEST(Number, FastPathIsFastFloatBitForBit) {
       EXPECT_EQ(std::memcmp(&ours, &theirs, sizeof ours), 0) << "'" << text << "': " << ours << " vs " << theirs;
     }
   }
+}
+
+// lj units (issue 33): every SI symbol of a label and every SI-named key in lj's, and back; the SI
+// labels unchanged; mu_s is a friction coefficient, not seconds.
+TEST(Units, LabelsAndKeysInLjUnits) {
+  using core::Units;
+  EXPECT_EQ(core::unit_label("m", Units::lj), "sigma");
+  EXPECT_EQ(core::unit_label("m^2/s^2", Units::lj), "sigma^2/tau^2");
+  EXPECT_EQ(core::unit_label("Pa", Units::lj), "epsilon/sigma^3");
+  EXPECT_EQ(core::unit_label("kg/m^3", Units::lj), "mass/sigma^3");
+  EXPECT_EQ(core::unit_label("1/s", Units::lj), "1/tau");
+  EXPECT_EQ(core::unit_label("1", Units::lj), "1");
+  EXPECT_EQ(core::unit_label("m/s", Units::si), "m/s");
+  for (const auto& [si, lj] : std::vector<std::pair<std::string, std::string>>{
+           {"d_m", "d_sigma"}, {"P_wall_Pa", "P_wall_epsilon_per_sigma3"}, {"gravity_m_per_s2", "gravity_sigma_per_tau2"},
+           {"V_wall_m_per_s", "V_wall_sigma_per_tau"}, {"rho_s_kg_per_m3", "rho_s_mass_per_sigma3"}, {"dt_s", "dt_tau"},
+           {"gamman_per_s", "gamman_per_tau"}, {"kn_N_per_m", "kn_epsilon_per_sigma2"}}) {
+    EXPECT_EQ(core::key_in_units(si, Units::lj), lj);
+    EXPECT_EQ(core::canonical_key(lj), si);
+    EXPECT_EQ(core::key_in_units(si, Units::si), si);
+  }
+  EXPECT_EQ(core::key_in_units("mu_s", Units::lj), "mu_s");
+  EXPECT_EQ(core::key_in_units("flow", Units::lj), "flow");
+  // a header with units = lj writes its SI-named keys in lj's, and reads them back by their SI names
+  io::Header h{{"units", "lj"}, {"d_m", "0.75"}, {"mu_s", "0.37"}};
+  EXPECT_EQ(h.lines(), "# units = lj\n# d_sigma = 0.75\n# mu_s = 0.37\n");
+  io::Header back;
+  std::string k, v;
+  for (const char* line : {"units = lj", "d_sigma = 0.75"})
+    if (io::parse_header_entry(line, k, v)) back.set(k, v);
+  EXPECT_EQ(back.number("d_m"), 0.75);
 }
 
 TEST(Header, OrderedEntriesAndErrorsNamingTheSource) {
