@@ -10,6 +10,8 @@
 #   equal to a profile quantity's column name, or its "_se" column, anywhere else in src/ or apps/.
 #   (io/layer_schema.cpp and io/pde_format.cpp own the layer data's and the PDE output's own columns; a
 #   line that uses such a word in another sense says so with the comment "not a column".)
+# - a metadata key is named only by its owner (src/io/metadata_keys.hpp): no string literal equal to a
+#   key elsewhere in src/ ({"flow", "1"}, a table column of that name, and lines saying "not key" aside).
 #   scripts/check-contracts.sh [ROOT]     (ROOT holds src/ and apps/; default: the repository)
 set -euo pipefail
 root=${1:-$(cd "$(dirname "$0")/.." && pwd)}
@@ -40,5 +42,17 @@ if [ -f "$owner" ]; then
       grep -v -e "^$owner:" -e '^src/io/layer_schema.cpp:' -e '^src/io/pde_format.cpp:' -e 'not a column' | cut -d: -f1,2 || true)
   done
 fi
-[ "$bad" = 0 ] && echo "contracts: one number parser, no shell and no option names in the library, profile columns named by their owner"
+# the metadata keys have one owner (src/io/metadata_keys.hpp): no string literal equal to one of them
+# elsewhere in src/, but for a table column of the same name ({"flow", "1"}) or a line that says "not key"
+keys_owner=src/io/metadata_keys.hpp
+if [ -f "$keys_owner" ]; then
+  keys=$(grep -o '= "[A-Za-z0-9_]*";' "$keys_owner" | tr -d '=" ;' || true)
+  [ -n "$keys" ] || { echo "$keys_owner: no keys found"; exit 1; }
+  pattern=$(tr '\n' '|' <<<"$keys" | sed 's/|$//')
+  report "a metadata key spelt outside its owner ($keys_owner: use io::key::)" < <(find src -name '*.[ch]pp' -print0 | sort -z |
+    xargs -0 -r perl -ne 'BEGIN {$k = shift @ARGV} next if m{^\s*//} || /not key/; my $c = $_; $c =~ s{//.*}{};
+      while ($c =~ /"((?:[^"\\]|\\.)*)"(\s*,\s*")?/g) { my ($w, $col) = ($1, $2); if (!$col && $w =~ /^(?:$k)$/) { print "$ARGV:$.\n"; last } } close ARGV if eof' "$pattern" |
+    grep -v "^$keys_owner:" || true)
+fi
+[ "$bad" = 0 ] && echo "contracts: one number parser, no shell and no option names in the library, profile columns named by their owner, metadata keys by theirs"
 exit "$bad"

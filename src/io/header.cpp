@@ -1,4 +1,5 @@
 #include "io/header.hpp"
+#include "io/metadata_keys.hpp"
 
 #include <fstream>
 
@@ -43,7 +44,7 @@ std::vector<int> Header::integers(const std::string& key) const {
 }
 
 std::string Header::key_as_written(const std::string& key) const {
-  const std::string* u = find("units");
+  const std::string* u = find(key::units);
   return u && *u == "lj" ? core::key_in_units(key, core::Units::lj) : key;
 }
 

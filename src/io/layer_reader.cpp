@@ -1,4 +1,5 @@
 #include "io/layer_reader.hpp"
+#include "io/metadata_keys.hpp"
 
 #include <hdf5.h>
 
@@ -32,9 +33,9 @@ bool is_hdf5(const std::string& path) {
 }
 
 void fill_origin(LayerSeries& s) {
-  const std::string* o = s.attributes.find("grid_origin");
+  const std::string* o = s.attributes.find(io::key::grid_origin);
   const bool box = o && o->rfind("box", 0) == 0;
-  s.origin_z = box ? std::vector<double>(s.frames(), s.attributes.number("box_z_lo_m")) : s.wall_bottom_z;
+  s.origin_z = box ? std::vector<double>(s.frames(), s.attributes.number(io::key::box_z_lo_m)) : s.wall_bottom_z;
 }
 
 LayerSeries from_table(const Table& t) {
@@ -44,10 +45,10 @@ LayerSeries from_table(const Table& t) {
   const std::string* fmt = t.meta.find("format");
   if (!fmt || fmt->rfind("ngf-layers-tsv", 0) != 0)
     throw core::InputError(t.source + ": not ngf-bin layer data (no '# format = ngf-layers-tsv' line)");
-  s.layer_width = t.meta.number("layer_width_m");
-  const double nl = t.meta.number("n_layers");
+  s.layer_width = t.meta.number(io::key::layer_width_m);
+  const double nl = t.meta.number(io::key::n_layers);
   if (!(nl >= 1 && nl <= 1e6 && nl == std::floor(nl)))
-    throw core::InputError(t.source + ": n_layers = " + t.meta.text("n_layers") + " is not a layer count");
+    throw core::InputError(t.source + ": n_layers = " + t.meta.text(io::key::n_layers) + " is not a layer count");
   s.n_layers = static_cast<int>(nl);
   if (!(s.layer_width > 0)) throw core::InputError(t.source + ": layer_width_m must be positive");
   const auto& frame = t.column("frame");
@@ -154,8 +155,8 @@ LayerSeries from_hdf5(hid_t f, const std::string& path) {
   s.attributes.remove_if([](const std::string& k) {
     return k == "provenance" || k == "command" || k == "tool" || k == "format" || k == "format_version";
   });
-  s.layer_width = s.attributes.number("layer_width_m");
-  const double nl = s.attributes.number("n_layers");
+  s.layer_width = s.attributes.number(io::key::layer_width_m);
+  const double nl = s.attributes.number(io::key::n_layers);
   if (!(nl >= 1 && nl <= 1e6 && nl == std::floor(nl))) throw core::InputError(path + ": n_layers is not a layer count");
   if (!(s.layer_width > 0)) throw core::InputError(path + ": layer_width_m must be positive");
   s.n_layers = static_cast<int>(nl);
@@ -261,12 +262,12 @@ LayerSeries merge_layer_series(std::vector<LayerSeries> parts, bool allow_gaps) 
   };
   for (std::size_t p = 1; p < parts.size(); ++p) {
     const LayerSeries& b = parts[p];
-    if (!same(b, "flow"))
-      throw core::InputError(b.source + ": flow '" + (b.attributes.find("flow") ? *b.attributes.find("flow") : "?") +
-                             "' differs from " + a.source + " ('" + (a.attributes.find("flow") ? *a.attributes.find("flow") : "?") +
+    if (!same(b, key::flow))
+      throw core::InputError(b.source + ": flow '" + (b.attributes.find(io::key::flow) ? *b.attributes.find(io::key::flow) : "?") +
+                             "' differs from " + a.source + " ('" + (a.attributes.find(io::key::flow) ? *a.attributes.find(io::key::flow) : "?") +
                              "'): parts of different flows");
     if (b.n_layers != a.n_layers || std::abs(b.layer_width - a.layer_width) > 1e-12 * a.layer_width ||
-        !same(b, "grid_origin") || !same(b, "weighting"))
+        !same(b, key::grid_origin) || !same(b, key::weighting))
       throw core::InputError(b.source + ": layer grid (" + std::to_string(b.n_layers) + " layers of " +
                              std::to_string(b.layer_width) + " m, origin and weighting) differs from " + a.source);
     if (b.has_wall_faces() != a.has_wall_faces())

@@ -1,4 +1,5 @@
 #include "io/layer_writer.hpp"
+#include "io/metadata_keys.hpp"
 
 #include <hdf5.h>
 #include <unistd.h>
@@ -26,7 +27,7 @@ namespace {
 
 // a unit as this file's header's unit system writes it
 std::string unit_in(const LayerFileHeader& h, const char* si) {
-  const std::string* u = h.attributes.find("units");
+  const std::string* u = h.attributes.find(io::key::units);
   return core::unit_label(si, u && *u == "lj" ? core::Units::lj : core::Units::si);
 }
 

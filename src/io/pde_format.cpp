@@ -1,4 +1,5 @@
 #include "io/pde_format.hpp"
+#include "io/metadata_keys.hpp"
 
 #include "core/error.hpp"
 
@@ -37,7 +38,7 @@ PdeFile read_pde(Table table) {
   p.table = std::move(table);
   const Table& t = p.table;
   require_format(t, pde_format_key, pde_format_tag, "ngf-pde-solve output");
-  if (!t.meta.find("flow")) throw core::InputError(t.source + ": no flow name in the header");
+  if (!t.meta.find(io::key::flow)) throw core::InputError(t.source + ": no flow name in the header");
   for (std::size_t k = 0; k < pde_columns.size(); ++k)
     if (k >= t.columns.size() || t.columns[k].name != pde_columns[k].name)
       throw core::InputError(t.source + ": column " + std::to_string(k + 1) + " is '" +

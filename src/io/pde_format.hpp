@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "io/table.hpp"
+#include "io/metadata_keys.hpp"
 
 namespace ngf::io {
 
@@ -46,7 +47,7 @@ class PdeFile {
   Table table;
   const std::string& source() const { return table.source; }
   const std::vector<double>& column(PdeColumn c) const { return table.data[c]; }
-  const std::string& flow() const { return table.meta.text("flow"); }
+  const std::string& flow() const { return table.meta.text(io::key::flow); }
   // the material it was solved with (InputError naming the file when a key is missing)
   double A() const { return table.meta.number(pde_key_A); }
   double mu_s() const { return table.meta.number(pde_key_mu_s); }

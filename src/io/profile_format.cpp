@@ -1,4 +1,5 @@
 #include "io/profile_format.hpp"
+#include "io/metadata_keys.hpp"
 
 #include "core/error.hpp"
 
@@ -121,16 +122,16 @@ void ProfileFile::use_grain_size(GrainSize want) {
 }
 
 std::string ProfileFile::flow() const {
-  const std::string* f = table.meta.find("flow");
+  const std::string* f = table.meta.find(io::key::flow);
   return f ? *f : table.source;
 }
 FlowFamily ProfileFile::family() const {
-  const std::string* f = table.meta.find("family");
+  const std::string* f = table.meta.find(io::key::family);
   return parse_family(f ? *f : "");
 }
-double ProfileFile::d() const { return table.meta.number("d_m"); }
-double ProfileFile::rho_s() const { return table.meta.number("rho_s_kg_per_m3"); }
-double ProfileFile::layer_width() const { return table.meta.number("layer_width_m"); }
+double ProfileFile::d() const { return table.meta.number(io::key::d_m); }
+double ProfileFile::rho_s() const { return table.meta.number(io::key::rho_s_kg_per_m3); }
+double ProfileFile::layer_width() const { return table.meta.number(io::key::layer_width_m); }
 std::string ProfileFile::equilibrium() const {
   const std::string* e = table.meta.find("equilibrium_pass");
   return e ? *e : "not checked";

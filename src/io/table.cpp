@@ -1,4 +1,5 @@
 #include "io/table.hpp"
+#include "io/metadata_keys.hpp"
 
 #include <cerrno>
 #include <charconv>
@@ -169,7 +170,7 @@ void write_table(const std::string& path, const Table& t, const core::Provenance
   for (const auto& c : t.comments) s += (c.rfind("#", 0) == 0 ? c : "# " + c) + "\n";
   s += t.meta.lines();
   s += "#";
-  const std::string* units = t.meta.find("units");  // an lj run's columns are labelled in lj units
+  const std::string* units = t.meta.find(io::key::units);  // an lj run's columns are labelled in lj units
   const core::Units u = units && *units == "lj" ? core::Units::lj : core::Units::si;
   for (std::size_t c = 0; c < t.columns.size(); ++c) {
     s += (c ? "\t" : "") + t.columns[c].name;

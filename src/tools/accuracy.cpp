@@ -1,4 +1,5 @@
 #include "tools/accuracy.hpp"
+#include "io/metadata_keys.hpp"
 #include "io/file_identity.hpp"
 
 #include <algorithm>
@@ -194,7 +195,7 @@ std::string format_accuracy(const std::vector<Accuracy>& a, const io::Table& t, 
        "bias_se as value_se, RMS and max |difference|, rms_z = RMS of difference/combined se\n"
        "# NA: not available (no reference, or the input has no standard errors)\n";
   io::Header h;
-  for (const char* k : {"flow", "family", "scale", "kappa", "layer_width_d", "weighting", "averaged_frames"})
+  for (const char* k : {io::key::flow, io::key::family, io::key::scale, io::key::kappa, io::key::layer_width_d, io::key::weighting, "averaged_frames"})
     if (const std::string* v = t.meta.find(k)) h.set(k, *v);
   h.set("table", t.source);
   h.set("reference", reference ? reference->source : "none");

@@ -1,4 +1,5 @@
 #include "tools/average_command.hpp"
+#include "io/metadata_keys.hpp"
 #include "io/file_identity.hpp"
 
 #include <charconv>
@@ -47,8 +48,8 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
   const io::LayerSeries* series = &merged;
 
   ProfileSettings ps = opt.profile;
-  if (!(ps.d > 0) && merged.attributes.find("d_m")) ps.d = merged.attributes.number("d_m");
-  if (!(ps.rho_s > 0) && merged.attributes.find("rho_s_kg_per_m3")) ps.rho_s = merged.attributes.number("rho_s_kg_per_m3");
+  if (!(ps.d > 0) && merged.attributes.find(io::key::d_m)) ps.d = merged.attributes.number(io::key::d_m);
+  if (!(ps.rho_s > 0) && merged.attributes.find(io::key::rho_s_kg_per_m3)) ps.rho_s = merged.attributes.number(io::key::rho_s_kg_per_m3);
 
   // frame selection
   FrameRange r{0, merged.frames(), "all frames"};
@@ -75,23 +76,23 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
   AverageResult res;
   res.profile = compute_profile(s, r.first, r.last, ps);
   const Profile& p = res.profile;
-  res.flow = s.attributes.find("flow") ? *s.attributes.find("flow") : "";
+  res.flow = s.attributes.find(io::key::flow) ? *s.attributes.find(io::key::flow) : "";
 
   // forcing, for the equilibrium check
   Forcing f;
   if (opt.gravity) {
     // given in the dump's frame: into the layers' (the layer data's gradient axis)
     f.gravity = *opt.gravity;
-    if (const std::string* ax = s.attributes.find("gradient_axis"); ax && (*ax == "x" || *ax == "y"))
+    if (const std::string* ax = s.attributes.find(io::key::gradient_axis); ax && (*ax == "x" || *ax == "y"))
       f.gravity = dump::to_layer_frame(f.gravity, *ax == "x" ? 0 : 1);
   }
-  else if (s.attributes.find("gravity_m_per_s2"))
-    f.gravity = io::parse_vector3(*s.attributes.find("gravity_m_per_s2"), s.source + ": gravity_m_per_s2");
-  const std::string* top = s.attributes.find("top_bc");
+  else if (s.attributes.find(io::key::gravity_m_per_s2))
+    f.gravity = io::parse_vector3(*s.attributes.find(io::key::gravity_m_per_s2), s.source + ": gravity_m_per_s2");
+  const std::string* top = s.attributes.find(io::key::top_bc);
   f.top_pressure = top && *top == "pressure";  // top_bc: not a column
-  f.wall_pressure = opt.wall_pressure >= 0 ? opt.wall_pressure : (s.attributes.find("P_wall_Pa") ? s.attributes.number("P_wall_Pa") : 0);
+  f.wall_pressure = opt.wall_pressure >= 0 ? opt.wall_pressure : (s.attributes.find(io::key::P_wall_Pa) ? s.attributes.number(io::key::P_wall_Pa) : 0);
   if (opt.wall_pressure >= 0) f.top_pressure = true;
-  const bool know_forcing = opt.gravity || s.attributes.find("gravity_m_per_s2");
+  const bool know_forcing = opt.gravity || s.attributes.find(io::key::gravity_m_per_s2);
   if (f.top_pressure && !(f.wall_pressure > 0))
     throw core::InputError(s.source + ": a pressure-controlled flow without P_wall_Pa (the top wall's pressure is not known)");
   if (know_forcing) {
@@ -110,7 +111,7 @@ AverageResult run_average(const AverageOptions& opt, const core::Provenance& pro
   // the table
   io::Table t;
   for (const auto& kv : s.attributes)
-    if (kv.first != "n_layers") t.meta.set(kv.first, kv.second);
+    if (kv.first != io::key::n_layers) t.meta.set(kv.first, kv.second);
   auto meta = [&](const std::string& k, const std::string& v) { t.meta.set(k, v); };
   meta(io::profile_format_key, io::profile_format_tag);
   meta("input", s.source);

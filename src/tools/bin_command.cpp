@@ -1,4 +1,5 @@
 #include "tools/bin_command.hpp"
+#include "io/metadata_keys.hpp"
 #include "io/file_identity.hpp"
 
 #include <algorithm>
@@ -41,7 +42,7 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
         throw core::InputError(f.header.where() + ": the dump's units are '" + f.header.units +
                                "': only si and lj are supported (the labels of every output depend on them)");
     }
-    const core::Units meta_units = meta_ && meta_->has("units") ? core::parse_units(meta_->text("units")).value_or(core::Units::si)
+    const core::Units meta_units = meta_ && meta_->has(io::key::units) ? core::parse_units(meta_->text(io::key::units)).value_or(core::Units::si)
                                                                : core::Units::si;
     if (opt_.units && dump_units && *opt_.units != *dump_units)
       throw core::UsageError(f.header.where() + ": the dump says its units are " + f.header.units + ", not the " +
@@ -102,11 +103,11 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     refuse_two_dimensional(first);
     BinSettings s = base_;
     const core::Units units = resolve_units(first);
-    if (units == core::Units::lj && !(opt_.rho_s > 0) && !(meta_ && meta_->has("rho_s_kg_per_m3")))
+    if (units == core::Units::lj && !(opt_.rho_s > 0) && !(meta_ && meta_->has(io::key::rho_s_kg_per_m3)))
       s.rho_s = density_of_grains(first);  // no SI default in lj units: the grains' own
     s.classes = resolve_wall_types(s.classes, first);
     double d = opt_.d;
-    if (d <= 0 && meta_ && meta_->has("d_m")) d = meta_->number("d_m");
+    if (d <= 0 && meta_ && meta_->has(io::key::d_m)) d = meta_->number(io::key::d_m);
     if (d <= 0) {  // mean diameter of the first frame's grains (walls are of the same material)
       double sum = 0;
       for (double di : first.diameter) sum += di;
@@ -129,11 +130,11 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     h.layer_width = s.layer_width;
     h.n_layers = s.n_layers;
     auto& a = h.attributes;
-    a.set("layer_width_m", core::shortest(s.layer_width));
-    a.set("layer_width_d", core::shortest(opt_.layer_width_d));
-    a.set("n_layers", std::to_string(s.n_layers));
-    a.set("weighting", to_string(s.weighting));
-    a.set("grid_origin", s.origin == Origin::box_bottom ? "box bottom"
+    a.set(io::key::layer_width_m, core::shortest(s.layer_width));
+    a.set(io::key::layer_width_d, core::shortest(opt_.layer_width_d));
+    a.set(io::key::n_layers, std::to_string(s.n_layers));
+    a.set(io::key::weighting, to_string(s.weighting));
+    a.set(io::key::grid_origin, s.origin == Origin::box_bottom ? "box bottom"
                                   : s.flat_walls         ? "bottom wall plane"
                                                          : "bottom wall surface, mean(z+R)");
     a.set("wall_faces", s.flat_walls ? "the wall planes"
@@ -142,17 +143,17 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     if (s.flat_walls) {
       a.set("flat_walls_m", core::shortest(s.flat_walls->at(0)) + " " + core::shortest(s.flat_walls->at(1)));
     } else {
-      a.set("bottom_wall_types", s.classes.bottom_wall_types.empty() ? "none" : join(s.classes.bottom_wall_types));
-      a.set("top_wall_types", s.classes.top_wall_types.empty() ? "none" : join(s.classes.top_wall_types));
+      a.set(io::key::bottom_wall_types, s.classes.bottom_wall_types.empty() ? "none" : join(s.classes.bottom_wall_types));
+      a.set(io::key::top_wall_types, s.classes.top_wall_types.empty() ? "none" : join(s.classes.top_wall_types));
     }
-    if (units == core::Units::lj) a.set("units", "lj");  // absent: SI
-    a.set("d_m", core::shortest(d));
-    a.set("rho_s_kg_per_m3", core::shortest(s.rho_s));
-    a.set("box_x_m", core::shortest(first.header.box.length(0)));
-    a.set("box_y_m", core::shortest(first.header.box.length(1)));
-    a.set("box_z_lo_m", core::shortest(first.header.box.lo[2]));
-    a.set("box_z_hi_m", core::shortest(first.header.box.hi[2]));
-    a.set("flow_types", s.classes.flow_types.empty() ? "all non-wall" : join(s.classes.flow_types));
+    if (units == core::Units::lj) a.set(io::key::units, "lj");  // absent: SI
+    a.set(io::key::d_m, core::shortest(d));
+    a.set(io::key::rho_s_kg_per_m3, core::shortest(s.rho_s));
+    a.set(io::key::box_x_m, core::shortest(first.header.box.length(0)));
+    a.set(io::key::box_y_m, core::shortest(first.header.box.length(1)));
+    a.set(io::key::box_z_lo_m, core::shortest(first.header.box.lo[2]));
+    a.set(io::key::box_z_hi_m, core::shortest(first.header.box.hi[2]));
+    a.set(io::key::flow_types, s.classes.flow_types.empty() ? "all non-wall" : join(s.classes.flow_types));
     a.set("stress_kinetic", "from velocity fluctuations about the interpolated layer mean");
     a.set("stress_contact", s.stress ? "per-atom virial (LAMMPS stress/atom), xy xz yz = dx*fy dx*fz dy*fz"
                                               : "not computed (no stress asked for)");
@@ -161,14 +162,14 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     // the flow metadata are given in the layers' frame from here on, the dump's kept beside
     static const char* const axis_name[3] = {"x", "y", "z"};
     const auto p = dump::axis_permutation(opt_.normal_axis);
-    a.set("gradient_axis", axis_name[opt_.normal_axis]);
+    a.set(io::key::gradient_axis, axis_name[opt_.normal_axis]);
     a.set("layer_frame_axes", std::string("x y z = the dump's ") + axis_name[p[0]] + " " + axis_name[p[1]] + " " +
                                            axis_name[p[2]]);
-    if (meta_ && meta_->has("gravity_m_per_s2") && opt_.normal_axis != 2) {
-      const auto g = io::parse_vector3(meta_->text("gravity_m_per_s2"), opt_.meta + ": gravity_m_per_s2");
+    if (meta_ && meta_->has(io::key::gravity_m_per_s2) && opt_.normal_axis != 2) {
+      const auto g = io::parse_vector3(meta_->text(io::key::gravity_m_per_s2), opt_.meta + ": gravity_m_per_s2");
       const auto gl = dump::to_layer_frame(g, opt_.normal_axis);
-      a.set("gravity_m_per_s2", core::shortest(gl[0]) + " " + core::shortest(gl[1]) + " " + core::shortest(gl[2]));
-      a.set("gravity_dump_frame_m_per_s2", meta_->text("gravity_m_per_s2"));
+      a.set(io::key::gravity_m_per_s2, core::shortest(gl[0]) + " " + core::shortest(gl[1]) + " " + core::shortest(gl[2]));
+      a.set(io::key::gravity_dump_frame_m_per_s2, meta_->text(io::key::gravity_m_per_s2));
     }
     if (leading.count > 0)
       a.set("frames_without_grains_skipped", std::to_string(leading.count) + " (timesteps " +
@@ -238,8 +239,8 @@ BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
   BinSettings s;
   s.weighting = opt.weighting;
   s.origin = opt.origin;
-  s.rho_s = opt.rho_s > 0 ? opt.rho_s : (meta && meta->has("rho_s_kg_per_m3") ? meta->number("rho_s_kg_per_m3") : 2500);
-  s.dt = opt.dt > 0 ? opt.dt : (meta && meta->has("dt_s") ? meta->number("dt_s") : 0);
+  s.rho_s = opt.rho_s > 0 ? opt.rho_s : (meta && meta->has(io::key::rho_s_kg_per_m3) ? meta->number(io::key::rho_s_kg_per_m3) : 2500);
+  s.dt = opt.dt > 0 ? opt.dt : (meta && meta->has(io::key::dt_s) ? meta->number(io::key::dt_s) : 0);
   s.stress = !opt.no_stress;
   s.classes.flow_types = opt.flow_types;
   s.classes.wall_types = opt.wall_types;
@@ -252,10 +253,10 @@ BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
     s.flat_walls = std::array<double, 2>{opt.flat_walls[0], opt.flat_walls[1]};
   }
   if (meta) {
-    if (s.classes.flow_types.empty() && meta->has("flow_types")) s.classes.flow_types = meta->integers("flow_types");
+    if (s.classes.flow_types.empty() && meta->has(io::key::flow_types)) s.classes.flow_types = meta->integers(io::key::flow_types);
     if (!walls_given && !s.flat_walls) {
-      if (meta->has("bottom_wall_types")) s.classes.bottom_wall_types = meta->integers("bottom_wall_types");
-      if (meta->has("top_wall_types")) s.classes.top_wall_types = meta->integers("top_wall_types");
+      if (meta->has(io::key::bottom_wall_types)) s.classes.bottom_wall_types = meta->integers(io::key::bottom_wall_types);
+      if (meta->has(io::key::top_wall_types)) s.classes.top_wall_types = meta->integers(io::key::top_wall_types);
     }
   }
   dump::ReaderOptions ro;

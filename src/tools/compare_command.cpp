@@ -1,4 +1,5 @@
 #include "tools/compare_command.hpp"
+#include "io/metadata_keys.hpp"
 #include "io/file_identity.hpp"
 #include "io/headline_format.hpp"
 #include "tools/comparison.hpp"
@@ -215,7 +216,7 @@ Comparison compare_flows(std::vector<io::ProfileFile> profiles, const io::Parame
       fr.pairs.op_line.add(L.g_op, g_line(z[r]));
     }
     // figure data: stresses with the equilibrium predictions
-    const std::string* gs = t.meta.find("gravity_m_per_s2");
+    const std::string* gs = t.meta.find(io::key::gravity_m_per_s2);
     const auto G = gs ? io::parse_vector3(*gs, t.source + ": gravity_m_per_s2") : std::array<double, 3>{0, 0, 0};
     const double w = prof.layer_width();
     const auto &phi = prof.value(q_packing_fraction), &szz = prof.value(q_stress_zz), &sxz = prof.value(q_stress_xz);
@@ -348,6 +349,7 @@ io::Table summary_table(const Comparison& c) {
                         "baselines: local = the local mu(I) solution (A -> 0; zero where mu <= mu_s, floored at " +
                         core::shortest(kLocalFloor) + " of the flow's median g_op), line = straight line in ln g between "
                         "the PDE's boundary values; family: 0 planar, 1 gravity, 2 chute, 3 other");
+  // columns, not keys
   st.columns = {{"flow", "1"},          {"family", "1"},       {"layers", "1"},       {"rms_ln_op_pde", "1"},
                 {"max_ln_op_pde", "1"}, {"rms_ln_op_micro", "1"}, {"max_ln_op_micro", "1"}, {"rms_ln_pde_micro", "1"},
                 {"max_ln_pde_micro", "1"}, {"velocity_rel_rms", "1"}, {"bias_ln_op_pde", "1"}, {"bias_ln_op_micro", "1"},

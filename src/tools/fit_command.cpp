@@ -184,7 +184,7 @@ std::string rms_row(const std::string& name, const LogRms& r) {
 
 }  // namespace
 
-const char* to_string(MuPoints m) { return m == MuPoints::flow ? "flow" : "layers"; }
+const char* to_string(MuPoints m) { return m == MuPoints::flow ? "flow" : "layers"; }  // not keys
 
 // ------------------------------------------------------------------ compute
 FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& opt) {
@@ -636,7 +636,7 @@ io::Table collapse_table(const FittedLaws& L) {
   for (std::size_t i = 0; i < L.flows.size(); ++i)
     t.meta.set("flow_" + std::to_string(i), L.flows[i].name + " " + io::family_name(L.flows[i].family));
   t.comments.push_back("# family: 0 planar (one bulk point per flow), 1 gravity, 2 chute, 3 other");
-  t.columns = {{"flow", "1"},
+  t.columns = {{"flow", "1"},  // columns, not keys
                {"family", "1"},
                io::quantity_column(io::q_packing_fraction_smoothed),
                io::quantity_error_column(io::q_packing_fraction_smoothed),

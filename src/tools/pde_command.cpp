@@ -1,4 +1,5 @@
 #include "tools/pde_command.hpp"
+#include "io/metadata_keys.hpp"
 #include "io/file_identity.hpp"
 
 #include "pde/profile_problem.hpp"
@@ -68,8 +69,9 @@ PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
   const auto& gdem = ps.fluidity_dem;
   const auto& rate = ps.shear_rate_pde;
   io::Table out;
-  for (const char* k : {"flow", "family", "top_bc", "units", "d_m", "rho_s_kg_per_m3", "P_wall_Pa", "V_wall_m_per_s",
-                        "gravity_m_per_s2", "scale"})
+  for (const char* k : {io::key::flow, io::key::family, io::key::top_bc, io::key::units, io::key::d_m,
+                        io::key::rho_s_kg_per_m3, io::key::P_wall_Pa, io::key::V_wall_m_per_s, io::key::gravity_m_per_s2,
+                        io::key::scale})
     if (t.meta.find(k)) out.meta.set(k, *t.meta.find(k));
   auto meta = [&](const std::string& k, const std::string& v2) { out.meta.set(k, v2); };
   meta(io::pde_format_key, io::pde_format_tag);

@@ -8,6 +8,7 @@ double f(const char* s, const ProfileTable& t) {
   std::system("gnuplot x.gp");
   return x + t.column("normalized_fluidity_se")[0];  // -- a comment may say --anything
 }
-void g() {
+void g(const Header& h) {
   throw UsageError("give --d");
+  return h.number("d_m");
 }

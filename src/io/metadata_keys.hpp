@@ -1,0 +1,39 @@
+#pragma once
+// The keys of the flow's metadata as they travel through the files (the deck's meta.FLOW.txt, the layer
+// data's attributes, the profiles' and PDE outputs' headers): their one owner. Code reads and writes
+// them by these names, never as literals (scripts/check-contracts.sh). A key named for its SI unit is
+// written in lj's units in an lj run (core/units.hpp, io::Header).
+namespace ngf::io::key {
+
+// the flow
+inline constexpr const char* flow = "flow";
+inline constexpr const char* family = "family";
+inline constexpr const char* top_bc = "top_bc";
+inline constexpr const char* scale = "scale";
+inline constexpr const char* kappa = "kappa";
+inline constexpr const char* units = "units";  // "lj"; absent: SI
+// the material and the forcing
+inline constexpr const char* d_m = "d_m";
+inline constexpr const char* rho_s_kg_per_m3 = "rho_s_kg_per_m3";
+inline constexpr const char* P_wall_Pa = "P_wall_Pa";
+inline constexpr const char* V_wall_m_per_s = "V_wall_m_per_s";
+inline constexpr const char* gravity_m_per_s2 = "gravity_m_per_s2";
+inline constexpr const char* gravity_dump_frame_m_per_s2 = "gravity_dump_frame_m_per_s2";
+inline constexpr const char* dt_s = "dt_s";
+// the grains' classes
+inline constexpr const char* flow_types = "flow_types";
+inline constexpr const char* bottom_wall_types = "bottom_wall_types";
+inline constexpr const char* top_wall_types = "top_wall_types";
+// the binning
+inline constexpr const char* layer_width_m = "layer_width_m";
+inline constexpr const char* layer_width_d = "layer_width_d";
+inline constexpr const char* n_layers = "n_layers";
+inline constexpr const char* weighting = "weighting";
+inline constexpr const char* grid_origin = "grid_origin";
+inline constexpr const char* gradient_axis = "gradient_axis";
+inline constexpr const char* box_x_m = "box_x_m";
+inline constexpr const char* box_y_m = "box_y_m";
+inline constexpr const char* box_z_lo_m = "box_z_lo_m";
+inline constexpr const char* box_z_hi_m = "box_z_hi_m";
+
+}  // namespace ngf::io::key
