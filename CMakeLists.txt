@@ -37,6 +37,7 @@ add_library(ngf
   src/core/progress.cpp
   src/core/process.cpp
   src/core/provenance.cpp
+  src/core/units.cpp
   src/io/byte_source.cpp
   src/dump/reader.cpp
   src/dump/series.cpp
@@ -63,9 +64,11 @@ add_library(ngf
   src/rheology/nlfit.cpp
   src/rheology/points.cpp
   src/rheology/laws.cpp
+  src/rheology/cross_validation.cpp
   src/rheology/f_diagnostics.cpp
   src/tools/fit_command.cpp
   src/pde/fluidity_pde.cpp
+  src/pde/a_scan.cpp
   src/tools/pde_command.cpp
   src/pde/profile_problem.cpp
   src/tools/compare_command.cpp

@@ -3,6 +3,8 @@
 #include "io/file_identity.hpp"
 #include "io/headline_format.hpp"
 #include "tools/comparison.hpp"
+#include "pde/a_scan.hpp"
+#include "rheology/cross_validation.hpp"
 
 #include <algorithm>
 #include <array>
@@ -162,34 +164,13 @@ Comparison compare_flows(std::vector<io::ProfileFile> profiles, const io::Parame
     auto interior = [&](double zz) { return zz > z0 + 1e-12 && zz < z1 - 1e-12; };
     // the A profile (always solved here, from the profile and the fitted mu(I))
     if (opt.a_profile) {
-      fr.a_profile.layers_per_independent = std::max(1.0, 2 * d / prof.layer_width());
-      for (double A = opt.a_min; A <= opt.a_max + 1e-9; A += opt.a_step) {
-        pde::ProfileSolution ps;
-        try {
-          ps = solve_at(prof, A);
-        } catch (const core::Error& e) {  // this flow has no A profile (named in the report)
-          fr.a_profile = AProfile{};
-          fr.a_profile_failure = "A = " + core::shortest(A) + ": " + e.what();
-          break;
-        }
-        double S = 0;
-        std::size_t nl = 0;
-        for (std::size_t r = 0; r < t.rows(); ++r) {
-          if (flags[r] != 0 || !interior(z[r]) || !(g[r] > 0)) continue;
-          double gp = core::interpolate(ps.problem.z, ps.solution.g, z[r]);
-          // A = 0, the local solution: zero where mu <= mu_s, floored as the local baseline is, so that
-          // S(0) sums the same layers as every other A (skipping them would make S(0) look small)
-          if (A == 0) gp = std::max(gp, local_floor);
-          if (!(gp > 0)) continue;
-          const double lr = std::log(g[r] / gp);
-          S += lr * lr;
-          ++nl;
-        }
-        fr.a_profile.A.push_back(A);
-        fr.a_profile.S.push_back(S);
-        fr.a_profile.layers = nl;
+      try {
+        fr.a_profile = pde::scan_A(prof, mu_fit, pde::AGrid{opt.a_min, opt.a_max, opt.a_step}, local_floor);
+        fr.a_profile.finish();
+      } catch (const core::Error& e) {  // this flow has no A profile (named in the report)
+        fr.a_profile = AProfile{};
+        fr.a_profile_failure = e.what();
       }
-      if (fr.a_profile_failure.empty()) fr.a_profile.finish();
     }
     for (double x : nz) fr.node_z_d.push_back(x / d);
     fr.node_g = ng;
@@ -271,22 +252,7 @@ Comparison compare_flows(std::vector<io::ProfileFile> profiles, const io::Parame
   auto &all_cv_family = c.all_cv_family, &all_cv_flow = c.all_cv_flow;
   std::string& cv_notes = c.cv_notes;
   {
-    const rheology::Hyperbola ph = rheology::paper_hyperbola;
-    const std::vector<double> start{ph.F0, ph.phi_star, ph.w, ph.c};
-    auto fit_without = [&](auto&& leave_out) -> std::optional<rheology::Hyperbola> {
-      std::vector<rheology::Flow> keep;
-      for (std::size_t i = 0; i < points.size(); ++i)
-        if (!leave_out(i)) keep.push_back(points[i]);
-      const auto pts = rheology::collapse_points(keep);
-      try {
-        const auto hb = rheology::fit_hyperbola_branches(rheology::collapse_dataset(pts), start, true, true);
-        const auto* b = hb.best();
-        return rheology::Hyperbola{b->fit.r.p[0], b->fit.r.p[1], std::abs(b->fit.r.p[2]), b->fit.r.p[3], b->sign};
-      } catch (const core::Error& e) {
-        cv_notes += std::string("- ") + e.what() + "\n";
-        return std::nullopt;
-      }
-    };
+    auto fit_without = [&](auto&& leave_out) { return rheology::fit_F_without(points, leave_out, cv_notes); };
     for (int k = 0; k < 4; ++k) {
       bool any = false;
       for (const auto& f : flows) any = any || (f.family == k && !f.layers.empty());

@@ -13,6 +13,7 @@
 #include "io/parameters.hpp"
 #include "io/pde_format.hpp"
 #include "io/profile_format.hpp"
+#include "pde/a_scan.hpp"
 #include "io/table.hpp"
 #include "rheology/laws.hpp"
 #include "rheology/points.hpp"
@@ -72,37 +73,8 @@ struct Pairs {
 // on a grid of A; the minimum by a parabola through the lowest three, its standard error from the
 // curvature, sigma^2 = S_min/(n - 1) and n counted as one independent layer per 2 d (Phi is smoothed
 // over +-2 d).
-struct AProfile {
-  std::vector<double> A, S;
-  std::size_t layers = 0;
-  double layers_per_independent = 1;
-  double best = NAN, se = NAN, S_min = NAN;
-  void add(const AProfile& o) {
-    if (A.empty()) {
-      *this = o;
-      return;
-    }
-    for (std::size_t k = 0; k < S.size(); ++k) S[k] += o.S[k];
-    layers += o.layers;
-  }
-  void finish() {
-    if (A.size() < 3 || layers < 3) return;
-    const std::size_t k = static_cast<std::size_t>(std::min_element(S.begin(), S.end()) - S.begin());
-    if (k == 0 || k + 1 == S.size()) {  // at the grid's edge: no interior minimum
-      best = A[k];
-      S_min = S[k];
-      return;
-    }
-    const double h = A[k + 1] - A[k], c = (S[k + 1] - 2 * S[k] + S[k - 1]) / (h * h);
-    const double b = (S[k + 1] - S[k - 1]) / (2 * h);
-    best = A[k] - b / c;
-    S_min = S[k] - b * b / (2 * c);
-    const double n_eff = std::max(2.0, layers / layers_per_independent);
-    // per layer, inflated for the correlation; an exact fit (S_min at round-off) has no error
-    const double sigma2 = std::max(0.0, S_min) / (n_eff - 1) * layers_per_independent;
-    se = c > 0 ? std::sqrt(2 * sigma2 / c) : NAN;
-  }
-};
+// a flow's S(A), and a family's or all flows' sum of them (pde/a_scan.hpp)
+using AProfile = pde::AScan;
 
 struct Layer {
   double z_d, g_op, g_pde, g_micro, phi, gn, dv_over_d;

@@ -14,6 +14,8 @@
 
 #include "core/error.hpp"
 #include "io/profile_format.hpp"
+#include "core/interpolate.hpp"
+#include "pde/a_scan.hpp"
 #include "pde/profile_problem.hpp"
 #include "rheology/laws.hpp"
 
@@ -128,4 +130,43 @@ TEST(PdeProfiles, EveryAEveryGridEveryLongProfile) {
     }
   }
   EXPECT_EQ(cells, 20 * 40);
+}
+
+// The A scan (pde/a_scan, moved from ngf-compare, issue 27): a long chute profile whose g is replaced by
+// the PDE's own solution at A = 0.6 gives back A = 0.6, S = 0 there; the flow's own data give the A
+// ngf-compare reports for it (0.40 +- 0.04 for chute-fv-60: an interior minimum with an error); a grid
+// where the PDE fails says at which A.
+TEST(AScan, AProfileMadeAtAKnownAGivesItBack) {
+  io::ProfileFile prof = io::read_profile(std::string(NGF_SAMPLES) + "/profiles-long/chute-fv-60.profile.tsv");
+  const pde::ProfileSolution ps =
+      pde::solve_profile(prof, pde::material_from(kMu, 0.6, prof.rho_s()), pde::Interval{}, pde::SolveOptions{});
+  const int col = prof.table.find_column(io::quantity_info[io::q_fluidity].name);
+  ASSERT_GE(col, 0);
+  const auto& z = prof.z();
+  for (std::size_t r = 0; r < prof.rows(); ++r)
+    if (z[r] >= ps.problem.z.front() && z[r] <= ps.problem.z.back())
+      prof.table.data[static_cast<std::size_t>(col)][r] = core::interpolate(ps.problem.z, ps.solution.g, z[r]);
+  pde::AScan s = pde::scan_A(prof, kMu, pde::AGrid{0.3, 0.9, 0.05}, 0);
+  ASSERT_EQ(s.A.size(), 13u);
+  EXPECT_GT(s.layers, 10u);
+  s.finish();
+  EXPECT_NEAR(s.best, 0.6, 0.01);
+  EXPECT_LT(s.S[6], 1e-18) << "S at A = 0.6 itself";
+  // the parabola through the three lowest points: its minimum is S(A)'s within the curvature's change
+  EXPECT_LT(std::abs(s.S_min), 0.05 * s.S[5]) << "S(0.55) = " << s.S[5];
+  EXPECT_EQ(s.se, 0) << "an exact fit has no error";
+  // the flow's own data: an interior minimum with a finite error
+  pde::AScan own = pde::scan_A(io::read_profile(std::string(NGF_SAMPLES) + "/profiles-long/chute-fv-60.profile.tsv"), kMu,
+                               pde::AGrid{0.1, 1.5, 0.02}, 0);
+  own.finish();
+  EXPECT_GT(own.best, 0.2);
+  EXPECT_LT(own.best, 0.7);
+  EXPECT_TRUE(std::isfinite(own.se) && own.se > 0) << own.se;
+  // a grid reaching A < 0: the solver's refusal, naming the A
+  try {
+    pde::scan_A(prof, kMu, pde::AGrid{-0.1, 0.1, 0.1}, 0);
+    FAIL() << "a negative A was solved";
+  } catch (const core::Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("A = -0.1: ", 0), 0u) << e.what();
+  }
 }

@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 
+#include "rheology/cross_validation.hpp"
 #include "rheology/laws.hpp"
 #include "rheology/nlfit.hpp"
 
@@ -269,3 +270,42 @@ TEST(HyperbolaFit, TheCornerLimitIsFittedAtWZeroWithABound) {
   }
 }
 
+
+// F out of sample (rheology/cross_validation, moved from ngf-compare, issue 27): three flows on a known
+// F and one flow 3x above it; without that flow the fit gives the known F back, with it not; a fit
+// without enough points is a note, not a crash.
+TEST(CrossValidation, FWithoutAFlowIsTheKnownF) {
+  const Hyperbola truth{2.1, 0.575, 0.01, 0.06, -1};
+  auto flow_on = [&](int index, ngf::io::FlowFamily fam, double factor, double phi0) {
+    Flow f;
+    f.name = "flow" + std::to_string(index);
+    f.family = fam;
+    for (int k = 0; k < 25; ++k) {
+      Point p{};
+      p.phi = phi0 + 0.0025 * k;
+      p.phi_se = 1e-5;
+      p.gn = factor * truth(p.phi);
+      p.gn_se = 1e-4 * p.gn;
+      p.family = fam;
+      p.flow = index;
+      f.layers.push_back(p);
+    }
+    return f;
+  };
+  const std::vector<Flow> flows{flow_on(0, ngf::io::family_gravity, 1, 0.55), flow_on(1, ngf::io::family_chute, 1, 0.56),
+                                flow_on(2, ngf::io::family_chute, 1, 0.57), flow_on(3, ngf::io::family_gravity, 3, 0.555)};
+  std::string notes;
+  const auto without = fit_F_without(flows, [](std::size_t i) { return i == 3; }, notes);
+  ASSERT_TRUE(without) << notes;
+  EXPECT_NEAR(without->F0, truth.F0, 1e-3);
+  EXPECT_NEAR(without->phi_star, truth.phi_star, 1e-4);
+  EXPECT_NEAR(without->c, truth.c, 1e-3);
+  EXPECT_EQ(without->branch, -1);
+  for (double phi = 0.55; phi < 0.62; phi += 0.01) EXPECT_NEAR((*without)(phi) / truth(phi), 1, 1e-3) << phi;
+  const auto with_all = fit_F_without(flows, [](std::size_t) { return false; }, notes);
+  ASSERT_TRUE(with_all);
+  EXPECT_GT(std::abs((*with_all)(0.58) / truth(0.58) - 1), 0.05) << "the outlier flow must pull the fit (0.073 measured)";
+  const auto none = fit_F_without(flows, [](std::size_t) { return true; }, notes);
+  EXPECT_FALSE(none);
+  EXPECT_EQ(notes.rfind("- ", 0), 0u) << notes;
+}
