@@ -11,7 +11,8 @@
 #   (io/layer_schema.cpp and io/pde_format.cpp own the layer data's and the PDE output's own columns; a
 #   line that uses such a word in another sense says so with the comment "not a column".)
 # - a metadata key is named only by its owner (src/io/metadata_keys.hpp): no string literal equal to a
-#   key elsewhere in src/ ({"flow", "1"}, a table column of that name, and lines saying "not key" aside).
+#   key elsewhere in src/ ({"flow", "1"}, a table column of that name, and lines saying "not key" aside);
+#   a parameter name only by src/io/parameters.hpp (io::param; the headline and PDE formats own theirs).
 #   scripts/check-contracts.sh [ROOT]     (ROOT holds src/ and apps/; default: the repository)
 set -euo pipefail
 root=${1:-$(cd "$(dirname "$0")/.." && pwd)}
@@ -54,5 +55,18 @@ if [ -f "$keys_owner" ]; then
       while ($c =~ /"((?:[^"\\]|\\.)*)"(\s*,\s*")?/g) { my ($w, $col) = ($1, $2); if (!$col && $w =~ /^(?:$k)$/) { print "$ARGV:$.\n"; last } } close ARGV if eof' "$pattern" |
     grep -v "^$keys_owner:" || true)
 fi
-[ "$bad" = 0 ] && echo "contracts: one number parser, no shell and no option names in the library, profile columns named by their owner, metadata keys by theirs"
+# the parameter file's names have one owner (src/io/parameters.hpp, io::param): no string literal equal to
+# one elsewhere in src/ but in the formats that own the same words for themselves (the headline's
+# quantities, the PDE output's keys) or a line that says "not param"
+params_owner=src/io/parameters.hpp
+if [ -f "$params_owner" ]; then
+  params=$(sed -n '/^namespace param {/,/^}/p' "$params_owner" | grep -o '= "[A-Za-z0-9_]*";' | tr -d '=" ;' || true)
+  [ -n "$params" ] || { echo "$params_owner: no parameter names found"; exit 1; }
+  pattern=$(tr '\n' '|' <<<"$params" | sed 's/|$//')
+  report "a parameter name spelt outside its owner ($params_owner: use io::param::)" < <(find src -name '*.[ch]pp' -print0 | sort -z |
+    xargs -0 -r perl -ne 'BEGIN {$k = shift @ARGV} next if m{^\s*//} || /not param/; my $c = $_; $c =~ s{//.*}{};
+      while ($c =~ /"((?:[^"\\]|\\.)*)"/g) { my $w = $1; if ($w =~ /^(?:$k)$/) { print "$ARGV:$.\n"; last } } close ARGV if eof' "$pattern" |
+    grep -v -e "^$params_owner:" -e '^src/io/headline_format.hpp:' -e '^src/io/pde_format.hpp:' || true)
+fi
+[ "$bad" = 0 ] && echo "contracts: one number parser, no shell and no option names in the library, profile columns named by their owner, metadata keys and parameter names by theirs"
 exit "$bad"

@@ -88,7 +88,7 @@ add_test(NAME long-status COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/long-statu
 set(NGF_CONTRACTS ${PROJECT_SOURCE_DIR}/scripts/check-contracts.sh)
 add_test(NAME contracts COMMAND ${NGF_CONTRACTS} ${PROJECT_SOURCE_DIR})
 add_test(NAME contracts.violations-refused
-         COMMAND sh -c "! '${NGF_CONTRACTS}' \"$0\" >/dev/null && test \"$('${NGF_CONTRACTS}' \"$0\" | cut -d: -f1,2 | sort -u | tr '\\n' ' ')\" = 'src/tools/bad.cpp:12 src/tools/bad.cpp:13 src/tools/bad.cpp:6 src/tools/bad.cpp:7 src/tools/bad.cpp:8 src/tools/bad.cpp:9 '"
+         COMMAND sh -c "! '${NGF_CONTRACTS}' \"$0\" >/dev/null && test \"$('${NGF_CONTRACTS}' \"$0\" | cut -d: -f1,2 | sort -u | tr '\\n' ' ')\" = 'src/tools/bad.cpp:12 src/tools/bad.cpp:13 src/tools/bad.cpp:15 src/tools/bad.cpp:6 src/tools/bad.cpp:7 src/tools/bad.cpp:8 src/tools/bad.cpp:9 '"
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/contract-violation)
 
 # run-flow.sh hands the caller's -var to LAMMPS before the scale's per-flow knobs, so they override them

@@ -49,7 +49,7 @@ std::string unit_label(std::string_view si, Units u) {
 }
 
 std::string key_in_units(const std::string& key, Units u) {
-  if (u == Units::si || ends_with(key, "mu_s") || key == "mu_s") return key;
+  if (u == Units::si || ends_with(key, "mu_s") || key == "mu_s") return key;  // a friction coefficient, not seconds: not param, not key
   for (const auto& [si, lj] : kSuffixes)
     if (ends_with(key, si)) return key.substr(0, key.size() - si.size()) + std::string(lj);
   return key;

@@ -11,6 +11,22 @@
 
 namespace ngf::io {
 
+// The parameter names the later tools read (ngf-fit writes them; rheology::mu_i_from and hyperbola_from
+// read them): their one owner (scripts/check-contracts.sh).
+namespace param {
+inline constexpr const char* mu_s = "mu_s";
+inline constexpr const char* delta_mu = "delta_mu";
+inline constexpr const char* I0 = "I0";
+inline constexpr const char* mu_2 = "mu_2";
+inline constexpr const char* b = "b";
+inline constexpr const char* F0 = "F0";
+inline constexpr const char* F_phi_star = "F_phi_star";
+inline constexpr const char* F_w = "F_w";
+inline constexpr const char* F_c = "F_c";
+inline constexpr const char* F_branch = "F_branch";
+inline constexpr const char* F_zero_phi = "F_zero_phi";
+}  // namespace param
+
 struct Parameter {
   std::string name;
   double value = 0, standard_error = 0;

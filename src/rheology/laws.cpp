@@ -14,7 +14,7 @@ namespace ngf::rheology {
 Model mu_i_linear_model() {
   Model m;
   m.name = "mu(I), linear";
-  m.parameters = {"mu_s", "b"};
+  m.parameters = {"mu_s", "b"};  // the model's own labels, not param names
   m.f = [](double I, const std::vector<double>& p, double* g) {
     if (g) {
       g[0] = 1;
@@ -29,7 +29,7 @@ Model mu_i_linear_model() {
 Model mu_i_model() {
   Model m;
   m.name = "mu(I)";
-  m.parameters = {"mu_s", "delta_mu", "I0"};
+  m.parameters = {"mu_s", "delta_mu", "I0"};  // the model's own labels, not param names
   m.f = [](double I, const std::vector<double>& p, double* g) {
     const double den = p[2] + I;
     if (g) {
@@ -49,7 +49,7 @@ Model mu_i_model() {
 Model hyperbola_model(int branch) {
   Model m;
   m.name = branch < 0 ? "F(Phi), -sqrt branch" : "F(Phi), +sqrt branch";
-  m.parameters = {"F0", "phi_star", "w", "c"};
+  m.parameters = {"F0", "phi_star", "w", "c"};  // the model's own labels, not param names
   const double s = branch < 0 ? -1.0 : 1.0;
   // u/q and w/q at q = 0 (w = 0 held, a point at the corner): the one-sided values' mean, 0
   m.f = [s](double phi, const std::vector<double>& p, double* g) {
@@ -99,20 +99,20 @@ void require_consistent(const io::ParameterFile& pf, const char* name, double de
 
 MuI mu_i_from(const io::ParameterFile& pf) {
   if (const std::string* form = pf.meta.find(mu_form_key); form && form->rfind(mu_form_linear, 0) == 0) {
-    require(pf, {"mu_s", "b"}, "mu(I)");
-    return MuI::linear_law(pf.value("mu_s"), pf.value("b"));
+    require(pf, {io::param::mu_s, io::param::b}, "mu(I)");
+    return MuI::linear_law(pf.value(io::param::mu_s), pf.value(io::param::b));
   }
-  require(pf, {"mu_s", "delta_mu", "I0"}, "mu(I)");
-  const MuI m{pf.value("mu_s"), pf.value("delta_mu"), pf.value("I0")};
-  require_consistent(pf, "mu_2", m.mu_2(), "mu_s + delta_mu");
-  require_consistent(pf, "b", m.b(), "delta_mu / I0");
+  require(pf, {io::param::mu_s, io::param::delta_mu, io::param::I0}, "mu(I)");
+  const MuI m{pf.value(io::param::mu_s), pf.value(io::param::delta_mu), pf.value(io::param::I0)};
+  require_consistent(pf, io::param::mu_2, m.mu_2(), "mu_s + delta_mu");
+  require_consistent(pf, io::param::b, m.b(), "delta_mu / I0");
   return m;
 }
 
 Hyperbola hyperbola_from(const io::ParameterFile& pf) {
-  require(pf, {"F0", "F_phi_star", "F_w", "F_c", "F_branch"}, "F(Phi)");
-  const Hyperbola h{pf.value("F0"), pf.value("F_phi_star"), pf.value("F_w"), pf.value("F_c"), pf.value("F_branch") < 0 ? -1 : 1};
-  if (std::isfinite(h.zero())) require_consistent(pf, "F_zero_phi", h.zero(), "the zero of F0, F_phi_star, F_w, F_c");
+  require(pf, {io::param::F0, io::param::F_phi_star, io::param::F_w, io::param::F_c, io::param::F_branch}, "F(Phi)");
+  const Hyperbola h{pf.value(io::param::F0), pf.value(io::param::F_phi_star), pf.value(io::param::F_w), pf.value(io::param::F_c), pf.value(io::param::F_branch) < 0 ? -1 : 1};
+  if (std::isfinite(h.zero())) require_consistent(pf, io::param::F_zero_phi, h.zero(), "the zero of F0, F_phi_star, F_w, F_c");
   return h;
 }
 
@@ -123,7 +123,7 @@ Model hyperbola_model_fixed_w(int branch, double w) {
   const Model full = hyperbola_model(branch);
   Model m;
   m.name = full.name + " at w = " + std::to_string(w);
-  m.parameters = {"F0", "phi_star", "c"};
+  m.parameters = {"F0", "phi_star", "c"};  // the model's own labels, not param names
   auto widen = [w](const std::vector<double>& p) { return std::vector<double>{p[0], p[1], w, p[2]}; };
   m.f = [full, widen](double phi, const std::vector<double>& p, double* g) {
     double g4[4];

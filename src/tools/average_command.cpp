@@ -2,7 +2,6 @@
 #include "io/metadata_keys.hpp"
 #include "io/file_identity.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -19,10 +18,6 @@
 namespace ngf::tools {
 
 using namespace ngf::averaging;  // the tool of this part of the library
-
-namespace {
-
-}  // namespace
 
 AverageResult run_average(const AverageOptions& opt, const core::Provenance& prov,
                           const core::ProgressFn& progress) {

@@ -3,7 +3,6 @@
 #include "io/file_identity.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <optional>
 

@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -78,8 +77,8 @@ Comparison compare_flows(std::vector<io::ProfileFile> profiles, const io::Parame
       throw core::InputError(t.source() + ": a second PDE solution of flow '" + t.flow() + "' (the first: " +
                              given.at(t.flow())->source() + ")");
     auto differs = [](double a, double b) { return a != b && !(std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b))); };
-    for (const auto& [name, there, here] : {std::tuple{"mu_s", t.mu_s(), mu_fit.mu_s}, std::tuple{"mu_2", t.mu_2(), mu_2_fit},
-                                            std::tuple{"b", t.b(), b_fit}, std::tuple{"A", t.A(), opt.A}})
+    for (const auto& [name, there, here] : {std::tuple{io::param::mu_s, t.mu_s(), mu_fit.mu_s}, std::tuple{io::param::mu_2, t.mu_2(), mu_2_fit},
+                                            std::tuple{io::param::b, t.b(), b_fit}, std::tuple{"A", t.A(), opt.A}})
       if (differs(there, here))
         throw core::InputError(t.source() + ": solved with " + name + " = " + core::shortest(there) + ", not the " +
                                core::shortest(here) + " given here (" + (std::string(name) == "A" ? "the comparison's A" : pf.source) +

@@ -7,7 +7,6 @@
 #include <gsl/gsl_multifit.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <cstdio>
@@ -396,19 +395,19 @@ io::ParameterFile parameter_file(const FittedLaws& L) {
   if (L.mu) {
     const FitResult& r = L.mu->fit.r;
     const MuI pm = paper_mu_i;
-    add("mu_s", r.p[0], r.se[0]);
+    add(io::param::mu_s, r.p[0], r.se[0]);
     if (L.mu->law.linear()) {
-      add("b", L.mu->law.b(), L.mu->b_se);
+      add(io::param::b, L.mu->law.b(), L.mu->b_se);
       add("cov_mu_s_b", scaled_cov(r, 0, 1), 0);
       pf.meta.set(rheology::mu_form_key, std::string(rheology::mu_form_linear) +
                                              ": mu = mu_s + b I; delta_mu, I0 and mu_2 undetermined (" + L.mu->linear_reason +
                                              "); the later tools take the form's linear limit (mu_2 infinite)");
     } else {
-      add("delta_mu", r.p[1], r.se[1]);
-      add("I0", r.p[2], r.se[2]);
-      add("mu_2", L.mu->law.mu_2(), L.mu->mu_2_se);
-      add("b", L.mu->law.b(), L.mu->b_se);
-      const char* names[] = {"mu_s", "delta_mu", "I0"};
+      add(io::param::delta_mu, r.p[1], r.se[1]);
+      add(io::param::I0, r.p[2], r.se[2]);
+      add(io::param::mu_2, L.mu->law.mu_2(), L.mu->mu_2_se);
+      add(io::param::b, L.mu->law.b(), L.mu->b_se);
+      const char* names[] = {io::param::mu_s, io::param::delta_mu, io::param::I0};
       for (int a = 0; a < 3; ++a)
         for (int b = a + 1; b < 3; ++b) add(std::string("cov_") + names[a] + "_" + names[b], scaled_cov(r, a, b), 0);
       pf.meta.set(rheology::mu_form_key, "mu_s + delta_mu / (I0/I + 1)");
@@ -430,12 +429,12 @@ io::ParameterFile parameter_file(const FittedLaws& L) {
     const FitResult& r = best.fit.r;
     const Hyperbola& h = L.F->law;
     const Hyperbola ph = paper_hyperbola;
-    add("F0", h.F0, r.se[0]);
-    add("F_phi_star", h.phi_star, r.se[1]);
-    add("F_w", h.w, r.se[2]);
-    add("F_c", h.c, r.se[3]);
-    add("F_branch", best.sign, 0);
-    if (std::isfinite(L.F->zero)) add("F_zero_phi", L.F->zero, L.F->zero_se);
+    add(io::param::F0, h.F0, r.se[0]);
+    add(io::param::F_phi_star, h.phi_star, r.se[1]);
+    add(io::param::F_w, h.w, r.se[2]);
+    add(io::param::F_c, h.c, r.se[3]);
+    add(io::param::F_branch, best.sign, 0);
+    if (std::isfinite(L.F->zero)) add(io::param::F_zero_phi, L.F->zero, L.F->zero_se);
     const auto& z = L.F->zero_check;
     if (!L.F->one_sided.empty()) {
       pf.meta.set("F_undetermined", "F0 and F_phi_star: " + L.F->one_sided + "; the rows give the fitted curve, "
@@ -472,7 +471,7 @@ io::ParameterFile parameter_file(const FittedLaws& L) {
     if (const auto& d = L.F->ln_I) add("F_lnI_slope", d->slope, std::max(d->se, d->se_jackknife));
     for (const auto& [fam, d] : L.F->ln_I_family)
       if (d) add(std::string("F_lnI_slope_") + io::family_name(fam), d->slope, std::max(d->se, d->se_jackknife));
-    const char* names[] = {"F0", "F_phi_star", "F_w", "F_c"};
+    const char* names[] = {io::param::F0, io::param::F_phi_star, io::param::F_w, io::param::F_c};
     for (int a = 0; a < 4; ++a)
       for (int b = a + 1; b < 4; ++b) add(std::string("cov_") + names[a] + "_" + names[b], scaled_cov(r, a, b), 0);
     pf.meta.set("F_form", "F0 + [-(phi - phi_star) + F_branch sqrt((phi - phi_star)^2 + F_w^2)] / F_c");

@@ -4,7 +4,6 @@
 
 #include "pde/profile_problem.hpp"
 
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -24,7 +23,7 @@ using namespace ngf::pde;  // the tool of this part of the library
 
 // The tool's choices as the library's values: the material (flags, else the parameter file, else the
 // paper's mu(I)), the interval and the solver.
-ProfileSolution solve_profile(const io::ProfileFile& pf, const PdeOptions& opt) {
+ProfileSolution solve_as_asked(const io::ProfileFile& pf, const PdeOptions& opt) {
   Material m;
   const rheology::MuI mu = opt.parameters.empty() ? rheology::paper_mu_i : rheology::mu_i_from(io::read_parameters(opt.parameters));
   m = material_from(mu, opt.A, pf.rho_s());
@@ -57,7 +56,7 @@ PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
   io::ProfileFile pf = io::read_profile(opt.profile);
   if (opt.grain_size) pf.use_grain_size(*opt.grain_size);
   const io::Table& t = pf.table;
-  ProfileSolution ps = solve_profile(pf, opt);
+  ProfileSolution ps = solve_as_asked(pf, opt);
   const Problem& pr = ps.problem;
   const Material& m = ps.material;
   const Solution& s = ps.solution;

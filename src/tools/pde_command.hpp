@@ -30,8 +30,8 @@ struct PdeOptions {
   std::optional<io::GrainSize> grain_size;  // re-express the profile's d (default: as averaged)
 };
 
-// The tool's options as the library's values (pde/profile_problem.hpp), then solve_profile.
-pde::ProfileSolution solve_profile(const io::ProfileFile& profile, const PdeOptions& opt);
+// The tool's options as the library's values (pde/profile_problem.hpp), then pde::solve_profile.
+pde::ProfileSolution solve_as_asked(const io::ProfileFile& profile, const PdeOptions& opt);
 
 struct PdeSummary {
   pde::Solution solution;

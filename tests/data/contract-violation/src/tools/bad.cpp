@@ -12,3 +12,4 @@ void g(const Header& h) {
   throw UsageError("give --d");
   return h.number("d_m");
 }
+double k(const ParameterFile& pf) { return pf.value("mu_s"); }
