@@ -2,6 +2,7 @@
 #include "io/metadata_keys.hpp"
 #include "io/file_identity.hpp"
 
+#include <optional>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -157,7 +158,7 @@ Series law_series(const io::Table& t, const Rows& r, const io::ParameterFile& pf
 
 }  // namespace
 
-std::vector<Accuracy> assess(const io::Table& t, const io::Table* reference, const std::string& parameters,
+std::vector<Accuracy> assess(const io::Table& t, const io::Table* reference, const io::ParameterFile* parameters,
                              const std::vector<std::string>& fields) {
   const Rows r = usable(t);
   Rows rr;
@@ -166,14 +167,14 @@ std::vector<Accuracy> assess(const io::Table& t, const io::Table* reference, con
   if (names.empty())
     for (const std::string& f : default_fields)
       if (t.find_column(f) >= 0 && (!reference || reference->find_column(f) >= 0)) names.push_back(f);
-  if (names.empty() && parameters.empty()) throw core::InputError(t.source + ": none of the study's fields is in the table");
+  if (names.empty() && !parameters) throw core::InputError(t.source + ": none of the study's fields is in the table");
   std::vector<Accuracy> out;
   for (const std::string& f : names) {
     const Series sr = reference ? field_series(*reference, f, rr) : Series{};
     out.push_back(compare_series(f, field_series(t, f, r), reference ? &sr : nullptr, true, t.source));
   }
-  if (!parameters.empty()) {
-    const io::ParameterFile pf = io::read_parameters(parameters);
+  if (parameters) {
+    const io::ParameterFile& pf = *parameters;
     for (bool mu_law : {true, false}) {
       const Series sr = reference ? law_series(*reference, rr, pf, mu_law) : Series{};
       out.push_back(compare_series(mu_law ? "mu_law" : "F_law", law_series(t, r, pf, mu_law), reference ? &sr : nullptr,
@@ -218,7 +219,9 @@ void run_accuracy(const AccuracyOptions& opt, const core::Provenance& prov) {
   io::Table ref;
   if (!opt.reference.empty()) ref = io::read_table(opt.reference);
   const io::Table* rp = opt.reference.empty() ? nullptr : &ref;
-  io::write_text_output(opt.output, format_accuracy(assess(t, rp, opt.parameters, opt.fields), t, rp, prov));
+  std::optional<io::ParameterFile> pf;
+  if (!opt.parameters.empty()) pf = io::read_parameters(opt.parameters);
+  io::write_text_output(opt.output, format_accuracy(assess(t, rp, pf ? &*pf : nullptr, opt.fields), t, rp, prov));
 }
 
 }  // namespace ngf::tools

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/provenance.hpp"
+#include "io/parameters.hpp"
 #include "io/table.hpp"
 
 namespace ngf::tools {
@@ -33,7 +34,8 @@ struct Accuracy {
 };
 
 // Throws InputError naming the file (missing columns, no overlap, no unflagged layers).
-std::vector<Accuracy> assess(const io::Table& t, const io::Table* reference, const std::string& parameters,
+// parameters: ngf-fit's, for the law rows (nullptr: none)
+std::vector<Accuracy> assess(const io::Table& t, const io::Table* reference, const io::ParameterFile* parameters,
                              const std::vector<std::string>& fields);
 
 // The TSV: provenance, what the columns mean, the flow's metadata, one row per quantity; NA where a

@@ -23,9 +23,9 @@ using namespace ngf::pde;  // the tool of this part of the library
 
 // The tool's choices as the library's values: the material (flags, else the parameter file, else the
 // paper's mu(I)), the interval and the solver.
-ProfileSolution solve_as_asked(const io::ProfileFile& pf, const PdeOptions& opt) {
+ProfileSolution solve_as_asked(const io::ProfileFile& pf, const io::ParameterFile* parameters, const PdeOptions& opt) {
   Material m;
-  const rheology::MuI mu = opt.parameters.empty() ? rheology::paper_mu_i : rheology::mu_i_from(io::read_parameters(opt.parameters));
+  const rheology::MuI mu = parameters ? rheology::mu_i_from(*parameters) : rheology::paper_mu_i;
   m = material_from(mu, opt.A, pf.rho_s());
   if (opt.mu_s >= 0) m.mu_s = opt.mu_s;
   if (opt.mu_2 >= 0) m.mu_2 = opt.mu_2;
@@ -56,7 +56,9 @@ PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
   io::ProfileFile pf = io::read_profile(opt.profile);
   if (opt.grain_size) pf.use_grain_size(*opt.grain_size);
   const io::Table& t = pf.table;
-  ProfileSolution ps = solve_as_asked(pf, opt);
+  std::optional<io::ParameterFile> params;
+  if (!opt.parameters.empty()) params = io::read_parameters(opt.parameters);
+  ProfileSolution ps = solve_as_asked(pf, params ? &*params : nullptr, opt);
   const Problem& pr = ps.problem;
   const Material& m = ps.material;
   const Solution& s = ps.solution;

@@ -7,6 +7,7 @@
 
 #include "core/provenance.hpp"
 #include "io/profile_format.hpp"
+#include "io/parameters.hpp"
 #include "io/table.hpp"
 #include "pde/fluidity_pde.hpp"
 #include "pde/profile_problem.hpp"
@@ -31,7 +32,8 @@ struct PdeOptions {
 };
 
 // The tool's options as the library's values (pde/profile_problem.hpp), then pde::solve_profile.
-pde::ProfileSolution solve_as_asked(const io::ProfileFile& profile, const PdeOptions& opt);
+// parameters: ngf-fit's (nullptr: the paper's mu(I)); opt's flags override them
+pde::ProfileSolution solve_as_asked(const io::ProfileFile& profile, const io::ParameterFile* parameters, const PdeOptions& opt);
 
 struct PdeSummary {
   pde::Solution solution;

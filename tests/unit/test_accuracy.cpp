@@ -68,7 +68,7 @@ io::Table on_the_laws(double shift) {
 
 TEST(Accuracy, ATableAgainstItselfHasNoDifference) {
   const io::Table t = linear_table(11, 1);
-  const auto a = tools::assess(t, &t, "", {"pressure"});
+  const auto a = tools::assess(t, &t, nullptr, {"pressure"});
   ASSERT_EQ(a.size(), 1u);
   EXPECT_EQ(a[0].layers, 11u);
   EXPECT_NEAR(a[0].relative_se_median, 0.01, 1e-15);
@@ -81,7 +81,7 @@ TEST(Accuracy, ATableAgainstItselfHasNoDifference) {
 TEST(Accuracy, AScaledCopyOnAnotherGridGivesTheExactBias) {
   // x linear in z: interpolating the 5-row reference onto the 21-row table is exact
   const io::Table t = linear_table(21, 1.1), ref = linear_table(5, 1);
-  const auto a = tools::assess(t, &ref, "", {"pressure"});
+  const auto a = tools::assess(t, &ref, nullptr, {"pressure"});
   EXPECT_NEAR(a[0].bias, 0.1, 1e-13);
   EXPECT_NEAR(a[0].rms_difference, 0.1, 1e-13);
   EXPECT_NEAR(a[0].max_difference, 0.1, 1e-13);
@@ -91,18 +91,18 @@ TEST(Accuracy, AScaledCopyOnAnotherGridGivesTheExactBias) {
 
 TEST(Accuracy, FlaggedLayersAndLayersOutsideTheReferenceAreLeftOut) {
   const io::Table t = linear_table(11, 1, {0, 5}), ref = linear_table(11, 1, {9, 10});
-  const auto a = tools::assess(t, &ref, "", {"pressure"});
+  const auto a = tools::assess(t, &ref, nullptr, {"pressure"});
   EXPECT_EQ(a[0].layers, 9u);
   EXPECT_EQ(a[0].max_difference, 0);  // the flagged 1e9 never enters; rows above z = 0.8 lie outside ref
   const io::Table all_flagged = linear_table(3, 1, {0, 1, 2});
-  EXPECT_THROW(tools::assess(all_flagged, nullptr, "", {"pressure"}), core::InputError);
-  EXPECT_THROW(tools::assess(t, nullptr, "", {"no_such_column"}), core::InputError);
+  EXPECT_THROW(tools::assess(all_flagged, nullptr, nullptr, {"pressure"}), core::InputError);
+  EXPECT_THROW(tools::assess(t, nullptr, nullptr, {"no_such_column"}), core::InputError);
 }
 
 TEST(Accuracy, LawResidualsOfDataOnTheLaws) {
-  const std::string params = parameter_file();
+  const io::ParameterFile params = io::read_parameters(parameter_file());
   const io::Table exact = on_the_laws(0), shifted = on_the_laws(0.05);
-  const auto a = tools::assess(shifted, &exact, params, {"friction_coefficient"});
+  const auto a = tools::assess(shifted, &exact, &params, {"friction_coefficient"});
   ASSERT_EQ(a.size(), 3u);
   EXPECT_EQ(a[1].quantity, "mu_law");
   EXPECT_NEAR(a[1].value, 0, 1e-12);
@@ -110,5 +110,5 @@ TEST(Accuracy, LawResidualsOfDataOnTheLaws) {
   EXPECT_EQ(a[2].quantity, "F_law");
   EXPECT_NEAR(a[2].value, 0.05, 1e-12);
   EXPECT_NEAR(a[2].bias, 0.05, 1e-12);  // the shift against the reference, which sits on F
-  std::filesystem::remove(params);
+  std::filesystem::remove(params.source);
 }
