@@ -72,7 +72,7 @@ fuzz: build
 bench: bench-tools bench-lammps
 
 # ngf-bin against the parse floor on two dump shapes, interleaved; fails on a slowdown, a lost second
-# thread or memory that grows with the file (issue 28; ~2 min, on an idle machine)
+# thread or memory that grows with the file (issue 28; on an idle machine)
 bench-gate: build
 	tests/bench/bench-gate.sh $(BUILD)
 

@@ -183,7 +183,8 @@ class TextScanner final : public Scanner {
   }
 
   // Reads more bytes after end_, keeping the bytes from keep on (a frame's rows so far, or the unread
-  // rest); moves them to the start of another block when this one is full. False at the end of input.
+  // rest); moves them to the start of another block when this one is full (offset keep becomes 0: the
+  // caller sees base_ change). False at the end of input.
   bool fill(std::size_t keep) {
     if (eof_) return false;
     if (end_ == block_->size) {
@@ -194,9 +195,6 @@ class TextScanner final : public Scanner {
       base_ = block_->data();
       pos_ -= keep;
       end_ = kept;
-      moved_ = keep;
-    } else {
-      moved_ = 0;
     }
     const std::size_t got = src_->read(block_->data() + end_, std::min(kRead, block_->size - end_));
     if (got == 0) {
@@ -256,7 +254,10 @@ class TextScanner final : public Scanner {
       }
       pos_ = static_cast<std::size_t>(p - base_);
       if (remaining == 0) break;
-      if (!fill(start)) {
+      const char* const before = base_;
+      const bool more = fill(start);
+      if (base_ != before) start = 0;  // the rows so far moved to the new block's start
+      if (!more) {
         if (remaining == 1 && end_ > pos_) {  // a final row without its newline
           pos_ = end_;
           remaining = 0;
@@ -264,7 +265,6 @@ class TextScanner final : public Scanner {
         }
         break;
       }
-      start -= moved_;
     }
     if (remaining > 0)
       throw InputError(h.where() + ": truncated frame at timestep " + std::to_string(h.timestep) + ": expected " +
@@ -286,7 +286,6 @@ class TextScanner final : public Scanner {
   std::shared_ptr<Block> block_;                // the one being read into
   const char* base_ = nullptr;                  // block_->data()
   std::size_t pos_ = 0, end_ = 0;
-  std::size_t moved_ = 0;  // by how much the last fill() shifted offsets (0: same block)
   std::int64_t line_ = 0;
   bool eof_ = false;
   bool started_ = false;
