@@ -48,6 +48,7 @@ add_library(ngf
   src/io/atomic_file.cpp
   src/io/file_identity.cpp
   src/io/headline_format.cpp
+  src/io/systematics_format.cpp
   src/io/figure_data.cpp
   src/io/layer_writer.cpp
   src/io/layer_reader.cpp

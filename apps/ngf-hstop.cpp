@@ -23,6 +23,10 @@ int main(int argc, char** argv) {
   app.add_option("--A-family", o.A_family, "which headline A: planar, gravity, chute or all")
       ->check(CLI::IsMember({"planar", "gravity", "chute", "all"}))
       ->needs(headline);
+  auto systematics = app.add_option("--systematics", o.systematics,
+                                    "ngf-systematics' table: A's systematic error, the spread of the headline's A over the "
+                                    "analysis variants, carried through h_stop and the verdict")
+                         ->needs(headline);
   auto measured = app.add_option("--measured", o.measured,
                                  "stopping-height brackets (studies/incline/hstop.sh): compare them with the prediction "
                                  "(theta residuals, a verdict) instead of predicting at --theta")
@@ -31,6 +35,7 @@ int main(int argc, char** argv) {
                  "with --measured: ngf-average profiles of steady inclines: solved with g = 0 at the base, g' = 0 at the "
                  "top and this A, their g(z) and v(z) against NGF and the local rheology")
       ->needs(measured);
+  systematics->needs(measured);
   app.add_option("--report", o.report, "with --measured: the comparison as Markdown")->needs(measured);
   app.add_option("--figures", o.figures, "with --measured: a directory for hstop.png (theta against H/d) and its data")
       ->needs(measured);

@@ -23,6 +23,8 @@ main() {
   shift $(( $# < 4 ? $# : 4 ))
   [[ $np =~ ^[1-9][0-9]*$ ]] || { echo "run-flow.sh: NP must be a positive integer, not '$np' (run-flow.sh FLOW SCALE OUTDIR [NP [lmp arguments]])" >&2; exit 2; }
   here=$(cd "$(dirname "$0")" && pwd)
+  # shellcheck source=chain-lib.sh
+  . "$here/chain-lib.sh"
   # a stop asked for (SIGTERM: a batch job's wall time is near) outside LAMMPS's run is remembered, not
   # obeyed at once: before LAMMPS starts the leg then ends without starting it, and after LAMMPS the
   # short bookkeeping (ledger line, continuity check, the finished chain's packing) is done first, so
@@ -36,43 +38,23 @@ main() {
   mkdir -p "$out/chain" "$out/parts"
   out=$(cd "$out" && pwd)
   # one leg at a time in a run directory (two would write the same checkpoints and parts); lmp inherits
-  # the lock, so it is held until the leg's LAMMPS has ended
-  exec 9> "$out/chain/lock"
-  flock -n 9 || die "another leg is running in $out (chain/lock)"
+  # the lock, so it is held until the leg's LAMMPS has ended, and so do LAMMPS's hooks: a part's
+  # conversion orphaned by a killed lmp still holds it until it has written its layer data
+  chain_lock "$out" || die "another leg, or a killed leg's part conversion, is running in $out (chain/lock)"
 
   # the checkpoint to go on from: the newest whose state file (written after its restart) exists and
-  # whose restart matches the checksum in it (checkpoints from before the checksums: the restart exists)
-  intact() {  # STATE: its restart file is there and, where the state has a checksum, matches it
-    local r=${1%.state.lmp}.restart.bin want
-    [ -s "$r" ] || return 1
-    want=$(awk '$1 == "variable" && $2 == "chain_restart_sha256" {print $4}' "$1")
-    [ -z "$want" ] || [ "$(sha256sum "$r" | cut -c1-64)" = "$want" ]
-  }
-  latest_checkpoint() {
-    local s
-    for s in $(ls -r "$1"/chain/ckpt_*.state.lmp 2>/dev/null); do
-      intact "$s" && { basename "$s" .state.lmp; return; }
-    done
-    echo none
-  }
+  # whose restart matches the checksum in it (checkpoints from before the checksums: the restart exists);
   # a damaged newest checkpoint (its restart missing, cut short or changed): set aside, said in the log
   # and the ledger, and the chain goes on from the one before (at most one more restart interval lost)
-  damaged=
-  for st in $(ls -r "$out"/chain/ckpt_*.state.lmp 2>/dev/null); do
-    intact "$st" && break
-    b=${st%.state.lmp}
-    mv "$st" "$b.state.damaged"
-    [ ! -e "$b.restart.bin" ] || mv "$b.restart.bin" "$b.restart.damaged"
-    damaged+="${damaged:+ }$(basename "$b")"
-  done
+  damaged=$(chain_set_aside_damaged "$out")
   # a finished chain needs no checkpoint (its restart files may be gone): nothing to do
   if grep -q '^CHAIN_DONE' "$out/log.lammps" 2> /dev/null && grep -q '^MEAN_TOP_WALL_PRESSURE' "$out/log.lammps"; then exit 0; fi
-  resume=$(latest_checkpoint "$out")
+  resume=$(chain_latest_checkpoint "$out")
   # data without a checkpoint to go on from: never start over on top of them
   if [ "$resume" = none ] && [ -n "$(ls -A "$out/parts" 2> /dev/null)" ]; then
     die "$out has sampled parts but no checkpoint to resume from: remove the directory to start over"
   fi
-  state_value() { awk -v k="$1" '$1 == "variable" && $2 == k {print $4}' "$out/chain/$resume.state.lmp"; }
+  state_value() { chain_state_value "$out/chain/$resume.state.lmp" "$1"; }
   if [ "$resume" = none ]; then
     # nothing to go on from (new, or stopped before the first checkpoint): start from the beginning
     # the run reads its own copy of the deck: LAMMPS reads input files as it goes, so editing the decks
@@ -124,12 +106,9 @@ main() {
   fi
   # the next leg's number: after the legs logged so far (a leg killed before its ledger line still
   # left a log) and those in the ledger
-  legs=("$out"/log.leg-*.lammps)
-  [ -e "${legs[0]}" ] || legs=()
-  rows=$([ -s "$out/ledger.tsv" ] && awk '!/^#/' "$out/ledger.tsv" | wc -l || echo 0)
-  leg=$(( (${#legs[@]} > rows ? ${#legs[@]} : rows) + 1 ))
+  leg=$(chain_next_leg "$out")
   legname=$(printf 'leg-%03d' "$leg")
-  [ -s "$out/ledger.tsv" ] || printf '#leg\tstarted_utc\thost\tnp\tstart_stage\tstart_part\tend_stage\tend_part\twall_s\tcpu_s\texit\n' > "$out/ledger.tsv"
+  chain_ledger_header "$out"
   if [ -n "$damaged" ]; then
     note="checkpoint $damaged damaged (restart missing, cut short or not its checksum): set aside as chain/*.damaged; $legname resumes from $resume"
     printf '# %s\n' "$note" >> "$out/ledger.tsv"
@@ -146,8 +125,6 @@ main() {
   stop() { stop_asked=1; [ -z "$child" ] || kill -TERM "$child" 2>/dev/null || true; }
   trap stop TERM INT HUP
   [ "$stop_asked" -eq 0 ] || { echo "run-flow.sh: $flow: stopped before LAMMPS started; run again to resume" >&2; exit 75; }
-  # (times must run in this shell, not in a $(...) subshell, which has children of its own)
-  children_cpu() { awk 'NR == 2 {for (i = 1; i <= 2; i++) {split($i, t, /[ms]/); s += t[1] * 60 + t[2]}; printf "%.2f", s}' "$1"; }
   times > "chain/$legname.times0"
   t0=$(date +%s.%N)
   set +e
@@ -162,9 +139,9 @@ main() {
   trap 'stop_asked=1' TERM INT HUP
   wall=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN {printf "%.2f", b - a}')
   times > "chain/$legname.times1"
-  cpu=$(awk -v a="$(children_cpu "chain/$legname.times0")" -v b="$(children_cpu "chain/$legname.times1")" 'BEGIN {printf "%.2f", b - a}')
+  cpu=$(awk -v a="$(chain_children_cpu "chain/$legname.times0")" -v b="$(chain_children_cpu "chain/$legname.times1")" 'BEGIN {printf "%.2f", b - a}')
   rm -f "chain/$legname.times0" "chain/$legname.times1"
-  cur=$(latest_checkpoint .)
+  cur=$(chain_latest_checkpoint .)
   end_stage=$([ "$cur" = none ] && echo 0 || awk '$2 == "chain_stage" {print $4}' "chain/$cur.state.lmp")
   end_part=$([ "$cur" = none ] && echo 0 || awk '$2 == "chain_part" {print $4}' "chain/$cur.state.lmp")
   printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$legname" "$started" "$(hostname)" "$np" "$stage0" "$part0" \

@@ -136,6 +136,11 @@ if(LMP)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/incline.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/tmp/incline)
   set_tests_properties(lammps.incline PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  # a steady incline flow as a chain: stopped and resumed gives the uninterrupted profile; refusals
+  add_test(NAME lammps.incline-chain
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/incline-chain.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/tmp/incline-chain)
+  set_tests_properties(lammps.incline-chain PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
   # our 2-D deck (disks): area fractions, stresses per length, the equilibrium check
   add_test(NAME lammps.planar-2d
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/planar-2d.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}

@@ -14,6 +14,7 @@
 #include "io/headline_format.hpp"
 #include "io/profile_format.hpp"
 #include "io/metadata_keys.hpp"
+#include "io/systematics_format.hpp"
 #include "tools/pde_command.hpp"
 
 namespace ngf::tools {
@@ -110,7 +111,8 @@ io::Table hstop_table(const HstopPrediction& p) {
 }
 
 StoppingComparison compare_stopping(const rheology::MuI& mu, const std::vector<std::vector<double>>& cov, double A,
-                                    double A_se, std::vector<io::StoppingBracket> brackets) {
+                                    double A_se, std::vector<io::StoppingBracket> brackets, double A_spread) {
+  if (!(A_spread >= 0) || A_spread >= A) throw core::UsageError("A's systematic spread must lie in [0, A)");
   if (brackets.empty()) throw core::UsageError("no measured stopping heights given");
   std::sort(brackets.begin(), brackets.end(), [](const auto& a, const auto& b) { return a.theta_deg < b.theta_deg; });
   for (std::size_t i = 1; i < brackets.size(); ++i)
@@ -148,6 +150,14 @@ StoppingComparison compare_stopping(const rheology::MuI& mu, const std::vector<s
   const double n = static_cast<double>(c.rows.size());
   for (int k = 0; k < 2; ++k) c.rms_ngf_deg[k] = std::sqrt(s_ngf[k] / n);
   c.rms_local_deg = std::sqrt(s_loc / n);
+  c.A_spread = A_spread;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j) {
+      const double a = A + (j == 0 ? -A_spread : A_spread);
+      double ss = 0;
+      for (const auto& r : c.rows) ss += std::pow(theta_stop_deg(mu, a, r.dem.midpoint_d(), surfaces[k]) - r.dem.theta_deg, 2);
+      c.rms_ngf_at_spread_deg[k][j] = std::sqrt(ss / n);
+    }
   return c;
 }
 
@@ -215,6 +225,13 @@ std::string StoppingComparison::verdict() const {
          "condition): ratio local/NGF " + ratio;
 }
 
+bool StoppingComparison::verdict_holds_over_spread() const {
+  // the verdict at A - spread and A + spread as at A (the RMS is not monotonic in A: both ends and A itself)
+  for (double rms : {rms_ngf_at_spread_deg[0][0], rms_ngf_at_spread_deg[0][1]})
+    if ((rms * verdict_factor < rms_local_deg) != ngf_beats_local()) return false;
+  return true;
+}
+
 io::Table stopping_table(const StoppingComparison& c) {
   io::Table t = hstop_table(c.prediction);
   t.meta.set("A_from", c.A_source);
@@ -222,6 +239,12 @@ io::Table stopping_table(const StoppingComparison& c) {
   t.meta.set("rms_theta_residual_zero_fluidity_deg", core::format("%.4f", c.rms_ngf_deg[1]));  // not key: a result
   t.meta.set("rms_theta_residual_local_deg", core::format("%.4f", c.rms_local_deg));           // not key: a result
   t.meta.set("verdict", c.verdict());
+  if (c.A_spread > 0) {  // not key: results
+    t.meta.set("A_systematic_spread", core::format("%.4f", c.A_spread) + " (" + c.A_spread_source + ")");
+    t.meta.set("rms_theta_residual_zero_flux_at_A_minus_spread_deg", core::format("%.4f", c.rms_ngf_at_spread_deg[0][0]));
+    t.meta.set("rms_theta_residual_zero_flux_at_A_plus_spread_deg", core::format("%.4f", c.rms_ngf_at_spread_deg[0][1]));
+    t.meta.set("verdict_over_A_spread", c.verdict_holds_over_spread() ? "the same" : "changes");
+  }
   for (std::size_t i = 0; i < c.steady.size(); ++i) {  // not key: results
     const SteadyIncline& f = c.steady[i];
     const std::string pre = "steady_" + std::to_string(i) + "_";
@@ -282,6 +305,18 @@ std::string stopping_report(const StoppingComparison& c) {
       r += (i ? ", " : "") + core::format("%.3f", c.other_A[i].second / c.prediction.settings.A[0]) + " (" + c.other_A[i].first +
            " = " + core::format("%.3f", c.other_A[i].second) + ")";
     r += ".\n";
+  }
+  if (c.A_spread > 0) {
+    const double a = c.prediction.settings.A[0];
+    r += "\nA's systematic error: the spread of A over the analysis variants is " + core::format("%.3f", c.A_spread) + " (" +
+         c.A_spread_source + "), " + core::format("%.1f", 100 * c.A_spread / a) + " % of A against its statistical " +
+         core::format("%.1f", 100 * c.prediction.settings.A_se / a) + " %, so every NGF h_stop above carries a systematic +- " +
+         core::format("%.1f", 100 * c.A_spread / a) + " % besides the statistical error shown. At A - spread and A + spread the "
+         "RMS theta residual (g' = 0) is " + core::format("%.2f", c.rms_ngf_at_spread_deg[0][0]) + " and " +
+         core::format("%.2f", c.rms_ngf_at_spread_deg[0][1]) + " degrees (ratio local/NGF " +
+         core::format("%.2f", c.rms_local_deg / std::max(c.rms_ngf_at_spread_deg[0][0], 1e-300)) + " and " +
+         core::format("%.2f", c.rms_local_deg / std::max(c.rms_ngf_at_spread_deg[0][1], 1e-300)) + "): the verdict " +
+         (c.verdict_holds_over_spread() ? "is the same across A's systematic spread" : "changes within A's systematic spread") + ".\n";
   }
   r += "\nRMS of theta_stop(H_mid) - theta over " + std::to_string(c.rows.size()) + " angles: NGF (g' = 0) " +
        core::format("%.2f", c.rms_ngf_deg[0]) + " degrees, NGF (g = 0) " + core::format("%.2f", c.rms_ngf_deg[1]) +
@@ -380,6 +415,7 @@ std::string write_stopping_figure(const StoppingComparison& c, const std::string
 void run_hstop(const HstopOptions& opt, const core::Provenance& prov) {
   std::vector<std::string> inputs{opt.parameters};
   if (!opt.headline.empty()) inputs.push_back(opt.headline);
+  if (!opt.systematics.empty()) inputs.push_back(opt.systematics);
   inputs.insert(inputs.end(), opt.measured.begin(), opt.measured.end());
   inputs.insert(inputs.end(), opt.steady.begin(), opt.steady.end());
   std::vector<std::string> outputs_named{opt.output};
@@ -423,7 +459,20 @@ void run_hstop(const HstopOptions& opt, const core::Provenance& prov) {
   if (!opt.theta_deg.empty()) throw core::UsageError("the comparison's angles are the measured ones: give no angles");
   std::vector<io::StoppingBracket> brackets;
   for (const auto& m : opt.measured) brackets.push_back(io::read_stopping_bracket(m));
-  StoppingComparison c = compare_stopping(mu, cov, st.A[0], st.A_se, std::move(brackets));
+  // A's systematic error: the spread over the analysis variants of the headline's A_<family>
+  double A_spread = 0;
+  std::string spread_source;
+  if (!opt.systematics.empty()) {
+    if (opt.headline.empty()) throw core::UsageError("A's systematic spread is that of a headline's A: give the headline too");
+    const io::SystematicsTable sy = io::read_systematics(opt.systematics);
+    const std::string name = io::headline_A(opt.A_family);
+    const io::SystematicsEntry* e = sy.find(name);
+    if (!e) throw core::InputError(sy.source + ": no " + name + " in every variant");
+    A_spread = e->spread_rms;
+    spread_source = "spread_rms of " + name + " over " + std::to_string(sy.variants.size()) + " variants, " + sy.source;
+  }
+  StoppingComparison c = compare_stopping(mu, cov, st.A[0], st.A_se, std::move(brackets), A_spread);
+  c.A_spread_source = spread_source;
   c.prediction.parameters_source = pf.source;
   c.A_source = A_source;
   c.other_A = other_A;

@@ -30,6 +30,7 @@ struct HstopOptions : HstopSettings {
   // (A_<family> and its standard error) unless given; angles from the brackets unless given
   std::vector<std::string> measured;
   std::string headline, A_family = "all";
+  std::string systematics;  // ngf-systematics' table: A_<family>'s spread over the analysis variants
   std::string report, figures;
   std::vector<std::string> steady;  // ngf-average profiles of steady inclines (with --measured)
 };
@@ -98,6 +99,12 @@ struct StoppingComparison {
   std::vector<StoppingRow> rows;
   std::vector<SteadyIncline> steady;
   double rms_ngf_deg[2] = {0, 0}, rms_local_deg = 0;
+  // A's systematic error (the spread of A over the analysis variants, ngf-systematics), where given:
+  // the RMS theta residuals redone at A - spread and A + spread ([surface][minus, plus])
+  double A_spread = 0;
+  std::string A_spread_source;
+  double rms_ngf_at_spread_deg[2][2] = {{0, 0}, {0, 0}};
+  bool verdict_holds_over_spread() const;
   double verdict_factor = 2;
   static constexpr std::size_t verdict_angles = 4;  // the fewest angles a verdict is given on (issue 32)
   bool verdict_given() const { return rows.size() >= verdict_angles; }
@@ -105,7 +112,7 @@ struct StoppingComparison {
   std::string verdict() const;
 };
 StoppingComparison compare_stopping(const rheology::MuI& mu, const std::vector<std::vector<double>>& mu_covariance,
-                                    double A, double A_se, std::vector<io::StoppingBracket> brackets);
+                                    double A, double A_se, std::vector<io::StoppingBracket> brackets, double A_spread = 0);
 io::Table stopping_table(const StoppingComparison& c);
 std::string stopping_report(const StoppingComparison& c);
 // theta against H/d: the brackets, NGF's curves for both conditions, the local line; data files, the

@@ -8,6 +8,7 @@
 #include "core/number.hpp"
 #include "io/atomic_file.hpp"
 #include "io/file_identity.hpp"
+#include "io/systematics_format.hpp"
 
 namespace ngf::tools {
 
@@ -73,32 +74,19 @@ Series series(const std::vector<io::HeadlineFile>& inputs) {
 }
 
 io::Table systematics_table(const Systematics& s) {
-  io::Table t;
-  t.meta.set("baseline", s.baseline);
-  for (std::size_t k = 0; k < s.variants.size(); ++k) t.meta.set("variant_" + std::to_string(k), s.variants[k]);
-  for (std::size_t i = 0; i < s.rows.size(); ++i) t.meta.set("quantity_" + std::to_string(i), s.rows[i].quantity);
-  t.comments.push_back("# per quantity (quantity_N): the baseline's value and standard error; spread_rms = RMS of the "
-                       "variants' shifts from the baseline (the systematic error the analysis choices give); max_shift = "
-                       "the largest shift, signed, in variant max_shift_variant; then each variant's value");
-  t.columns = {{"quantity", "1"}, {"value", ""}, {"standard_error", ""}, {"spread_rms", ""}, {"max_shift", ""},
-               {"max_shift_variant", "1"}, {"variants_present", "1"}};
-  for (std::size_t k = 0; k < s.variants.size(); ++k) t.columns.push_back({"variant_" + std::to_string(k), ""});
-  t.data.assign(t.columns.size(), {});
-  std::string partial;  // quantities some variant lacks: in the report, not in the numeric table
-  for (std::size_t i = 0; i < s.rows.size(); ++i) {
-    const auto& r = s.rows[i];
+  io::SystematicsTable t;
+  t.baseline = s.baseline;
+  t.variants = s.variants;
+  for (const auto& r : s.rows) {
+    // quantities some variant lacks: in the report, not in the numeric table
     if (r.variants_present < s.variants.size()) {
-      partial += (partial.empty() ? "" : ", ") + r.quantity;
+      t.partial.push_back(r.quantity);
       continue;
     }
-    std::vector<double> row{static_cast<double>(i), r.value, r.se, r.spread_rms, r.max_shift,
-                            static_cast<double>(r.max_shift_variant), static_cast<double>(r.variants_present)};
-    row.insert(row.end(), r.variant.begin(), r.variant.end());
-    for (std::size_t c = 0; c < row.size(); ++c) t.data[c].push_back(row[c]);
-    t.row_line.push_back(0);
+    t.entries.push_back({r.quantity, r.value, r.se, r.spread_rms, r.max_shift, r.max_shift_variant, r.variants_present,
+                         r.variant});
   }
-  if (!partial.empty()) t.meta.set("quantities_not_in_every_variant", partial + " (rows left out; see the report)");
-  return t;
+  return io::systematics_to_table(t);
 }
 
 std::string systematics_report(const Systematics& s) {

@@ -16,7 +16,9 @@ for f in "$dir"/hstop-*.tsv; do
   total=$(awk -v a="$total" -v b="$cpu" 'BEGIN {print a + b}')
 done
 if [ -s "$dir/steady.tsv" ]; then
-  while IFS=$'\t' read -r theta n h _ _ _ _ cpu _ checks; do
+  # (a row of a chain is counted from the chain's own ledger, below)
+  while IFS=$'\t' read -r theta n h _ _ _ _ cpu _ checks chain; do
+    [ -z "${chain:-}" ] || continue
     if [ "$checks" = killed ]; then
       printf '| steady flow, %s degrees, %s grains (cut off by a session'"'"'s end: stop.sh) | 1 | %.2f |\n' "$theta" "$n" "$(awk -v c="$cpu" 'BEGIN {print c / 3600}')"
     else
@@ -25,4 +27,14 @@ if [ -s "$dir/steady.tsv" ]; then
     total=$(awk -v a="$total" -v c="$cpu" 'BEGIN {print a + c / 3600}')
   done < <(awk -F'\t' '!/^#/' "$dir/steady.tsv")
 fi
+# the steady flows run as chains (lammps-inputs/run-incline.sh): every leg in their ledgers, done or not
+for l in "${CHAINS:-$(cd "$dir/../../.." && pwd)/data-samples/incline/chains}"/*/ledger.tsv; do
+  [ -e "$l" ] || continue
+  c=$(dirname "$l")
+  read -r legs cpu < <(awk -F'\t' '!/^#/ {n++; s += $10} END {printf "%d %.3f\n", n, s / 3600}' "$l")
+  parts=$(find "$c/parts" -name 'part-*.bins.h5' | wc -l)
+  state=$([ -f "$c/.done" ] && echo "done" || echo "running or stopped")
+  printf '| steady flow %s, a chain (%s; %d sampled parts) | %d legs | %.2f |\n' "$(basename "$c")" "$state" "$parts" "$legs" "$cpu"
+  total=$(awk -v a="$total" -v b="$cpu" 'BEGIN {print a + b}')
+done
 printf '| **total** | | **%.2f** |\n' "$total"

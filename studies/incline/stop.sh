@@ -2,11 +2,17 @@
 # Stops the incline study's running work before a session ends, keeping the ledger whole: the
 # bisections (hstop.sh) and steady runs (steady.sh) first, so that none starts another test, then each
 # in.incline lmp; a stopping test cut off is appended to its bracket file as "killed" with the CPU time
-# it had used (from /proc), so the CPU counts; a cut steady run is appended to data/steady.tsv likewise.
+# it had used (from /proc), so the CPU counts. The steady flows' chains are stopped through their drivers
+# first (their legs' CPU is in the chains' ledgers).
 #   studies/incline/stop.sh
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 tck=$(getconf CLK_TCK)
+# the steady chains (run-incline.sh) stop themselves: SIGTERM to the driver, which stops its lmp and
+# writes the leg's ledger line (exit 75; the chain resumes from its last checkpoint)
+chains=$(pgrep -f "lammps-inputs/run-incline\.sh" || true)
+for p in $chains; do kill -TERM "$p" 2> /dev/null || true; done
+for p in $chains; do while kill -0 "$p" 2> /dev/null; do sleep 1; done; echo "stop.sh: chain driver $p stopped"; done
 for p in $(pgrep -f "studies/incline/(hstop|steady)\.sh" || true); do kill -STOP "$p" 2> /dev/null || true; done
 for p in $(pgrep -x lmp || true); do  # lmp itself, not the time(1) wrapper that starts it
   args=$(tr '\0' ' ' < "/proc/$p/cmdline")
@@ -15,9 +21,12 @@ for p in $(pgrep -x lmp || true); do  # lmp itself, not the time(1) wrapper that
   var() { sed -n "s/.*-var $1 \([^ ]*\).*/\1/p" <<<"$args"; }
   theta=$(var theta) n=$(var n_grains)
   kill -TERM "$p" 2> /dev/null || true
-  if [[ $(var flow) == incline-* ]]; then  # a steady run (steady.sh names its flow incline-THETA-N; hstop.sh none)
-    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$theta" "$n" 0 0 0 0 0 "$cpu" "-" "killed" >> "$here/data/steady.tsv"
-    echo "stop.sh: steady run at $theta degrees, $n grains, cut after $cpu CPU s (data/steady.tsv)"
+  if [[ $(var flow) == incline-* ]]; then
+    # a chain's leg whose driver is gone (run-incline.sh names its flow incline-THETA-N; hstop.sh none):
+    # its CPU into the chain's ledger (lmp runs in the chain's directory), as a leg of its own
+    c=$(readlink "/proc/$p/cwd")
+    printf 'orphan-%s\t%s\t%s\t1\t0\t0\t0\t0\t0\t%s\tkilled\n' "$p" "$(date -u +%FT%TZ)" "$(hostname)" "$cpu" >> "$c/ledger.tsv"
+    echo "stop.sh: a leg of the chain in $c without its driver, cut after $cpu CPU s (its ledger)"
   else
     f=$here/data/hstop-$theta.tsv
     printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$theta" "$n" 0 killed 0 "$cpu" >> "$f"

@@ -835,6 +835,29 @@ TEST(CliHstop, ComparisonWithMeasuredBrackets) {
   EXPECT_GT(fs::file_size(figs + "/hstop.png"), 1000u);
   EXPECT_NE(slurp(report).find("**Verdict**"), std::string::npos);
   EXPECT_NE(slurp(report).find("scale every NGF h_stop above by 1.163 (A_chute = 0.500)"), std::string::npos) << slurp(report);
+  // A's systematic spread (an ngf-systematics table): the residuals at A - spread and A + spread are those
+  // of the same comparison run at those A (the verdict is the same at both ends here: NGF at A is exact)
+  const double spread = 0.03;
+  const auto syst = (tmp() / "hstop-systematics.tsv").string();
+  std::ofstream(syst) << "# ngf-systematics test\n# systematics_format = ngf-systematics 1\n# baseline = base\n"
+                         "# variant_0 = v0\n# variant_1 = v1\n# quantity_0 = A_chute\n# quantity_1 = A_all\n"
+                         "#quantity[1]\tvalue\tstandard_error\tspread_rms\tmax_shift\tmax_shift_variant[1]\tvariants_present[1]\tvariant_0\tvariant_1\n"
+                         "0\t0.5\t0.01\t0.2\t0.2\t0\t2\t0.7\t0.3\n"
+                      << "1\t" << A << "\t" << A_se << "\t" << spread << "\t" << spread << "\t1\t2\t" << A - spread << "\t" << A + spread << "\n";
+  const auto sr = (tmp() / "hstop-syst-report.md").string();
+  const auto ws = sh(hstop + " --params " + params + " --headline " + headline + " --systematics " + syst + " --measured " +
+                     files[0] + " " + files[1] + " " + files[2] + " " + files[3] + " --report " + sr);
+  ASSERT_EQ(ws.code, 0) << ws.err;
+  const Tsv tw = parse_tsv(ws.out);
+  for (int j = 0; j < 2; ++j) {
+    const auto at = parse_tsv(sh(hstop + " --params " + params + " -A " + std::to_string(A + (j ? spread : -spread)) +
+                                 " --measured " + files[0] + " " + files[1] + " " + files[2] + " " + files[3]).out);
+    EXPECT_NEAR(std::stod(tw.meta.at(j ? "rms_theta_residual_zero_flux_at_A_plus_spread_deg" : "rms_theta_residual_zero_flux_at_A_minus_spread_deg")),
+                std::stod(at.meta.at("rms_theta_residual_zero_flux_deg")), 1e-4) << j;
+    EXPECT_GT(std::stod(at.meta.at("rms_theta_residual_zero_flux_deg")), 0.01) << "off the A the brackets were built with";
+  }
+  EXPECT_NE(tw.meta.at("A_systematic_spread").find("0.0300 (spread_rms of A_all over 2 variants"), std::string::npos) << tw.meta.at("A_systematic_spread");
+  EXPECT_NE(slurp(sr).find("every NGF h_stop above carries a systematic +- 7.0 %"), std::string::npos) << slurp(sr);
   // another family's A: another prediction
   const Tsv chute = parse_tsv(sh(hstop + " --params " + params + " --headline " + headline + " --A-family chute --measured " + files[0]).out);
   EXPECT_NEAR(chute.column("h_stop_zero_flux_d")[0], hf[0] * 0.5 / A, 1e-9 * hf[0]);
@@ -851,6 +874,9 @@ TEST(CliHstop, ComparisonWithMeasuredBrackets) {
            {"--headline " + headline + " --measured " + files[0] + " " + files[0], "a second bracket at 21 degrees", 1},
            {"--headline " + headline + " -A 0.4 --measured " + files[0], "excludes", 2},
            {"--headline " + headline + " --A-family planar --measured " + files[0], "no A_planar", 1},
+           {"-A 0.4 --systematics " + syst + " --measured " + files[0], "--systematics requires --headline", 2},
+           {"--headline " + headline + " --systematics " + walls + " --measured " + files[0], "not a systematics table", 1},
+           {"--headline " + headline + " --A-family gravity --systematics " + syst + " --measured " + files[0], "no A_gravity", 1},
            {"--headline " + headline + " --theta 22 --measured " + files[0], "excludes", 2},
            {"-A 0.4 --theta 22 --report x.md", "--report requires --measured", 2},
            {"--measured " + files[0], "give -A or --headline", 2},

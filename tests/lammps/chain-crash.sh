@@ -93,6 +93,10 @@ for mode in lmp-mid-part lmp-in-checkpoint wrapper-and-lmp; do
   esac
   rc=0; wait $pid 2> /dev/null || rc=$?
   [ $rc -ne 0 ] || fail "$mode: the killed leg exited 0"
+  # every process of the killed leg holds its lock (fd 9: lmp, and the checkpoint hook's shell and cat,
+  # which end only now that the hold FIFO is open); a SIGKILLed process lets go of it only when it has
+  # exited, which on a loaded machine may come after the resume below starts: wait for them all
+  flock -w 120 "$d/chain/lock" true || fail "$mode: the killed leg's processes still hold chain/lock after 120 s"
   # how far the killed leg got: its log (LAMMPS writes it in blocks) and the frames it dumped
   dumped=$(last_dumped "$d/parts/dump.part-0002.txt.zst")
   # resumed until done (each call a leg; 75 means call again)

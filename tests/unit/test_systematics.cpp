@@ -8,6 +8,8 @@
 #include "core/error.hpp"
 #include "core/provenance.hpp"
 #include "io/headline_format.hpp"
+#include "io/systematics_format.hpp"
+#include "io/table.hpp"
 #include "tools/systematics.hpp"
 
 namespace fs = std::filesystem;
@@ -80,4 +82,33 @@ TEST(Systematics, HeadlineFilesRoundTripAndOthersAreRefused) {
   EXPECT_DOUBLE_EQ(h.table.value("A_chute"), 0.427);
   io::write_parameters((d / "p.tsv").string(), p, prov);  // a parameter file is not a headline
   EXPECT_THROW(io::read_headline((d / "p.tsv").string()), core::InputError);
+}
+
+TEST(Systematics, TablesRoundTripThroughTheirOwnerAndOthersAreRefused) {
+  const fs::path d = fs::path(NGF_TEST_TMP) / "systematics";
+  fs::create_directories(d);
+  const auto base = headline("base", {{"A_all", 0.42, 0.01, "1"}, {"q2", 5.0, 0.0, "1"}});
+  const auto v1 = headline("v1", {{"A_all", 0.45, 0.01, "1"}});  // lacks q2
+  const auto v2 = headline("v2", {{"A_all", 0.40, 0.01, "1"}, {"q2", 5.5, 0.0, "1"}});
+  const core::Provenance prov = core::make_provenance("ngf-test", 0, nullptr);
+  io::write_table((d / "s.tsv").string(), tools::systematics_table(tools::systematics(base, {v1, v2})), prov);
+  const io::SystematicsTable s = io::read_systematics((d / "s.tsv").string());
+  EXPECT_EQ(s.baseline, "base");
+  ASSERT_EQ(s.variants.size(), 2u);
+  EXPECT_EQ(s.variants[1], "v2");
+  ASSERT_EQ(s.entries.size(), 1u);  // q2 is not in every variant
+  const io::SystematicsEntry* a = s.find("A_all");
+  ASSERT_NE(a, nullptr);
+  EXPECT_DOUBLE_EQ(a->value, 0.42);
+  EXPECT_NEAR(a->spread_rms, std::sqrt((0.03 * 0.03 + 0.02 * 0.02) / 2), 1e-15);
+  EXPECT_NEAR(a->max_shift, 0.03, 1e-15);
+  EXPECT_EQ(s.variants[a->max_shift_variant], "v1");
+  EXPECT_DOUBLE_EQ(a->variant_values[1], 0.40);
+  EXPECT_EQ(s.find("q2"), nullptr);
+  ASSERT_EQ(s.partial.size(), 0u);  // (the reader keeps the rows; the partial ones are named in the metadata only)
+  // a headline file is not a systematics table
+  io::ParameterFile p;
+  p.parameters = {{"A_all", 0.42, 0.01, "1"}};
+  io::write_headline((d / "h2.tsv").string(), p, "baseline", prov);
+  EXPECT_THROW(io::read_systematics((d / "h2.tsv").string()), core::InputError);
 }

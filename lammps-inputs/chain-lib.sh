@@ -1,0 +1,64 @@
+# The checkpoint bookkeeping shared by the chain drivers (run-flow.sh for the 20 flows, run-incline.sh for
+# the incline): sourced, never run. A checkpoint is OUTDIR/chain/ckpt_NNNNNN.restart.bin and its state
+# file ckpt_NNNNNN.state.lmp, written after the restart (a checkpoint without it is not one), with the
+# restart's sha256 in the variable chain_restart_sha256.
+
+# OUTDIR: takes the chain's lock on fd 9, which every child inherits (lmp, its hooks), so that it is held
+# until the leg's processes have ended; waits NGF_CHAIN_LOCK_WAIT seconds (20) for it, as the processes of
+# a leg just killed let go of it only as they exit. Returns non-zero when another holds it.
+chain_lock() {
+  exec 9> "$1/chain/lock"
+  flock -w "${NGF_CHAIN_LOCK_WAIT:-20}" 9
+}
+
+# STATE: its restart file is there and, where the state has a checksum, matches it
+chain_intact() {
+  local r=${1%.state.lmp}.restart.bin want
+  [ -s "$r" ] || return 1
+  want=$(awk '$1 == "variable" && $2 == "chain_restart_sha256" {print $4}' "$1")
+  [ -z "$want" ] || [ "$(sha256sum "$r" | cut -c1-64)" = "$want" ]
+}
+
+# OUTDIR: the name of the newest intact checkpoint, or none
+chain_latest_checkpoint() {
+  local s
+  for s in $(ls -r "$1"/chain/ckpt_*.state.lmp 2> /dev/null); do
+    chain_intact "$s" && { basename "$s" .state.lmp; return; }
+  done
+  echo none
+}
+
+# OUTDIR: a damaged newest checkpoint (its restart missing, cut short or changed) set aside as
+# chain/*.damaged, so that the chain goes on from the one before; prints the names set aside
+chain_set_aside_damaged() {
+  local st b names=
+  for st in $(ls -r "$1"/chain/ckpt_*.state.lmp 2> /dev/null); do
+    chain_intact "$st" && break
+    b=${st%.state.lmp}
+    mv "$st" "$b.state.damaged"
+    [ ! -e "$b.restart.bin" ] || mv "$b.restart.bin" "$b.restart.damaged"
+    names+="${names:+ }$(basename "$b")"
+  done
+  echo "$names"
+}
+
+# STATE KEY: the value of variable KEY in a state file
+chain_state_value() { awk -v k="$2" '$1 == "variable" && $2 == k {print $4}' "$1"; }
+
+# FILE: the children's CPU seconds (user + system) in the output of the builtin times (which must run
+# in the driver's own shell, not in a $(...) subshell, which has children of its own)
+chain_children_cpu() { awk 'NR == 2 {for (i = 1; i <= 2; i++) {split($i, t, /[ms]/); s += t[1] * 60 + t[2]}; printf "%.2f", s}' "$1"; }
+
+# OUTDIR: the next leg's number, after the legs logged (a leg killed before its ledger line still left
+# a log) and those in the ledger
+chain_next_leg() {
+  local legs rows
+  legs=$(ls "$1"/log.leg-*.lammps* 2> /dev/null | wc -l)  # (run-incline.sh packs its legs' logs: .zst)
+  rows=$([ -s "$1/ledger.tsv" ] && awk '!/^#/' "$1/ledger.tsv" | wc -l || echo 0)
+  echo $(( (legs > rows ? legs : rows) + 1 ))
+}
+
+# OUTDIR: the ledger's header, if it has none yet (one line per leg follows)
+chain_ledger_header() {
+  [ -s "$1/ledger.tsv" ] || printf '#leg\tstarted_utc\thost\tnp\tstart_stage\tstart_part\tend_stage\tend_part\twall_s\tcpu_s\texit\n' > "$1/ledger.tsv"
+}
