@@ -181,7 +181,8 @@ class Hdf5Writer final : public LayerWriter {
     frame_ds_.push_back(make(gf, "origin_z", 1, H5T_NATIVE_DOUBLE, unit("m")));
     frame_ds_.push_back(make(gf, "wall_bottom_face_z", 1, H5T_NATIVE_DOUBLE, unit("m")));
     frame_ds_.push_back(make(gf, "wall_top_face_z", 1, H5T_NATIVE_DOUBLE, unit("m")));
-    if (h.free_surface) frame_ds_.push_back(make(gf, "free_surface_z", 1, H5T_NATIVE_DOUBLE, unit("m")));
+    free_surface_ = h.free_surface;
+    if (free_surface_) frame_ds_.push_back(make(gf, "free_surface_z", 1, H5T_NATIVE_DOUBLE, unit("m")));
     for (const auto& fi : field_info) field_ds_.push_back(make(gl, fi.name, 2, H5T_NATIVE_DOUBLE, unit(fi.unit)));
   }
 
@@ -195,7 +196,7 @@ class Hdf5Writer final : public LayerWriter {
     n.z0.push_back(fr.origin_z);
     n.fb.push_back(fr.wall_bottom_face_z);
     n.ft.push_back(fr.wall_top_face_z);
-    if (frame_ds_.size() > 8) n.fs.push_back(fr.free_surface_z);
+    if (free_surface_) n.fs.push_back(fr.free_surface_z);
     for (int f = 0; f < field_count; ++f) n.fields[f].insert(n.fields[f].end(), fr.field[f].begin(), fr.field[f].end());
     if (n.ts.size() != kChunkFrames) return;
     if (background_) {
@@ -285,7 +286,7 @@ class Hdf5Writer final : public LayerWriter {
     append(frame_ds_[5], 1, H5T_NATIVE_DOUBLE, b.z0.data(), m);
     append(frame_ds_[6], 1, H5T_NATIVE_DOUBLE, b.fb.data(), m);
     append(frame_ds_[7], 1, H5T_NATIVE_DOUBLE, b.ft.data(), m);
-    if (frame_ds_.size() > 8) append(frame_ds_[8], 1, H5T_NATIVE_DOUBLE, b.fs.data(), m);
+    if (free_surface_) append(frame_ds_[8], 1, H5T_NATIVE_DOUBLE, b.fs.data(), m);
     for (int f = 0; f < field_count; ++f) append(field_ds_[f], 2, H5T_NATIVE_DOUBLE, b.fields[f].data(), m);
     written_ += m;
     b.clear();
@@ -340,6 +341,7 @@ class Hdf5Writer final : public LayerWriter {
   AtomicFile file_;
   H5Handle f_;
   std::vector<H5Handle> frame_ds_, field_ds_;
+  bool free_surface_ = false;  // the header's: frames/free_surface_z is frame_ds_[8]
   hsize_t written_ = 0;
   Batch next_, in_flight_;
   std::mutex mu_;
