@@ -9,7 +9,8 @@ dir=${1:-$(cd "$(dirname "$0")" && pwd)/data}
 echo "| what | runs | CPU h |"
 echo "|---|---|---|"
 total=0
-for f in "$dir"/hstop-*.tsv; do
+# (data/variants: the brackets under another criterion or cell, for the spread the protocol's choices give)
+for f in "$dir"/hstop-*.tsv "$dir"/variants/hstop-*.tsv; do
   [ -e "$f" ] || continue
   read -r n cpu state < <(awk -F'\t' '!/^#/ && NF >= 6 {n++; c += $6} /^#h_stop/ {s = "closed"} END {printf "%d %.3f %s\n", n, c / 3600, (s ? s : "open")}' "$f")
   printf '| h_stop bracket at %s degrees (%s) | %d tests | %.2f |\n' "$(basename "$f" .tsv | sed 's/^hstop-//')" "$state" "$n" "$cpu"
