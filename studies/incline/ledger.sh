@@ -13,7 +13,9 @@ total=0
 for f in "$dir"/hstop-*.tsv "$dir"/variants/hstop-*.tsv; do
   [ -e "$f" ] || continue
   read -r n cpu state < <(awk -F'\t' '!/^#/ && NF >= 6 {n++; c += $6} /^#h_stop/ {s = "closed"} END {printf "%d %.3f %s\n", n, c / 3600, (s ? s : "open")}' "$f")
-  printf '| h_stop bracket at %s degrees (%s) | %d tests | %.2f |\n' "$(basename "$f" .tsv | sed 's/^hstop-//')" "$state" "$n" "$cpu"
+  name=$(basename "$f" .tsv | sed 's/^hstop-//') variant=
+  [[ $name == *-* ]] && variant=", ${name#*-}" name=${name%%-*}  # hstop-THETA-VARIANT: a variant's bracket
+  printf '| h_stop bracket at %s degrees%s (%s) | %d tests | %.2f |\n' "$name" "$variant" "$state" "$n" "$cpu"
   total=$(awk -v a="$total" -v b="$cpu" 'BEGIN {print a + b}')
 done
 if [ -s "$dir/steady.tsv" ]; then

@@ -26,9 +26,20 @@ inc=$work/incline && mkdir -p "$inc"
 printf '#theta_deg\tn_grains\tH_d\tresult\ttau_run\tcpu_s\n22\t500\t2\tstopped\t300\t1800\n22\t900\t5\tflowing\t300\t1800\n#h_stop\t22\t2\t5\t3.5\t1.5\n' > "$inc/hstop-22.tsv"
 printf '#theta_deg\tn_grains\tH_d\tresult\ttau_run\tcpu_s\n21\t900\t5\tundecided\t300\t900\n21\t1400\t0\tkilled\t0\t1800\n' > "$inc/hstop-21.tsv"
 printf '#theta_deg\tn_grains\tH_d\ttau_run\tv1\tv2\tdrift\tcpu_s\tprofile\tchecks\n24\t2600\t19.5\t750\t0.1\t0.1\t0\t3600\tp\tpassed\n22\t2200\t0\t0\t0\t0\t0\t1800\t-\tkilled\n' > "$inc/steady.tsv"
-out=$("$src/studies/incline/ledger.sh" "$inc")
+# a variant bracket (data/variants), a steady chain's row in steady.tsv (counted from its ledger, not twice)
+# and that chain's ledger, and a chain still running (an orphaned leg stop.sh recorded among its legs)
+mkdir -p "$inc/variants" "$work/chains/incline-23-2000/parts" "$work/chains/incline-21-3000/parts"
+printf '#theta_deg\tn_grains\tH_d\tresult\ttau_run\tcpu_s\n23\t4000\t6\tflowing\t300\t3600\n' > "$inc/variants/hstop-23-box20.tsv"
+printf '23\t2000\t15\t750\t0.2\t0.2\t0\t900\tq\tpassed\tdata-samples/incline/chains/incline-23-2000\n' >> "$inc/steady.tsv"
+printf "$head"'leg-001\tt\tvm\t1\t4\t0\t4\t0\t500\t450\t0\nleg-002\tt\tvm\t1\t5\t0\t6\t1\t500\t450\t0\n' > "$work/chains/incline-23-2000/ledger.tsv"
+touch "$work/chains/incline-23-2000/.done" "$work/chains/incline-23-2000/parts/part-0001.bins.h5"
+printf "$head"'leg-001\tt\tvm\t1\t4\t0\t4\t0\t500\t900\t0\norphan-77\tt\tvm\t1\t0\t0\t0\t0\t0\t900\tkilled\n' > "$work/chains/incline-21-3000/ledger.tsv"
+out=$(CHAINS=$work/chains "$src/studies/incline/ledger.sh" "$inc")
 for row in '| h_stop bracket at 21 degrees (open) | 2 tests | 0.75 |' '| h_stop bracket at 22 degrees (closed) | 2 tests | 1.00 |' \
-           '| steady flow, 24 degrees, 2600 grains (H = 19.5 d) | 1 | 1.00 |' '| **total** | | **3.25** |' \
+           '| h_stop bracket at 23 degrees, box20 (open) | 1 tests | 1.00 |' \
+           '| steady flow incline-23-2000, a chain (done; 1 sampled parts) | 2 legs | 0.25 |' \
+           '| steady flow incline-21-3000, a chain (running or stopped; 0 sampled parts) | 2 legs | 0.50 |' \
+           '| steady flow, 24 degrees, 2600 grains (H = 19.5 d) | 1 | 1.00 |' '| **total** | | **5.00** |' \
            '| steady flow, 22 degrees, 2200 grains (cut off by a session'"'"'s end: stop.sh) | 1 | 0.50 |'; do
   grep -qxF "$row" <<<"$out" || fail "no row '$row' in:"$'\n'"$out"
 done
