@@ -143,6 +143,8 @@ StoppingComparison compare_stopping(const rheology::MuI& mu, const std::vector<s
       r.in_bracket[k] = r.ngf_h_d[k] >= r.dem.h_stops_d && r.ngf_h_d[k] <= r.dem.h_flows_d;
       s_ngf[k] += std::pow(r.ngf_theta_deg[k] - r.dem.theta_deg, 2);
     }
+    r.midpoint_over_ngf = H / r.ngf_h_d[0];
+    r.A_at_midpoint = A * r.midpoint_over_ngf;
     r.local_theta_deg = local;
     s_loc += std::pow(local - r.dem.theta_deg, 2);
     c.rows.push_back(r);
@@ -267,14 +269,15 @@ io::Table stopping_table(const StoppingComparison& c) {
                {"theta_stop_zero_flux_deg", "1"}, {"theta_stop_zero_flux_se_deg", "1"},
                {"theta_stop_zero_flux_bracket_deg", "1"}, {"theta_stop_zero_fluidity_deg", "1"},
                {"theta_stop_zero_fluidity_se_deg", "1"}, {"theta_stop_zero_fluidity_bracket_deg", "1"},
-               {"theta_stop_local_deg", "1"}};
+               {"theta_stop_local_deg", "1"}, {"midpoint_over_h_stop_zero_flux", "1"}, {"A_at_midpoint", "1"}};
   t.data.assign(t.columns.size(), {});
   t.row_line.clear();
   for (const auto& r : c.rows) {
     const double v[] = {r.dem.theta_deg, r.dem.h_stops_d, r.dem.h_flows_d, static_cast<double>(r.dem.tests),
                         r.ngf_h_d[0], r.ngf_h_se_d[0], r.ngf_h_d[1], r.ngf_h_se_d[1],
                         r.ngf_theta_deg[0], r.ngf_theta_se_deg[0], r.ngf_theta_bracket_deg[0],
-                        r.ngf_theta_deg[1], r.ngf_theta_se_deg[1], r.ngf_theta_bracket_deg[1], r.local_theta_deg};
+                        r.ngf_theta_deg[1], r.ngf_theta_se_deg[1], r.ngf_theta_bracket_deg[1], r.local_theta_deg,
+                        r.midpoint_over_ngf, r.A_at_midpoint};
     for (std::size_t k = 0; k < t.columns.size(); ++k) t.data[k].push_back(v[k]);
     t.row_line.push_back(0);
   }
@@ -299,6 +302,16 @@ std::string stopping_report(const StoppingComparison& c) {
          core::format("%.2f", x.ngf_theta_bracket_deg[0]) + ") | " + core::format("%.2f", x.ngf_theta_deg[1]) + " +- " +
          core::format("%.2f", x.ngf_theta_se_deg[1]) + " (bracket " + core::format("%.2f", x.ngf_theta_bracket_deg[1]) + ") | " +
          core::format("%.2f", x.local_theta_deg) + " |\n";
+  {
+    auto [lo, hi] = std::minmax_element(c.rows.begin(), c.rows.end(),
+                                        [](const auto& a, const auto& b) { return a.midpoint_over_ngf < b.midpoint_over_ngf; });
+    r += "\nThe brackets' midpoints lie at " + core::format("%.2f", lo->midpoint_over_ngf) + "–" +
+         core::format("%.2f", hi->midpoint_over_ngf) + " times NGF's h_stop (g' = 0); the A that would put NGF's h_stop at "
+         "each midpoint (h_stop is proportional to A): ";
+    for (std::size_t i = 0; i < c.rows.size(); ++i)
+      r += (i ? ", " : "") + core::format("%.2f", c.rows[i].A_at_midpoint) + " at " + core::shortest(c.rows[i].dem.theta_deg) + "°";
+    r += ".\n";
+  }
   if (!c.other_A.empty()) {
     r += "\nThe choice of A: h_stop is proportional to A, so the other families' A would scale every NGF h_stop above by ";
     for (std::size_t i = 0; i < c.other_A.size(); ++i)

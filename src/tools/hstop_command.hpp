@@ -68,6 +68,9 @@ struct StoppingRow {
   double ngf_theta_deg[2] = {0, 0}, ngf_theta_se_deg[2] = {0, 0}, ngf_theta_bracket_deg[2] = {0, 0};
   double local_theta_deg = 0;
   bool in_bracket[2] = {false, false};  // NGF's h_stop at theta lies between the bracket's ends
+  // the bracket's midpoint over NGF's h_stop (g' = 0), and the A that would put that h_stop at the
+  // midpoint (h_stop is proportional to A): how far the prediction is off, in the prediction's terms
+  double midpoint_over_ngf = 0, A_at_midpoint = 0;
 };
 // A steady incline's profile against NGF and the local rheology: an ngf-pde-solve output made with g = 0
 // at the base and g' = 0 at the top (--bottom zero --top neumann). g: RMS and mean of ln(g/g_dem) over

@@ -825,6 +825,8 @@ TEST(CliHstop, ComparisonWithMeasuredBrackets) {
     EXPECT_GT(t.column("theta_stop_zero_fluidity_deg")[i], th[i]) << "g = 0 at the surface: thicker, so steeper at H_mid";
     EXPECT_GT(t.column("theta_stop_zero_flux_bracket_deg")[i], 0);
     EXPECT_GT(t.column("theta_stop_zero_flux_se_deg")[i], 0);
+    EXPECT_NEAR(t.column("midpoint_over_h_stop_zero_flux")[i], 1, 1e-9) << "the brackets are centred on NGF's h_stop";
+    EXPECT_NEAR(t.column("A_at_midpoint")[i], A, 1e-9);
   }
   EXPECT_NEAR(std::stod(t.meta.at("rms_theta_residual_zero_flux_deg")), 0, 1e-4);
   double s = 0;
@@ -861,6 +863,10 @@ TEST(CliHstop, ComparisonWithMeasuredBrackets) {
   // another family's A: another prediction
   const Tsv chute = parse_tsv(sh(hstop + " --params " + params + " --headline " + headline + " --A-family chute --measured " + files[0]).out);
   EXPECT_NEAR(chute.column("h_stop_zero_flux_d")[0], hf[0] * 0.5 / A, 1e-9 * hf[0]);
+  // the brackets were built around A's h_stop: at another A the midpoint ratio is A / 0.5, and the A that
+  // would put h_stop at the midpoint is A again
+  EXPECT_NEAR(chute.column("midpoint_over_h_stop_zero_flux")[0], A / 0.5, 1e-9);
+  EXPECT_NEAR(chute.column("A_at_midpoint")[0], A, 1e-9);
   EXPECT_EQ(chute.meta.at("verdict").rfind("none yet: 1 angle measured", 0), 0u) << chute.meta.at("verdict");
   // refusals
   const auto walls = dir + "/planar-V1.profile.tsv";
