@@ -118,4 +118,67 @@ for id in "${ids[@]}"; do
     "$build/ngf-systematics" -q "$out/headlines/$left.headline.tsv" "$out/headlines/$right.headline.tsv" -o "$out/$id.shifts.tsv" --report -
     echo; } >> "$out/shifts.md"
 done
-echo "cell-study: $out/flow.md, $out/planar.md, $out/shifts.md" >&2
+# the verdict per quantity (OUT/verdicts.md): each run's shift from its base over the same parts.
+# The flow's own numbers (its best-fit A; its unflagged layers at Phi_s >= 0.63; a planar flow's bulk
+# point) come from two independent runs: the error of the shift is sqrt(se_run^2 + se_base^2). The 20-flow
+# numbers (F's zero, A per family, the offset) differ in one flow of 20: the noise of their shift is at
+# most sqrt(2) se_base (that flow's share of se_base is below se_base on either side), the error given.
+# A shift of 2 errors or more is resolved.
+hv() { awkt -v q="$2" '$col["parameter"] == q {print $col["value"], $col["standard_error"]}' "$1"; }
+own_A() {  # SUMMARY FLOW: the flow's best-fit A and its error
+  awkt -v f="$2" 'END {for (key in meta) if (key ~ /^flow_[0-9]+$/ && index(meta[key], f " ") == 1) {sub(/^flow_/, "", key)
+                       split(meta["flow_" key "_best_A"], a, / \+- /); print a[1], a[2]}}' "$1"
+}
+own_dense() {  # PROFILE: the mean g d/dv of the unflagged layers at Phi_s >= 0.63 and its error ("none": no layer)
+  awkt '$col["flags"] == 0 && $col["packing_fraction_smoothed"] >= 0.63 {c++; t += $col["normalized_fluidity"]; t2 += $col["normalized_fluidity"]^2}
+        END {if (!c) print "none"; else printf "%.6g %.6g\n", t / c, (c > 1 ? sqrt((t2 - t * t / c) / (c - 1) / c) : 0)}' "$1"
+}
+own_densest() { awkt '$col["flags"] == 0 && $col["packing_fraction_smoothed"] > m {m = $col["packing_fraction_smoothed"]} END {printf "%.6g 0\n", m}' "$1"; }
+bulk() {  # FIT-REPORT FLOW COLUMN: the bulk point's g d/dv (column 4) or its ln deficit below F (column 6, its
+          # error that of ln(g d/dv): F's own is common to both sides), with error
+  awk -F' [|] ' -v f="$2" -v c="$3" '/^\| flow \| I \| Φs/ {t = 1; next} t && $1 == "| " f {
+    split($4, g, / ± /); x = $c; gsub(/ \(.*/, "", x); split(x, a, / ± /)
+    print a[1], (c == 4 ? g[2] : g[2] / g[1]); exit}' "$1"
+}
+{
+  echo "| run (the one change) | parts | quantity | base | run | shift ± error | verdict |"
+  echo "|---|---|---|---|---|---|---|"
+} > "$out/verdicts.md"
+for id in "${ids[@]}"; do
+  base=$(awk -F'\t' -v i="$id" '$1 == i {print $3}' "$here/runs.tsv")
+  factor=$(awk -F'\t' -v i="$id" '$1 == i {print $4}' "$here/runs.tsv")
+  flow=$(flow_of "$id")
+  b=$([[ $base == long/* ]] && echo "long-${base#long/}" || echo "$base")
+  [ -f "$out/headlines/$b.headline.tsv" ] || continue
+  nr=$(nparts "$(dir_of "$id")") nb=$(nparts "$(dir_of "$base")")
+  n=$((nr < nb ? nr : nb))
+  left=$b right=$id
+  [ "$nb" -gt "$n" ] && left=$b@$n
+  [ "$nr" -gt "$n" ] && right=$id@$n
+  # row QUANTITY "value se" (base) "value se" (run) KIND: own (independent runs) or shared (one flow of 20)
+  row() {
+    [ "$2" != none ] && [ "$3" != none ] && [ -n "$2" ] && [ -n "$3" ] ||
+      { fmt() { [ "$1" = none ] || [ -z "$1" ] && echo "no layer" || awk -v x="$1" 'BEGIN {split(x, a, " "); printf "%.4g ± %.2g", a[1], a[2]}'; }
+        echo "| $id ($factor) | $n | $1 | $(fmt "$2") | $(fmt "$3") | | not measured on both |" >> "$out/verdicts.md"; return; }
+    read -r vb eb <<<"$2"; read -r vr er <<<"$3"
+    awk -v l="$id ($factor)" -v n="$n" -v q="$1" -v vb="$vb" -v eb="$eb" -v vr="$vr" -v er="$er" -v k="$4" 'BEGIN {
+      d = vr - vb; e = (k == "own" ? sqrt(eb * eb + er * er) : sqrt(2) * eb)
+      v = (e > 0 ? (d * d >= 4 * e * e ? sprintf("**resolved** (%+.1f σ)", d / e) : sprintf("no resolved shift (%+.1f σ)", d / e)) : "no error: the shift alone")
+      printf "| %s | %s | %s | %.4g ± %.2g | %.4g ± %.2g | %+.3g ± %.2g | %s |\n", l, n, q, vb, eb, vr, er, d, e, v}' >> "$out/verdicts.md"
+  }
+  if [[ $flow == planar-* ]]; then
+    row "the flow's bulk g·d/δv" "$(bulk "$out/$left/fit-report.md" "$flow" 4)" "$(bulk "$out/$right/fit-report.md" "$flow" 4)" own
+    row "its ln deficit below F (fit)" "$(bulk "$out/$left/fit-report.md" "$flow" 6)" "$(bulk "$out/$right/fit-report.md" "$flow" 6)" own
+  else
+    row "the flow's own A" "$(own_A "$out/$left/summary.tsv" "$flow")" "$(own_A "$out/$right/summary.tsv" "$flow")" own
+    # (each side's profile as its headline used it)
+    pl=$out/$left/profiles/$flow.profile.tsv pr=$out/$right/profiles/$flow.profile.tsv
+    row "the flow's g·d/δv at Φs ≥ 0.63" "$(own_dense "$pl")" "$(own_dense "$pr")" own
+    row "the flow's densest unflagged Φs" "$(own_densest "$pl")" "$(own_densest "$pr")" own
+  fi
+  for q in F_zero_phi:"F's fitted zero (20 flows)" A_chute:"A, chutes (20 flows)" A_gravity:"A, gravity flows (20 flows)" \
+           F_offset_gravity_vs_chute_window:"gravity − chute offset at Φs 0.57–0.59" pde_rms_all:"PDE RMS, all (20 flows)"; do
+    row "${q#*:}" "$(hv "$out/headlines/$left.headline.tsv" "${q%%:*}")" "$(hv "$out/headlines/$right.headline.tsv" "${q%%:*}")" shared
+  done
+done
+echo "cell-study: $out/flow.md, $out/planar.md, $out/shifts.md, $out/verdicts.md" >&2
