@@ -5,7 +5,8 @@
 # N grains (the base's among them) at THETA degrees. A first call fixes the plan in OUTDIR/chain/plan from
 # the environment (the defaults in brackets), copies the deck into OUTDIR/deck and keeps the extra
 # arguments; a later call resumes from the newest intact checkpoint with the same plan, deck and
-# arguments (other values in the environment are ignored, and said so; other arguments are refused):
+# arguments (other values in the environment are ignored, and said so; other arguments are refused; a
+# done chain called with a longer GOAL_TAU samples on to it):
 #   KAPPA [5e4]          the stiffness kn/(P0 d)
 #   APPROACH_TAU [600]   the approach to steady flow, in tau = sqrt(d/G), not sampled
 #   PART_TAU [50]        one leg: a segment of the approach, or one sampled part
@@ -40,7 +41,19 @@ main() {
   out=$(cd "$out" && pwd)
   # one driver at a time in a run directory (chain-lib.sh: lmp inherits the lock)
   chain_lock "$out" || die "another run-incline.sh is running in $out (chain/lock)"
-  [ -f "$out/.done" ] && { echo "run-incline.sh: $flow: done ($out/.done)"; exit 0; }
+  plan() { awk -v k="$1" '$1 == k {print $2}' "$out/chain/plan"; }
+  # a done chain called with a longer GOAL_TAU is extended: its sampling goes on to the new goal (the plan
+  # records the change); otherwise a done chain stays done
+  if [ -f "$out/.done" ]; then
+    if [ -n "${GOAL_TAU:-}" ] && awk -v a="$GOAL_TAU" -v b="$(plan goal_tau)" 'BEGIN {exit !(a > b)}'; then
+      printf '# %s: goal_tau %s -> %s (extended)\n' "$(date -u +%FT%TZ)" "$(plan goal_tau)" "$GOAL_TAU" >> "$out/chain/plan"
+      awk -v g="$GOAL_TAU" '$1 == "goal_tau" {$2 = g} {print}' "$out/chain/plan" > "$out/chain/plan.new" && mv "$out/chain/plan.new" "$out/chain/plan"
+      rm -f "$out/.done"
+      echo "run-incline.sh: $flow: extended to $GOAL_TAU tau sampled" >&2
+    else
+      echo "run-incline.sh: $flow: done ($out/.done)"; exit 0
+    fi
+  fi
 
   damaged=$(chain_set_aside_damaged "$out")
   resume=$(chain_latest_checkpoint "$out")
@@ -60,7 +73,6 @@ main() {
       die "a resumed chain keeps the arguments it started with ($(tr '\n' ' ' < "$out/chain/args")), not: $*"
     fi
   fi
-  plan() { awk -v k="$1" '$1 == k {print $2}' "$out/chain/plan"; }
   for k in KAPPA APPROACH_TAU PART_TAU GOAL_TAU PART_FRAMES; do
     v=${!k:-} p=$(plan "$(tr 'A-Z' 'a-z' <<<"$k")")
     [ -z "$v" ] || [ "$v" = "$p" ] || echo "run-incline.sh: $flow: $k=$v ignored: the chain keeps its plan ($k $p, chain/plan)" >&2

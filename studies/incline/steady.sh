@@ -20,7 +20,7 @@ chain=$root/data-samples/incline/chains/$flow
 rc=0; NGF_BIN=$build/ngf-bin "$root/lammps-inputs/run-incline.sh" "$theta" "$n" "$chain" || rc=$?
 [ $rc -eq 0 ] || exit $rc
 plan() { awk -v k="$1" '$1 == k {print $2}' "$chain/chain/plan"; }
-h=$(awk '$2 == "H_d" {print $3}' "$chain/meta.$flow.txt")
+h=$(awk '$1 == "H_d" {print $3}' "$chain/meta.$flow.txt")
 # the last line of each part (a part redone after a stop appears twice), then the halves
 read -r v1 v2 drift < <(awk '{v[$1] = $2} END {n = 0; for (k in v) n++; h = int(n / 2); if (h < 1) exit 1
   for (k = 1; k <= h; k++) a += v[k]; for (k = n - h + 1; k <= n; k++) b += v[k]; a /= h; b /= h

@@ -7,6 +7,7 @@
 #   - a chain stopped by SIGTERM in the middle of its first sampled part exits 75, says so in its
 #     ledger, resumes to the end, and gives the uninterrupted chain's profile bit for bit;
 #   - refusals: another chain in the directory (the lock), other arguments on resume, a bad THETA;
+#   - a done chain called with a longer GOAL_TAU samples on to it (its frames running on);
 #   - negative control: a chain whose resumed legs drop the contact history fails the continuity check.
 # Usage: incline-chain.sh SOURCE_DIR BUILD_DIR WORKDIR
 set -euo pipefail
@@ -62,4 +63,9 @@ rc=0; "$run" 24x 1000 "$work/bad" > "$work/bad.out" 2>&1 || rc=$?
 rc=0; "$run" 24 1000 "$c" -var test_drop_history 1 > "$work/c.out" 2>&1 || rc=$?
 [ $rc -eq 1 ] && grep -q 'is not the one written (contact history lost?)' "$work/c.out" ||
   fail "dropped contact history: exit $rc, $(cat "$work/c.out")"
+# a done chain called with a longer goal samples on: one more part, the frames running on
+GOAL_TAU=30 "$run" 24 1000 "$a" > "$work/a3.out" 2>&1 || { cat "$work/a3.out"; fail "extending the done chain failed"; }
+frames=$(for f in "$a"/parts/part-*.bins.h5; do h5values "$f" /frames/timestep; done | tr -s ' \n' ' ' | sed 's/^ //; s/ $//')
+[ "$frames" = "$(seq -s ' ' 0 5000 150000)" ] || fail "extended: frames '$frames', expected 0 5000 ... 150000"
+grep -q '^# .*goal_tau 20 -> 30 (extended)' "$a/chain/plan" || fail "the extension is not in the plan"
 echo "incline-chain: pass (uninterrupted and stopped-and-resumed chains give one profile; $n_cont resumed legs continuous)"
