@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO    := results/demo
 SAMPLES := planar-V1 gravity-P1-V1 chute-fv-60
 
-.PHONY: bench-gate cell-study systematics bundle-systematics bundle-figures long-status ledger all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study bundle-accuracy
+.PHONY: bench-gate cell-study bundle-cell-study systematics bundle-systematics bundle-figures long-status ledger all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study bundle-accuracy
 # the chain's intermediate files (LAMMPS stamps, layer data) are results, not temporaries: keep them
 .SECONDARY:
 
@@ -114,6 +114,14 @@ systematics: build
 # the cell study's table from its committed chains (studies/cell/README.md; ~1 min, no LAMMPS)
 cell-study: build
 	studies/cell/analyse.sh $(BUILD) results/cell-study
+# the cell study's runs as profiles (each run's parts so far; the cuts of the bases are rebuilt by
+# cell-study) and its tables, kept in data-samples/profiles-cell
+bundle-cell-study: cell-study
+	@mkdir -p data-samples/profiles-cell
+	@for id in $$(awk -F'\t' '!/^#/ && $$1 != "id" {print $$1}' studies/cell/runs.tsv); do \
+	  [ ! -f results/cell-study/$$id.profile.tsv ] || cp results/cell-study/$$id.profile.tsv data-samples/profiles-cell/; done
+	@cp results/cell-study/flow.md results/cell-study/planar.md results/cell-study/verdicts.md data-samples/profiles-cell/
+	@echo "bundle-cell-study: data-samples/profiles-cell/"
 SYSTEMATICS_FILES := analysis.tsv analysis.md windows.tsv windows.md cost.tsv cost-notes.md
 bundle-systematics: systematics
 	@mkdir -p data-samples/systematics
