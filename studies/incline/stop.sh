@@ -20,15 +20,25 @@ for p in $(pgrep -x lmp || true); do  # lmp itself, not the time(1) wrapper that
   cpu=$(awk -v t="$tck" '{printf "%.1f", ($14 + $15) / t}' "/proc/$p/stat")
   var() { sed -n "s/.*-var $1 \([^ ]*\).*/\1/p" <<<"$args"; }
   theta=$(var theta) n=$(var n_grains)
+  # the bracket file of the bisection that ran it (hstop.sh THETA N_LO N_HI OUT.tsv: its 4th argument,
+  # a variant's file as well as an angle's), found up the process tree while lmp is alive;
+  # data/hstop-THETA.tsv if none
+  f=$here/data/hstop-$theta.tsv q=$p
+  while [ "$q" -gt 1 ] && q=$(awk '{print $4}' "/proc/$q/stat" 2> /dev/null); do
+    mapfile -t a < <(tr '\0' '\n' < "/proc/$q/cmdline")
+    if [[ ${a[1]:-} == *hstop.sh ]] && [ -n "${a[5]:-}" ]; then
+      f=${a[5]}; [[ $f == /* ]] || f=$(readlink "/proc/$q/cwd")/$f
+      break
+    fi
+  done
+  c=$(readlink "/proc/$p/cwd")
   kill -TERM "$p" 2> /dev/null || true
   if [[ $(var flow) == incline-* ]]; then
     # a chain's leg whose driver is gone (run-incline.sh names its flow incline-THETA-N; hstop.sh none):
     # its CPU into the chain's ledger (lmp runs in the chain's directory), as a leg of its own
-    c=$(readlink "/proc/$p/cwd")
     printf 'orphan-%s\t%s\t%s\t1\t0\t0\t0\t0\t0\t%s\tkilled\n' "$p" "$(date -u +%FT%TZ)" "$(hostname)" "$cpu" >> "$c/ledger.tsv"
     echo "stop.sh: a leg of the chain in $c without its driver, cut after $cpu CPU s (its ledger)"
   else
-    f=$here/data/hstop-$theta.tsv
     printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$theta" "$n" 0 killed 0 "$cpu" >> "$f"
     echo "stop.sh: stopping test at $theta degrees, $n grains, cut after $cpu CPU s ($f)"
   fi
