@@ -49,6 +49,29 @@ chain_state_value() { awk -v k="$2" '$1 == "variable" && $2 == k {print $4}' "$1
 # in the driver's own shell, not in a $(...) subshell, which has children of its own)
 chain_children_cpu() { awk 'NR == 2 {for (i = 1; i <= 2; i++) {split($i, t, /[ms]/); s += t[1] * 60 + t[2]}; printf "%.2f", s}' "$1"; }
 
+# LEGNAME COMMAND...: runs one leg's LAMMPS in the background, so that a signal the driver traps is passed
+# on to it at once (the driver's trap kills $child), and waits until it has ended, whatever stopped it.
+# Sets leg_rc (its exit status), leg_wall and leg_cpu (seconds: the driver's children, i.e. lmp, the
+# part hooks it ran, mpirun's ranks). Call it in the driver's shell (not in $(...)).
+chain_run_leg() {
+  local name=$1 t0
+  shift
+  times > "chain/$name.times0"
+  t0=$(date +%s.%N)
+  set +e
+  "$@" &
+  child=$!
+  wait "$child"; leg_rc=$?
+  # a trapped signal ends wait early: wait again until lmp has ended
+  while kill -0 "$child" 2> /dev/null; do wait "$child"; leg_rc=$?; done
+  set -e
+  child=
+  leg_wall=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN {printf "%.2f", b - a}')
+  times > "chain/$name.times1"
+  leg_cpu=$(awk -v a="$(chain_children_cpu "chain/$name.times0")" -v b="$(chain_children_cpu "chain/$name.times1")" 'BEGIN {printf "%.2f", b - a}')
+  rm -f "chain/$name.times0" "chain/$name.times1"
+}
+
 # OUTDIR: the next leg's number, after the legs logged (a leg killed before its ledger line still left
 # a log) and those in the ledger
 chain_next_leg() {

@@ -125,25 +125,14 @@ main() {
   stop() { stop_asked=1; [ -z "$child" ] || kill -TERM "$child" 2>/dev/null || true; }
   trap stop TERM INT HUP
   [ "$stop_asked" -eq 0 ] || { echo "run-flow.sh: $flow: stopped before LAMMPS started; run again to resume" >&2; exit 75; }
-  times > "chain/$legname.times0"
-  t0=$(date +%s.%N)
-  set +e
-  "${lmp_cmd[@]}" -in deck/in.flow -log "log.$legname.lammps" -screen none -var deckdir deck -var outdir . \
+  chain_run_leg "$legname" "${lmp_cmd[@]}" -in deck/in.flow -log "log.$legname.lammps" -screen none -var deckdir deck -var outdir . \
     -var flow "$name" -var family "$family" -var Vf "$vf" -var Pf "$pf" -var Gf "$gf" -var theta "$theta" \
-    -var topbc "$topbc" -var scale "$scale" -var resume "$resume" "${hook[@]}" "${extra[@]}" &
-  child=$!
-  wait "$child"; rc=$?
-  # a trapped signal ends wait early: wait again until lmp has ended
-  while kill -0 "$child" 2>/dev/null; do wait "$child"; rc=$?; done
-  set -e
+    -var topbc "$topbc" -var scale "$scale" -var resume "$resume" "${hook[@]}" "${extra[@]}"
+  rc=$leg_rc wall=$leg_wall cpu=$leg_cpu
   trap 'stop_asked=1' TERM INT HUP
-  wall=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN {printf "%.2f", b - a}')
-  times > "chain/$legname.times1"
-  cpu=$(awk -v a="$(chain_children_cpu "chain/$legname.times0")" -v b="$(chain_children_cpu "chain/$legname.times1")" 'BEGIN {printf "%.2f", b - a}')
-  rm -f "chain/$legname.times0" "chain/$legname.times1"
   cur=$(chain_latest_checkpoint .)
-  end_stage=$([ "$cur" = none ] && echo 0 || awk '$2 == "chain_stage" {print $4}' "chain/$cur.state.lmp")
-  end_part=$([ "$cur" = none ] && echo 0 || awk '$2 == "chain_part" {print $4}' "chain/$cur.state.lmp")
+  end_stage=$([ "$cur" = none ] && echo 0 || chain_state_value "chain/$cur.state.lmp" chain_stage)
+  end_part=$([ "$cur" = none ] && echo 0 || chain_state_value "chain/$cur.state.lmp" chain_part)
   printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$legname" "$started" "$(hostname)" "$np" "$stage0" "$part0" \
     "$end_stage" "$end_part" "$wall" "$cpu" "$rc" >> ledger.tsv
   if grep -q "different newton" "log.$legname.lammps" 2>/dev/null; then

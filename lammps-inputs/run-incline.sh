@@ -61,7 +61,7 @@ main() {
     [ -z "$(ls -A "$out/parts" 2> /dev/null)" ] ||
       die "$out has sampled parts but no checkpoint to resume from: remove the directory to start over"
     mkdir -p "$out/deck"
-    cp "$here/in.incline" "$here/material.lmp" "$out/deck/"
+    cp "$here/in.incline" "$here/material.lmp" "$here/part-done.sh" "$out/deck/"
     printf 'theta %s\nn_grains %s\nkappa %s\napproach_tau %s\npart_tau %s\ngoal_tau %s\npart_frames %s\n' \
       "$theta" "$n" "${KAPPA:-5e4}" "${APPROACH_TAU:-600}" "${PART_TAU:-50}" "${GOAL_TAU:-150}" "${PART_FRAMES:-50}" > "$out/chain/plan"
     : > "$out/chain/args"
@@ -86,13 +86,19 @@ main() {
   part_frames=$(plan part_frames)
   part_steps=$(( part_steps / part_frames * part_frames ))  # whole frames: dump every part_steps/part_frames
   n_parts=$(awk -v g="$(plan goal_tau)" -v p="$(plan part_tau)" 'BEGIN {n = g / p; printf "%d", (n == int(n) ? n : int(n) + 1)}')
+  # this chain's own copy of ngf-bin, which part-done.sh (in.flow's part hook) runs on each part
   mkdir -p "$out/chain/tools"
   cp "$NGF_BIN" "$out/chain/tools/ngf-bin.new" && mv "$out/chain/tools/ngf-bin.new" "$out/chain/tools/ngf-bin"
+  printf '%s\n' "$out/chain/tools/ngf-bin" > "$out/chain/ngf-bin"
+  rm -f "$out/chain/hook_failed"
+  # (a chain begun before part-done.sh was in the deck copy)
+  [ -x "$out/deck/part-done.sh" ] || cp "$here/part-done.sh" "$out/deck/"
   chain_ledger_header "$out"
   [ -z "$damaged" ] || {
     printf '# checkpoint %s damaged (restart missing, cut short or not its checksum): set aside as chain/*.damaged\n' "$damaged" >> "$out/ledger.tsv"
     echo "run-incline.sh: $flow: checkpoint $damaged damaged: set aside, resuming from $resume" >&2; }
   cd "$out"
+  log() { zstd -dcq "log.$legname.lammps.zst" 2> /dev/null || cat "log.$legname.lammps"; }  # the current leg's log
 
   while :; do
     [ "$stop_asked" -eq 0 ] || { echo "run-incline.sh: $flow: stopped; run again to resume" >&2; exit 75; }
@@ -104,7 +110,10 @@ main() {
     fi
     # the sampled parts done so far must all have their layer data (a leg cut after its checkpoint but
     # before the conversion leaves the part's dump: converted here)
-    for ((k = 1; k <= done_part; k++)); do convert_part "$k"; done
+    for ((k = 1; k <= done_part; k++)); do
+      [ -s "$(printf 'parts/part-%04d.bins.h5' "$k")" ] || deck/part-done.sh "$k" 0 > /dev/null 2>&1 ||
+        die "part $k: $(cat chain/hook_failed 2> /dev/null || echo 'part-done.sh failed')" 1
+    done
     if [ "$done_part" -ge "$n_parts" ]; then
       touch .done
       echo "run-incline.sh: $flow: done: $n_parts parts of $(plan part_tau) tau sampled after $(plan approach_tau) tau of approach"
@@ -121,30 +130,18 @@ main() {
     [ "$resume" = none ] || vars+=(-var resume "chain/$resume")
     leg=$(chain_next_leg .) && legname=$(printf 'leg-%03d' "$leg")
     started=$(date -u +%Y-%m-%dT%H:%M:%SZ)
-    times > "chain/$legname.times0"
-    t0=$(date +%s.%N)
-    set +e
-    lmp -in deck/in.incline -log "log.$legname.lammps" -screen none -var deckdir deck -var outdir . \
+    chain_run_leg "$legname" lmp -in deck/in.incline -log "log.$legname.lammps" -screen none -var deckdir deck -var outdir . \
       -var flow "$flow" -var theta "$theta" -var n_grains "$n" -var kappa "$kappa" -var approach_done "$done_steps" \
-      -var ckpt_out "$ckpt" "${vars[@]}" "${extra[@]}" > /dev/null &
-    child=$!
-    wait "$child"; rc=$?
-    while kill -0 "$child" 2> /dev/null; do wait "$child"; rc=$?; done
-    set -e
-    child=
-    wall=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN {printf "%.2f", b - a}')
-    times > "chain/$legname.times1"
-    cpu=$(awk -v a="$(chain_children_cpu "chain/$legname.times0")" -v b="$(chain_children_cpu "chain/$legname.times1")" 'BEGIN {printf "%.2f", b - a}')
-    rm -f "chain/$legname.times0" "chain/$legname.times1"
+      -var ckpt_out "$ckpt" "${vars[@]}" "${extra[@]}"
+    rc=$leg_rc
     cur=$(chain_latest_checkpoint .)
     end_part=$([ "$cur" = none ] && echo 0 || chain_state_value "chain/$cur.state.lmp" chain_part)
     end_stage=$([ "$cur" = none ] && echo 0 || { [ "$end_part" -gt 0 ] && echo 5 || echo 4; })
     [ "$end_part" -lt "$n_parts" ] || end_stage=6
     printf '%s\t%s\t%s\t1\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$legname" "$started" "$(hostname)" "$stage0" "$done_part" \
-      "$end_stage" "$end_part" "$wall" "$cpu" "$rc" >> ledger.tsv
+      "$end_stage" "$end_part" "$leg_wall" "$leg_cpu" "$rc" >> ledger.tsv
     # an approach leg's log is long (a run of check_every steps at a time, each with its statistics): packed
     zstd -q -19 --rm -f "log.$legname.lammps" -o "log.$legname.lammps.zst" 2> /dev/null || true
-    log() { zstd -dcq "log.$legname.lammps.zst" 2> /dev/null || cat "log.$legname.lammps"; }
     [ "$stop_asked" -eq 0 ] || { echo "run-incline.sh: $flow: $legname stopped (exit $rc); run again to resume" >&2; exit 75; }
     if [ "$rc" -ne 0 ]; then
       die "$legname: lmp exited $rc: $(log | grep -m1 '^ERROR' || log | tail -1)" 1
@@ -159,17 +156,5 @@ main() {
   done
 }
 
-# part K's dump into layer data, then removed (the meta file is the last leg's: the one that sampled the
-# newest part; the older parts were converted before it)
-convert_part() {
-  local k name
-  name=$(printf '%04d' "$1")
-  [ -s "parts/part-$name.bins.h5" ] && return 0
-  [ -s "parts/dump.part-$name.txt.zst" ] || die "part $name has neither layer data nor a dump" 1
-  chain/tools/ngf-bin --quiet --meta "meta.$flow.txt" "parts/dump.part-$name.txt.zst" -o "parts/part-$name.bins.tmp.h5" 2> "parts/part-$name.ngf-bin.log" ||
-    die "part $name: ngf-bin failed: $(tail -1 "parts/part-$name.ngf-bin.log")" 1
-  mv "parts/part-$name.bins.tmp.h5" "parts/part-$name.bins.h5"
-  rm -f "parts/part-$name.ngf-bin.log" "parts/dump.part-$name.txt.zst"
-}
 # on one line: bash reads a script as it runs, and the file may change before main returns
 main "$@"; exit $?

@@ -64,20 +64,21 @@ SystematicsTable read_systematics(const std::string& path) {
   s.source = t.source;
   s.baseline = t.meta.text(key_baseline);
   for (std::size_t k = 0; t.meta.has(variant_key(k)); ++k) s.variants.push_back(t.meta.text(variant_key(k)));
-  const auto& q = t.column(col_quantity);
+  const auto &q = t.column(col_quantity), &value = t.column(col_value), &se = t.column(col_se),
+             &spread = t.column(col_spread), &shift = t.column(col_max_shift), &shift_variant = t.column(col_max_variant),
+             &present = t.column(col_present);
+  std::vector<const std::vector<double>*> variant;
+  for (std::size_t k = 0; k < s.variants.size(); ++k) variant.push_back(&t.column(variant_key(k)));
   for (std::size_t r = 0; r < t.rows(); ++r) {
     const double qi = q[r];
     if (!(qi >= 0) || qi != std::floor(qi) || !t.meta.has(quantity_key(static_cast<std::size_t>(qi))))
       throw core::InputError(t.where(r) + ": quantity index " + core::format("%g", qi) + " has no quantity_N line");
     SystematicsEntry e;
     e.quantity = t.meta.text(quantity_key(static_cast<std::size_t>(qi)));
-    e.value = t.column(col_value)[r];
-    e.standard_error = t.column(col_se)[r];
-    e.spread_rms = t.column(col_spread)[r];
-    e.max_shift = t.column(col_max_shift)[r];
-    e.max_shift_variant = static_cast<std::size_t>(t.column(col_max_variant)[r]);
-    e.variants_present = static_cast<std::size_t>(t.column(col_present)[r]);
-    for (std::size_t k = 0; k < s.variants.size(); ++k) e.variant_values.push_back(t.column(variant_key(k))[r]);
+    e.value = value[r], e.standard_error = se[r], e.spread_rms = spread[r], e.max_shift = shift[r];
+    e.max_shift_variant = static_cast<std::size_t>(shift_variant[r]);
+    e.variants_present = static_cast<std::size_t>(present[r]);
+    for (const auto* v : variant) e.variant_values.push_back((*v)[r]);
     if (!std::isfinite(e.value) || !(e.standard_error >= 0) || !(e.spread_rms >= 0))
       throw core::InputError(t.where(r) + ": " + e.quantity + ": value, standard error or spread not a finite number >= 0");
     s.entries.push_back(std::move(e));

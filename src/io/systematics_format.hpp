@@ -28,7 +28,7 @@ struct SystematicsTable {
   std::string source, baseline;
   std::vector<std::string> variants;
   std::vector<SystematicsEntry> entries;  // every variant has each (those some lack: `partial`, not here)
-  std::vector<std::string> partial;
+  std::vector<std::string> partial;        // written as one metadata line, not read back
   const SystematicsEntry* find(const std::string& quantity) const;  // nullptr when absent
 };
 

@@ -153,13 +153,12 @@ StoppingComparison compare_stopping(const rheology::MuI& mu, const std::vector<s
   for (int k = 0; k < 2; ++k) c.rms_ngf_deg[k] = std::sqrt(s_ngf[k] / n);
   c.rms_local_deg = std::sqrt(s_loc / n);
   c.A_spread = A_spread;
-  for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < 2; ++j) {
-      const double a = A + (j == 0 ? -A_spread : A_spread);
-      double ss = 0;
-      for (const auto& r : c.rows) ss += std::pow(theta_stop_deg(mu, a, r.dem.midpoint_d(), surfaces[k]) - r.dem.theta_deg, 2);
-      c.rms_ngf_at_spread_deg[k][j] = std::sqrt(ss / n);
-    }
+  for (int j = 0; j < 2; ++j) {
+    const double a = A + (j == 0 ? -A_spread : A_spread);
+    double ss = 0;
+    for (const auto& r : c.rows) ss += std::pow(theta_stop_deg(mu, a, r.dem.midpoint_d(), surfaces[0]) - r.dem.theta_deg, 2);
+    c.rms_ngf_at_spread_deg[j] = std::sqrt(ss / n);
+  }
   return c;
 }
 
@@ -228,10 +227,9 @@ std::string StoppingComparison::verdict() const {
 }
 
 bool StoppingComparison::verdict_holds_over_spread() const {
-  // the verdict at A - spread and A + spread as at A (the RMS is not monotonic in A: both ends and A itself)
-  for (double rms : {rms_ngf_at_spread_deg[0][0], rms_ngf_at_spread_deg[0][1]})
-    if ((rms * verdict_factor < rms_local_deg) != ngf_beats_local()) return false;
-  return true;
+  // the verdict at A - spread and at A + spread as at A (the RMS is not monotonic in A: both ends)
+  return ngf_beats_local_at(rms_ngf_at_spread_deg[0]) == ngf_beats_local() &&
+         ngf_beats_local_at(rms_ngf_at_spread_deg[1]) == ngf_beats_local();
 }
 
 io::Table stopping_table(const StoppingComparison& c) {
@@ -243,8 +241,8 @@ io::Table stopping_table(const StoppingComparison& c) {
   t.meta.set("verdict", c.verdict());
   if (c.A_spread > 0) {  // not key: results
     t.meta.set("A_systematic_spread", core::format("%.4f", c.A_spread) + " (" + c.A_spread_source + ")");
-    t.meta.set("rms_theta_residual_zero_flux_at_A_minus_spread_deg", core::format("%.4f", c.rms_ngf_at_spread_deg[0][0]));
-    t.meta.set("rms_theta_residual_zero_flux_at_A_plus_spread_deg", core::format("%.4f", c.rms_ngf_at_spread_deg[0][1]));
+    t.meta.set("rms_theta_residual_zero_flux_at_A_minus_spread_deg", core::format("%.4f", c.rms_ngf_at_spread_deg[0]));
+    t.meta.set("rms_theta_residual_zero_flux_at_A_plus_spread_deg", core::format("%.4f", c.rms_ngf_at_spread_deg[1]));
     t.meta.set("verdict_over_A_spread", c.verdict_holds_over_spread() ? "the same" : "changes");
   }
   for (std::size_t i = 0; i < c.steady.size(); ++i) {  // not key: results
@@ -325,10 +323,10 @@ std::string stopping_report(const StoppingComparison& c) {
          c.A_spread_source + "), " + core::format("%.1f", 100 * c.A_spread / a) + " % of A against its statistical " +
          core::format("%.1f", 100 * c.prediction.settings.A_se / a) + " %, so every NGF h_stop above carries a systematic +- " +
          core::format("%.1f", 100 * c.A_spread / a) + " % besides the statistical error shown. At A - spread and A + spread the "
-         "RMS theta residual (g' = 0) is " + core::format("%.2f", c.rms_ngf_at_spread_deg[0][0]) + " and " +
-         core::format("%.2f", c.rms_ngf_at_spread_deg[0][1]) + " degrees (ratio local/NGF " +
-         core::format("%.2f", c.rms_local_deg / std::max(c.rms_ngf_at_spread_deg[0][0], 1e-300)) + " and " +
-         core::format("%.2f", c.rms_local_deg / std::max(c.rms_ngf_at_spread_deg[0][1], 1e-300)) + "): the verdict " +
+         "RMS theta residual (g' = 0) is " + core::format("%.2f", c.rms_ngf_at_spread_deg[0]) + " and " +
+         core::format("%.2f", c.rms_ngf_at_spread_deg[1]) + " degrees (ratio local/NGF " +
+         core::format("%.2f", c.rms_local_deg / std::max(c.rms_ngf_at_spread_deg[0], 1e-300)) + " and " +
+         core::format("%.2f", c.rms_local_deg / std::max(c.rms_ngf_at_spread_deg[1], 1e-300)) + "): the verdict " +
          (c.verdict_holds_over_spread() ? "is the same across A's systematic spread" : "changes within A's systematic spread") + ".\n";
   }
   r += "\nRMS of theta_stop(H_mid) - theta over " + std::to_string(c.rows.size()) + " angles: NGF (g' = 0) " +
@@ -342,13 +340,15 @@ std::string stopping_report(const StoppingComparison& c) {
          "the free surface), the DEM's mu(z) and P(z), the fit's mu(I) and the A above; the local profile is the local "
          "mu(I) solution for the same mu and P (Bagnold's), its velocity integrated from the same base velocity. "
          "g: RMS / mean of ln(g/g_dem) over the nodes from the interval's first layer up (the flagged layers near the base left out, as in ngf-compare); velocity: RMS of (v - v_dem)/max|v_dem|.\n\n"
-         "| flow | nodes | NGF ln g: RMS / bias | local ln g: RMS / bias | NGF velocity | local velocity | NGF beats local by 2 (ln g)? |\n"
-         "|---|---|---|---|---|---|---|\n";
+         "| flow | nodes (2 per layer) | NGF ln g: RMS / bias | local ln g: RMS / bias | NGF velocity | local velocity | "
+         "RMS ln g, NGF/local | NGF beats local by 2 (ln g)? |\n"
+         "|---|---|---|---|---|---|---|---|\n";
     for (const auto& f : c.steady)
       r += "| " + f.flow + " | " + std::to_string(f.nodes) + " | " + core::format("%.3f", f.rms_ln_g_ngf) + " / " +
            core::format("%+.3f", f.bias_ln_g_ngf) + " | " + core::format("%.3f", f.rms_ln_g_local) + " / " +
            core::format("%+.3f", f.bias_ln_g_local) + " | " + core::format("%.3f", f.rms_v_ngf) + " | " +
-           core::format("%.3f", f.rms_v_local) + " | " + (f.ngf_beats_local() ? "yes" : "no") + " |\n";
+           core::format("%.3f", f.rms_v_local) + " | " + core::format("%.2f", f.rms_ln_g_ngf / f.rms_ln_g_local) + " | " +
+           (f.ngf_beats_local() ? "yes" : "no") + " |\n";
     r += "\n";
   }
   r += "The DEM values are brackets under the study's criterion, thickness convention and cell "

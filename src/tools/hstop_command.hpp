@@ -103,15 +103,16 @@ struct StoppingComparison {
   std::vector<SteadyIncline> steady;
   double rms_ngf_deg[2] = {0, 0}, rms_local_deg = 0;
   // A's systematic error (the spread of A over the analysis variants, ngf-systematics), where given:
-  // the RMS theta residuals redone at A - spread and A + spread ([surface][minus, plus])
+  // the RMS theta residual of the prediction (g' = 0) redone at A - spread and A + spread
   double A_spread = 0;
   std::string A_spread_source;
-  double rms_ngf_at_spread_deg[2][2] = {{0, 0}, {0, 0}};
+  double rms_ngf_at_spread_deg[2] = {0, 0};
+  bool ngf_beats_local_at(double rms_ngf_deg) const { return rms_ngf_deg * verdict_factor < rms_local_deg; }
   bool verdict_holds_over_spread() const;
   double verdict_factor = 2;
   static constexpr std::size_t verdict_angles = 4;  // the fewest angles a verdict is given on (issue 32)
   bool verdict_given() const { return rows.size() >= verdict_angles; }
-  bool ngf_beats_local() const { return rms_ngf_deg[0] * verdict_factor < rms_local_deg; }
+  bool ngf_beats_local() const { return ngf_beats_local_at(rms_ngf_deg[0]); }
   std::string verdict() const;
 };
 StoppingComparison compare_stopping(const rheology::MuI& mu, const std::vector<std::vector<double>>& mu_covariance,

@@ -8,7 +8,6 @@
 #include "core/number.hpp"
 #include "io/atomic_file.hpp"
 #include "io/file_identity.hpp"
-#include "io/systematics_format.hpp"
 
 namespace ngf::tools {
 
@@ -27,11 +26,11 @@ Systematics systematics(const io::HeadlineFile& baseline, const std::vector<io::
     r.quantity = p.name;
     r.unit = p.unit;
     r.value = p.value;
-    r.se = p.standard_error;
+    r.standard_error = p.standard_error;
     double sum2 = 0;
     for (std::size_t k = 0; k < variants.size(); ++k) {
       const io::Parameter* q = variants[k].table.find(p.name);
-      r.variant.push_back(q ? q->value : std::nan(""));
+      r.variant_values.push_back(q ? q->value : std::nan(""));
       if (!q) continue;
       const double d = q->value - p.value;
       sum2 += d * d;
@@ -83,8 +82,7 @@ io::Table systematics_table(const Systematics& s) {
       t.partial.push_back(r.quantity);
       continue;
     }
-    t.entries.push_back({r.quantity, r.value, r.se, r.spread_rms, r.max_shift, r.max_shift_variant, r.variants_present,
-                         r.variant});
+    t.entries.push_back(r);
   }
   return io::systematics_to_table(t);
 }
@@ -95,7 +93,7 @@ std::string systematics_report(const Systematics& s) {
                     "variants (RMS of their shifts from the baseline) with the largest shift and where it comes from.\n\n"
                     "| quantity | value | statistical error | spread over variants (RMS) | largest shift |\n|---|---|---|---|---|\n";
   for (const auto& r : s.rows)
-    rep += "| " + r.quantity + " | " + core::format("%.4g", r.value) + " | " + core::format("%.2g", r.se) + " | " +
+    rep += "| " + r.quantity + " | " + core::format("%.4g", r.value) + " | " + core::format("%.2g", r.standard_error) + " | " +
            (r.variants_present ? core::format("%.2g", r.spread_rms) : std::string("–")) + " | " +
            (r.variants_present ? core::format("%+.2g", r.max_shift) + " (" + s.variants[r.max_shift_variant] + ")"
                                : std::string("–")) + " |\n";
@@ -106,9 +104,9 @@ std::string systematics_report(const Systematics& s) {
   rep += "\n";
   for (const auto& r : s.rows) {
     rep += "| " + r.quantity + " |";
-    for (std::size_t k = 0; k < r.variant.size(); ++k) {
-      const double d = r.variant[k] - r.value;
-      rep += std::isfinite(d) ? " " + core::format("%+.3g", d) + (r.se > 0 ? " (" + core::format("%+.1f", d / r.se) + "σ)" : "") + " |"
+    for (std::size_t k = 0; k < r.variant_values.size(); ++k) {
+      const double d = r.variant_values[k] - r.value;
+      rep += std::isfinite(d) ? " " + core::format("%+.3g", d) + (r.standard_error > 0 ? " (" + core::format("%+.1f", d / r.standard_error) + "σ)" : "") + " |"
                               : " – |";
     }
     rep += "\n";

@@ -9,18 +9,15 @@
 
 #include "core/provenance.hpp"
 #include "io/headline_format.hpp"
+#include "io/systematics_format.hpp"
 #include "io/table.hpp"
 
 namespace ngf::tools {
 
-struct SystematicsRow {
-  std::string quantity, unit;
-  double value = 0, se = 0;          // the baseline's
-  std::vector<double> variant;        // each variant's value (NaN: the variant lacks the quantity)
-  double spread_rms = 0;              // RMS of (variant - baseline) over the variants that have it
-  double max_shift = 0;               // the largest |variant - baseline|, signed
-  std::size_t max_shift_variant = 0;  // index into Systematics::variants
-  std::size_t variants_present = 0;
+// a quoted number's row: what the table keeps (io::SystematicsEntry: value, standard error, spread, each
+// variant's value (NaN: the variant lacks it)) and its unit
+struct SystematicsRow : io::SystematicsEntry {
+  std::string unit;
 };
 struct Systematics {
   std::string baseline;               // its label

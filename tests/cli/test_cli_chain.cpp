@@ -858,6 +858,7 @@ TEST(CliHstop, ComparisonWithMeasuredBrackets) {
                 std::stod(at.meta.at("rms_theta_residual_zero_flux_deg")), 1e-4) << j;
     EXPECT_GT(std::stod(at.meta.at("rms_theta_residual_zero_flux_deg")), 0.01) << "off the A the brackets were built with";
   }
+  EXPECT_EQ(tw.meta.at("verdict_over_A_spread"), "the same");
   EXPECT_NE(tw.meta.at("A_systematic_spread").find("0.0300 (spread_rms of A_all over 2 variants"), std::string::npos) << tw.meta.at("A_systematic_spread");
   EXPECT_NE(slurp(sr).find("every NGF h_stop above carries a systematic +- 7.0 %"), std::string::npos) << slurp(sr);
   // another family's A: another prediction

@@ -56,3 +56,22 @@ TEST(Incline, SteadyProfileResidualsAreTheKnownOnes) {
   EXPECT_NEAR(s.rms_v_local, std::sqrt(e / 4), 1e-12);
   EXPECT_THROW(ngf::tools::compare_steady_incline(made("dirichlet g = 3 1/s (DEM g at the end)")), ngf::core::InputError);
 }
+
+// The verdict over A's systematic spread is the verdict at A - spread and at A + spread, each against the
+// local rheology's RMS by the stated factor: the same when both agree with it at A, changed when either
+// does not (the residual RMS need not be monotonic in A).
+TEST(Incline, VerdictOverTheSpreadOfAComparesBothEnds) {
+  ngf::tools::StoppingComparison c;
+  c.rms_local_deg = 2.0;
+  c.rms_ngf_deg[0] = 0.5;  // beats: 0.5 x 2 < 2
+  c.rms_ngf_at_spread_deg[0] = 0.9, c.rms_ngf_at_spread_deg[1] = 0.3;
+  EXPECT_TRUE(c.ngf_beats_local());
+  EXPECT_TRUE(c.verdict_holds_over_spread());
+  c.rms_ngf_at_spread_deg[0] = 1.2;  // 1.2 x 2 > 2: not at A - spread
+  EXPECT_FALSE(c.verdict_holds_over_spread());
+  c.rms_ngf_at_spread_deg[0] = 0.9, c.rms_ngf_at_spread_deg[1] = 1.01;  // nor at A + spread
+  EXPECT_FALSE(c.verdict_holds_over_spread());
+  c.rms_ngf_deg[0] = 1.5, c.rms_ngf_at_spread_deg[0] = 1.4, c.rms_ngf_at_spread_deg[1] = 1.6;  // does not beat, at all three
+  EXPECT_FALSE(c.ngf_beats_local());
+  EXPECT_TRUE(c.verdict_holds_over_spread());
+}

@@ -33,13 +33,13 @@ TEST(Systematics, SpreadOverVariantsIsTheRmsOfTheirShifts) {
   ASSERT_EQ(s.rows.size(), 2u);
   EXPECT_EQ(s.rows[0].quantity, "q1");
   EXPECT_DOUBLE_EQ(s.rows[0].value, 1.0);
-  EXPECT_DOUBLE_EQ(s.rows[0].se, 0.1);
+  EXPECT_DOUBLE_EQ(s.rows[0].standard_error, 0.1);
   EXPECT_NEAR(s.rows[0].spread_rms, std::sqrt((0.09 + 0.16) / 2), 1e-12);
   EXPECT_NEAR(s.rows[0].max_shift, -0.4, 1e-12);
   EXPECT_EQ(s.variants[s.rows[0].max_shift_variant], "v2");
   EXPECT_EQ(s.rows[1].variants_present, 1u);
   EXPECT_NEAR(s.rows[1].spread_rms, 0.5, 1e-12);
-  EXPECT_TRUE(std::isnan(s.rows[1].variant[0]));
+  EXPECT_TRUE(std::isnan(s.rows[1].variant_values[0]));
   const std::string rep = tools::systematics_report(s);
   EXPECT_NE(rep.find("| q1 | 1 | 0.1 | 0.35 | -0.4 (v2) |"), std::string::npos) << rep;
   // the table carries every variant's value and names them; q2, absent from v1, is in the report only
@@ -105,7 +105,8 @@ TEST(Systematics, TablesRoundTripThroughTheirOwnerAndOthersAreRefused) {
   EXPECT_EQ(s.variants[a->max_shift_variant], "v1");
   EXPECT_DOUBLE_EQ(a->variant_values[1], 0.40);
   EXPECT_EQ(s.find("q2"), nullptr);
-  ASSERT_EQ(s.partial.size(), 0u);  // (the reader keeps the rows; the partial ones are named in the metadata only)
+  // q2, absent from v1, is named in the metadata, not a row
+  EXPECT_NE(io::read_table((d / "s.tsv").string()).meta.text("quantities_not_in_every_variant").find("q2"), std::string::npos);
   // a headline file is not a systematics table
   io::ParameterFile p;
   p.parameters = {{"A_all", 0.42, 0.01, "1"}};
