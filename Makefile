@@ -46,11 +46,14 @@ demo: build
 	  -o $(DEMO)/summary.tsv --report $(DEMO)/report.md --figures $(DEMO)/figures --headline $(DEMO)/headline.tsv
 	@# the incline study: the stopping brackets measured so far against NGF's h_stop from this fit and A, and
 	@# the bundled steady inclines' profiles against the PDE with the same A and the local rheology; A's
-	@# systematic spread from the bundled systematics table (the same baseline analysis as this fit)
+	@# systematic spread from the bundled systematics table (the same baseline analysis as this fit); the
+	@# brackets redone under another protocol (a larger cell, a stricter criterion), each against its angle's
+	@# baseline bracket
 	@m=$$(grep -l '^#h_stop' studies/incline/data/hstop-*.tsv 2> /dev/null); if [ -n "$$m" ]; then \
 	  $(BUILD)/ngf-hstop --params $(DEMO)/parameters.tsv --headline $(DEMO)/headline.tsv --measured $$m \
 	    $$([ -f data-samples/systematics/analysis.tsv ] && echo --systematics data-samples/systematics/analysis.tsv) \
 	    $$(for p in $(wildcard data-samples/incline/*.profile.tsv); do printf -- '--steady %s ' $$p; done) \
+	    $$(v=$$(grep -l '^#h_stop' studies/incline/data/variants/*.tsv 2> /dev/null); [ -z "$$v" ] || echo --variant $$v) \
 	    -o $(DEMO)/hstop.tsv --report $(DEMO)/hstop-report.md --figures $(DEMO)/hstop && \
 	  echo "demo: $(DEMO)/hstop-report.md, $(DEMO)/hstop/hstop.png (h_stop: DEM against NGF and the local rheology)"; fi
 	@if [ -f data-samples/systematics/cost.tsv ]; then \

@@ -35,6 +35,11 @@ int main(int argc, char** argv) {
                  "with --measured: ngf-average profiles of steady inclines: solved with g = 0 at the base, g' = 0 at the "
                  "top and this A, their g(z) and v(z) against NGF and the local rheology")
       ->needs(measured);
+  app.add_option("--variant", o.variants,
+                 "with --measured: brackets at measured angles under another protocol (a stricter criterion, a larger "
+                 "cell; hstop.sh's '# stopped:' line says which): each one's shift from the baseline bracket at its "
+                 "angle, and the verdict with each protocol's brackets in place of the baseline's")
+      ->needs(measured);
   systematics->needs(measured);
   app.add_option("--report", o.report, "with --measured: the comparison as Markdown")->needs(measured);
   app.add_option("--figures", o.figures, "with --measured: a directory for hstop.png (theta against H/d) and its data")

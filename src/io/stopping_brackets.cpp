@@ -10,6 +10,7 @@
 namespace ngf::io {
 
 namespace {
+const std::string protocol_prefix = "# stopped: ";
 std::vector<std::string> fields(const std::string& line) {
   std::vector<std::string> f;
   std::stringstream ss(line);
@@ -52,6 +53,11 @@ StoppingBracket read_stopping_bracket(ByteSource& src) {
         throw core::InputError(where(n) + "expected 0 < H_stops_d < H_flows_d, got " + core::shortest(b.h_stops_d) + " and " +
                                core::shortest(b.h_flows_d));
       closed = true;
+      continue;
+    }
+    if (line.rfind(protocol_prefix, 0) == 0) {
+      if (!b.protocol.empty()) throw core::InputError(where(n) + "a second protocol line");
+      b.protocol = line.substr(protocol_prefix.size());
       continue;
     }
     if (line[0] == '#') continue;

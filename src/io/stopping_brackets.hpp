@@ -4,7 +4,9 @@
 // cpu_s; result stopped, flowing, undecided for a test rerun longer, or killed for one cut off before its
 // end, whose CPU counts and whose H_d is not read) under a "#theta_deg..." header, and, once the bisection has closed, one line
 //   #h_stop <TAB> theta_deg <TAB> H_stops_d <TAB> H_flows_d <TAB> midpoint_d <TAB> half_width_d
-// (the thickest layer seen to stop and the thinnest seen to flow). This file is the reading side's
+// (the thickest layer seen to stop and the thinnest seen to flow). A first line
+//   # stopped: <the criterion, the start, kappa and the cell>
+// states the protocol that made it (hstop.sh writes it with the file). This file is the reading side's
 // one owner; the shell script is the writing side.
 #include <string>
 #include <vector>
@@ -15,6 +17,7 @@ namespace ngf::io {
 
 struct StoppingBracket {
   std::string source;
+  std::string protocol;  // the "# stopped: " line's text: the criterion, start, kappa and cell ("" if none)
   double theta_deg = 0;
   double h_stops_d = 0, h_flows_d = 0;  // H/d of the thickest layer that stopped, the thinnest that flowed
   int tests = 0;                        // the stopping tests behind it (reruns counted)

@@ -162,6 +162,69 @@ StoppingComparison compare_stopping(const rheology::MuI& mu, const std::vector<s
   return c;
 }
 
+namespace {
+// what a variant's protocol changes: its "; "-separated parts that the baseline's protocol lacks (all
+// of it where the baseline states none)
+std::string protocol_change(const std::string& variant, const std::string& base) {
+  auto parts = [](const std::string& s) {
+    std::vector<std::string> v;
+    for (std::size_t a = 0; a <= s.size();) {
+      const std::size_t b = std::min(s.find("; ", a), s.size());
+      v.push_back(s.substr(a, b - a));
+      a = b + 2;
+    }
+    return v;
+  };
+  const auto in_base = parts(base);
+  std::string out;
+  for (const auto& x : parts(variant))
+    if (std::find(in_base.begin(), in_base.end(), x) == in_base.end()) out += (out.empty() ? "" : "; ") + x;
+  return out.empty() ? variant : out;
+}
+}  // namespace
+
+void compare_protocol_variants(StoppingComparison& c, std::vector<io::StoppingBracket> variants) {
+  const rheology::MuI& mu = c.prediction.mu;
+  const double A = c.prediction.settings.A[0];
+  std::sort(variants.begin(), variants.end(), [](const auto& a, const auto& b) { return a.theta_deg < b.theta_deg; });
+  for (const auto& v : variants) {
+    if (v.protocol.empty())
+      throw core::InputError(v.source + ": no protocol line (\"# stopped: ...\"): a variant must say how it was measured");
+    const auto base = std::find_if(c.rows.begin(), c.rows.end(), [&](const StoppingRow& r) { return r.dem.theta_deg == v.theta_deg; });
+    if (base == c.rows.end())
+      throw core::InputError(v.source + ": a bracket at " + core::shortest(v.theta_deg) + " degrees, where no baseline bracket was given");
+    if (v.protocol == base->dem.protocol)
+      throw core::InputError(v.source + ": the protocol of the baseline bracket at " + core::shortest(v.theta_deg) + " degrees (" +
+                             base->dem.source + "): not a variant");
+    const std::string label = protocol_change(v.protocol, base->dem.protocol);
+    auto group = std::find_if(c.protocols.begin(), c.protocols.end(), [&](const ProtocolVariant& g) { return g.protocol == label; });
+    if (group == c.protocols.end()) group = c.protocols.insert(c.protocols.end(), ProtocolVariant{label, {}, 0});
+    for (const auto& r : group->rows)
+      if (r.dem.theta_deg == v.theta_deg)
+        throw core::InputError(v.source + ": a second bracket of one protocol at " + core::shortest(v.theta_deg) + " degrees (the other: " +
+                               r.dem.source + ")");
+    VariantRow r;
+    r.dem = v;
+    r.base_h_stops_d = base->dem.h_stops_d, r.base_h_flows_d = base->dem.h_flows_d;
+    r.midpoint_shift_d = v.midpoint_d() - base->dem.midpoint_d();
+    r.shift_lo_d = v.h_stops_d - base->dem.h_flows_d;
+    r.shift_hi_d = v.h_flows_d - base->dem.h_stops_d;
+    r.midpoint_over_ngf = v.midpoint_d() / base->ngf_h_d[0];
+    r.ngf_theta_deg = theta_stop_deg(mu, A, v.midpoint_d(), surfaces[0]);
+    group->rows.push_back(r);
+  }
+  for (auto& g : c.protocols) {
+    double ss = 0;
+    for (const auto& b : c.rows) {
+      double th = b.ngf_theta_deg[0];
+      for (const auto& r : g.rows)
+        if (r.dem.theta_deg == b.dem.theta_deg) th = r.ngf_theta_deg;
+      ss += std::pow(th - b.dem.theta_deg, 2);
+    }
+    g.rms_ngf_deg = std::sqrt(ss / static_cast<double>(c.rows.size()));
+  }
+}
+
 SteadyIncline compare_steady_incline(const io::PdeFile& pf) {
   if (!pf.bottom_vanishes() || !pf.top_zero_flux())
     throw core::InputError(pf.source() + ": not solved with an incline's conditions (ngf-pde-solve's zero base and "
@@ -232,6 +295,11 @@ bool StoppingComparison::verdict_holds_over_spread() const {
          ngf_beats_local_at(rms_ngf_at_spread_deg[1]) == ngf_beats_local();
 }
 
+bool StoppingComparison::verdict_holds_over_protocols() const {
+  return std::all_of(protocols.begin(), protocols.end(),
+                     [&](const ProtocolVariant& g) { return ngf_beats_local_at(g.rms_ngf_deg) == ngf_beats_local(); });
+}
+
 io::Table stopping_table(const StoppingComparison& c) {
   io::Table t = hstop_table(c.prediction);
   t.meta.set("A_from", c.A_source);
@@ -245,6 +313,19 @@ io::Table stopping_table(const StoppingComparison& c) {
     t.meta.set("rms_theta_residual_zero_flux_at_A_plus_spread_deg", core::format("%.4f", c.rms_ngf_at_spread_deg[1]));
     t.meta.set("verdict_over_A_spread", c.verdict_holds_over_spread() ? "the same" : "changes");
   }
+  for (std::size_t k = 0; k < c.protocols.size(); ++k) {  // not key: results
+    const ProtocolVariant& g = c.protocols[k];
+    const std::string pre = "protocol_" + std::to_string(k);
+    t.meta.set(pre, g.protocol);
+    t.meta.set(pre + "_rms_theta_residual_zero_flux_deg", core::format("%.4f", g.rms_ngf_deg));
+    for (const auto& r : g.rows)
+      t.meta.set(pre + "_at_" + core::shortest(r.dem.theta_deg) + "_deg",
+                 "H_stops_d " + core::format("%.3f", r.dem.h_stops_d) + " H_flows_d " + core::format("%.3f", r.dem.h_flows_d) +
+                     " midpoint_shift_d " + core::format("%.3f", r.midpoint_shift_d) + " shift_range_d " +
+                     core::format("%.3f", r.shift_lo_d) + " " + core::format("%.3f", r.shift_hi_d) +
+                     (r.resolved() ? " resolved" : " not_resolved"));
+  }
+  if (!c.protocols.empty()) t.meta.set("verdict_over_protocols", c.verdict_holds_over_protocols() ? "the same" : "changes");
   for (std::size_t i = 0; i < c.steady.size(); ++i) {  // not key: results
     const SteadyIncline& f = c.steady[i];
     const std::string pre = "steady_" + std::to_string(i) + "_";
@@ -334,6 +415,29 @@ std::string stopping_report(const StoppingComparison& c) {
        ", local " + core::format("%.2f", c.rms_local_deg) + ".\n\n**Verdict** (the rule stated before the data: NGF must "
        "beat the local rheology's RMS by a factor " + core::shortest(c.verdict_factor) + ", over at least " +
        std::to_string(StoppingComparison::verdict_angles) + " angles): " + c.verdict() + ".\n\n";
+  if (!c.protocols.empty()) {
+    r += "## The protocol's choices: brackets under other protocols\n\n"
+         "At some of the angles the bisection was redone under another protocol (what it changes from the baseline's). "
+         "A shift of h_stop is resolved when the two brackets do not overlap; the range is that of the shifts both "
+         "brackets allow (the variant's ends minus the baseline's).\n\n"
+         "| protocol (what it changes) | theta | stops at / flows at (H/d) | baseline: stops / flows | midpoint shift | shifts allowed | "
+         "resolved? | midpoint / NGF h_stop |\n|---|---|---|---|---|---|---|---|\n";
+    for (const auto& g : c.protocols)
+      for (const auto& x : g.rows)
+        r += "| " + g.protocol + " | " + core::shortest(x.dem.theta_deg) + " | " + core::format("%.2f", x.dem.h_stops_d) + " / " +
+             core::format("%.2f", x.dem.h_flows_d) + " | " + core::format("%.2f", x.base_h_stops_d) + " / " + core::format("%.2f", x.base_h_flows_d) + " | " +
+             core::format("%+.2f", x.midpoint_shift_d) + " d | " + core::format("%+.2f", x.shift_lo_d) + " to " +
+             core::format("%+.2f", x.shift_hi_d) + " d | " + (x.resolved() ? "yes" : "no") + " | " +
+             core::format("%.2f", x.midpoint_over_ngf) + " |\n";
+    r += "\n";
+    for (const auto& g : c.protocols)
+      r += "With the brackets of \"" + g.protocol + "\" in place of the baseline's at their " + std::to_string(g.rows.size()) +
+           " angle" + (g.rows.size() == 1 ? "" : "s") + ", the RMS theta residual (g' = 0) is " + core::format("%.2f", g.rms_ngf_deg) +
+           " degrees (ratio local/NGF " + core::format("%.2f", c.rms_local_deg / std::max(g.rms_ngf_deg, 1e-300)) + ").\n";
+    r += std::string("\nThe verdict ") +
+         (c.verdict_holds_over_protocols() ? "is the same under every protocol measured" : "changes under a protocol measured") +
+         " (the other angles keep the baseline's brackets).\n\n";
+  }
   if (!c.steady.empty()) {
     r += "## Steady flows: g(z) and v(z) against NGF and the local rheology\n\n"
          "Each solved as ngf-pde-solve does with a zero base and a Neumann top (two nodes per layer), with g = 0 at the base's surface and g' = 0 at the top of its interval (1 d below "
@@ -373,8 +477,13 @@ std::string write_stopping_figure(const StoppingComparison& c, const std::string
   for (double H = 0.5; H <= 40.0001; H += 0.1)
     cur.add({H, theta_stop_deg(c.prediction.mu, A, H, surfaces[0]), theta_stop_deg(c.prediction.mu, A, H, surfaces[1]),
              deg(std::atan(c.prediction.mu.mu_s))});
+  io::FigureData var("hstop_variants.dat", {"theta_deg", "H_mid_d", "H_half_d"},
+                     "the brackets under other protocols (a stricter criterion, a larger cell): theta, midpoint, half width");
+  for (const auto& g : c.protocols)
+    for (const auto& r : g.rows) var.add({r.dem.theta_deg, r.dem.midpoint_d(), r.dem.half_width_d()});
   io::write_text_output((d / pts.file()).string(), pts.text());
   io::write_text_output((d / cur.file()).string(), cur.text());
+  if (!c.protocols.empty()) io::write_text_output((d / var.file()).string(), var.text());
   const std::string gp =
       std::string("# written by ngf-hstop; run: gnuplot hstop.gp (in this directory)\n") + io::figure_data_gnuplot_setup() +
       "set terminal pngcairo size 800,600 font ',11' noenhanced\nset output 'hstop.png'\nset grid\n"
@@ -382,7 +491,10 @@ std::string write_stopping_figure(const StoppingComparison& c, const std::string
       "set xlabel 'H / d'\nset ylabel 'theta [degrees]'\nset xrange [0:" + core::format("%.0f", x_max) + "]\nset yrange [" +
       core::format("%.1f", y_min) + ":" + core::format("%.1f", y_max) + "]\nset key top right\n"
       "plot '" + pts.file() + "' u " + pts.col("H_mid_d") + ":" + pts.col("theta_deg") + ":" + pts.col("H_half_d") +
-      " w xerrorbars pt 7 ps 1.2 lc rgb 'black' t 'DEM: stops below, flows above', \\\n"
+      " w xerrorbars pt 7 ps 1.2 lc rgb 'black' t 'DEM: stops below, flows above', \\\n" +
+      (c.protocols.empty() ? std::string()
+                           : "  '" + var.file() + "' u " + var.col("H_mid_d") + ":" + var.col("theta_deg") + ":" + var.col("H_half_d") +
+                                 " w xerrorbars pt 6 ps 1.5 lc rgb 'red' t 'DEM under other protocols', \\\n") +
       "  '" + cur.file() + "' u " + cur.col("H_d") + ":" + cur.col("theta_zero_flux_deg") +
       " w l lw 2 lc rgb 'blue' t \"NGF, g' = 0 at the surface (Kamrin & Henann)\", \\\n"
       "  '' u " + cur.col("H_d") + ":" + cur.col("theta_zero_fluidity_deg") + " w l lw 2 dt 2 lc rgb 'blue' t 'NGF, g = 0 at the surface', \\\n"
@@ -431,6 +543,7 @@ void run_hstop(const HstopOptions& opt, const core::Provenance& prov) {
   if (!opt.systematics.empty()) inputs.push_back(opt.systematics);
   inputs.insert(inputs.end(), opt.measured.begin(), opt.measured.end());
   inputs.insert(inputs.end(), opt.steady.begin(), opt.steady.end());
+  inputs.insert(inputs.end(), opt.variants.begin(), opt.variants.end());
   std::vector<std::string> outputs_named{opt.output};
   if (!opt.report.empty()) outputs_named.push_back(opt.report);
   std::vector<io::RunFiles::Directory> dirs;
@@ -489,6 +602,9 @@ void run_hstop(const HstopOptions& opt, const core::Provenance& prov) {
   c.prediction.parameters_source = pf.source;
   c.A_source = A_source;
   c.other_A = other_A;
+  std::vector<io::StoppingBracket> variants;
+  for (const auto& v : opt.variants) variants.push_back(io::read_stopping_bracket(v));
+  compare_protocol_variants(c, std::move(variants));
   for (const auto& f : opt.steady) c.steady.push_back(compare_steady_incline(solve_steady_incline(io::read_profile(f), pf, st.A[0])));
   io::OutputSet outputs;  // the table, report and figure together or none
   std::string report = stopping_report(c);

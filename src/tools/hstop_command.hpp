@@ -33,6 +33,8 @@ struct HstopOptions : HstopSettings {
   std::string systematics;  // ngf-systematics' table: A_<family>'s spread over the analysis variants
   std::string report, figures;
   std::vector<std::string> steady;  // ngf-average profiles of steady inclines (with --measured)
+  // brackets at measured angles under another protocol (a stricter criterion, a larger cell)
+  std::vector<std::string> variants;
 };
 
 struct HstopRow {
@@ -93,6 +95,24 @@ SteadyIncline compare_steady_incline(const io::PdeFile& pde);
 // InputError when the profile has no free surface.
 io::PdeFile solve_steady_incline(const io::ProfileFile& profile, const io::ParameterFile& parameters, double A);
 
+// A bracket at one of the baseline's angles under another protocol (the "# stopped: " line says which):
+// its midpoint's shift from the baseline's, the range of shifts of h_stop both brackets allow
+// [stops - base flows, flows - base stops] (resolved when it excludes 0: the brackets do not overlap),
+// and NGF's theta residual at its midpoint.
+struct VariantRow {
+  io::StoppingBracket dem;
+  double base_h_stops_d = 0, base_h_flows_d = 0, midpoint_shift_d = 0, shift_lo_d = 0, shift_hi_d = 0;
+  double midpoint_over_ngf = 0, ngf_theta_deg = 0;
+  bool resolved() const { return shift_lo_d > 0 || shift_hi_d < 0; }
+};
+// One protocol's brackets, and the RMS theta residual (g' = 0) over all the angles with them in place of
+// the baseline's at their angles (the local rheology's residuals do not depend on H: its RMS is the same).
+struct ProtocolVariant {
+  std::string protocol;
+  std::vector<VariantRow> rows;
+  double rms_ngf_deg = 0;
+};
+
 struct StoppingComparison {
   HstopPrediction prediction;  // at the measured angles (A: one value)
   std::string A_source;
@@ -109,6 +129,8 @@ struct StoppingComparison {
   double rms_ngf_at_spread_deg[2] = {0, 0};
   bool ngf_beats_local_at(double rms_ngf_deg) const { return rms_ngf_deg * verdict_factor < rms_local_deg; }
   bool verdict_holds_over_spread() const;
+  std::vector<ProtocolVariant> protocols;  // where brackets under other protocols were given
+  bool verdict_holds_over_protocols() const;
   double verdict_factor = 2;
   static constexpr std::size_t verdict_angles = 4;  // the fewest angles a verdict is given on (issue 32)
   bool verdict_given() const { return rows.size() >= verdict_angles; }
@@ -117,6 +139,10 @@ struct StoppingComparison {
 };
 StoppingComparison compare_stopping(const rheology::MuI& mu, const std::vector<std::vector<double>>& mu_covariance,
                                     double A, double A_se, std::vector<io::StoppingBracket> brackets, double A_spread = 0);
+// Adds the variants, grouped by protocol, to a comparison; throws InputError for a variant with no
+// protocol line, the baseline's own protocol, an angle with no baseline bracket, or a second bracket of
+// one protocol at one angle.
+void compare_protocol_variants(StoppingComparison& c, std::vector<io::StoppingBracket> variants);
 io::Table stopping_table(const StoppingComparison& c);
 std::string stopping_report(const StoppingComparison& c);
 // theta against H/d: the brackets, NGF's curves for both conditions, the local line; data files, the

@@ -800,7 +800,7 @@ TEST(CliHstop, ComparisonWithMeasuredBrackets) {
     const auto f = (tmp() / ("hstop-" + std::to_string(static_cast<int>(th)) + ".tsv")).string();
     std::ofstream out(f);
     out.precision(17);
-    out << "#theta_deg\tn_grains\tH_d\tresult\ttau_run\tcpu_s\n"
+    out << "# stopped: test criterion; kappa 5e4; cell 10 d x 10 d\n#theta_deg\tn_grains\tH_d\tresult\ttau_run\tcpu_s\n"
                      << th << "\t500\t" << h - 0.4 << "\tstopped\t300\t10\n"
                      << th << "\t900\t" << h + 0.4 << "\tundecided\t300\t20\n"
                      << th << "\t900\t" << h + 0.4 << "\tflowing\t600\t30\n"
@@ -861,6 +861,46 @@ TEST(CliHstop, ComparisonWithMeasuredBrackets) {
   EXPECT_EQ(tw.meta.at("verdict_over_A_spread"), "the same");
   EXPECT_NE(tw.meta.at("A_systematic_spread").find("0.0300 (spread_rms of A_all over 2 variants"), std::string::npos) << tw.meta.at("A_systematic_spread");
   EXPECT_NE(slurp(sr).find("every NGF h_stop above carries a systematic +- 7.0 %"), std::string::npos) << slurp(sr);
+  // brackets under other protocols (--variant): at 23 degrees one centred on the baseline's (no shift,
+  // the RMS still 0) under a stricter criterion, and at 22 and 25 degrees thicker ones in a larger cell
+  // (brackets that do not overlap the baseline's: resolved), whose RMS is that of their own residuals
+  // over the four angles, the two others 0
+  auto bracket = [&](double th, double lo, double hi, const std::string& protocol, const std::string& name) {
+    const auto f = (tmp() / name).string();
+    std::ofstream out(f);
+    out.precision(17);
+    out << "# stopped: " << protocol << "\n#theta_deg\tn_grains\tH_d\tresult\ttau_run\tcpu_s\n" << th << "\t600\t" << lo
+        << "\tstopped\t300\t10\n" << th << "\t800\t" << hi << "\tflowing\t300\t10\n#h_stop\t" << th << "\t" << lo << "\t" << hi << "\n";
+    return f;
+  };
+  const std::string cell = "test criterion; kappa 5e4; cell 20 d x 20 d";
+  const double h22 = hf[1], h25 = hf[3];
+  const auto v23 = bracket(23, hf[2] - 0.2, hf[2] + 0.2, "a stricter criterion; kappa 5e4; cell 10 d x 10 d", "hstop-v23.tsv");
+  const auto v22 = bracket(22, h22 + 0.5, h22 + 0.9, cell, "hstop-v22.tsv"), v25 = bracket(25, h25 - 1.5, h25 - 0.5, cell, "hstop-v25.tsv");
+  const auto vr = (tmp() / "hstop-variant-report.md").string();
+  const auto wv = sh(hstop + " --params " + params + " --headline " + headline + " --measured " + files[0] + " " + files[1] + " " +
+                     files[2] + " " + files[3] + " --variant " + v25 + " " + v23 + " " + v22 + " --report " + vr);
+  ASSERT_EQ(wv.code, 0) << wv.err;
+  const Tsv tv = parse_tsv(wv.out);
+  EXPECT_EQ(tv.meta.at("protocol_0"), "cell 20 d x 20 d") << "what the variant changes, not its whole protocol";
+  EXPECT_EQ(tv.meta.at("protocol_1"), "a stricter criterion");
+  EXPECT_NEAR(std::stod(tv.meta.at("protocol_1_rms_theta_residual_zero_flux_deg")), 0, 1e-4) << "centred as the baseline";
+  EXPECT_NE(tv.meta.at("protocol_1_at_23_deg").find("midpoint_shift_d 0.000 shift_range_d -0.600 0.600 not_resolved"), std::string::npos)
+      << tv.meta.at("protocol_1_at_23_deg");
+  EXPECT_NE(tv.meta.at("protocol_0_at_22_deg").find("midpoint_shift_d 0.700 shift_range_d 0.100 1.300 resolved"), std::string::npos)
+      << tv.meta.at("protocol_0_at_22_deg");
+  EXPECT_NE(tv.meta.at("protocol_0_at_25_deg").find("midpoint_shift_d -1.000 shift_range_d -1.900 -0.100 resolved"), std::string::npos)
+      << tv.meta.at("protocol_0_at_25_deg");
+  {
+    const auto own = parse_tsv(sh(hstop + " --params " + params + " -A " + std::to_string(A) + " --measured " + v22 + " " + v25).out);
+    const auto r = own.column("theta_stop_zero_flux_deg");
+    ASSERT_EQ(r.size(), 2u);
+    EXPECT_NEAR(std::stod(tv.meta.at("protocol_0_rms_theta_residual_zero_flux_deg")),
+                std::sqrt((std::pow(r[0] - 22, 2) + std::pow(r[1] - 25, 2)) / 4), 1e-4);
+  }
+  EXPECT_EQ(tv.meta.at("verdict_over_protocols"), "changes") << "NGF beats the local rheology at the baseline, not with the cell's";
+  EXPECT_NE(slurp(vr).find("| cell 20 d x 20 d | 22 |"), std::string::npos) << slurp(vr);
+  EXPECT_NE(slurp(vr).find("The verdict changes under a protocol measured"), std::string::npos) << slurp(vr);
   // another family's A: another prediction
   const Tsv chute = parse_tsv(sh(hstop + " --params " + params + " --headline " + headline + " --A-family chute --measured " + files[0]).out);
   EXPECT_NEAR(chute.column("h_stop_zero_flux_d")[0], hf[0] * 0.5 / A, 1e-9 * hf[0]);
@@ -873,6 +913,8 @@ TEST(CliHstop, ComparisonWithMeasuredBrackets) {
   const auto walls = dir + "/planar-V1.profile.tsv";
   const auto open = (tmp() / "hstop-open.tsv").string(), bad = (tmp() / "hstop-bad.tsv").string();
   std::ofstream(open) << "#theta_deg\tn_grains\tH_d\tresult\ttau_run\tcpu_s\n22\t500\t2\tstopped\t300\t10\n";
+  const auto noproto = (tmp() / "hstop-noproto.tsv").string();
+  std::ofstream(noproto) << "#theta_deg\tn_grains\tH_d\tresult\ttau_run\tcpu_s\n22\t500\t2\tstopped\t300\t10\n22\t900\t4\tflowing\t300\t10\n#h_stop\t22\t2\t4\n";
   std::ofstream(bad) << "#theta_deg\tn_grains\tH_d\tresult\ttau_run\tcpu_s\n22\t500\t9\tstopped\t300\t10\n#h_stop\t22\t7\t8\t7.5\t0.5\n";
   struct Case { std::string args, expect; int code; };
   for (const Case& c : std::vector<Case>{
@@ -889,7 +931,13 @@ TEST(CliHstop, ComparisonWithMeasuredBrackets) {
            {"--measured " + files[0], "give -A or --headline", 2},
            {"-A 0.4", "give --theta or --measured", 2},
            {"--headline " + headline + " --measured " + files[0] + " --steady " + walls, "not a free-surface flow (no free_surface_m; top_bc pressure)", 1},
-           {"-A 0.4 --theta 22 --steady " + walls, "--steady requires --measured", 2}}) {
+           {"-A 0.4 --theta 22 --steady " + walls, "--steady requires --measured", 2},
+           {"-A 0.4 --theta 22 --variant " + v22, "--variant requires --measured", 2},
+           {"--headline " + headline + " --measured " + files[0] + " --variant " + open, "no #h_stop line", 1},
+           {"--headline " + headline + " --measured " + files[0] + " --variant " + files[1], "where no baseline bracket was given", 1},
+           {"--headline " + headline + " --measured " + files[1] + " --variant " + files[1], "the protocol of the baseline bracket at 22 degrees", 1},
+           {"--headline " + headline + " --measured " + files[1] + " --variant " + v22 + " " + v22, "a second bracket of one protocol at 22 degrees", 1},
+           {"--headline " + headline + " --measured " + files[1] + " --variant " + noproto, "no protocol line", 1}}) {
     const auto q = sh(hstop + " --params " + params + " " + c.args);
     EXPECT_EQ(q.code, c.code) << c.args << ": " << q.err;
     EXPECT_NE(q.err.find(c.expect), std::string::npos) << c.args << ": " << q.err;

@@ -5,7 +5,9 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "io/byte_source.hpp"
 #include "io/pde_format.hpp"
+#include "io/stopping_brackets.hpp"
 #include "tools/hstop_command.hpp"
 
 namespace {
@@ -74,4 +76,38 @@ TEST(Incline, VerdictOverTheSpreadOfAComparesBothEnds) {
   c.rms_ngf_deg[0] = 1.5, c.rms_ngf_at_spread_deg[0] = 1.4, c.rms_ngf_at_spread_deg[1] = 1.6;  // does not beat, at all three
   EXPECT_FALSE(c.ngf_beats_local());
   EXPECT_TRUE(c.verdict_holds_over_spread());
+}
+
+// The verdict over the protocols: each protocol's RMS (its brackets in place of the baseline's) against the
+// local rheology's by the same factor; the same when every protocol agrees with the baseline's verdict.
+TEST(Incline, VerdictOverTheProtocolsComparesEachProtocol) {
+  ngf::tools::StoppingComparison c;
+  c.rms_local_deg = 2.0;
+  c.rms_ngf_deg[0] = 1.5;  // does not beat: 1.5 x 2 > 2
+  EXPECT_TRUE(c.verdict_holds_over_protocols()) << "no protocol: nothing changes it";
+  c.protocols.push_back({"cell 20 d x 20 d", {}, 1.2});
+  EXPECT_TRUE(c.verdict_holds_over_protocols());
+  c.protocols.push_back({"a stricter criterion", {}, 0.9});  // 0.9 x 2 < 2: beats under this one
+  EXPECT_FALSE(c.verdict_holds_over_protocols());
+}
+
+// The bracket reader keeps the protocol line ("# stopped: ..."), refuses a second one, and reads a file
+// without one (brackets made before hstop.sh wrote it) with an empty protocol.
+TEST(Incline, BracketReaderKeepsTheProtocol) {
+  const std::string tests = "#theta_deg\tn_grains\tH_d\tresult\ttau_run\tcpu_s\n23\t800\t4\tstopped\t300\t10\n"
+                            "23\t1000\t6\tflowing\t300\t20\n#h_stop\t23\t4\t6\t5\t1\n";
+  auto src = ngf::io::bytes_source("b.tsv", "# stopped: ke < 1e-4 m G d for 20 tau; kappa 5e4; cell 20 d x 20 d\n" + tests);
+  const auto b = ngf::io::read_stopping_bracket(*src);
+  EXPECT_EQ(b.protocol, "ke < 1e-4 m G d for 20 tau; kappa 5e4; cell 20 d x 20 d");
+  EXPECT_EQ(b.midpoint_d(), 5);
+  EXPECT_EQ(b.cpu_s, 30);
+  auto none = ngf::io::bytes_source("n.tsv", tests);
+  EXPECT_EQ(ngf::io::read_stopping_bracket(*none).protocol, "");
+  auto twice = ngf::io::bytes_source("t.tsv", "# stopped: a\n# stopped: b\n" + tests);
+  try {
+    ngf::io::read_stopping_bracket(*twice);
+    ADD_FAILURE() << "a second protocol line read";
+  } catch (const ngf::core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.tsv:2: a second protocol line"), std::string::npos) << e.what();
+  }
 }
