@@ -5,7 +5,8 @@
 # stopped when the kinetic energy per grain above the base stays below 1e-4 m G d for 20 tau (the deck's
 # criterion; STOP_KE and STOP_TAU change it). A test that ends quiet but not yet for 20 tau is undecided and run again twice as long.
 #   hstop.sh THETA N_LO N_HI OUT.tsv [TOL_D]    (N_*: all grains on 10 d x 10 d, the base's ~350 among them:
-#   600 give H = 2.7 d, 1200 give 8.3 d; TOL_D: the bracket in H, 1 d; BOX_D=20: a 20 d x 20 d cell, 4x the grains)
+#   600 give H = 2.7 d, 1200 give 8.3 d; TOL_D: the bracket in H, 1 d; BOX_D=20: a 20 d x 20 d cell, 4x the grains;
+#   SEED: another random packing and base, for the scatter between repeats)
 # Appends one row per test to OUT.tsv (a layer already decided there is taken from it: called again on
 # the same file with a narrower N_LO N_HI, the bisection resumes) (theta, grains, H/d, result, tau run, CPU s) and, when the bracket
 # is below TOL_D, a final "#h_stop" line: the bracket's ends and its midpoint with half its width.
@@ -19,9 +20,13 @@ start_offset=${START_OFFSET_DEG:-4} start_tau=${START_TAU:-50} tmax_tau=${T_MAX_
 stop_ke=${STOP_KE:-1e-4} stop_tau=${STOP_TAU:-20}
 # the cell: BOX_D d x BOX_D d (10; N scales with its area)
 box=${BOX_D:-10}
+# the random draw (in.incline's seed: the lattice's jitter and the diameters, hence the base too): SEED
+# repeats a bracket's tests with another packing, the run-to-run scatter a single bisection does not show
+seed=${SEED:-4711}
+seed_note=""; [ "$seed" = 4711 ] || seed_note="; seed $seed"
 steps_per_tau=$(awk -v k="$kappa" 'BEGIN {printf "%d", sqrt(500 * k) + 0.5}')  # tau/dt = sqrt(500 kappa) at G = g0
-[ -s "$out" ] || printf '# stopped: kinetic energy per grain < %s m G d for %s tau within %s tau at theta, after %s tau at theta + %s deg; kappa %s; cell %s d x %s d\n#theta_deg\tn_grains\tH_d\tresult\ttau_run\tcpu_s\n' \
-  "$stop_ke" "$stop_tau" "$tmax_tau" "$start_tau" "$start_offset" "$kappa" "$box" "$box" > "$out"
+[ -s "$out" ] || printf '# stopped: kinetic energy per grain < %s m G d for %s tau within %s tau at theta, after %s tau at theta + %s deg; kappa %s; cell %s d x %s d%s\n#theta_deg\tn_grains\tH_d\tresult\ttau_run\tcpu_s\n' \
+  "$stop_ke" "$stop_tau" "$tmax_tau" "$start_tau" "$start_offset" "$kappa" "$box" "$box" "$seed_note" > "$out"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # one test: prints "result H_d"
@@ -30,7 +35,7 @@ test_layer() {
   /usr/bin/time -f "%U %S" -o "$work/time" lmp -in "$root/lammps-inputs/in.incline" -var deckdir "$root/lammps-inputs" \
     -var outdir "$work" -var kappa "$kappa" -var theta "$theta" -var theta_start "$(awk -v t="$theta" -v o="$start_offset" 'BEGIN {print t + o}')" \
     -var steps_start $((start_tau * steps_per_tau)) -var n_grains "$n" -var steps_flow $((tau * steps_per_tau)) \
-    -var steps_sample 0 -var stop_ke "$stop_ke" -var stop_time_tau "$stop_tau" -var box_x_d "$box" -var box_y_d "$box" \
+    -var steps_sample 0 -var stop_ke "$stop_ke" -var stop_time_tau "$stop_tau" -var box_x_d "$box" -var box_y_d "$box" -var seed "$seed" \
     -log "$work/log.lammps" -screen none > /dev/null || { tail -3 "$work/log.lammps" >&2; return 1; }
   local line result h cpu
   line=$(grep -E '^(STOPPED|FLOWING|UNDECIDED) ' "$work/log.lammps" | tail -1)
