@@ -213,6 +213,15 @@ void compare_protocol_variants(StoppingComparison& c, std::vector<io::StoppingBr
     r.ngf_theta_deg = theta_stop_deg(mu, A, v.midpoint_d(), surfaces[0]);
     group->rows.push_back(r);
   }
+  // the packings' scatter at each angle: the largest shift of a repeat there
+  for (const auto& rep : c.protocols) {
+    if (!rep.repeat()) continue;
+    for (const auto& x : rep.rows)
+      for (auto& g : c.protocols)
+        if (!g.repeat())
+          for (auto& r : g.rows)
+            if (r.dem.theta_deg == x.dem.theta_deg) r.packing_scatter_d = std::max(r.packing_scatter_d, std::abs(x.midpoint_shift_d));
+  }
   for (auto& g : c.protocols) {
     double ss = 0;
     for (const auto& b : c.rows) {
@@ -323,7 +332,8 @@ io::Table stopping_table(const StoppingComparison& c) {
                  "H_stops_d " + core::format("%.3f", r.dem.h_stops_d) + " H_flows_d " + core::format("%.3f", r.dem.h_flows_d) +
                      " midpoint_shift_d " + core::format("%.3f", r.midpoint_shift_d) + " shift_range_d " +
                      core::format("%.3f", r.shift_lo_d) + " " + core::format("%.3f", r.shift_hi_d) +
-                     (r.resolved() ? " resolved" : " not_resolved"));
+                     (g.repeat() ? " repeat" : r.resolved() ? " resolved" : " not_resolved") +
+                     (r.packing_scatter_d >= 0 ? " packing_scatter_d " + core::format("%.3f", r.packing_scatter_d) : ""));
   }
   if (!c.protocols.empty()) t.meta.set("verdict_over_protocols", c.verdict_holds_over_protocols() ? "the same" : "changes");
   for (std::size_t i = 0; i < c.steady.size(); ++i) {  // not key: results
@@ -418,8 +428,10 @@ std::string stopping_report(const StoppingComparison& c) {
   if (!c.protocols.empty()) {
     r += "## The protocol's choices: brackets under other protocols\n\n"
          "At some of the angles the bisection was redone under another protocol (what it changes from the baseline's). "
-         "A shift of h_stop is resolved when the two brackets do not overlap; the range is that of the shifts both "
-         "brackets allow (the variant's ends minus the baseline's).\n\n"
+         "The range is that of the shifts of h_stop both brackets allow (the variant's ends minus the baseline's). A "
+         "repeat (only the seed differs: another random packing and base) shows the scatter a single bisection does "
+         "not; a shift is resolved when the brackets do not overlap and it exceeds the largest repeat's shift at "
+         "its angle.\n\n"
          "| protocol (what it changes) | theta | stops at / flows at (H/d) | baseline: stops / flows | midpoint shift | shifts allowed | "
          "resolved? | midpoint / NGF h_stop |\n|---|---|---|---|---|---|---|---|\n";
     for (const auto& g : c.protocols)
@@ -427,7 +439,12 @@ std::string stopping_report(const StoppingComparison& c) {
         r += "| " + g.protocol + " | " + core::shortest(x.dem.theta_deg) + " | " + core::format("%.2f", x.dem.h_stops_d) + " / " +
              core::format("%.2f", x.dem.h_flows_d) + " | " + core::format("%.2f", x.base_h_stops_d) + " / " + core::format("%.2f", x.base_h_flows_d) + " | " +
              core::format("%+.2f", x.midpoint_shift_d) + " d | " + core::format("%+.2f", x.shift_lo_d) + " to " +
-             core::format("%+.2f", x.shift_hi_d) + " d | " + (x.resolved() ? "yes" : "no") + " | " +
+             core::format("%+.2f", x.shift_hi_d) + " d | " +
+             (g.repeat()              ? std::string("a repeat: the packing's scatter")
+              : x.resolved()          ? std::string("yes") + (x.packing_scatter_d < 0 ? " (no repeat at this angle)" : "")
+              : x.within_scatter() && x.brackets_apart()
+                  ? "no: within the packings' scatter (" + core::format("%.2f", x.packing_scatter_d) + " d)"
+                  : std::string("no")) + " | " +
              core::format("%.2f", x.midpoint_over_ngf) + " |\n";
     r += "\n";
     for (const auto& g : c.protocols)

@@ -3,6 +3,7 @@
 // a rough incline (pde/stopping.hpp) from a fitted mu(I) (ngf-fit's parameter file) and an amplitude A,
 // with nothing refitted; its standard error from mu(I)'s covariance and A's standard error (taken as
 // independent of mu(I)); for each surface condition of the linearised problem.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -97,13 +98,18 @@ io::PdeFile solve_steady_incline(const io::ProfileFile& profile, const io::Param
 
 // A bracket at one of the baseline's angles under another protocol (the "# stopped: " line says which):
 // its midpoint's shift from the baseline's, the range of shifts of h_stop both brackets allow
-// [stops - base flows, flows - base stops] (resolved when it excludes 0: the brackets do not overlap),
-// and NGF's theta residual at its midpoint.
+// [stops - base flows, flows - base stops], and NGF's theta residual at its midpoint. A repeat (only the
+// seed differs: another packing and base) measures the scatter a single bisection does not show; another
+// protocol's shift is resolved when the brackets do not overlap and it exceeds the largest repeat's shift
+// at its angle (packing_scatter_d; < 0: no repeat there).
 struct VariantRow {
   io::StoppingBracket dem;
   double base_h_stops_d = 0, base_h_flows_d = 0, midpoint_shift_d = 0, shift_lo_d = 0, shift_hi_d = 0;
   double midpoint_over_ngf = 0, ngf_theta_deg = 0;
-  bool resolved() const { return shift_lo_d > 0 || shift_hi_d < 0; }
+  double packing_scatter_d = -1;
+  bool brackets_apart() const { return shift_lo_d > 0 || shift_hi_d < 0; }
+  bool within_scatter() const { return packing_scatter_d >= 0 && std::abs(midpoint_shift_d) <= packing_scatter_d; }
+  bool resolved() const { return brackets_apart() && !within_scatter(); }
 };
 // One protocol's brackets, and the RMS theta residual (g' = 0) over all the angles with them in place of
 // the baseline's at their angles (the local rheology's residuals do not depend on H: its RMS is the same).
@@ -111,6 +117,7 @@ struct ProtocolVariant {
   std::string protocol;
   std::vector<VariantRow> rows;
   double rms_ngf_deg = 0;
+  bool repeat() const { return protocol.rfind("seed ", 0) == 0 && protocol.find("; ") == std::string::npos; }
 };
 
 struct StoppingComparison {
