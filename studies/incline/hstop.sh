@@ -45,11 +45,16 @@ test_layer() {
   printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$theta" "$n" "$h" "$result" "$tau" "$cpu" >> "$out"
   echo "$result $h"
 }
+# the deck fills whole lattice rows of floor(BOX_D/1.6)^2 grains (in.incline's px, py and rows): grain
+# counts in one row make the same layer, so the bisection runs over rows (one row ~0.33 d of H)
+per_row=$(awk -v b="$box" 'BEGIN {p = int(b / 1.6); print p * p}')
+rows() { awk -v n="$1" -v p="$per_row" 'BEGIN {r = n / p; print (r == int(r) ? r : int(r) + 1)}'; }
 decide() {  # a test until it is decided, doubling the time; a layer OUT.tsv already decided is not rerun
   local n=$1 tau=$tmax_tau r
-  # (a test is deterministic: the same grains, seed and criterion give the same result, so a bisection
-  # resumed on its own file goes on where it stopped)
-  r=$(awk -F'\t' -v n="$n" '!/^#/ && $2 == n && ($4 == "stopped" || $4 == "flowing") {print $4, $3; exit}' "$out")
+  # (a test is deterministic: the same rows of grains, seed and criterion give the same result, so a
+  # bisection resumed on its own file goes on where it stopped)
+  r=$(awk -F'\t' -v want="$(rows "$n")" -v p="$per_row" '!/^#/ && ($4 == "stopped" || $4 == "flowing") {
+        r = $2 / p; if ((r == int(r) ? r : int(r) + 1) == want) {print $4, $3; exit}}' "$out")
   [ -z "$r" ] || { echo "$r"; return; }
   while :; do
     r=$(test_layer "$n" "$tau")
@@ -62,8 +67,9 @@ h_lo=${r#* }
 r=$(decide "$hi"); [ "${r%% *}" = flowing ] || { echo "hstop: the thick end ($hi grains) did not flow: $r" >&2; exit 1; }
 h_hi=${r#* }
 while awk -v a="$h_lo" -v b="$h_hi" -v t="$tol" 'BEGIN {exit !(b - a > t)}'; do
-  mid=$(((lo + hi) / 2))
-  [ "$mid" -ne "$lo" ] && [ "$mid" -ne "$hi" ] || break
+  r_lo=$(rows "$lo") r_hi=$(rows "$hi")
+  [ $((r_hi - r_lo)) -gt 1 ] || break  # one row apart: the bracket is at the deck's resolution
+  mid=$(( (r_lo + r_hi) / 2 * per_row ))
   r=$(decide "$mid")
   if [ "${r%% *}" = stopped ]; then lo=$mid h_lo=${r#* }; else hi=$mid h_hi=${r#* }; fi
 done
