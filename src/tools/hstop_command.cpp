@@ -186,7 +186,8 @@ std::string protocol_change(const std::string& variant, const std::string& base)
 void compare_protocol_variants(StoppingComparison& c, std::vector<io::StoppingBracket> variants) {
   const rheology::MuI& mu = c.prediction.mu;
   const double A = c.prediction.settings.A[0];
-  std::sort(variants.begin(), variants.end(), [](const auto& a, const auto& b) { return a.theta_deg < b.theta_deg; });
+  // by angle; at one angle in the order given (the protocols are numbered in order of appearance)
+  std::stable_sort(variants.begin(), variants.end(), [](const auto& a, const auto& b) { return a.theta_deg < b.theta_deg; });
   for (const auto& v : variants) {
     if (v.protocol.empty())
       throw core::InputError(v.source + ": no protocol line (\"# stopped: ...\"): a variant must say how it was measured");
@@ -213,14 +214,24 @@ void compare_protocol_variants(StoppingComparison& c, std::vector<io::StoppingBr
     r.ngf_theta_deg = theta_stop_deg(mu, A, v.midpoint_d(), surfaces[0]);
     group->rows.push_back(r);
   }
-  // the packings' scatter at each angle: the largest shift of a repeat there
-  for (const auto& rep : c.protocols) {
-    if (!rep.repeat()) continue;
-    for (const auto& x : rep.rows)
-      for (auto& g : c.protocols)
-        if (!g.repeat())
-          for (auto& r : g.rows)
-            if (r.dem.theta_deg == x.dem.theta_deg) r.packing_scatter_d = std::max(r.packing_scatter_d, std::abs(x.midpoint_shift_d));
+  // the packings' scatter at each angle: the standard deviation of the midpoints of the baseline (shift 0)
+  // and its repeats, from 2 repeats up
+  for (auto& g : c.protocols) {
+    if (g.repeat()) continue;
+    for (auto& r : g.rows) {
+      std::vector<double> shifts{0.0};
+      for (const auto& rep : c.protocols)
+        if (rep.repeat())
+          for (const auto& x : rep.rows)
+            if (x.dem.theta_deg == r.dem.theta_deg) shifts.push_back(x.midpoint_shift_d);
+      if (shifts.size() < 3) continue;
+      double m = 0, v = 0;
+      for (double x : shifts) m += x;
+      m /= static_cast<double>(shifts.size());
+      for (double x : shifts) v += (x - m) * (x - m);
+      r.packing_sd_d = std::sqrt(v / static_cast<double>(shifts.size() - 1));
+      r.packing_draws = static_cast<int>(shifts.size());
+    }
   }
   for (auto& g : c.protocols) {
     double ss = 0;
@@ -333,7 +344,8 @@ io::Table stopping_table(const StoppingComparison& c) {
                      " midpoint_shift_d " + core::format("%.3f", r.midpoint_shift_d) + " shift_range_d " +
                      core::format("%.3f", r.shift_lo_d) + " " + core::format("%.3f", r.shift_hi_d) +
                      (g.repeat() ? " repeat" : r.resolved() ? " resolved" : " not_resolved") +
-                     (r.packing_scatter_d >= 0 ? " packing_scatter_d " + core::format("%.3f", r.packing_scatter_d) : ""));
+                     (r.packing_sd_d >= 0 ? " packing_sd_d " + core::format("%.3f", r.packing_sd_d) + " over " +
+                                                std::to_string(r.packing_draws) + " draws" : ""));
   }
   if (!c.protocols.empty()) t.meta.set("verdict_over_protocols", c.verdict_holds_over_protocols() ? "the same" : "changes");
   for (std::size_t i = 0; i < c.steady.size(); ++i) {  // not key: results
@@ -430,8 +442,9 @@ std::string stopping_report(const StoppingComparison& c) {
          "At some of the angles the bisection was redone under another protocol (what it changes from the baseline's). "
          "The range is that of the shifts of h_stop both brackets allow (the variant's ends minus the baseline's). A "
          "repeat (only the seed differs: another random packing and base) shows the scatter a single bisection does "
-         "not; a shift is resolved when the brackets do not overlap and it exceeds the largest repeat's shift at "
-         "its angle.\n\n"
+         "not; a shift is resolved when the brackets do not overlap and, where 2 or more repeats give the "
+         "packings' scatter (the standard deviation of the baseline's and the repeats' midpoints), it exceeds "
+         "2 of its standard deviations.\n\n"
          "| protocol (what it changes) | theta | stops at / flows at (H/d) | baseline: stops / flows | midpoint shift | shifts allowed | "
          "resolved? | midpoint / NGF h_stop |\n|---|---|---|---|---|---|---|---|\n";
     for (const auto& g : c.protocols)
@@ -441,9 +454,11 @@ std::string stopping_report(const StoppingComparison& c) {
              core::format("%+.2f", x.midpoint_shift_d) + " d | " + core::format("%+.2f", x.shift_lo_d) + " to " +
              core::format("%+.2f", x.shift_hi_d) + " d | " +
              (g.repeat()              ? std::string("a repeat: the packing's scatter")
-              : x.resolved()          ? std::string("yes") + (x.packing_scatter_d < 0 ? " (no repeat at this angle)" : "")
+              : x.resolved()          ? std::string("yes") + (x.packing_sd_d < 0 ? " (the packings' scatter not measured here)" :
+                                                           " (beyond 2 x the packings' " + core::format("%.2f", x.packing_sd_d) + " d)")
               : x.within_scatter() && x.brackets_apart()
-                  ? "no: within the packings' scatter (" + core::format("%.2f", x.packing_scatter_d) + " d)"
+                  ? "no: within 2 x the packings' scatter (" + core::format("%.2f", x.packing_sd_d) + " d over " +
+                        std::to_string(x.packing_draws) + " draws)"
                   : std::string("no")) + " | " +
              core::format("%.2f", x.midpoint_over_ngf) + " |\n";
     r += "\n";

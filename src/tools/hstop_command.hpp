@@ -99,16 +99,18 @@ io::PdeFile solve_steady_incline(const io::ProfileFile& profile, const io::Param
 // A bracket at one of the baseline's angles under another protocol (the "# stopped: " line says which):
 // its midpoint's shift from the baseline's, the range of shifts of h_stop both brackets allow
 // [stops - base flows, flows - base stops], and NGF's theta residual at its midpoint. A repeat (only the
-// seed differs: another packing and base) measures the scatter a single bisection does not show; another
-// protocol's shift is resolved when the brackets do not overlap and it exceeds the largest repeat's shift
-// at its angle (packing_scatter_d; < 0: no repeat there).
+// seed differs: another packing and base) measures the scatter a single bisection does not show: with 2 or
+// more repeats at an angle, packing_sd_d is the standard deviation of the midpoints of the baseline and
+// the repeats there (< 0: fewer repeats). Another protocol's shift is resolved when the brackets do not
+// overlap and, where that scatter is known, the shift exceeds 2 of its standard deviations.
 struct VariantRow {
   io::StoppingBracket dem;
   double base_h_stops_d = 0, base_h_flows_d = 0, midpoint_shift_d = 0, shift_lo_d = 0, shift_hi_d = 0;
   double midpoint_over_ngf = 0, ngf_theta_deg = 0;
-  double packing_scatter_d = -1;
+  double packing_sd_d = -1;
+  int packing_draws = 0;  // the baseline and the repeats behind packing_sd_d
   bool brackets_apart() const { return shift_lo_d > 0 || shift_hi_d < 0; }
-  bool within_scatter() const { return packing_scatter_d >= 0 && std::abs(midpoint_shift_d) <= packing_scatter_d; }
+  bool within_scatter() const { return packing_sd_d >= 0 && std::abs(midpoint_shift_d) <= 2 * packing_sd_d; }
   bool resolved() const { return brackets_apart() && !within_scatter(); }
 };
 // One protocol's brackets, and the RMS theta residual (g' = 0) over all the angles with them in place of

@@ -901,17 +901,22 @@ TEST(CliHstop, ComparisonWithMeasuredBrackets) {
   EXPECT_EQ(tv.meta.at("verdict_over_protocols"), "changes") << "NGF beats the local rheology at the baseline, not with the cell's";
   EXPECT_NE(slurp(vr).find("| cell 20 d x 20 d | 22 |"), std::string::npos) << slurp(vr);
   EXPECT_NE(slurp(vr).find("The verdict changes under a protocol measured"), std::string::npos) << slurp(vr);
-  // a repeat (only the seed differs) whose midpoint moved by 1 d: the larger cell's 0.7 d at 22 degrees is
-  // then within the packings' scatter, not resolved, though the brackets do not overlap
-  const auto r22 = bracket(22, h22 + 0.8, h22 + 1.2, "test criterion; kappa 5e4; cell 10 d x 10 d; seed 9", "hstop-r22.tsv");
-  const auto wr = sh(hstop + " --params " + params + " --headline " + headline + " --measured " + files[1] + " --variant " + v22 + " " + r22);
+  // repeats (only the seed differs) at 22 degrees, midpoints moved by +1 and -1 d: the packings' standard
+  // deviation over the 3 draws (0, +1, -1) is 1 d, so the larger cell's 0.7 d is not resolved though the
+  // brackets do not overlap; with one repeat the scatter is not known and the shift stands
+  const std::string seed = "test criterion; kappa 5e4; cell 10 d x 10 d; seed ";
+  const auto r22a = bracket(22, h22 + 0.8, h22 + 1.2, seed + "9", "hstop-r22a.tsv"), r22b = bracket(22, h22 - 1.2, h22 - 0.8, seed + "10", "hstop-r22b.tsv");
+  const auto wr = sh(hstop + " --params " + params + " --headline " + headline + " --measured " + files[1] + " --variant " + v22 + " " + r22a + " " + r22b);
   ASSERT_EQ(wr.code, 0) << wr.err;
   const Tsv trp = parse_tsv(wr.out);
   EXPECT_EQ(trp.meta.at("protocol_1"), "seed 9");
   EXPECT_NE(trp.meta.at("protocol_1_at_22_deg").find("midpoint_shift_d 1.000 shift_range_d 0.400 1.600 repeat"), std::string::npos)
       << trp.meta.at("protocol_1_at_22_deg");
-  EXPECT_NE(trp.meta.at("protocol_0_at_22_deg").find("shift_range_d 0.100 1.300 not_resolved packing_scatter_d 1.000"), std::string::npos)
+  EXPECT_NE(trp.meta.at("protocol_0_at_22_deg").find("shift_range_d 0.100 1.300 not_resolved packing_sd_d 1.000 over 3 draws"), std::string::npos)
       << trp.meta.at("protocol_0_at_22_deg");
+  const Tsv one = parse_tsv(sh(hstop + " --params " + params + " --headline " + headline + " --measured " + files[1] + " --variant " + v22 + " " + r22a).out);
+  EXPECT_NE(one.meta.at("protocol_0_at_22_deg").find("shift_range_d 0.100 1.300 resolved"), std::string::npos) << one.meta.at("protocol_0_at_22_deg");
+  EXPECT_EQ(one.meta.at("protocol_0_at_22_deg").find("packing_sd_d"), std::string::npos) << "one repeat: no standard deviation";
   // another family's A: another prediction
   const Tsv chute = parse_tsv(sh(hstop + " --params " + params + " --headline " + headline + " --A-family chute --measured " + files[0]).out);
   EXPECT_NEAR(chute.column("h_stop_zero_flux_d")[0], hf[0] * 0.5 / A, 1e-9 * hf[0]);
