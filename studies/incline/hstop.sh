@@ -22,8 +22,9 @@ stop_ke=${STOP_KE:-1e-4} stop_tau=${STOP_TAU:-20}
 box=${BOX_D:-10}
 # the random draw (in.incline's seed: the lattice's jitter and the diameters, hence the base too): SEED
 # repeats a bracket's tests with another packing, the run-to-run scatter a single bisection does not show
-seed=${SEED:-4711}
-seed_note=""; [ "$seed" = 4711 ] || seed_note="; seed $seed"
+# (unset: the deck's own seed, named in one place, in.incline)
+seed_args=() seed_note=""
+[ -z "${SEED:-}" ] || { seed_args=(-var seed "$SEED"); seed_note="; seed $SEED"; }
 steps_per_tau=$(awk -v k="$kappa" 'BEGIN {printf "%d", sqrt(500 * k) + 0.5}')  # tau/dt = sqrt(500 kappa) at G = g0
 [ -s "$out" ] || printf '# stopped: kinetic energy per grain < %s m G d for %s tau within %s tau at theta, after %s tau at theta + %s deg; kappa %s; cell %s d x %s d%s\n#theta_deg\tn_grains\tH_d\tresult\ttau_run\tcpu_s\n' \
   "$stop_ke" "$stop_tau" "$tmax_tau" "$start_tau" "$start_offset" "$kappa" "$box" "$box" "$seed_note" > "$out"
@@ -35,7 +36,7 @@ test_layer() {
   /usr/bin/time -f "%U %S" -o "$work/time" lmp -in "$root/lammps-inputs/in.incline" -var deckdir "$root/lammps-inputs" \
     -var outdir "$work" -var kappa "$kappa" -var theta "$theta" -var theta_start "$(awk -v t="$theta" -v o="$start_offset" 'BEGIN {print t + o}')" \
     -var steps_start $((start_tau * steps_per_tau)) -var n_grains "$n" -var steps_flow $((tau * steps_per_tau)) \
-    -var steps_sample 0 -var stop_ke "$stop_ke" -var stop_time_tau "$stop_tau" -var box_x_d "$box" -var box_y_d "$box" -var seed "$seed" \
+    -var steps_sample 0 -var stop_ke "$stop_ke" -var stop_time_tau "$stop_tau" -var box_x_d "$box" -var box_y_d "$box" "${seed_args[@]}" \
     -log "$work/log.lammps" -screen none > /dev/null || { tail -3 "$work/log.lammps" >&2; return 1; }
   local line result h cpu
   line=$(grep -E '^(STOPPED|FLOWING|UNDECIDED) ' "$work/log.lammps" | tail -1)
