@@ -58,20 +58,20 @@ decide() {  # a test until it is decided, doubling the time; a layer OUT.tsv alr
         r = $2 / p; if ((r == int(r) ? r : int(r) + 1) == want) {print $4, $3; exit}}' "$out")
   [ -z "$r" ] || { echo "$r"; return; }
   while :; do
-    r=$(test_layer "$n" "$tau")
+    r=$(test_layer "$n" "$tau") || return 1  # (set -e does not reach into $(...): a failed lmp must stop the bisection)
     [ "${r%% *}" != undecided ] && { echo "$r"; return; }
     tau=$((2 * tau))
   done
 }
-r=$(decide "$lo"); [ "${r%% *}" = stopped ] || { echo "hstop: the thin end ($lo grains) did not stop: $r" >&2; exit 1; }
+r=$(decide "$lo") || exit 1; [ "${r%% *}" = stopped ] || { echo "hstop: the thin end ($lo grains) did not stop: $r" >&2; exit 1; }
 h_lo=${r#* }
-r=$(decide "$hi"); [ "${r%% *}" = flowing ] || { echo "hstop: the thick end ($hi grains) did not flow: $r" >&2; exit 1; }
+r=$(decide "$hi") || exit 1; [ "${r%% *}" = flowing ] || { echo "hstop: the thick end ($hi grains) did not flow: $r" >&2; exit 1; }
 h_hi=${r#* }
 while awk -v a="$h_lo" -v b="$h_hi" -v t="$tol" 'BEGIN {exit !(b - a > t)}'; do
   r_lo=$(rows "$lo") r_hi=$(rows "$hi")
   [ $((r_hi - r_lo)) -gt 1 ] || break  # one row apart: the bracket is at the deck's resolution
   mid=$(( (r_lo + r_hi) / 2 * per_row ))
-  r=$(decide "$mid")
+  r=$(decide "$mid") || exit 1
   if [ "${r%% *}" = stopped ]; then lo=$mid h_lo=${r#* }; else hi=$mid h_hi=${r#* }; fi
 done
 awk -v t="$theta" -v a="$h_lo" -v b="$h_hi" 'BEGIN {printf "#h_stop\t%s\t%s\t%s\t%.3f\t%.3f\n", t, a, b, (a + b) / 2, (b - a) / 2}' >> "$out"
