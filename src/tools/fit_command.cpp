@@ -353,12 +353,17 @@ io::ParameterFile parameter_file(const FittedLaws& L) {
                                     core::format("%.3f", z.densest_gn_se) + "; the zero is a bound, phi_0 > " +
                                     core::format("%.4f", z.densest_phi) + " (F_zero_phi is the fit's extrapolation)"
                               : "inside the data (F_zero_phi below the densest phi " + core::format("%.4f", z.densest_phi) + ")");
-    for (std::size_t k = 0; k < L.F->branches.branches.size(); ++k)
-      add(std::string("F_ln_rms_") + (L.F->branches.branches[k].sign < 0 ? "minus" : "plus"), L.F->ln_rms[k], 0);
-    add("F_branch_by_ln_rms", L.F->branch_by_ln_rms, 0);
-    pf.meta.set("F_branch_criteria", std::string("intrinsic scatter: ") + (L.F->branch_by_scatter() < 0 ? "minus" : "plus") +
-                                         " (used); RMS of ln residuals: " + (L.F->branch_by_ln_rms < 0 ? "minus" : "plus") +
-                                         (L.F->branch_by_scatter() == L.F->branch_by_ln_rms ? " (agree)" : " (disagree)"));
+    for (std::size_t k = 0; k < L.F->branches.branches.size(); ++k)  // (a branch that failed to fit has none)
+      if (std::isfinite(L.F->ln_rms[k]))
+        add(std::string("F_ln_rms_") + (L.F->branches.branches[k].sign < 0 ? "minus" : "plus"), L.F->ln_rms[k], 0);
+    if (L.F->branch_by_ln_rms) {  // (0: no branch has one)
+      add("F_branch_by_ln_rms", L.F->branch_by_ln_rms, 0);
+      pf.meta.set("F_branch_criteria", std::string("intrinsic scatter: ") + (L.F->branch_by_scatter() < 0 ? "minus" : "plus") +
+                                           " (used); RMS of ln residuals: " + (L.F->branch_by_ln_rms < 0 ? "minus" : "plus") +
+                                           (L.F->branch_by_scatter() == L.F->branch_by_ln_rms ? " (agree)" : " (disagree)") +
+                                           (L.F->branches.branches.size() > 1 && !L.F->branches.branches[1 - L.F->best].ok
+                                                ? "; the other branch failed to fit" : ""));
+    }
     if (z.dense.points) add("F_mean_gn_dense", z.dense.mean, z.dense.se);
     pf.meta.set("F_mean_gn_dense", "the mean g d/dv of the " + std::to_string(z.dense.points) + " points (" +
                                        std::to_string(z.dense.flows) + " flows) with phi >= " +
@@ -469,9 +474,12 @@ std::string fit_report(const FittedLaws& L) {
       if (std::isfinite(L.F->ln_rms[k]))
         rms_text += (rms_text.empty() ? "" : ", ") + branch_name(L.F->branches.branches[k].sign) + " " +
                     core::format("%.3f", L.F->ln_rms[k]);
-    rep += "; by the RMS of ln residuals (" + rms_text + ") the **" + branch_name(L.F->branch_by_ln_rms) + "** branch" +
-           (L.F->branch_by_ln_rms == L.F->branch_by_scatter() ? ": the criteria agree" : ": **the criteria disagree**") +
-           ".\n\n| parameter | fit | paper (−sqrt) |\n|---|---|---|\n";
+    if (!L.F->branch_by_ln_rms)
+      rep += "; no branch has an RMS of ln residuals";
+    else
+      rep += "; by the RMS of ln residuals (" + rms_text + ") the **" + branch_name(L.F->branch_by_ln_rms) + "** branch" +
+             (L.F->branch_by_ln_rms == L.F->branch_by_scatter() ? ": the criteria agree" : ": **the criteria disagree**");
+    rep += ".\n\n| parameter | fit | paper (−sqrt) |\n|---|---|---|\n";
     rep += "| F0 | " + core::format("%.3f", h.F0) + " ± " + core::format("%.3f", r.se[0]) + " | " + core::format("%.1f", ph.F0) + " |\n";
     rep += "| Φ* | " + core::format("%.4f", h.phi_star) + " ± " + core::format("%.4f", r.se[1]) + " | " + core::format("%.2f", ph.phi_star) + " |\n";
     rep += "| w | " +

@@ -8,7 +8,10 @@
 # ngf-systematics of each run against its base (OUT/shifts.md). The flow's own numbers (OUT/flow.md):
 # for a chute the densest unflagged Phi_s, the mean g d/dv of its unflagged layers at Phi_s >= 0.63,
 # its best-fit A and PDE RMS (ngf-compare); for a planar flow its bulk point as ngf-fit's report lists it
-# (I, Phi_s, g d/dv and its deficit below the 20-flow fit's F, the slow planar deficit).
+# (I, Phi_s, g d/dv and its deficit below the 20-flow fit's F, the slow planar deficit). OUT/verdicts.md:
+# each shift with its statistical error and the spread over the analysis variants
+# (studies/systematics/variants.tsv: both sides and the other 19 long flows analysed again, one choice
+# changed at a time; ~2 min per run and variant pair here, kept in OUT/variants for the next call).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -23,27 +26,32 @@ awkt() {
 }
 profiles=$root/data-samples/profiles-long
 
-# headline NAME PROFILE FLOW: the 20 long profiles with PROFILE as FLOW's, fitted and compared
+# headline NAME PROFILE FLOW [TOP LONG]: the 20 long profiles (LONG: their directory, the bundled ones by
+# default) with PROFILE as FLOW's, fitted and compared, in TOP/NAME (TOP: OUT by default); the headline is
+# TOP/headlines/NAME.headline.tsv
 headline() {
-  local name=$1 p=$2 flow=$3 dir=$out/$1
-  [ -f "$profiles/$flow.profile.tsv" ] || { echo "analyse.sh: $flow is not one of the 20 long flows" >&2; exit 1; }
-  mkdir -p "$dir/profiles"
-  cp "$profiles"/*.profile.tsv "$dir/profiles/"
+  local name=$1 p=$2 flow=$3 top=${4:-$out} long=${5:-$profiles}
+  local dir=$top/$name
+  [ -f "$long/$flow.profile.tsv" ] || { echo "analyse.sh: $flow is not one of the 20 long flows" >&2; exit 1; }
+  mkdir -p "$dir/profiles" "$top/headlines"
+  cp "$long"/*.profile.tsv "$dir/profiles/"
   cp "$p" "$dir/profiles/$flow.profile.tsv"
   "$build/ngf-fit" -q "$dir/profiles"/*.profile.tsv -o "$dir/parameters.tsv" --report "$dir/fit-report.md"
   "$build/ngf-compare" -q --params "$dir/parameters.tsv" "$dir/profiles"/*.profile.tsv -o "$dir/summary.tsv" \
-    --headline "$out/headlines/$name.headline.tsv" --label "$name"
+    --headline "$top/headlines/$name.headline.tsv" --label "$name"
 }
 # the numbers of one flow, each read in one place (flow.md and planar.md print them, verdicts.md compares
 # them):
 # dense_stats PROFILE: its window (d/V0), unflagged layers, densest unflagged Phi_s, and the mean g d/dv of
-# its unflagged layers at Phi_s >= 0.63 with its error and count (mean "none" when there is none)
+# its unflagged layers at Phi_s >= 0.63 with its error and count (mean "none" when there is none), and the
+# densest Phi_s's standard error
 dense_stats() {
   # (names unlike table.awk's own: it uses k, n, i and x)
-  awkt '$col["flags"] == 0 {u++; phi = $col["packing_fraction_smoothed"]; if (phi > m) m = phi
+  awkt '$col["flags"] == 0 {u++; phi = $col["packing_fraction_smoothed"]; if (phi > m) {m = phi; ms = $col["packing_fraction_smoothed_se"]}
           if (phi >= 0.63) {cnt++; tot += $col["normalized_fluidity"]; tot2 += $col["normalized_fluidity"]^2}}
         END {printf "%.6g %d %.6g ", window_dv0(), u, m
-             if (!cnt) print "none 0 0"; else printf "%.6g %.6g %d\n", tot / cnt, (cnt > 1 ? sqrt((tot2 - tot * tot / cnt) / (cnt - 1) / cnt) : 0), cnt}' "$1"
+             if (!cnt) printf "none 0 0"; else printf "%.6g %.6g %d", tot / cnt, (cnt > 1 ? sqrt((tot2 - tot * tot / cnt) / (cnt - 1) / cnt) : 0), cnt
+             printf " %.6g\n", ms}' "$1"
 }
 # flow_index SUMMARY FLOW: the flow's index in an ngf-compare summary (its "flow_N = FLOW (family)" line)
 flow_index() {
@@ -69,7 +77,7 @@ flow_row() {
     return
   fi
   local w u m g e c A rms summary=$dir/summary.tsv
-  read -r w u m g e c < <(dense_stats "$p")
+  read -r w u m g e c _ < <(dense_stats "$p")
   [ -n "$(flow_index "$summary" "$flow")" ] || { echo "analyse.sh: no $flow in $summary" >&2; exit 1; }
   A=$(best_A "$summary" "$flow" | awk '$1 == "none" {print; next} {printf "%.3f ± %.3f", $1, $2}')
   rms=$(awkt -v want="$(flow_index "$summary" "$flow")" '$col["flow"] == want {printf "%.3f", $col["rms_ln_op_pde"]}' "$summary")
@@ -89,6 +97,15 @@ while read -r flow; do
   headline "long-$flow" "$profiles/$flow.profile.tsv" "$flow"
   flow_row "long/$flow (base)" "$profiles/$flow.profile.tsv" "$out/long-$flow" done "$flow"
 done < <(awk -F'\t' '!/^#/ && $1 != "id" && $3 ~ /^long\// {sub(/^long\//, "", $3); print $3}' "$here/runs.tsv" | sort -u)
+# average OUTPUT OPTIONS PARTS...: ngf-average with the baseline's strain rule unless OPTIONS give one
+# (status 3, a failed equilibrium check: the profile is written, ngf-fit leaves the flow out and says so)
+average() {
+  local o=$1 opts rc=0
+  read -r -a opts <<<"$2"
+  [[ " $2 " == *" --min-strain "* ]] || opts+=(--min-strain 25)
+  "$build/ngf-average" -q --check-equilibrium "${opts[@]}" "${@:3}" -o "$o" 2> "${o%.profile.tsv}.log" || rc=$?
+  [ "$rc" = 0 ] || [ "$rc" = 3 ] || { cat "${o%.profile.tsv}.log" >&2; exit 1; }
+}
 ids=()
 flow_of() { awk -F'\t' -v i="$1" '$1 == i {print $2}' "$here/runs.tsv"; }
 while IFS=$'\t' read -r id flow base factor args; do
@@ -96,9 +113,7 @@ while IFS=$'\t' read -r id flow base factor args; do
   table=$([[ $flow == planar-* ]] && echo planar.md || echo flow.md)
   [ -e "$d/parts/part-0001.bins.h5" ] || { echo "| $id | not sampled yet | | | | | | |" >> "$out/$table"; continue; }
   state=$([ -f "$d/.done" ] || grep -q '^CHAIN_DONE' "$d/log.lammps" 2> /dev/null && echo done || echo "interim ($(ls "$d"/parts/part-*.bins.h5 | wc -l) parts)")
-  rc=0
-  "$build/ngf-average" -q --check-equilibrium --min-strain 25 "$d"/parts/part-*.bins.h5 -o "$out/$id.profile.tsv" 2> "$out/$id.log" || rc=$?
-  [ "$rc" = 0 ] || [ "$rc" = 3 ] || { cat "$out/$id.log" >&2; exit 1; }
+  average "$out/$id.profile.tsv" "" "$d"/parts/part-*.bins.h5
   headline "$id" "$out/$id.profile.tsv" "$flow"
   flow_row "$id" "$out/$id.profile.tsv" "$out/$id" "$state" "$flow"
   ids+=("$id")
@@ -110,48 +125,115 @@ dir_of() { [[ $1 == long/* ]] && echo "$root/data-samples/$1" || echo "$root/dat
 nparts() { ls "$1"/parts/part-*.bins.h5 2> /dev/null | wc -l; }
 # cut NAME DIR N FLOW: the headline of DIR's first N parts, as NAME (and its flow row)
 cut() {
-  local name=$1 d=$2 n=$3 flow=$4 rc=0
+  local name=$1 d=$2 n=$3 flow=$4
   # (a cut made by an earlier call, of the same committed parts, is kept; its row is written all the same)
   if [ ! -f "$out/headlines/$name.headline.tsv" ]; then
     mapfile -t ps < <(ls "$d"/parts/part-*.bins.h5 | head -n "$n")
-    "$build/ngf-average" -q --check-equilibrium --min-strain 25 "${ps[@]}" -o "$out/$name.profile.tsv" 2> "$out/$name.log" || rc=$?
-    [ "$rc" = 0 ] || [ "$rc" = 3 ] || { cat "$out/$name.log" >&2; exit 1; }
+    average "$out/$name.profile.tsv" "" "${ps[@]}"
     headline "$name" "$out/$name.profile.tsv" "$flow"
   fi
   flow_row "$name" "$out/$name.profile.tsv" "$out/$name" "cut to $n parts" "$flow"
 }
-# verdicts.md, the verdict per quantity: each run's shift from its base over the same parts. The flow's own
-# numbers (its best-fit A; its unflagged layers at Phi_s >= 0.63; a planar flow's bulk point) come from two
-# independent runs: the error of the shift is sqrt(se_run^2 + se_base^2). The 20-flow numbers (F's zero, A
-# per family, the offset) differ in one flow of 20: the noise of their shift is at most sqrt(2) se_base
-# (that flow's share of se_base is below se_base on either side), the error given. A shift of 2 errors or
-# more is resolved. The errors are statistical: both sides are analysed with the baseline's choices, and
-# how the shift moves over the analysis variants (make systematics does it for the 20 flows) is not in them.
+# verdicts.md, the verdict per quantity: each run's shift from its base over the same parts, with its
+# statistical error and the spread the analysis choices give. The flow's own numbers (its best-fit A; its
+# unflagged layers at Phi_s >= 0.63; a planar flow's bulk point) come from two independent runs: the
+# statistical error of the shift is sqrt(se_run^2 + se_base^2). The 20-flow numbers (F's zero, A per family,
+# the offset) differ in one flow of 20: the noise of their shift is at most sqrt(2) se_base (that flow's
+# share of se_base is below se_base on either side), the error given. The spread: both sides analysed again
+# with each variant of studies/systematics/variants.tsv (one analysis choice changed, the other 19 long flows
+# analysed the same way), the RMS of the variants' shifts about the baseline's shift. A shift of 2 total
+# errors (sqrt(statistical^2 + spread^2)) or more is resolved.
 hv() { awkt -v q="$2" '$col["parameter"] == q {print $col["value"], $col["standard_error"]}' "$1"; }
-# verdict ID FACTOR N QUANTITY "value se" (base) "value se" (run) KIND: own (independent runs) or shared
-verdict() {
-  local id=$1 factor=$2 n=$3 q=$4 base=$5 run=$6 kind=$7
-  if [ -z "$base" ] || [ -z "$run" ] || [ "${base%% *}" = none ] || [ "${run%% *}" = none ]; then
-    fmt() { [ -z "$1" ] || [ "${1%% *}" = none ] && echo "no layer" || awk -v x="$1" 'BEGIN {split(x, a, " "); printf "%.4g ± %.2g", a[1], a[2]}'; }
-    echo "| $id ($factor) | $n | $q | $(fmt "$base") | $(fmt "$run") | | not measured on both |" >> "$out/verdicts.md"
-    return
-  fi
-  awk -v l="$id ($factor)" -v n="$n" -v q="$q" -v b="$base" -v r="$run" -v k="$kind" 'BEGIN {
-    split(b, x, " "); split(r, y, " "); vb = x[1]; eb = x[2]; vr = y[1]; er = y[2]
-    d = vr - vb; e = (k == "own" ? sqrt(eb * eb + er * er) : sqrt(2) * eb)
-    v = (e > 0 ? (d * d >= 4 * e * e ? sprintf("**resolved** (%+.1f σ)", d / e) : sprintf("no resolved shift (%+.1f σ)", d / e)) : "no error: the shift alone")
-    printf "| %s | %s | %s | %.4g ± %.2g | %.4g ± %.2g | %+.3g ± %.2g | %s |\n", l, n, q, vb, eb, vr, er, d, e, v}' >> "$out/verdicts.md"
-}
 # a planar flow's bulk g d/dv (cell 3) or its ln deficit below F (cell 5; its error that of ln(g d/dv):
 # F's own is common to both sides), as "value se"
 bulk_value() {
   bulk_point "$1" "$2" | awk -F'|' -v c="$3" '{split($3, g, / ± /); x = $c; gsub(/ \(.*/, "", x); split(x, a, / ± /)
                                                 print a[1], (c == 3 ? g[2] : g[2] / g[1])}'
 }
+# the quantities of a verdict, "key|label|kind" (kind own: two independent runs; shared: one flow of 20)
+chute_quantities=("own_A|the flow's own A|own" "dense_g|the flow's g·d/δv at Φs ≥ 0.63|own" "densest_phi|the flow's densest unflagged Φs|own")
+planar_quantities=("bulk_g|the flow's bulk g·d/δv|own" "bulk_deficit|its ln deficit below F (fit)|own")
+headline_quantities=("F_zero_phi|F's fitted zero (20 flows)|shared" "A_chute|A, chutes (20 flows)|shared"
+                     "A_gravity|A, gravity flows (20 flows)|shared"
+                     "F_offset_gravity_vs_chute_window|gravity − chute offset at Φs 0.57–0.59|shared"
+                     "pde_rms_all|PDE RMS, all (20 flows)|shared")
+# numbers TOP NAME FLOW: the quantities of one side (its headline TOP/headlines/NAME.headline.tsv and its
+# directory TOP/NAME), a line "key value se" each, "key none" where it has none
+numbers() {
+  local top=$1 name=$2 flow=$3 v
+  if [[ $flow == planar-* ]]; then
+    v=$(bulk_value "$top/$name/fit-report.md" "$flow" 3); echo "bulk_g ${v:-none}"
+    v=$(bulk_value "$top/$name/fit-report.md" "$flow" 5); echo "bulk_deficit ${v:-none}"
+  else
+    echo "own_A $(best_A "$top/$name/summary.tsv" "$flow")"
+    # (the side's profile as its headline used it): dense_stats' fields 4-5, 3 and 7
+    local m g e ms
+    read -r _ _ m g e _ ms < <(dense_stats "$top/$name/profiles/$flow.profile.tsv")
+    echo "dense_g $g $e"
+    echo "densest_phi $m $ms"
+  fi
+  local q
+  for q in "${headline_quantities[@]}"; do v=$(hv "$top/headlines/$name.headline.tsv" "${q%%|*}"); echo "${q%%|*} ${v:-none}"; done
+}
+# the long flows' profiles under each analysis variant (the other 19 of a variant's headline), once
+variant_names=() variant_options=()
+while IFS=$'\t' read -r -u 3 name options; do variant_names+=("$name") variant_options+=("$options"); done \
+  3< <(grep -v '^#' "$root/studies/systematics/variants.tsv")
+variant_long() {  # K: the 20 long profiles under variant K in OUT/variants/NAME/long
+  local dir=$out/variants/${variant_names[$1]}/long f
+  [ ! -f "$dir/.complete" ] || return 0
+  mkdir -p "$dir"
+  for f in "$profiles"/*.profile.tsv; do
+    f=$(basename "$f" .profile.tsv)
+    average "$dir/$f.profile.tsv" "${variant_options[$1]}" "$root/data-samples/long/$f"/parts/part-*.bins.h5
+  done
+  touch "$dir/.complete"
+}
+# variant_side K NAME DIR N FLOW: the headline of DIR's first N parts under variant K, as NAME@N (kept
+# when an earlier call made it: the committed parts of a chain do not change)
+variant_side() {
+  local top=$out/variants/${variant_names[$1]} name=$2@$4
+  [ ! -f "$top/headlines/$name.headline.tsv" ] || return 0
+  variant_long "$1"
+  mapfile -t ps < <(ls "$3"/parts/part-*.bins.h5 | head -n "$4")
+  average "$top/$name.profile.tsv" "${variant_options[$1]}" "${ps[@]}"
+  headline "$name" "$top/$name.profile.tsv" "$5" "$top" "$top/long"
+}
+# verdict_rows ID FACTOR N FLOW NUMBERS-DIR: the rows of one run, from NUMBERS-DIR/{baseline,VARIANT}.{base,run}
+verdict_rows() {
+  local id=$1 factor=$2 n=$3 flow=$4 nd=$5 qs q
+  if [[ $flow == planar-* ]]; then qs=("${planar_quantities[@]}" "${headline_quantities[@]}"); else qs=("${chute_quantities[@]}" "${headline_quantities[@]}"); fi
+  for q in "${qs[@]}"; do
+    IFS='|' read -r key label kind <<<"$q"
+    local files=("$nd/baseline.base" "$nd/baseline.run") v
+    for v in "${variant_names[@]}"; do files+=("$nd/$v.base" "$nd/$v.run"); done
+    awk -v key="$key" -v l="$id ($factor)" -v n="$n" -v q="$label" -v k="$kind" '
+      $1 == key {val[FILENAME] = $2; se[FILENAME] = $3}
+      function fmt(x, e) {return (x == "" || x == "none") ? "no layer" : sprintf("%.4g ± %.2g", x, e)}
+      END {
+        b = ARGV[1]; r = ARGV[2]
+        if (val[b] == "" || val[b] == "none" || val[r] == "" || val[r] == "none") {
+          printf "| %s | %s | %s | %s | %s | | | | not measured on both |\n", l, n, q, fmt(val[b], se[b]), fmt(val[r], se[r]); exit}
+        d = val[r] - val[b]; e = (k == "own" ? sqrt(se[b]^2 + se[r]^2) : sqrt(2) * se[b])
+        # the variants: each one measured on both sides
+        for (i = 3; i < ARGC; i += 2) {
+          vb = ARGV[i]; vr = ARGV[i + 1]
+          if (val[vb] == "" || val[vb] == "none" || val[vr] == "" || val[vr] == "none") {missing++; continue}
+          dv = val[vr] - val[vb]; c++; s2 += (dv - d)^2
+          if (c == 1 || dv < lo) lo = dv; if (c == 1 || dv > hi) hi = dv
+        }
+        if (!c) {sp = "no variant measures it"; range = ""; t = e}
+        else {spread = sqrt(s2 / c); sp = sprintf("%.2g (%d)", spread, c); range = sprintf("%+.3g … %+.3g", lo, hi); t = sqrt(e^2 + spread^2)}
+        v = (t > 0 ? (d * d >= 4 * t * t ? sprintf("**resolved** (%+.1f total errors)", d / t) : sprintf("no resolved shift (%+.1f total errors)", d / t)) \
+                   : "no error: the shift alone")
+        printf "| %s | %s | %s | %.4g ± %.2g | %.4g ± %.2g | %+.3g ± %.2g | %s | %s | %s |\n", l, n, q, val[b], se[b], val[r], se[r], d, e, sp, range, v}' \
+      "${files[@]}"
+  done
+}
 : > "$out/shifts.md"
 {
-  echo "| run (the one change) | parts | quantity | base | run | shift ± error | verdict |"
-  echo "|---|---|---|---|---|---|---|"
+  echo "| run (the one change) | parts | quantity | base | run | shift ± statistical error | spread over the analysis variants (RMS; variants measuring it) | the variants' shifts (lowest … highest) | verdict |"
+  echo "|---|---|---|---|---|---|---|---|---|"
 } > "$out/verdicts.md"
 for id in "${ids[@]}"; do
   base=$(awk -F'\t' -v i="$id" '$1 == i {print $3}' "$here/runs.tsv")
@@ -167,23 +249,19 @@ for id in "${ids[@]}"; do
   { echo "## $id against $b, both over their first $n parts"; echo
     "$build/ngf-systematics" -q "$out/headlines/$left.headline.tsv" "$out/headlines/$right.headline.tsv" -o "$out/$id.shifts.tsv" --report -
     echo; } >> "$out/shifts.md"
-  if [[ $flow == planar-* ]]; then
-    for c in 3:"the flow's bulk g·d/δv" 5:"its ln deficit below F (fit)"; do
-      verdict "$id" "$factor" "$n" "${c#*:}" "$(bulk_value "$out/$left/fit-report.md" "$flow" "${c%%:*}")" \
-        "$(bulk_value "$out/$right/fit-report.md" "$flow" "${c%%:*}")" own
-    done
-  else
-    verdict "$id" "$factor" "$n" "the flow's own A" "$(best_A "$out/$left/summary.tsv" "$flow")" "$(best_A "$out/$right/summary.tsv" "$flow")" own
-    # (each side's profile as its headline used it): dense_stats' fields 4-5 and 3
-    read -r _ _ ml gl el _ < <(dense_stats "$out/$left/profiles/$flow.profile.tsv")
-    read -r _ _ mr gr er _ < <(dense_stats "$out/$right/profiles/$flow.profile.tsv")
-    verdict "$id" "$factor" "$n" "the flow's g·d/δv at Φs ≥ 0.63" "$gl $el" "$gr $er" own
-    verdict "$id" "$factor" "$n" "the flow's densest unflagged Φs" "$ml 0" "$mr 0" own
-  fi
-  for q in F_zero_phi:"F's fitted zero (20 flows)" A_chute:"A, chutes (20 flows)" A_gravity:"A, gravity flows (20 flows)" \
-           F_offset_gravity_vs_chute_window:"gravity − chute offset at Φs 0.57–0.59" pde_rms_all:"PDE RMS, all (20 flows)"; do
-    verdict "$id" "$factor" "$n" "${q#*:}" "$(hv "$out/headlines/$left.headline.tsv" "${q%%:*}")" \
-      "$(hv "$out/headlines/$right.headline.tsv" "${q%%:*}")" shared
+  nd=$out/numbers/$id
+  mkdir -p "$nd"
+  numbers "$out" "$left" "$flow" > "$nd/baseline.base"
+  numbers "$out" "$right" "$flow" > "$nd/baseline.run"
+  for k in "${!variant_names[@]}"; do
+    v=${variant_names[$k]}
+    variant_side "$k" "$b" "$(dir_of "$base")" "$n" "$flow"
+    variant_side "$k" "$id" "$(dir_of "$id")" "$n" "$flow"
+    numbers "$out/variants/$v" "$b@$n" "$flow" > "$nd/$v.base"
+    numbers "$out/variants/$v" "$id@$n" "$flow" > "$nd/$v.run"
+    if [ -t 2 ]; then printf '\rcell-study: %s, analysis variant %d of %d ' "$id" $((k + 1)) "${#variant_names[@]}" >&2; fi
   done
+  if [ -t 2 ]; then printf '\n' >&2; fi
+  verdict_rows "$id" "$factor" "$n" "$flow" "$nd" >> "$out/verdicts.md"
 done
 echo "cell-study: $out/flow.md, $out/planar.md, $out/shifts.md, $out/verdicts.md" >&2

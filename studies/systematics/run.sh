@@ -7,7 +7,7 @@
 #   OUT/analysis.{tsv,md}  the baseline (the bundled profiles' analysis) against one analysis choice changed
 #                          at a time: the shear-rate stencil (+-0.5, +-1.5 d; baseline +-1), the wall
 #                          exclusion (5, 6 d; 4), the minimum strain (10, 50; 25), the grain size (flow,
-#                          layer; paper), Phi unsmoothed (band 0; +-2 d), the wall surface (face; mean);
+#                          layer; paper), Phi unsmoothed (band 0; +-2 d), the wall surface (face; mean): variants.tsv;
 #   OUT/windows.{tsv,md}   the whole window against its first half, its second half and the window started
 #                          at a quarter (the strain rule scaled with the window: 12.5, 12.5, 18.75);
 #   OUT/cost.tsv           the numbers from the first 1/8, 1/4, 1/2 and all of each chain's window (strain
@@ -57,19 +57,15 @@ analysis() {
 
 # the baseline first (the other analyses take its frame counts)
 analysis baseline baseline 0 1
-# one analysis choice at a time
-analysis stencil-0.5d stencil-0.5d 0 1 --gradient-half-width 0.5
-analysis stencil-1.5d stencil-1.5d 0 1 --gradient-half-width 1.5
-analysis exclusion-5d exclusion-5d 0 1 --wall-exclusion 5
-analysis exclusion-6d exclusion-6d 0 1 --wall-exclusion 6
-analysis strain-10 strain-10 0 1 --min-strain 10
-analysis strain-50 strain-50 0 1 --min-strain 50
-analysis d-flow d-flow 0 1 --grain-size flow
-analysis d-layer d-layer 0 1 --grain-size layer
-analysis phi-unsmoothed phi-unsmoothed 0 1 --phi-band 0
-analysis wall-face wall-face 0 1 --wall-surface face
+# one analysis choice at a time (variants.tsv)
+variants=()
+while IFS=$'\t' read -r -u 3 name options; do
+  read -r -a opts <<<"$options"
+  analysis "$name" "$name" 0 1 "${opts[@]}"
+  variants+=("$out/headlines/$name.headline.tsv")
+done 3< <(grep -v '^#' "$here/variants.tsv")
 h=$out/headlines
-"$build/ngf-systematics" -q "$h/baseline.headline.tsv" "$h"/{stencil-0.5d,stencil-1.5d,exclusion-5d,exclusion-6d,strain-10,strain-50,d-flow,d-layer,phi-unsmoothed,wall-face}.headline.tsv \
+"$build/ngf-systematics" -q "$h/baseline.headline.tsv" "${variants[@]}" \
   -o "$out/analysis.tsv" --report "$out/analysis.md"
 
 # section 0: is it steady? the window's halves and a later start

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "rheology/f_diagnostics.hpp"
+#include "tools/fitted_laws.hpp"
 
 using namespace ngf::rheology;
 using ngf::io::FlowFamily;
@@ -111,4 +112,45 @@ TEST(FDiagnostics, LnIDependenceAtFixedPhi) {
   EXPECT_LT(std::abs(d->slope), 0.01);
   // too few points
   EXPECT_FALSE(ln_I_dependence({pts[0], pts[1]}));
+}
+
+// ngf-fit's parameter file when one branch of F failed to fit (found on an analysis variant of the cell
+// study: the -sqrt branch's w undetermined): that branch has no RMS of ln residuals, so the file leaves
+// F_ln_rms_minus out (a NaN row made the writer refuse the whole file), names the criterion's branch and
+// says the other failed; with no branch's RMS at all, neither the criterion nor its row.
+TEST(FitParameters, ABranchThatFailedHasNoLnRms) {
+  ngf::tools::FittedLaws L;
+  ngf::tools::FFit f;
+  HyperbolaBranches::Branch minus{-1}, plus{+1};
+  minus.error = "w is not determined by the data";
+  plus.ok = true;
+  plus.fit.r.p = {0.3, 0.6, 0.0, 0.05};
+  plus.fit.r.se = {0.01, 0.001, 0.0, 0.002};
+  plus.fit.r.covariance.assign(4, std::vector<double>(4, 0.0));
+  plus.fit.r.points = 100, plus.fit.r.dof = 96, plus.fit.r.chi2 = 96;
+  f.branches.branches = {minus, plus};
+  f.best = 1;
+  f.law = Hyperbola{0.3, 0.6, 0.0, 0.05, +1};
+  f.zero = std::nan("");
+  f.ln_rms = {std::nan(""), 0.165};
+  f.branch_by_ln_rms = +1;
+  L.F = f;
+  const ngf::io::ParameterFile pf = ngf::tools::parameter_file(L);
+  EXPECT_EQ(pf.find("F_ln_rms_minus"), nullptr);
+  ASSERT_NE(pf.find("F_ln_rms_plus"), nullptr);
+  EXPECT_DOUBLE_EQ(pf.find("F_ln_rms_plus")->value, 0.165);
+  EXPECT_DOUBLE_EQ(pf.value("F_branch_by_ln_rms"), 1);
+  for (const auto& p : pf.parameters) EXPECT_TRUE(std::isfinite(p.value)) << p.name;
+  EXPECT_EQ(pf.meta.text("F_branch_criteria"), "intrinsic scatter: plus (used); RMS of ln residuals: plus (agree); the other branch failed to fit");
+  const std::string report = ngf::tools::fit_report(L);
+  EXPECT_NE(report.find("failed (w is not determined by the data)"), std::string::npos);
+  EXPECT_NE(report.find("by the RMS of ln residuals (+sqrt 0.165) the **+sqrt** branch: the criteria agree"), std::string::npos);
+
+  L.F->ln_rms = {std::nan(""), std::nan("")};
+  L.F->branch_by_ln_rms = 0;
+  const ngf::io::ParameterFile none = ngf::tools::parameter_file(L);
+  EXPECT_EQ(none.find("F_ln_rms_plus"), nullptr);
+  EXPECT_EQ(none.find("F_branch_by_ln_rms"), nullptr);
+  EXPECT_FALSE(none.meta.has("F_branch_criteria"));
+  EXPECT_NE(ngf::tools::fit_report(L).find("no branch has an RMS of ln residuals"), std::string::npos);
 }
