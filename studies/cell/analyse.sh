@@ -7,7 +7,8 @@
 # the run's profile in place of its flow's long one (ngf-fit, ngf-compare --headline); then
 # ngf-systematics of each run against its base (OUT/shifts.md). The flow's own numbers (OUT/flow.md):
 # for a chute the densest unflagged Phi_s, the mean g d/dv of its unflagged layers at Phi_s >= 0.63,
-# its best-fit A and PDE RMS (ngf-compare); for a planar flow its bulk point as ngf-fit's report lists it
+# its best-fit A and PDE RMS (ngf-compare), and its creeping core's layers at Phi_s >= 0.63 that the strain
+# rule leaves out (their g d/dv, shown, never fitted); for a planar flow its bulk point as ngf-fit's report lists it
 # (I, Phi_s, g d/dv and its deficit below the 20-flow fit's F, the slow planar deficit). OUT/verdicts.md:
 # each shift with its statistical error and the spread over the analysis variants
 # (studies/systematics/variants.tsv: both sides and the other 19 long flows analysed again, one choice
@@ -43,15 +44,18 @@ headline() {
 # the numbers of one flow, each read in one place (flow.md and planar.md print them, verdicts.md compares
 # them):
 # dense_stats PROFILE: its window (d/V0), unflagged layers, densest unflagged Phi_s, and the mean g d/dv of
-# its unflagged layers at Phi_s >= 0.63 with its error and count (mean "none" when there is none), and the
-# densest Phi_s's standard error
+# its unflagged layers at Phi_s >= 0.63 with its error and count (mean "none" when there is none), the
+# densest Phi_s's standard error; then the creeping core below the strain rule (the layers flagged for
+# their strain alone, in no fit): its layers at Phi_s >= 0.63, their mean g d/dv ("none") and their mean strain
 dense_stats() {
   # (names unlike table.awk's own: it uses k, n, i and x)
   awkt '$col["flags"] == 0 {u++; phi = $col["packing_fraction_smoothed"]; if (phi > m) {m = phi; ms = $col["packing_fraction_smoothed_se"]}
           if (phi >= 0.63) {cnt++; tot += $col["normalized_fluidity"]; tot2 += $col["normalized_fluidity"]^2}}
+        $col["flags"] == FLAG_STRAIN && $col["packing_fraction_smoothed"] >= 0.63 {cc++; cg += $col["normalized_fluidity"]; cs += $col["strain"]}
         END {printf "%.6g %d %.6g ", window_dv0(), u, m
              if (!cnt) printf "none 0 0"; else printf "%.6g %.6g %d", tot / cnt, (cnt > 1 ? sqrt((tot2 - tot * tot / cnt) / (cnt - 1) / cnt) : 0), cnt
-             printf " %.6g\n", ms}' "$1"
+             printf " %.6g %d ", ms, cc
+             if (!cc) print "none 0"; else printf "%.4g %.3g\n", cg / cc, cs / cc}' "$1"
 }
 # flow_index SUMMARY FLOW: the flow's index in an ngf-compare summary (its "flow_N = FLOW (family)" line)
 flow_index() {
@@ -77,16 +81,16 @@ flow_row() {
     return
   fi
   local w u m g e c A rms summary=$dir/summary.tsv
-  read -r w u m g e c _ < <(dense_stats "$p")
+  read -r w u m g e c _ cc cg cs < <(dense_stats "$p")
   [ -n "$(flow_index "$summary" "$flow")" ] || { echo "analyse.sh: no $flow in $summary" >&2; exit 1; }
   A=$(best_A "$summary" "$flow" | awk '$1 == "none" {print; next} {printf "%.3f ± %.3f", $1, $2}')
   rms=$(awkt -v want="$(flow_index "$summary" "$flow")" '$col["flow"] == want {printf "%.3f", $col["rms_ln_op_pde"]}' "$summary")
-  echo "| $name | $state | $(printf '%.3g' "$w") | $u | $(printf '%.4f' "$m") | $([ "$g" = none ] && echo "no layer" || printf '%.3f ± %.3f (%d)' "$g" "$e" "$c") | $A | $rms |" >> "$out/flow.md"
+  echo "| $name | $state | $(printf '%.3g' "$w") | $u | $(printf '%.4f' "$m") | $([ "$g" = none ] && echo "no layer" || printf '%.3f ± %.3f (%d)' "$g" "$e" "$c") | $A | $rms | $([ "$cg" = none ] && echo "no layer" || printf '%.3f (%d; strain %.3g)' "$cg" "$cc" "$cs") |" >> "$out/flow.md"
 }
 
 {
-  echo "| run | state | window (d/V0) | unflagged layers | densest unflagged Φs | g·d/δv at Φs ≥ 0.63 (layers) | A of the flow | PDE RMS \|ln\| (A = 0.44) |"
-  echo "|---|---|---|---|---|---|---|---|"
+  echo "| run | state | window (d/V0) | unflagged layers | densest unflagged Φs | g·d/δv at Φs ≥ 0.63 (layers) | A of the flow | PDE RMS \|ln\| (A = 0.44) | below the strain rule: g·d/δv at Φs ≥ 0.63 (layers; their mean strain) |"
+  echo "|---|---|---|---|---|---|---|---|---|"
 } > "$out/flow.md"
 {
   echo "| run | state | window (d/V0) | I | Φs | g·d/δv | ln(g·d/δv / F fit) |"
@@ -111,7 +115,7 @@ flow_of() { awk -F'\t' -v i="$1" '$1 == i {print $2}' "$here/runs.tsv"; }
 while IFS=$'\t' read -r id flow base factor args; do
   d=$root/data-samples/cell-study/$id
   table=$([[ $flow == planar-* ]] && echo planar.md || echo flow.md)
-  [ -e "$d/parts/part-0001.bins.h5" ] || { echo "| $id | not sampled yet | | | | | | |" >> "$out/$table"; continue; }
+  [ -e "$d/parts/part-0001.bins.h5" ] || { echo "| $id | not sampled yet | | | | | | | |" >> "$out/$table"; continue; }
   state=$([ -f "$d/.done" ] || grep -q '^CHAIN_DONE' "$d/log.lammps" 2> /dev/null && echo done || echo "interim ($(ls "$d"/parts/part-*.bins.h5 | wc -l) parts)")
   average "$out/$id.profile.tsv" "" "$d"/parts/part-*.bins.h5
   headline "$id" "$out/$id.profile.tsv" "$flow"
@@ -168,7 +172,7 @@ numbers() {
     echo "own_A $(best_A "$top/$name/summary.tsv" "$flow")"
     # (the side's profile as its headline used it): dense_stats' fields 4-5, 3 and 7
     local m g e ms
-    read -r _ _ m g e _ ms < <(dense_stats "$top/$name/profiles/$flow.profile.tsv")
+    read -r _ _ m g e _ ms _ < <(dense_stats "$top/$name/profiles/$flow.profile.tsv")
     echo "dense_g $g $e"
     echo "densest_phi $m $ms"
   fi
