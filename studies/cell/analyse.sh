@@ -157,7 +157,9 @@ bulk_value() {
 # the quantities of a verdict, "key|label|kind" (kind own: two independent runs; shared: one flow of 20)
 chute_quantities=("own_A|the flow's own A|own" "dense_g|the flow's g·d/δv at Φs ≥ 0.63|own" "densest_phi|the flow's densest unflagged Φs|own")
 planar_quantities=("bulk_g|the flow's bulk g·d/δv|own" "bulk_deficit|its ln deficit below F (fit)|own")
-headline_quantities=("F_zero_phi|F's fitted zero (20 flows)|shared" "A_chute|A, chutes (20 flows)|shared"
+headline_quantities=("F_zero_phi|F's fitted zero (20 flows)|shared"
+                     "F_at_densest_phi|F at the 20 flows' densest Φ (the bound on the zero)|shared"
+                     "A_chute|A, chutes (20 flows)|shared"
                      "A_gravity|A, gravity flows (20 flows)|shared"
                      "F_offset_gravity_vs_chute_window|gravity − chute offset at Φs 0.57–0.59|shared"
                      "pde_rms_all|PDE RMS, all (20 flows)|shared")
@@ -177,7 +179,7 @@ numbers() {
     echo "densest_phi $m $ms"
   fi
   local q
-  for q in "${headline_quantities[@]}"; do v=$(hv "$top/headlines/$name.headline.tsv" "${q%%|*}"); echo "${q%%|*} ${v:-none}"; done
+  for q in "${headline_quantities[@]}" "F_zero_beyond_data"; do v=$(hv "$top/headlines/$name.headline.tsv" "${q%%|*}"); echo "${q%%|*} ${v:-none}"; done
 }
 # the long flows' profiles under each analysis variant (the other 19 of a variant's headline), once
 variant_names=() variant_options=()
@@ -209,6 +211,10 @@ verdict_rows() {
   if [[ $flow == planar-* ]]; then qs=("${planar_quantities[@]}" "${headline_quantities[@]}"); else qs=("${chute_quantities[@]}" "${headline_quantities[@]}"); fi
   for q in "${qs[@]}"; do
     IFS='|' read -r key label kind <<<"$q"
+    # F's zero beyond the densest data on both sides: the fit's extrapolation, the bound is the next row
+    if [ "$key" = F_zero_phi ] && [ "$(awk '$1 == "F_zero_beyond_data" {n += ($2 == 1)} END {print n + 0}' "$nd/baseline.base" "$nd/baseline.run")" = 2 ]; then
+      label="$label, beyond the data on both sides (an extrapolation; the bound: the next row)"
+    fi
     local files=("$nd/baseline.base" "$nd/baseline.run") v
     for v in "${variant_names[@]}"; do files+=("$nd/$v.base" "$nd/$v.run"); done
     awk -v key="$key" -v l="$id ($factor)" -v n="$n" -v q="$label" -v k="$kind" '
