@@ -19,6 +19,13 @@ root=$(cd "$here/../.." && pwd)
 build=$(cd "${1:?usage: analyse.sh BUILD OUT}" && pwd) out=${2:?usage: analyse.sh BUILD OUT}
 mkdir -p "$out/headlines"
 out=$(cd "$out" && pwd)
+# the analyses kept from an earlier call (the cuts NAME@N, the variants' sides) hold for the same tools,
+# this script and the same variants only: any other, and they are made again
+cache_id=$(cat "$build"/ngf-average "$build"/ngf-fit "$build"/ngf-compare "$here/analyse.sh" "$root/studies/systematics/variants.tsv" | cksum)
+if [ "$(cat "$out/.cache-id" 2> /dev/null)" != "$cache_id" ]; then
+  rm -rf "$out/variants" "$out"/*@* "$out"/headlines/*@*
+  echo "$cache_id" > "$out/.cache-id"
+fi
 # awkt [-v NAME=VALUE ...] PROGRAM FILE...: awk over our tables (table.awk first)
 awkt() {
   local vars=()
