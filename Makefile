@@ -229,21 +229,15 @@ long-status: build
 	@mkdir -p results/long-status
 	@scripts/long-status.sh $(BUILD) results/long-status > results/long-status/README.md.tmp 2>&1 || { cat results/long-status/README.md.tmp; exit 1; }
 	@mv results/long-status/README.md.tmp results/long-status/README.md && cat results/long-status/README.md
-	@awk 'FNR == NR {t = t $$0 "\n"; next} /^<!-- long-status/ {print; printf "%s", t; skip = 1; next} /^<!-- \/long-status/ {skip = 0} !skip' \
-	  results/long-status/README.md data-samples/README.md > data-samples/README.md.tmp && mv data-samples/README.md.tmp data-samples/README.md
+	@scripts/splice.sh long-status data-samples/README.md < results/long-status/README.md
 
 # the long chains' CPU ledger into data-samples/README.md (between the ledger markers)
+# (each table whole before it is spliced in: a ledger that fails changes nothing)
 ledger:
-	@scripts/ledger.sh data-samples/long > data-samples/.ledger.md
-	@awk 'FNR == NR {t = t $$0 "\n"; next} /^<!-- ledger/ {print; printf "%s", t; skip = 1; next} /^<!-- \/ledger/ {skip = 0} !skip' \
-	  data-samples/.ledger.md data-samples/README.md > data-samples/README.md.tmp && mv data-samples/README.md.tmp data-samples/README.md
+	@scripts/ledger.sh data-samples/long > data-samples/.ledger.md && scripts/splice.sh ledger data-samples/README.md < data-samples/.ledger.md
 	@if [ -d data-samples/cell-study ]; then scripts/ledger.sh data-samples/cell-study > data-samples/.ledger.md && \
-	  awk 'FNR == NR {t = t $$0 "\n"; next} /^<!-- cell-ledger/ {print; printf "%s", t; skip = 1; next} /^<!-- \/cell-ledger/ {skip = 0} !skip' \
-	  data-samples/.ledger.md data-samples/README.md > data-samples/README.md.tmp && mv data-samples/README.md.tmp data-samples/README.md; fi
-	@studies/incline/ledger.sh > data-samples/.ledger.md && \
-	  awk 'FNR == NR {t = t $$0 "\n"; next} /^<!-- incline-ledger/ {print; printf "%s", t; skip = 1; next} /^<!-- \/incline-ledger/ {skip = 0} !skip' \
-	  data-samples/.ledger.md studies/incline/README.md > studies/incline/README.md.tmp && mv studies/incline/README.md.tmp studies/incline/README.md
-	@rm -f data-samples/.ledger.md
+	  scripts/splice.sh cell-ledger data-samples/README.md < data-samples/.ledger.md; fi
+	@studies/incline/ledger.sh > data-samples/.ledger.md && scripts/splice.sh incline-ledger studies/incline/README.md < data-samples/.ledger.md
 	@rm -f data-samples/.ledger.md
 
 clean:
