@@ -20,8 +20,8 @@ build=$(cd "${1:?usage: analyse.sh BUILD OUT}" && pwd) out=${2:?usage: analyse.s
 mkdir -p "$out/headlines"
 out=$(cd "$out" && pwd)
 # the analyses kept from an earlier call (the cuts NAME@N, the variants' sides) hold for the same tools,
-# this script and the same variants only: any other, and they are made again
-cache_id=$(cat "$build"/ngf-average "$build"/ngf-fit "$build"/ngf-compare "$here/analyse.sh" "$root/studies/systematics/variants.tsv" | cksum)
+# analysis.sh and the same variants only: any other, and they are made again
+cache_id=$(cat "$build"/ngf-average "$build"/ngf-fit "$build"/ngf-compare "$here/analysis.sh" "$root/studies/systematics/variants.tsv" | cksum)
 if [ "$(cat "$out/.cache-id" 2> /dev/null)" != "$cache_id" ]; then
   rm -rf "$out/variants" "$out"/*@* "$out"/headlines/*@*
   echo "$cache_id" > "$out/.cache-id"
@@ -33,21 +33,9 @@ awkt() {
   awk "${vars[@]}" -f "$root/lammps-inputs/table.awk" -f <(printf %s "$1") "${@:2}"
 }
 profiles=$root/data-samples/profiles-long
+# shellcheck source=studies/cell/analysis.sh
+. "$here/analysis.sh"
 
-# headline NAME PROFILE FLOW [TOP LONG]: the 20 long profiles (LONG: their directory, the bundled ones by
-# default) with PROFILE as FLOW's, fitted and compared, in TOP/NAME (TOP: OUT by default); the headline is
-# TOP/headlines/NAME.headline.tsv
-headline() {
-  local name=$1 p=$2 flow=$3 top=${4:-$out} long=${5:-$profiles}
-  local dir=$top/$name
-  [ -f "$long/$flow.profile.tsv" ] || { echo "analyse.sh: $flow is not one of the 20 long flows" >&2; exit 1; }
-  mkdir -p "$dir/profiles" "$top/headlines"
-  cp "$long"/*.profile.tsv "$dir/profiles/"
-  cp "$p" "$dir/profiles/$flow.profile.tsv"
-  "$build/ngf-fit" -q "$dir/profiles"/*.profile.tsv -o "$dir/parameters.tsv" --report "$dir/fit-report.md"
-  "$build/ngf-compare" -q --params "$dir/parameters.tsv" "$dir/profiles"/*.profile.tsv -o "$dir/summary.tsv" \
-    --headline "$top/headlines/$name.headline.tsv" --label "$name"
-}
 # the numbers of one flow, each read in one place (flow.md and planar.md print them, verdicts.md compares
 # them):
 # dense_stats PROFILE: its window (d/V0), unflagged layers, densest unflagged Phi_s, and the mean g d/dv of
@@ -108,15 +96,6 @@ while read -r flow; do
   headline "long-$flow" "$profiles/$flow.profile.tsv" "$flow"
   flow_row "long/$flow (base)" "$profiles/$flow.profile.tsv" "$out/long-$flow" done "$flow"
 done < <(awk -F'\t' '!/^#/ && $1 != "id" && $3 ~ /^long\// {sub(/^long\//, "", $3); print $3}' "$here/runs.tsv" | sort -u)
-# average OUTPUT OPTIONS PARTS...: ngf-average with the baseline's strain rule unless OPTIONS give one
-# (status 3, a failed equilibrium check: the profile is written, ngf-fit leaves the flow out and says so)
-average() {
-  local o=$1 opts rc=0
-  read -r -a opts <<<"$2"
-  [[ " $2 " == *" --min-strain "* ]] || opts+=(--min-strain 25)
-  "$build/ngf-average" -q --check-equilibrium "${opts[@]}" "${@:3}" -o "$o" 2> "${o%.profile.tsv}.log" || rc=$?
-  [ "$rc" = 0 ] || [ "$rc" = 3 ] || { cat "${o%.profile.tsv}.log" >&2; exit 1; }
-}
 ids=()
 flow_of() { awk -F'\t' -v i="$1" '$1 == i {print $2}' "$here/runs.tsv"; }
 while IFS=$'\t' read -r id flow base factor args; do
@@ -188,30 +167,6 @@ numbers() {
   local q
   for q in "${headline_quantities[@]}" "F_zero_beyond_data"; do v=$(hv "$top/headlines/$name.headline.tsv" "${q%%|*}"); echo "${q%%|*} ${v:-none}"; done
 }
-# the long flows' profiles under each analysis variant (the other 19 of a variant's headline), once
-variant_names=() variant_options=()
-while IFS=$'\t' read -r -u 3 name options; do variant_names+=("$name") variant_options+=("$options"); done \
-  3< <(grep -v '^#' "$root/studies/systematics/variants.tsv")
-variant_long() {  # K: the 20 long profiles under variant K in OUT/variants/NAME/long
-  local dir=$out/variants/${variant_names[$1]}/long f
-  [ ! -f "$dir/.complete" ] || return 0
-  mkdir -p "$dir"
-  for f in "$profiles"/*.profile.tsv; do
-    f=$(basename "$f" .profile.tsv)
-    average "$dir/$f.profile.tsv" "${variant_options[$1]}" "$root/data-samples/long/$f"/parts/part-*.bins.h5
-  done
-  touch "$dir/.complete"
-}
-# variant_side K NAME DIR N FLOW: the headline of DIR's first N parts under variant K, as NAME@N (kept
-# when an earlier call made it: the committed parts of a chain do not change)
-variant_side() {
-  local top=$out/variants/${variant_names[$1]} name=$2@$4
-  [ ! -f "$top/headlines/$name.headline.tsv" ] || return 0
-  variant_long "$1"
-  mapfile -t ps < <(ls "$3"/parts/part-*.bins.h5 | head -n "$4")
-  average "$top/$name.profile.tsv" "${variant_options[$1]}" "${ps[@]}"
-  headline "$name" "$top/$name.profile.tsv" "$5" "$top" "$top/long"
-}
 # verdict_rows ID FACTOR N FLOW NUMBERS-DIR: the rows of one run, from NUMBERS-DIR/{baseline,VARIANT}.{base,run}
 verdict_rows() {
   local id=$1 factor=$2 n=$3 flow=$4 nd=$5 qs q
@@ -224,13 +179,15 @@ verdict_rows() {
     fi
     local files=("$nd/baseline.base" "$nd/baseline.run") v
     for v in "${variant_names[@]}"; do files+=("$nd/$v.base" "$nd/$v.run"); done
-    awk -v key="$key" -v l="$id ($factor)" -v n="$n" -v q="$label" -v k="$kind" '
+    awk -v key="$key" -v l="$id ($factor)" -v n="$n" -v q="$label" -v k="$kind" -v cells="$out/summary.cells" -v id="$id" '
       $1 == key {val[FILENAME] = $2; se[FILENAME] = $3}
-      function fmt(x, e) {return (x == "" || x == "none") ? "no layer" : sprintf("%.4g ± %.2g", x, e)}
+      function pmf(e) {return e > 0 ? sprintf(" ± %.2g", e) : " (no statistical error)"}
+      function fmt(x, e) {return (x == "" || x == "none") ? "no layer" : sprintf("%.4g%s", x, pmf(e))}
       END {
         b = ARGV[1]; r = ARGV[2]
         if (val[b] == "" || val[b] == "none" || val[r] == "" || val[r] == "none") {
-          printf "| %s | %s | %s | %s | %s | | | | not measured on both |\n", l, n, q, fmt(val[b], se[b]), fmt(val[r], se[r]); exit}
+          printf "| %s | %s | %s | %s | %s | | | | not measured on both |\n", l, n, q, fmt(val[b], se[b]), fmt(val[r], se[r])
+          print id "\t" key "\t–" >> cells; exit}
         d = val[r] - val[b]; e = (k == "own" ? sqrt(se[b]^2 + se[r]^2) : sqrt(2) * se[b])
         # the variants: each one measured on both sides
         for (i = 3; i < ARGC; i += 2) {
@@ -243,11 +200,16 @@ verdict_rows() {
         else {spread = sqrt(s2 / c); sp = sprintf("%.2g (%d)", spread, c); range = sprintf("%+.3g … %+.3g", lo, hi); t = sqrt(e^2 + spread^2)}
         v = (t > 0 ? (d * d >= 4 * t * t ? sprintf("**resolved** (%+.1f total errors)", d / t) : sprintf("no resolved shift (%+.1f total errors)", d / t)) \
                    : "no error: the shift alone")
-        printf "| %s | %s | %s | %.4g ± %.2g | %.4g ± %.2g | %+.3g ± %.2g | %s | %s | %s |\n", l, n, q, val[b], se[b], val[r], se[r], d, e, sp, range, v}' \
+        printf "| %s | %s | %s | %.4g%s | %.4g%s | %+.3g%s | %s | %s | %s |\n", l, n, q, val[b], pmf(se[b]), val[r], pmf(se[r]), d, pmf(e), sp, range, v
+        # summary.md: the shift ± its statistical error (the spread), in bold where resolved
+        # (a number with no statistical error, the PDE RMS: its shift and the spread alone)
+        cell = sprintf("%+.2g%s (%s)", d, e > 0 ? sprintf(" ± %.2g", e) : "", c ? sprintf("%.2g", spread) : "–")
+        print id "\t" key "\t" (t > 0 && d * d >= 4 * t * t ? "**" cell "**" : cell) >> cells}' \
       "${files[@]}"
   done
 }
 : > "$out/shifts.md"
+: > "$out/summary.cells"
 {
   echo "| run (the one change) | parts | quantity | base | run | shift ± statistical error | spread over the analysis variants (RMS; variants measuring it) | the variants' shifts (lowest … highest) | verdict |"
   echo "|---|---|---|---|---|---|---|---|---|"
@@ -281,4 +243,29 @@ for id in "${ids[@]}"; do
   if [ -t 2 ]; then printf '\n' >&2; fi
   verdict_rows "$id" "$factor" "$n" "$flow" "$nd" >> "$out/verdicts.md"
 done
-echo "cell-study: $out/flow.md, $out/planar.md, $out/shifts.md, $out/verdicts.md" >&2
+# summary.md: a run per row, a quantity per column (the chutes' and the planar flows' quantities apart)
+summary_table() {  # TITLE QUANTITY...
+  local title=$1 q k
+  shift
+  local keys=() heads=()
+  for q in "$@"; do IFS='|' read -r k label _ <<<"$q"; keys+=("$k"); heads+=("$label"); done
+  local rows
+  rows=$(awk -F'\t' -v keys="${keys[*]}" 'BEGIN {nk = split(keys, K, " ")} {c[$1, $2] = $3; if (!($1 in seen)) {seen[$1] = 1; o[++n] = $1}}
+           END {for (i = 1; i <= n; i++) if ((o[i], K[1]) in c) {line = "| " o[i]; for (j = 1; j <= nk; j++) line = line " | " c[o[i], K[j]]; print line " |"}}' \
+           "$out/summary.cells")
+  [ -n "$rows" ] || return 0
+  echo "$title"; echo
+  printf '| run |'; printf ' %s |' "${heads[@]}"; echo
+  printf '|---|'; printf -- '---|%.0s' "${heads[@]}"; echo
+  echo "$rows"; echo
+}
+{
+  echo "Each run's shift from its base over the same parts: the shift ± its statistical error (the spread over"
+  echo "the analysis variants); in bold where it is 2 total errors or more (verdicts.md has each side, the"
+  echo "variants' range and the parts compared)."
+  echo
+  summary_table "Chutes:" "${chute_quantities[@]}" "${headline_quantities[@]}"
+  summary_table "Planar flows:" "${planar_quantities[@]}" "${headline_quantities[@]}"
+} > "$out/summary.md"
+rm -f "$out/summary.cells"
+echo "cell-study: $out/flow.md, $out/planar.md, $out/shifts.md, $out/verdicts.md, $out/summary.md" >&2

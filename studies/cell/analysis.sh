@@ -1,0 +1,50 @@
+# The analyses of the cell study (sourced by analyse.sh, which sets build, root, out and profiles): what
+# its kept analyses depend on, with the tools and studies/systematics/variants.tsv (analyse.sh makes them
+# again when any of these change; a change to how the tables are written does not).
+# average OUTPUT OPTIONS PARTS...: ngf-average with the baseline's strain rule unless OPTIONS give one
+# (status 3, a failed equilibrium check: the profile is written, ngf-fit leaves the flow out and says so)
+average() {
+  local o=$1 opts rc=0
+  read -r -a opts <<<"$2"
+  [[ " $2 " == *" --min-strain "* ]] || opts+=(--min-strain 25)
+  "$build/ngf-average" -q --check-equilibrium "${opts[@]}" "${@:3}" -o "$o" 2> "${o%.profile.tsv}.log" || rc=$?
+  [ "$rc" = 0 ] || [ "$rc" = 3 ] || { cat "${o%.profile.tsv}.log" >&2; exit 1; }
+}
+# headline NAME PROFILE FLOW [TOP LONG]: the 20 long profiles (LONG: their directory, the bundled ones by
+# default) with PROFILE as FLOW's, fitted and compared, in TOP/NAME (TOP: OUT by default); the headline is
+# TOP/headlines/NAME.headline.tsv
+headline() {
+  local name=$1 p=$2 flow=$3 top=${4:-$out} long=${5:-$profiles}
+  local dir=$top/$name
+  [ -f "$long/$flow.profile.tsv" ] || { echo "analyse.sh: $flow is not one of the 20 long flows" >&2; exit 1; }
+  mkdir -p "$dir/profiles" "$top/headlines"
+  cp "$long"/*.profile.tsv "$dir/profiles/"
+  cp "$p" "$dir/profiles/$flow.profile.tsv"
+  "$build/ngf-fit" -q "$dir/profiles"/*.profile.tsv -o "$dir/parameters.tsv" --report "$dir/fit-report.md"
+  "$build/ngf-compare" -q --params "$dir/parameters.tsv" "$dir/profiles"/*.profile.tsv -o "$dir/summary.tsv" \
+    --headline "$top/headlines/$name.headline.tsv" --label "$name"
+}
+# the long flows' profiles under each analysis variant (the other 19 of a variant's headline), once
+variant_names=() variant_options=()
+while IFS=$'\t' read -r -u 3 name options; do variant_names+=("$name") variant_options+=("$options"); done \
+  3< <(grep -v '^#' "$root/studies/systematics/variants.tsv")
+variant_long() {  # K: the 20 long profiles under variant K in OUT/variants/NAME/long
+  local dir=$out/variants/${variant_names[$1]}/long f
+  [ ! -f "$dir/.complete" ] || return 0
+  mkdir -p "$dir"
+  for f in "$profiles"/*.profile.tsv; do
+    f=$(basename "$f" .profile.tsv)
+    average "$dir/$f.profile.tsv" "${variant_options[$1]}" "$root/data-samples/long/$f"/parts/part-*.bins.h5
+  done
+  touch "$dir/.complete"
+}
+# variant_side K NAME DIR N FLOW: the headline of DIR's first N parts under variant K, as NAME@N (kept
+# when an earlier call made it: the committed parts of a chain do not change)
+variant_side() {
+  local top=$out/variants/${variant_names[$1]} name=$2@$4
+  [ ! -f "$top/headlines/$name.headline.tsv" ] || return 0
+  variant_long "$1"
+  mapfile -t ps < <(ls "$3"/parts/part-*.bins.h5 | head -n "$4")
+  average "$top/$name.profile.tsv" "${variant_options[$1]}" "${ps[@]}"
+  headline "$name" "$top/$name.profile.tsv" "$5" "$top" "$top/long"
+}
