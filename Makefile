@@ -114,7 +114,8 @@ accuracy-study: build
 # variant, ~3.5 min here, no LAMMPS); bundle-systematics keeps its tables in data-samples/systematics
 systematics: build
 	studies/systematics/run.sh $(BUILD) results/systematics
-# the cell study's table from its committed chains (studies/cell/README.md; ~1 min, no LAMMPS)
+# the cell study's tables from its committed chains (studies/cell/README.md; no LAMMPS; ~25 min of one core
+# the first time, for the spread over the analysis variants, then a few minutes per new part)
 cell-study: build
 	studies/cell/analyse.sh $(BUILD) results/cell-study
 # the cell study's runs as profiles (each run's parts so far; the cuts of the bases are rebuilt by
@@ -123,7 +124,7 @@ bundle-cell-study: cell-study
 	@mkdir -p data-samples/profiles-cell
 	@for id in $$(awk -F'\t' '!/^#/ && $$1 != "id" {print $$1}' studies/cell/runs.tsv); do \
 	  [ ! -f results/cell-study/$$id.profile.tsv ] || cp results/cell-study/$$id.profile.tsv data-samples/profiles-cell/; done
-	@cp results/cell-study/flow.md results/cell-study/planar.md results/cell-study/verdicts.md data-samples/profiles-cell/
+	@cp results/cell-study/flow.md results/cell-study/planar.md results/cell-study/verdicts.md results/cell-study/summary.md data-samples/profiles-cell/
 	@echo "bundle-cell-study: data-samples/profiles-cell/"
 SYSTEMATICS_FILES := analysis.tsv analysis.md windows.tsv windows.md cost.tsv cost-notes.md
 bundle-systematics: systematics
