@@ -45,10 +45,11 @@ profiles=$root/data-samples/profiles-long
 dense_stats() {
   # (names unlike table.awk's own: it uses k, n, i and x)
   awkt '$col["flags"] == 0 {u++; phi = $col["packing_fraction_smoothed"]; if (phi > m) {m = phi; ms = $col["packing_fraction_smoothed_se"]}
-          if (phi >= 0.63) {cnt++; tot += $col["normalized_fluidity"]; tot2 += $col["normalized_fluidity"]^2}}
+          if (phi >= 0.63) {cnt++; tot += $col["normalized_fluidity"]; tot2 += $col["normalized_fluidity"]^2; one_se = $col["normalized_fluidity_se"]}}
         $col["flags"] == FLAG_STRAIN && $col["packing_fraction_smoothed"] >= 0.63 {cc++; cg += $col["normalized_fluidity"]; cs += $col["strain"]}
         END {printf "%.6g %d %.6g ", window_dv0(), u, m
-             if (!cnt) printf "none 0 0"; else printf "%.6g %.6g %d", tot / cnt, (cnt > 1 ? sqrt((tot2 - tot * tot / cnt) / (cnt - 1) / cnt) : 0), cnt
+             # (the error of a mean over layers: their scatter; of one layer: its own standard error)
+             if (!cnt) printf "none 0 0"; else printf "%.6g %.6g %d", tot / cnt, (cnt > 1 ? sqrt((tot2 - tot * tot / cnt) / (cnt - 1) / cnt) : one_se), cnt
              printf " %.6g %d ", ms, cc
              if (!cc) print "none 0"; else printf "%.4g %.3g\n", cg / cc, cs / cc}' "$1"
 }
