@@ -41,17 +41,18 @@ profiles=$root/data-samples/profiles-long
 # dense_stats PROFILE: its window (d/V0), unflagged layers, densest unflagged Phi_s, and the mean g d/dv of
 # its unflagged layers at Phi_s >= 0.63 with its error and count (mean "none" when there is none), the
 # densest Phi_s's standard error; then the creeping core below the strain rule (the layers flagged for
-# their strain alone, in no fit): its layers at Phi_s >= 0.63, their mean g d/dv ("none") and their mean strain
+# their strain alone, in no fit): its layers at Phi_s >= 0.63, their mean g d/dv ("none"), their mean strain
+# and the mean's standard error over the layers (statistical only: no variant analyses them)
 dense_stats() {
   # (names unlike table.awk's own: it uses k, n, i and x)
   awkt '$col["flags"] == 0 {u++; phi = $col["packing_fraction_smoothed"]; if (phi > m) {m = phi; ms = $col["packing_fraction_smoothed_se"]}
           if (phi >= 0.63) {cnt++; tot += $col["normalized_fluidity"]; tot2 += $col["normalized_fluidity"]^2; one_se = $col["normalized_fluidity_se"]}}
-        $col["flags"] == FLAG_STRAIN && $col["packing_fraction_smoothed"] >= 0.63 {cc++; cg += $col["normalized_fluidity"]; cs += $col["strain"]}
+        $col["flags"] == FLAG_STRAIN && $col["packing_fraction_smoothed"] >= 0.63 {cc++; cg += $col["normalized_fluidity"]; cg2 += $col["normalized_fluidity"]^2; cs += $col["strain"]}
         END {printf "%.6g %d %.6g ", window_dv0(), u, m
              # (the error of a mean over layers: their scatter; of one layer: its own standard error)
              if (!cnt) printf "none 0 0"; else printf "%.6g %.6g %d", tot / cnt, (cnt > 1 ? sqrt((tot2 - tot * tot / cnt) / (cnt - 1) / cnt) : one_se), cnt
              printf " %.6g %d ", ms, cc
-             if (!cc) print "none 0"; else printf "%.4g %.3g\n", cg / cc, cs / cc}' "$1"
+             if (!cc) print "none 0 0"; else printf "%.4g %.3g %.3g\n", cg / cc, cs / cc, (cc > 1 ? sqrt((cg2 - cg * cg / cc) / (cc - 1) / cc) : 0)}' "$1"
 }
 # flow_index SUMMARY FLOW: the flow's index in an ngf-compare summary (its "flow_N = FLOW (family)" line)
 flow_index() {
@@ -77,15 +78,15 @@ flow_row() {
     return
   fi
   local w u m g e c A rms summary=$dir/summary.tsv
-  read -r w u m g e c _ cc cg cs < <(dense_stats "$p")
+  read -r w u m g e c _ cc cg cs ce < <(dense_stats "$p")
   [ -n "$(flow_index "$summary" "$flow")" ] || { echo "analyse.sh: no $flow in $summary" >&2; exit 1; }
   A=$(best_A "$summary" "$flow" | awk '$1 == "none" {print; next} {printf "%.3f ± %.3f", $1, $2}')
   rms=$(awkt -v want="$(flow_index "$summary" "$flow")" '$col["flow"] == want {printf "%.3f", $col["rms_ln_op_pde"]}' "$summary")
-  echo "| $name | $state | $(printf '%.3g' "$w") | $u | $(printf '%.4f' "$m") | $([ "$g" = none ] && echo "no layer" || printf '%.3f ± %.3f (%d)' "$g" "$e" "$c") | $A | $rms | $([ "$cg" = none ] && echo "no layer" || printf '%.3f (%d; strain %.3g)' "$cg" "$cc" "$cs") |" >> "$out/flow.md"
+  echo "| $name | $state | $(printf '%.3g' "$w") | $u | $(printf '%.4f' "$m") | $([ "$g" = none ] && echo "no layer" || printf '%.3f ± %.3f (%d)' "$g" "$e" "$c") | $A | $rms | $([ "$cg" = none ] && echo "no layer" || printf '%.3f ± %.3f (%d; strain %.3g)' "$cg" "$ce" "$cc" "$cs") |" >> "$out/flow.md"
 }
 
 {
-  echo "| run | state | window (d/V0) | unflagged layers | densest unflagged Φs | g·d/δv at Φs ≥ 0.63 (layers) | A of the flow | PDE RMS \|ln\| (A = 0.44) | below the strain rule: g·d/δv at Φs ≥ 0.63 (layers; their mean strain) |"
+  echo "| run | state | window (d/V0) | unflagged layers | densest unflagged Φs | g·d/δv at Φs ≥ 0.63 (layers) | A of the flow | PDE RMS \|ln\| (A = 0.44) | below the strain rule: g·d/δv at Φs ≥ 0.63, mean ± its error over the layers (layers; their mean strain) |"
   echo "|---|---|---|---|---|---|---|---|---|"
 } > "$out/flow.md"
 {
@@ -193,7 +194,7 @@ verdict_rows() {
         # the variants: each one measured on both sides
         for (i = 3; i < ARGC; i += 2) {
           vb = ARGV[i]; vr = ARGV[i + 1]
-          if (val[vb] == "" || val[vb] == "none" || val[vr] == "" || val[vr] == "none") {missing++; continue}
+          if (val[vb] == "" || val[vb] == "none" || val[vr] == "" || val[vr] == "none") continue
           dv = val[vr] - val[vb]; c++; s2 += (dv - d)^2
           if (c == 1 || dv < lo) lo = dv; if (c == 1 || dv > hi) hi = dv
         }
