@@ -125,6 +125,19 @@ std::string rms_row(const std::string& name, const LogRms& r) {
 const char* to_string(MuPoints m) { return m == MuPoints::flow ? "flow" : "layers"; }  // not keys
 
 // ------------------------------------------------------------------ compute
+int branch_by_ln_rms(const std::vector<int>& signs, const std::vector<double>& ln_rms,
+                     const std::vector<std::size_t>& beyond_zero) {
+  int best = 0;
+  std::size_t best_beyond = 0;
+  double best_rms = 0;
+  for (std::size_t k = 0; k < signs.size(); ++k) {
+    if (!std::isfinite(ln_rms[k])) continue;
+    if (!best || beyond_zero[k] < best_beyond || (beyond_zero[k] == best_beyond && ln_rms[k] < best_rms))
+      best = signs[k], best_beyond = beyond_zero[k], best_rms = ln_rms[k];
+  }
+  return best;
+}
+
 FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& opt) {
   if (profiles.empty()) throw core::UsageError("no profiles given");
   io::require_one_dimension(profiles);
@@ -259,19 +272,23 @@ FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& op
       }
     }
     // the branch by the other criterion: the unweighted RMS of ln residuals
-    double best_rms = std::numeric_limits<double>::infinity();
+    std::vector<int> signs;
     for (const auto& b : f.branches.branches) {
       double rms = std::nan("");
+      std::size_t beyond = 0;
       if (b.ok) {
         const auto& p = b.fit.r.p;
         const Hyperbola h{p[0], p[1], std::abs(p[2]), p[3], b.sign};
         std::vector<double> gn, model;
         for (const auto& q : pts) gn.push_back(q.gn), model.push_back(h(q.phi));
+        for (std::size_t i = 0; i < pts.size(); ++i) beyond += gn[i] > 0 && !(model[i] > 0);
         rms = log_rms(pts, gn, model).rms[4];
-        if (rms < best_rms) best_rms = rms, f.branch_by_ln_rms = b.sign;
       }
+      signs.push_back(b.sign);
       f.ln_rms.push_back(rms);
+      f.beyond_zero.push_back(beyond);
     }
+    f.branch_by_ln_rms = branch_by_ln_rms(signs, f.ln_rms, f.beyond_zero);
     f.families = rheology::compare_families(pts, start, 0.01, opt.F_offset_window_lo, opt.F_offset_window_hi);
     f.ln_I = rheology::ln_I_dependence(pts);
     for (const auto& fam : f.families.fits) {
@@ -288,6 +305,16 @@ FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& op
 }
 
 // ------------------------------------------------------------------ render
+// "; minus: 3 flowing points beyond its zero (judged first by that count)" for each branch with any
+static std::string beyond_zero_text(const FFit& F) {
+  std::string t;
+  for (std::size_t k = 0; k < F.beyond_zero.size(); ++k)
+    if (F.beyond_zero[k] && std::isfinite(F.ln_rms[k]))
+      t += std::string("; ") + (F.branches.branches[k].sign < 0 ? "minus" : "plus") + ": " + std::to_string(F.beyond_zero[k]) +
+           " flowing points beyond its zero (left out of its RMS; the fewer such points wins first)";
+  return t;
+}
+
 io::ParameterFile parameter_file(const FittedLaws& L) {
   io::ParameterFile pf;
   pf.meta.set("profiles", std::to_string(L.flows.size()));
@@ -362,7 +389,8 @@ io::ParameterFile parameter_file(const FittedLaws& L) {
                                            " (used); RMS of ln residuals: " + (L.F->branch_by_ln_rms < 0 ? "minus" : "plus") +
                                            (L.F->branch_by_scatter() == L.F->branch_by_ln_rms ? " (agree)" : " (disagree)") +
                                            (L.F->branches.branches.size() > 1 && !L.F->branches.branches[1 - L.F->best].ok
-                                                ? "; the other branch failed to fit" : ""));
+                                                ? "; the other branch failed to fit" : "") +
+                                           beyond_zero_text(*L.F));
     }
     if (z.dense.points) add("F_mean_gn_dense", z.dense.mean, z.dense.se);
     pf.meta.set("F_mean_gn_dense", "the mean g d/dv of the " + std::to_string(z.dense.points) + " points (" +
@@ -473,11 +501,14 @@ std::string fit_report(const FittedLaws& L) {
     for (std::size_t k = 0; k < L.F->branches.branches.size(); ++k)
       if (std::isfinite(L.F->ln_rms[k]))
         rms_text += (rms_text.empty() ? "" : ", ") + branch_name(L.F->branches.branches[k].sign) + " " +
-                    core::format("%.3f", L.F->ln_rms[k]);
+                    core::format("%.3f", L.F->ln_rms[k]) +
+                    (k < L.F->beyond_zero.size() && L.F->beyond_zero[k]
+                         ? " with " + std::to_string(L.F->beyond_zero[k]) + " flowing points beyond its zero left out"
+                         : "");
     if (!L.F->branch_by_ln_rms)
       rep += "; no branch has an RMS of ln residuals";
     else
-      rep += "; by the RMS of ln residuals (" + rms_text + ") the **" + branch_name(L.F->branch_by_ln_rms) + "** branch" +
+      rep += "; by the RMS of ln residuals (" + rms_text + (beyond_zero_text(*L.F).empty() ? "" : "; fewer points beyond a zero win first") + ") the **" + branch_name(L.F->branch_by_ln_rms) + "** branch" +
              (L.F->branch_by_ln_rms == L.F->branch_by_scatter() ? ": the criteria agree" : ": **the criteria disagree**");
     rep += ".\n\n| parameter | fit | paper (−sqrt) |\n|---|---|---|\n";
     rep += "| F0 | " + core::format("%.3f", h.F0) + " ± " + core::format("%.3f", r.se[0]) + " | " + core::format("%.1f", ph.F0) + " |\n";

@@ -74,7 +74,10 @@ struct FFit {
   double slope = 0, slope_se = 0;
   // the branch by the other criterion than the one used (intrinsic scatter: branches.branches[best]):
   // the smaller RMS of ln residuals (unweighted); ln_rms per branch (as branches.branches; NaN: not fitted)
+  // over the points where the branch is positive, beyond_zero the flowing points where it is not (their ln
+  // residual is unbounded, so a branch with fewer of them wins before the RMS is compared)
   std::vector<double> ln_rms;
+  std::vector<std::size_t> beyond_zero;
   int branch_by_ln_rms = 0;
   int branch_by_scatter() const { return branches.branches[best].sign; }
   rheology::FamilyComparison families;  // F per family, each family against the others' F
@@ -92,6 +95,11 @@ struct FittedLaws {
   std::optional<MuFit> mu;
   std::optional<FFit> F;
 };
+
+// The branch (its sign; 0: none) by the RMS of ln residuals: the fewest points beyond its zero, then the
+// smaller RMS; signs, ln_rms (NaN: not fitted) and beyond_zero run in parallel.
+int branch_by_ln_rms(const std::vector<int>& signs, const std::vector<double>& ln_rms,
+                     const std::vector<std::size_t>& beyond_zero);
 
 FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& settings);
 

@@ -154,3 +154,46 @@ TEST(FitParameters, ABranchThatFailedHasNoLnRms) {
   EXPECT_FALSE(none.meta.has("F_branch_criteria"));
   EXPECT_NE(ngf::tools::fit_report(L).find("no branch has an RMS of ln residuals"), std::string::npos);
 }
+
+// The ln-RMS criterion compares branches on the same points: a branch that puts flowing points beyond its
+// zero (model <= 0 where g > 0: an unbounded ln residual) loses to one that puts fewer there, whatever
+// the RMS over the points it can judge; with equal counts the smaller RMS wins; a failed branch (NaN)
+// never wins, and with none fitted there is no choice.
+TEST(FitParameters, LnRmsCriterionCountsPointsBeyondAZero) {
+  using ngf::tools::branch_by_ln_rms;
+  EXPECT_EQ(branch_by_ln_rms({-1, +1}, {0.155, 0.133}, {0, 0}), +1);
+  EXPECT_EQ(branch_by_ln_rms({-1, +1}, {0.120, 0.133}, {0, 0}), -1);
+  EXPECT_EQ(branch_by_ln_rms({-1, +1}, {0.120, 0.133}, {4, 0}), +1);  // minus judged on fewer points
+  EXPECT_EQ(branch_by_ln_rms({-1, +1}, {0.160, 0.133}, {1, 3}), -1);
+  EXPECT_EQ(branch_by_ln_rms({-1, +1}, {0.120, 0.133}, {2, 2}), -1);
+  EXPECT_EQ(branch_by_ln_rms({-1, +1}, {std::nan(""), 0.2}, {0, 5}), +1);
+  EXPECT_EQ(branch_by_ln_rms({-1, +1}, {std::nan(""), std::nan("")}, {0, 0}), 0);
+
+  // the parameter file and the report say how many points a branch left out
+  ngf::tools::FittedLaws L;
+  ngf::tools::FFit f;
+  HyperbolaBranches::Branch minus{-1}, plus{+1};
+  for (auto* b : {&minus, &plus}) {
+    b->ok = true;
+    b->fit.r.p = {0.3, 0.6, 0.0, 0.05};
+    b->fit.r.se = {0.01, 0.001, 0.0, 0.002};
+    b->fit.r.covariance.assign(4, std::vector<double>(4, 0.0));
+    b->fit.r.points = 100, b->fit.r.dof = 96, b->fit.r.chi2 = 96;
+  }
+  f.branches.branches = {minus, plus};
+  f.best = 0;
+  f.law = Hyperbola{0.3, 0.6, 0.0, 0.05, -1};
+  f.zero = 0.64;
+  f.ln_rms = {0.120, 0.133};
+  f.beyond_zero = {4, 0};
+  f.branch_by_ln_rms = branch_by_ln_rms({-1, +1}, f.ln_rms, f.beyond_zero);
+  L.F = f;
+  const ngf::io::ParameterFile pf = ngf::tools::parameter_file(L);
+  EXPECT_DOUBLE_EQ(pf.value("F_branch_by_ln_rms"), 1);
+  EXPECT_EQ(pf.meta.text("F_branch_criteria"),
+            "intrinsic scatter: minus (used); RMS of ln residuals: plus (disagree); minus: 4 flowing points beyond its "
+            "zero (left out of its RMS; the fewer such points wins first)");
+  EXPECT_NE(ngf::tools::fit_report(L).find("−sqrt 0.120 with 4 flowing points beyond its zero left out, +sqrt 0.133; "
+                                           "fewer points beyond a zero win first) the **+sqrt** branch: **the criteria disagree**"),
+            std::string::npos);
+}
