@@ -115,16 +115,11 @@ done < <(awk -F'\t' '!/^#/ && $1 != "id"' "$here/runs.tsv")
 # run.sh scales every step count with sqrt(kappa), so part k of each is the same span in d/V0)
 dir_of() { [[ $1 == long/* ]] && echo "$root/data-samples/$1" || echo "$root/data-samples/cell-study/$1"; }
 nparts() { ls "$1"/parts/part-*.bins.h5 2> /dev/null | wc -l; }
-# cut NAME DIR N FLOW: the headline of DIR's first N parts, as NAME (and its flow row)
+# cut NAME DIR N FLOW: the headline of DIR's first N parts, as NAME@N, and its flow row (a cut made by an
+# earlier call is kept; its row is written all the same)
 cut() {
-  local name=$1 d=$2 n=$3 flow=$4
-  # (a cut made by an earlier call, of the same committed parts, is kept; its row is written all the same)
-  if [ ! -f "$out/headlines/$name.headline.tsv" ]; then
-    mapfile -t ps < <(ls "$d"/parts/part-*.bins.h5 | head -n "$n")
-    average "$out/$name.profile.tsv" "" "${ps[@]}"
-    headline "$name" "$out/$name.profile.tsv" "$flow"
-  fi
-  flow_row "$name" "$out/$name.profile.tsv" "$out/$name" "cut to $n parts" "$flow"
+  side "" "$1" "$2" "$3" "$4"
+  flow_row "$1@$3" "$out/$1@$3.profile.tsv" "$out/$1@$3" "cut to $3 parts" "$4"
 }
 # verdicts.md, the verdict per quantity: each run's shift from its base over the same parts, with its
 # statistical error and the spread the analysis choices give. The flow's own numbers (its best-fit A; its
@@ -196,13 +191,15 @@ verdict_rows() {
           vb = ARGV[i]; vr = ARGV[i + 1]
           if (val[vb] == "" || val[vb] == "none" || val[vr] == "" || val[vr] == "none") continue
           dv = val[vr] - val[vb]; c++; s2 += (dv - d)^2
+          sb2 += (val[vb] - val[b])^2; sr2 += (val[vr] - val[r])^2  # (the values of both sides spread too)
           if (c == 1 || dv < lo) lo = dv; if (c == 1 || dv > hi) hi = dv
         }
         if (!c) {sp = "no variant measures it"; range = ""; t = e}
         else {spread = sqrt(s2 / c); sp = sprintf("%.2g (%d)", spread, c); range = sprintf("%+.3g … %+.3g", lo, hi); t = sqrt(e^2 + spread^2)}
         v = (t > 0 ? (d * d >= 4 * t * t ? sprintf("**resolved** (%+.1f total errors)", d / t) : sprintf("no resolved shift (%+.1f total errors)", d / t)) \
                    : "no error: the shift alone")
-        printf "| %s | %s | %s | %.4g%s | %.4g%s | %+.3g%s | %s | %s | %s |\n", l, n, q, val[b], pmf(se[b]), val[r], pmf(se[r]), d, pmf(e), sp, range, v
+        vs = (c ? sprintf(" (%.2g)", sqrt(sb2 / c)) : ""); vr_s = (c ? sprintf(" (%.2g)", sqrt(sr2 / c)) : "")
+        printf "| %s | %s | %s | %.4g%s%s | %.4g%s%s | %+.3g%s | %s | %s | %s |\n", l, n, q, val[b], pmf(se[b]), vs, val[r], pmf(se[r]), vr_s, d, pmf(e), sp, range, v
         # summary.md: the shift ± its statistical error (the spread), in bold where resolved
         # (a number with no statistical error, the PDE RMS: its shift and the spread alone)
         cell = sprintf("%+.2g%s (%s)", d, e > 0 ? sprintf(" ± %.2g", e) : "", c ? sprintf("%.2g", spread) : "–")
@@ -213,7 +210,7 @@ verdict_rows() {
 : > "$out/shifts.md"
 : > "$out/summary.cells"
 {
-  echo "| run (the one change) | parts | quantity | base | run | shift ± statistical error | spread over the analysis variants (RMS; variants measuring it) | the variants' shifts (lowest … highest) | verdict |"
+  echo "| run (the one change) | parts | quantity | base ± statistical error (spread over the variants) | run ± statistical error (spread) | shift ± statistical error | spread over the analysis variants (RMS; variants measuring it) | the variants' shifts (lowest … highest) | verdict |"
   echo "|---|---|---|---|---|---|---|---|---|"
 } > "$out/verdicts.md"
 for id in "${ids[@]}"; do
@@ -225,8 +222,8 @@ for id in "${ids[@]}"; do
   nr=$(nparts "$(dir_of "$id")") nb=$(nparts "$(dir_of "$base")")
   n=$((nr < nb ? nr : nb))
   left=$b right=$id
-  if [ "$nb" -gt "$n" ]; then left=$b@$n; cut "$left" "$(dir_of "$base")" "$n" "$flow"; fi
-  if [ "$nr" -gt "$n" ]; then right=$id@$n; cut "$right" "$(dir_of "$id")" "$n" "$flow"; fi
+  if [ "$nb" -gt "$n" ]; then left=$b@$n; cut "$b" "$(dir_of "$base")" "$n" "$flow"; fi
+  if [ "$nr" -gt "$n" ]; then right=$id@$n; cut "$id" "$(dir_of "$id")" "$n" "$flow"; fi
   { echo "## $id against $b, both over their first $n parts"; echo
     "$build/ngf-systematics" -q "$out/headlines/$left.headline.tsv" "$out/headlines/$right.headline.tsv" -o "$out/$id.shifts.tsv" --report -
     echo; } >> "$out/shifts.md"
@@ -236,8 +233,8 @@ for id in "${ids[@]}"; do
   numbers "$out" "$right" "$flow" > "$nd/baseline.run"
   for k in "${!variant_names[@]}"; do
     v=${variant_names[$k]}
-    variant_side "$k" "$b" "$(dir_of "$base")" "$n" "$flow"
-    variant_side "$k" "$id" "$(dir_of "$id")" "$n" "$flow"
+    side "$k" "$b" "$(dir_of "$base")" "$n" "$flow"
+    side "$k" "$id" "$(dir_of "$id")" "$n" "$flow"
     numbers "$out/variants/$v" "$b@$n" "$flow" > "$nd/$v.base"
     numbers "$out/variants/$v" "$id@$n" "$flow" > "$nd/$v.run"
     if [ -t 2 ]; then printf '\rcell-study: %s, analysis variant %d of %d ' "$id" $((k + 1)) "${#variant_names[@]}" >&2; fi

@@ -38,13 +38,15 @@ variant_long() {  # K: the 20 long profiles under variant K in OUT/variants/NAME
   done
   touch "$dir/.complete"
 }
-# variant_side K NAME DIR N FLOW: the headline of DIR's first N parts under variant K, as NAME@N (kept
-# when an earlier call made it: the committed parts of a chain do not change)
-variant_side() {
-  local top=$out/variants/${variant_names[$1]} name=$2@$4
+# side K NAME DIR N FLOW: the headline of DIR's first N parts as NAME@N, analysed as the baseline (K empty:
+# in OUT, with the bundled long profiles) or under variant K (in OUT/variants/VARIANT, with the long flows
+# under it); kept when an earlier call made it (the committed parts of a chain do not change)
+side() {
+  local top=$out opts="" long=$profiles name=$2@$4
+  if [ -n "$1" ]; then top=$out/variants/${variant_names[$1]} opts=${variant_options[$1]} long=$top/long; fi
   [ ! -f "$top/headlines/$name.headline.tsv" ] || return 0
-  variant_long "$1"
+  [ -z "$1" ] || variant_long "$1"
   mapfile -t ps < <(ls "$3"/parts/part-*.bins.h5 | head -n "$4")
-  average "$top/$name.profile.tsv" "${variant_options[$1]}" "${ps[@]}"
-  headline "$name" "$top/$name.profile.tsv" "$5" "$top" "$top/long"
+  average "$top/$name.profile.tsv" "$opts" "${ps[@]}"
+  headline "$name" "$top/$name.profile.tsv" "$5" "$top" "$long"
 }
