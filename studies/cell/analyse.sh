@@ -2,6 +2,8 @@
 # The cell study's table (issue 30, section 1): each run of runs.tsv against its base, from their
 # committed layer data (data-samples/cell-study/ID/parts, data-samples/long/FLOW/parts).
 #   studies/cell/analyse.sh BUILD OUT          (make cell-study: BUILD=build, OUT=results/cell-study)
+# (CELL_RUNS, CELL_DATA, CELL_LONG, CELL_PROFILES, CELL_VARIANTS name other runs.tsv, chains, long runs,
+# long profiles or variants; its ctest cell-study does)
 # Per run: its profile (ngf-average --check-equilibrium --min-strain 25 on the parts so far; a run still
 # sampling is marked "interim" with its window), the flow's own numbers, and the 20-flow headline with
 # the run's profile in place of its flow's long one (ngf-fit, ngf-compare --headline); then
@@ -16,12 +18,18 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
+# what it reads (the environment may name others, as its test does): the runs, their chains, the long runs
+# and their bundled profiles, the analysis variants
+runs=${CELL_RUNS:-$here/runs.tsv} cell_runs=${CELL_DATA:-$root/data-samples/cell-study}
+long_runs=${CELL_LONG:-$root/data-samples/long} profiles=${CELL_PROFILES:-$root/data-samples/profiles-long}
+variants=${CELL_VARIANTS:-$root/studies/systematics/variants.tsv}
 build=$(cd "${1:?usage: analyse.sh BUILD OUT}" && pwd) out=${2:?usage: analyse.sh BUILD OUT}
 mkdir -p "$out/headlines"
 out=$(cd "$out" && pwd)
 # the analyses kept from an earlier call (the cuts NAME@N, the variants' sides) hold for the same tools,
-# analysis.sh and the same variants only: any other, and they are made again
-cache_id=$(cat "$build"/ngf-average "$build"/ngf-fit "$build"/ngf-compare "$here/analysis.sh" "$root/studies/systematics/variants.tsv" | cksum)
+# analysis.sh, variants and data only: any other, and they are made again
+cache_id=$({ cat "$build"/ngf-average "$build"/ngf-fit "$build"/ngf-compare "$here/analysis.sh" "$variants"
+             echo "$cell_runs $long_runs $profiles"; } | cksum)
 if [ "$(cat "$out/.cache-id" 2> /dev/null)" != "$cache_id" ]; then
   rm -rf "$out/variants" "$out"/*@* "$out"/headlines/*@*
   echo "$cache_id" > "$out/.cache-id"
@@ -32,7 +40,6 @@ awkt() {
   while [ "$1" = -v ]; do vars+=(-v "$2"); shift 2; done
   awk "${vars[@]}" -f "$root/lammps-inputs/table.awk" -f <(printf %s "$1") "${@:2}"
 }
-profiles=$root/data-samples/profiles-long
 # shellcheck source=studies/cell/analysis.sh
 . "$here/analysis.sh"
 
@@ -97,11 +104,11 @@ flow_row() {
 while read -r flow; do
   headline "long-$flow" "$profiles/$flow.profile.tsv" "$flow"
   flow_row "long/$flow (base)" "$profiles/$flow.profile.tsv" "$out/long-$flow" done "$flow"
-done < <(awk -F'\t' '!/^#/ && $1 != "id" && $3 ~ /^long\// {sub(/^long\//, "", $3); print $3}' "$here/runs.tsv" | sort -u)
+done < <(awk -F'\t' '!/^#/ && $1 != "id" && $3 ~ /^long\// {sub(/^long\//, "", $3); print $3}' "$runs" | sort -u)
 ids=()
-flow_of() { awk -F'\t' -v i="$1" '$1 == i {print $2}' "$here/runs.tsv"; }
+flow_of() { awk -F'\t' -v i="$1" '$1 == i {print $2}' "$runs"; }
 while IFS=$'\t' read -r id flow base factor args; do
-  d=$root/data-samples/cell-study/$id
+  d=$cell_runs/$id
   table=$([[ $flow == planar-* ]] && echo planar.md || echo flow.md)
   [ -e "$d/parts/part-0001.bins.h5" ] || { echo "| $id | not sampled yet | | | | | | | |" >> "$out/$table"; continue; }
   state=$([ -f "$d/.done" ] || grep -q '^CHAIN_DONE' "$d/log.lammps" 2> /dev/null && echo done || echo "interim ($(ls "$d"/parts/part-*.bins.h5 | wc -l) parts)")
@@ -109,11 +116,11 @@ while IFS=$'\t' read -r id flow base factor args; do
   headline "$id" "$out/$id.profile.tsv" "$flow"
   flow_row "$id" "$out/$id.profile.tsv" "$out/$id" "$state" "$flow"
   ids+=("$id")
-done < <(awk -F'\t' '!/^#/ && $1 != "id"' "$here/runs.tsv")
+done < <(awk -F'\t' '!/^#/ && $1 != "id"' "$runs")
 # each run against the base it differs from in one factor, over the same window: a run still sampling
 # is compared with its base cut to as many parts (the parts of both cover the same stretch of time:
 # run.sh scales every step count with sqrt(kappa), so part k of each is the same span in d/V0)
-dir_of() { [[ $1 == long/* ]] && echo "$root/data-samples/$1" || echo "$root/data-samples/cell-study/$1"; }
+dir_of() { [[ $1 == long/* ]] && echo "$long_runs/${1#long/}" || echo "$cell_runs/$1"; }
 nparts() { ls "$1"/parts/part-*.bins.h5 2> /dev/null | wc -l; }
 # cut NAME DIR N FLOW: the headline of DIR's first N parts, as NAME@N, and its flow row (a cut made by an
 # earlier call is kept; its row is written all the same)
@@ -214,8 +221,8 @@ verdict_rows() {
   echo "|---|---|---|---|---|---|---|---|---|"
 } > "$out/verdicts.md"
 for id in "${ids[@]}"; do
-  base=$(awk -F'\t' -v i="$id" '$1 == i {print $3}' "$here/runs.tsv")
-  factor=$(awk -F'\t' -v i="$id" '$1 == i {print $4}' "$here/runs.tsv")
+  base=$(awk -F'\t' -v i="$id" '$1 == i {print $3}' "$runs")
+  factor=$(awk -F'\t' -v i="$id" '$1 == i {print $4}' "$runs")
   flow=$(flow_of "$id")
   b=$([[ $base == long/* ]] && echo "long-${base#long/}" || echo "$base")
   [ -f "$out/headlines/$b.headline.tsv" ] || { echo "## $id: its base $b has no data yet" >> "$out/shifts.md"; continue; }

@@ -1,4 +1,5 @@
-# The analyses of the cell study (sourced by analyse.sh, which sets build, root, out and profiles): what
+# The analyses of the cell study (sourced by analyse.sh, which sets build, out, profiles, long_runs and
+# variants): what
 # its kept analyses depend on, with the tools and studies/systematics/variants.tsv (analyse.sh makes them
 # again when any of these change; a change to how the tables are written does not).
 # average OUTPUT OPTIONS PARTS...: ngf-average with the baseline's strain rule unless OPTIONS give one
@@ -27,14 +28,14 @@ headline() {
 # the long flows' profiles under each analysis variant (the other 19 of a variant's headline), once
 variant_names=() variant_options=()
 while IFS=$'\t' read -r -u 3 name options; do variant_names+=("$name") variant_options+=("$options"); done \
-  3< <(grep -v '^#' "$root/studies/systematics/variants.tsv")
+  3< <(grep -v '^#' "$variants")
 variant_long() {  # K: the 20 long profiles under variant K in OUT/variants/NAME/long
   local dir=$out/variants/${variant_names[$1]}/long f
   [ ! -f "$dir/.complete" ] || return 0
   mkdir -p "$dir"
   for f in "$profiles"/*.profile.tsv; do
     f=$(basename "$f" .profile.tsv)
-    average "$dir/$f.profile.tsv" "${variant_options[$1]}" "$root/data-samples/long/$f"/parts/part-*.bins.h5
+    average "$dir/$f.profile.tsv" "${variant_options[$1]}" "$long_runs/$f"/parts/part-*.bins.h5
   done
   touch "$dir/.complete"
 }
