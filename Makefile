@@ -67,13 +67,14 @@ test: build
 # the whole ctest suite under AddressSanitizer + UndefinedBehaviorSanitizer; a sanitizer report exits 99,
 # which no test expects; CI runs it after make test. Excluded: the LAMMPS tests (they test lmp, not our
 # code) and the systematics reproduction (the bundled numbers to 1e-8, which a sanitizer build's other
-# optimisation need not meet, and ~15 min there; its code runs in the other tests) and the RSS gate (a
+# optimisation need not meet, and ~15 min there; its code runs in the other tests), the cell study's
+# verdicts (a script over the same tools, ~2 min here and many times that there) and the RSS gate (a
 # sanitizer's shadow memory is not ngf-bin's)
 test-asan: deps
 	cmake --preset asan
 	cmake --build build-asan -j $(JOBS)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:exitcode=99 UBSAN_OPTIONS=halt_on_error=1:exitcode=99:print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS) -E "lammps|^systematics$$|^bench-gate-rss$$"
+	  ctest --output-on-failure -j $(JOBS) -E "lammps|^systematics$$|^cell-study$$|^bench-gate-rss$$"
 
 # libFuzzer on the dump and table readers (clang, ASan + UBSan); not part of CI
 FUZZ_SECONDS ?= 600
