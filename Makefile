@@ -125,7 +125,7 @@ bundle-cell-study: cell-study
 	@mkdir -p data-samples/profiles-cell
 	@for id in $$(awk -F'\t' '!/^#/ && $$1 != "id" {print $$1}' studies/cell/runs.tsv); do \
 	  [ ! -f results/cell-study/$$id.profile.tsv ] || cp results/cell-study/$$id.profile.tsv data-samples/profiles-cell/; done
-	@cp results/cell-study/flow.md results/cell-study/planar.md results/cell-study/verdicts.md results/cell-study/summary.md data-samples/profiles-cell/
+	@cp results/cell-study/flow.md results/cell-study/planar.md results/cell-study/core.md results/cell-study/verdicts.md results/cell-study/summary.md data-samples/profiles-cell/
 	@echo "bundle-cell-study: data-samples/profiles-cell/"
 SYSTEMATICS_FILES := analysis.tsv analysis.md windows.tsv windows.md cost.tsv cost-notes.md
 bundle-systematics: systematics

@@ -171,6 +171,23 @@ numbers() {
   local q
   for q in "${headline_quantities[@]}" "F_zero_beyond_data"; do v=$(hv "$top/headlines/$name.headline.tsv" "${q%%|*}"); echo "${q%%|*} ${v:-none}"; done
 }
+# core.md, the dense end at equal Phi_s: a chute run's and its base's layers at Phi_s >= 0.625 over the same
+# parts, unflagged or flagged for their strain alone (the creeping core, in no fit), in bins of 0.0025 in
+# Phi_s: each bin's mean g d/dv with its error (the layers' own standard errors, combined: statistical only,
+# and no variant analyses the flagged ones) and its layers (unflagged of all). A mean over layers whose
+# shear stress and rate both vanish (the core of a vertical chute, mu -> 0) is a ratio of two small numbers.
+# core_rows ID LEFT-PROFILE RIGHT-PROFILE
+core_rows() {
+  # (names unlike table.awk's own: it uses k, n, i and x)
+  awkt -v id="$1" '
+    FILENAME != last {side++; last = FILENAME}  # (table.awk passes only data rows)
+    (!$col["flags"] || $col["flags"] == FLAG_STRAIN) && $col["packing_fraction_smoothed"] >= 0.625 {
+      b = int(($col["packing_fraction_smoothed"] - 0.625) / 0.0025); if (b > bmax) bmax = b
+      cnt[side, b]++; un[side, b] += !$col["flags"]; gs[side, b] += $col["normalized_fluidity"]; e2[side, b] += $col["normalized_fluidity_se"]^2}
+    function cell(s, b) {return cnt[s, b] ? sprintf("%.3f ± %.3f (%d of %d)", gs[s, b] / cnt[s, b], sqrt(e2[s, b]) / cnt[s, b], un[s, b], cnt[s, b]) : ""}
+    END {for (b = 0; b <= bmax; b++) if (cnt[1, b] || cnt[2, b])
+           printf "| %s | %.4f–%.4f | %s | %s |\n", id, 0.625 + 0.0025 * b, 0.6275 + 0.0025 * b, cell(1, b), cell(2, b)}' "$2" "$3"
+}
 # verdict_rows ID FACTOR N FLOW NUMBERS-DIR: the rows of one run, from NUMBERS-DIR/{baseline,VARIANT}.{base,run}
 verdict_rows() {
   local id=$1 factor=$2 n=$3 flow=$4 nd=$5 qs q
@@ -215,6 +232,10 @@ verdict_rows() {
   done
 }
 : > "$out/shifts.md"
+{
+  echo "| run (against its base, over the same parts) | Φs | base: g·d/δv ± its error (unflagged of all layers) | run: g·d/δv ± its error (unflagged of all layers) |"
+  echo "|---|---|---|---|"
+} > "$out/core.md"
 : > "$out/summary.cells"
 {
   echo "| run (the one change) | parts | quantity | base ± statistical error (spread over the variants) | run ± statistical error (spread) | shift ± statistical error | spread over the analysis variants (RMS; variants measuring it) | the variants' shifts (lowest … highest) | verdict |"
@@ -234,6 +255,7 @@ for id in "${ids[@]}"; do
   { echo "## $id against $b, both over their first $n parts"; echo
     "$build/ngf-systematics" -q "$out/headlines/$left.headline.tsv" "$out/headlines/$right.headline.tsv" -o "$out/$id.shifts.tsv" --report -
     echo; } >> "$out/shifts.md"
+  if [[ $flow != planar-* ]]; then core_rows "$id ($n parts)" "$out/$left/profiles/$flow.profile.tsv" "$out/$right/profiles/$flow.profile.tsv" >> "$out/core.md"; fi
   nd=$out/numbers/$id
   mkdir -p "$nd"
   numbers "$out" "$left" "$flow" > "$nd/baseline.base"
@@ -274,4 +296,4 @@ summary_table() {  # TITLE QUANTITY...
   summary_table "Planar flows:" "${planar_quantities[@]}" "${headline_quantities[@]}"
 } > "$out/summary.md"
 rm -f "$out/summary.cells"
-echo "cell-study: $out/flow.md, $out/planar.md, $out/shifts.md, $out/verdicts.md, $out/summary.md" >&2
+echo "cell-study: $out/flow.md, $out/planar.md, $out/core.md, $out/shifts.md, $out/verdicts.md, $out/summary.md" >&2

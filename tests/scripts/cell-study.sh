@@ -75,6 +75,10 @@ awk -v b="$b" -v r="$r" -v s="$shift" -v sp="$spread" -v mb="$mb" -v sb="$sb" -v
 grep -q '^| long-chute-fv-90@5 | cut to 5 parts |' "$tmp/out/flow.md" || bad "flow.md has no row for the base cut to 5 parts"
 grep -q '^| late | interim (5 parts) |' "$tmp/out/flow.md" || bad "flow.md: late is not interim with 5 parts"
 grep -q '^| same | done |' "$tmp/out/flow.md" || bad "flow.md: same is not done"
+# core.md, the dense end at equal Phi_s: for same, each bin's base and run cells alike, and some bins
+rows=$(grep -c '^| same (10 parts) |' "$tmp/out/core.md" || true)
+[ "$rows" -ge 3 ] || bad "core.md: $rows bins for same"
+awk -F' [|] ' 'index($1, "| same (") == 1 && $3 != substr($4, 1, length($3)) {print "cell-study: core.md, same at " $2 ": " $3 " against " $4; bad = 1} END {exit bad}' "$tmp/out/core.md" || fail=1
 # summary.md: a row per run
 for r in same late; do grep -q "^| $r |" "$tmp/out/summary.md" || bad "summary.md has no row for $r"; done
 # a second call keeps its analyses (nothing is made again) and writes the same tables
