@@ -305,7 +305,7 @@ FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& op
 }
 
 // ------------------------------------------------------------------ render
-// "; minus: 3 flowing points beyond its zero (judged first by that count)" for each branch with any
+// "; minus: 3 flowing points beyond its zero (...)" for each fitted branch that puts any there
 static std::string beyond_zero_text(const FFit& F) {
   std::string t;
   for (std::size_t k = 0; k < F.beyond_zero.size(); ++k)
