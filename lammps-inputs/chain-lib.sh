@@ -11,6 +11,21 @@ chain_lock() {
   flock -w "${NGF_CHAIN_LOCK_WAIT:-20}" 9
 }
 
+# OUTDIR NGF_BIN [TOOL...]: the leg's own copies of the tools in OUTDIR/chain/tools (a rebuild during a leg
+# of hours must not change or break them), and OUTDIR/chain/ngf-bin naming the copy of the first, the
+# ngf-bin that part-done.sh runs; non-zero, naming the tool, when one is missing or cannot be copied (a
+# part's hook would fail hours in)
+chain_copy_tools() {
+  local out=$1 t
+  mkdir -p "$out/chain/tools"
+  for t in "${@:2}"; do
+    [ -x "$t" ] || { echo "no $t (build the tools first)" >&2; return 1; }
+    cp "$t" "$out/chain/tools/$(basename "$t").new" && mv "$out/chain/tools/$(basename "$t").new" "$out/chain/tools/$(basename "$t")" ||
+      { echo "cannot copy $t to $out/chain/tools" >&2; return 1; }
+  done
+  printf '%s\n' "$out/chain/tools/$(basename "$2")" > "$out/chain/ngf-bin"
+}
+
 # STATE: its restart file is there and, where the state has a checksum, matches it
 chain_intact() {
   local r=${1%.state.lmp}.restart.bin want

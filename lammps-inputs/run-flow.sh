@@ -92,14 +92,8 @@ main() {
   hook=()
   if [ -n "${NGF_BIN:-}" ]; then
     hook=(-var part_hook "deck/part-done.sh" -var part_hook_on 1)
-    # this leg's own copy of the tools (a rebuild during a leg of hours must not change or break it)
-    mkdir -p "$out/chain/tools"
-    # (both: the goal check after each part runs ngf-average, and a missing one would stop the chain hours in)
-    for t in ngf-bin ngf-average; do
-      [ -x "$(dirname "$NGF_BIN")/$t" ] || die "no $(dirname "$NGF_BIN")/$t (build the tools first)"
-      cp "$(dirname "$NGF_BIN")/$t" "$out/chain/tools/$t.new" && mv "$out/chain/tools/$t.new" "$out/chain/tools/$t"
-    done
-    printf '%s\n' "$out/chain/tools/ngf-bin" > "$out/chain/ngf-bin"
+    # (ngf-average too: the goal check after each part runs it)
+    chain_copy_tools "$out" "$NGF_BIN" "$(dirname "$NGF_BIN")/ngf-average" || die "the leg's tools are not there"
     if [ -n "${NGF_KEEP_DUMPS:-}" ]; then touch "$out/chain/keep-dumps"; else rm -f "$out/chain/keep-dumps"; fi
   fi
 

@@ -87,9 +87,7 @@ main() {
   part_steps=$(( part_steps / part_frames * part_frames ))  # whole frames: dump every part_steps/part_frames
   n_parts=$(awk -v g="$(plan goal_tau)" -v p="$(plan part_tau)" 'BEGIN {n = g / p; printf "%d", (n == int(n) ? n : int(n) + 1)}')
   # this chain's own copy of ngf-bin, which part-done.sh (in.flow's part hook) runs on each part
-  mkdir -p "$out/chain/tools"
-  cp "$NGF_BIN" "$out/chain/tools/ngf-bin.new" && mv "$out/chain/tools/ngf-bin.new" "$out/chain/tools/ngf-bin"
-  printf '%s\n' "$out/chain/tools/ngf-bin" > "$out/chain/ngf-bin"
+  chain_copy_tools "$out" "$NGF_BIN" || die "the leg's ngf-bin is not there"
   rm -f "$out/chain/hook_failed"
   # (a chain begun before part-done.sh was in the deck copy)
   [ -x "$out/deck/part-done.sh" ] || cp "$here/part-done.sh" "$out/deck/"

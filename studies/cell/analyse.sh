@@ -54,12 +54,12 @@ dense_stats() {
   # (names unlike table.awk's own: it uses k, n, i and x)
   awkt '$col["flags"] == 0 {u++; phi = $col["packing_fraction_smoothed"]; if (phi > m) {m = phi; ms = $col["packing_fraction_smoothed_se"]}
           if (phi >= 0.63) {cnt++; tot += $col["normalized_fluidity"]; tot2 += $col["normalized_fluidity"]^2; one_se = $col["normalized_fluidity_se"]}}
-        $col["flags"] == FLAG_STRAIN && $col["packing_fraction_smoothed"] >= 0.63 {cc++; cg += $col["normalized_fluidity"]; cg2 += $col["normalized_fluidity"]^2; cs += $col["strain"]}
+        $col["flags"] == FLAG_STRAIN && $col["packing_fraction_smoothed"] >= 0.63 {cc++; cg += $col["normalized_fluidity"]; cg2 += $col["normalized_fluidity"]^2; cs += $col["strain"]; core_se = $col["normalized_fluidity_se"]}
         END {printf "%.6g %d %.6g ", window_dv0(), u, m
              # (the error of a mean over layers: their scatter; of one layer: its own standard error)
              if (!cnt) printf "none 0 0"; else printf "%.6g %.6g %d", tot / cnt, (cnt > 1 ? sqrt((tot2 - tot * tot / cnt) / (cnt - 1) / cnt) : one_se), cnt
              printf " %.6g %d ", ms, cc
-             if (!cc) print "none 0 0"; else printf "%.4g %.3g %.3g\n", cg / cc, cs / cc, (cc > 1 ? sqrt((cg2 - cg * cg / cc) / (cc - 1) / cc) : 0)}' "$1"
+             if (!cc) print "none 0 0"; else printf "%.4g %.3g %.3g\n", cg / cc, cs / cc, (cc > 1 ? sqrt((cg2 - cg * cg / cc) / (cc - 1) / cc) : core_se)}' "$1"
 }
 # flow_index SUMMARY FLOW: the flow's index in an ngf-compare summary (its "flow_N = FLOW (family)" line)
 flow_index() {
@@ -220,14 +220,16 @@ verdict_rows() {
         }
         if (!c) {sp = "no variant measures it"; range = ""; t = e}
         else {spread = sqrt(s2 / c); sp = sprintf("%.2g (%d)", spread, c); range = sprintf("%+.3g … %+.3g", lo, hi); t = sqrt(e^2 + spread^2)}
-        v = (t > 0 ? (d * d >= 4 * t * t ? sprintf("**resolved** (%+.1f total errors)", d / t) : sprintf("no resolved shift (%+.1f total errors)", d / t)) \
-                   : "no error: the shift alone")
+        # (a number with no statistical error, the PDE RMS, is never resolved: its noise is not known, and
+        # the spread alone does not bound it)
+        v = (e > 0 ? (d * d >= 4 * t * t ? sprintf("**resolved** (%+.1f total errors)", d / t) : sprintf("no resolved shift (%+.1f total errors)", d / t)) \
+                   : (t > 0 ? sprintf("not judged: no statistical error (%+.1f spreads)", d / t) : "not judged: no error"))
         vs = (c ? sprintf(" (%.2g)", sqrt(sb2 / c)) : ""); vr_s = (c ? sprintf(" (%.2g)", sqrt(sr2 / c)) : "")
         printf "| %s | %s | %s | %.4g%s%s | %.4g%s%s | %+.3g%s | %s | %s | %s |\n", l, n, q, val[b], pmf(se[b]), vs, val[r], pmf(se[r]), vr_s, d, pmf(e), sp, range, v
         # summary.md: the shift ± its statistical error (the spread), in bold where resolved
         # (a number with no statistical error, the PDE RMS: its shift and the spread alone)
         cell = sprintf("%+.2g%s (%s)", d, e > 0 ? sprintf(" ± %.2g", e) : "", c ? sprintf("%.2g", spread) : "–")
-        print id "\t" key "\t" (t > 0 && d * d >= 4 * t * t ? "**" cell "**" : cell) >> cells}' \
+        print id "\t" key "\t" (e > 0 && d * d >= 4 * t * t ? "**" cell "**" : cell) >> cells}' \
       "${files[@]}"
   done
 }

@@ -20,7 +20,6 @@ if [ -n "$kappa" ]; then
   done < <(awk '$1 == "variable" && $2 ~ /^(steps_(settle|press|steady_min|steady_max|steady_chute)|thermo_every|restart_every)$/ {print $2, $4}' \
              "$root/lammps-inputs/scale-long.lmp")
 fi
-for t in ngf-bin ngf-average; do [ -x "$build/$t" ] || { echo "run.sh: no $build/$t (build the tools first: make build)" >&2; exit 2; }; done
 mkdir -p "$root/data-samples/cell-study"
 # a chain yields to building and testing: nice alone does not do it where each session is its own
 # autogroup (a chain started with setsid competes with make test as an equal), so a chain that leads its
