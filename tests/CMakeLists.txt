@@ -63,10 +63,11 @@ add_test(NAME systematics COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/systematic
          $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/systematics)
 set_tests_properties(systematics PROPERTIES TIMEOUT 900)
 # the cell study's verdicts (studies/cell/analyse.sh) on made-up runs of the long chute-fv-90's parts whose
-# shifts are known: its own parts (every shift 0), its later half against its earlier (~2 min)
+# shifts are known: its own parts (every shift 0), its later half against its earlier, core.md's bins and
+# their jackknife errors (~6 min: 30 jackknife headlines of ~8 s)
 add_test(NAME cell-study COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/cell-study.sh ${PROJECT_SOURCE_DIR}
          $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/cell-study)
-set_tests_properties(cell-study PROPERTIES TIMEOUT 900)
+set_tests_properties(cell-study PROPERTIES TIMEOUT 1800)
 # ngf-bin's memory is bounded whatever the dump's size (issue 28): the gate's RSS check on its 210 and
 # 393 MB dumps (tests/bench/bench-gate.sh; the timing gate itself is make bench-gate, on an idle machine)
 add_test(NAME bench-gate-rss COMMAND ${CMAKE_COMMAND} -E env RSS_ONLY=1 ${PROJECT_SOURCE_DIR}/tests/bench/bench-gate.sh

@@ -15,6 +15,7 @@ LogRms log_rms(const std::vector<Point>& pts, const std::vector<double>& y, cons
   for (std::size_t i = 0; i < pts.size(); ++i) {
     if (!(y[i] > 0) || !(model[i] > 0)) {
       ++o.skipped;
+      o.model_not_positive += y[i] > 0;
       continue;
     }
     const double r = std::log(y[i] / model[i]);

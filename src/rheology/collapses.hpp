@@ -17,6 +17,7 @@ struct LogRms {
   std::array<double, 5> rms{};
   std::array<std::size_t, 5> n{};  // points used
   std::size_t skipped = 0;         // y <= 0 or model <= 0
+  std::size_t model_not_positive = 0;  // of those, y > 0 where the model is <= 0 (a point beyond its zero)
 };
 
 // The RMS of ln(y/model) over the points with y > 0 and model > 0, per point's family and overall.

@@ -281,8 +281,8 @@ FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& op
         const Hyperbola h{p[0], p[1], std::abs(p[2]), p[3], b.sign};
         std::vector<double> gn, model;
         for (const auto& q : pts) gn.push_back(q.gn), model.push_back(h(q.phi));
-        for (std::size_t i = 0; i < pts.size(); ++i) beyond += gn[i] > 0 && !(model[i] > 0);
-        rms = log_rms(pts, gn, model).rms[4];
+        const auto r = log_rms(pts, gn, model);
+        rms = r.rms[4], beyond = r.model_not_positive;
       }
       signs.push_back(b.sign);
       f.ln_rms.push_back(rms);

@@ -14,7 +14,10 @@
 # (I, Phi_s, g d/dv and its deficit below the 20-flow fit's F, the slow planar deficit). OUT/verdicts.md:
 # each shift with its statistical error and the spread over the analysis variants
 # (studies/systematics/variants.tsv: both sides and the other 19 long flows analysed again, one choice
-# changed at a time; ~2 min per run and variant pair here, kept in OUT/variants for the next call).
+# changed at a time; ~2 min per run and variant pair here, kept in OUT/variants for the next call). The
+# errors of a mean over layers and of a 20-flow number's shift come from a delete-one-part jackknife of the
+# flow's parts (OUT/NAME@N.jk: N profiles, N headlines; ~8 s a headline, kept too). OUT/core.md: a chute
+# run's and its base's layers at Phi_s >= 0.625, unflagged and in the creeping core, at equal Phi_s.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -26,12 +29,13 @@ variants=${CELL_VARIANTS:-$root/studies/systematics/variants.tsv}
 build=$(cd "${1:?usage: analyse.sh BUILD OUT}" && pwd) out=${2:?usage: analyse.sh BUILD OUT}
 mkdir -p "$out/headlines"
 out=$(cd "$out" && pwd)
-# the analyses kept from an earlier call (the cuts NAME@N, the variants' sides) hold for the same tools,
-# analysis.sh, variants and data only: any other, and they are made again
-cache_id=$({ cat "$build"/ngf-average "$build"/ngf-fit "$build"/ngf-compare "$here/analysis.sh" "$variants"
+# the analyses kept from an earlier call (each run's first N parts as NAME@N and their jackknives, the
+# variants' sides, the long bases' headlines) hold for the same tools, analysis.sh, variants, long profiles
+# and data only: any other, and they are made again (a chain's committed parts do not change)
+cache_id=$({ cat "$build"/ngf-average "$build"/ngf-fit "$build"/ngf-compare "$here/analysis.sh" "$variants" "$profiles"/*.profile.tsv
              echo "$cell_runs $long_runs $profiles"; } | cksum)
 if [ "$(cat "$out/.cache-id" 2> /dev/null)" != "$cache_id" ]; then
-  rm -rf "$out/variants" "$out"/*@* "$out"/headlines/*@*
+  rm -rf "$out/variants" "$out"/*@* "$out"/headlines/*@* "$out"/long-* "$out"/headlines/long-*
   echo "$cache_id" > "$out/.cache-id"
 fi
 # awkt [-v NAME=VALUE ...] PROGRAM FILE...: awk over our tables (table.awk first)
@@ -43,23 +47,52 @@ awkt() {
 # shellcheck source=studies/cell/analysis.sh
 . "$here/analysis.sh"
 
+# jk_means MODE PROFILE JK-DIR: the mean g d/dv over groups of PROFILE's layers, each with its delete-one-part
+# jackknife error (JK-DIR/k.profile.tsv: the same parts with part k left out; the same layers, whatever their
+# flags there), a line "GROUP MEAN SE LAYERS UNFLAGGED" each (SE 0: JK-DIR has fewer than 2 profiles).
+# MODE dense: "dense", the unflagged layers at Phi_s >= 0.63, and "core", the layers there flagged for their
+# strain alone (the creeping core, in no fit); MODE bins: the layers at Phi_s >= 0.625, unflagged or flagged
+# for their strain alone, in bins of 0.0025 in Phi_s (GROUP: the bin's index from 0.625).
+jk_means() {
+  local jk=()
+  if [ -n "$3" ]; then jk=("$3"/*.profile.tsv); fi
+  # (names unlike table.awk's own: it uses k, n, i and x)
+  awkt -v mode="$1" '
+    FILENAME != last {f++; last = FILENAME}  # (table.awk passes only data rows; file 1 is the profile)
+    f == 1 {fl = $col["flags"]; phi = $col["packing_fraction_smoothed"]; grp = ""
+            if (mode == "dense" && phi >= 0.63) grp = (fl == 0 ? "dense" : (fl == FLAG_STRAIN ? "core" : ""))
+            if (mode == "bins" && phi >= 0.625 && (!fl || fl == FLAG_STRAIN)) grp = int((phi - 0.625) / 0.0025)
+            if (grp == "") next
+            if (!(grp in cnt)) gl[++ng] = grp
+            of[$col["layer"]] = grp; cnt[grp]++; un[grp] += !fl; tot[grp] += $col["normalized_fluidity"]; next}
+    ($col["layer"] in of) {g = of[$col["layer"]]; jt[f, g] += $col["normalized_fluidity"]; jc[f, g]++}
+    END {nj = f - 1
+         for (a = 1; a <= ng; a++) {g = gl[a]; se = 0
+           if (nj >= 2) {
+             for (j = 2; j <= f; j++) {
+               if (jc[j, g] != cnt[g]) {print "analyse.sh: the jackknife profile " j - 1 " lacks layers of group " g > "/dev/stderr"; exit 1}
+               th[j] = jt[j, g] / cnt[g]; m += th[j]}
+             m /= nj; s2 = 0; for (j = 2; j <= f; j++) s2 += (th[j] - m)^2; se = sqrt((nj - 1) / nj * s2); m = 0}
+           printf "%s %.6g %.6g %d %d\n", g, tot[g] / cnt[g], se, cnt[g], un[g]}}' "$2" "${jk[@]}"
+}
 # the numbers of one flow, each read in one place (flow.md and planar.md print them, verdicts.md compares
 # them):
-# dense_stats PROFILE: its window (d/V0), unflagged layers, densest unflagged Phi_s, and the mean g d/dv of
-# its unflagged layers at Phi_s >= 0.63 with its error and count (mean "none" when there is none), the
-# densest Phi_s's standard error; then the creeping core below the strain rule (the layers flagged for
-# their strain alone, in no fit): its layers at Phi_s >= 0.63, their mean g d/dv ("none"), their mean strain
-# and the mean's standard error over the layers (statistical only: no variant analyses them)
+# dense_stats PROFILE JK-DIR: its window (d/V0), unflagged layers, densest unflagged Phi_s, and the mean g d/dv
+# of its unflagged layers at Phi_s >= 0.63 with its error (jk_means) and count (mean "none" when there is
+# none), the densest Phi_s's standard error; then the creeping core below the strain rule (the layers
+# flagged for their strain alone, in no fit): its layers at Phi_s >= 0.63, their mean g d/dv ("none"), their
+# mean strain and the mean's error (jk_means: statistical only, no variant analyses them). JK-DIR empty
+# (a variant's side, whose value alone the verdicts use): the errors are 0.
 dense_stats() {
-  # (names unlike table.awk's own: it uses k, n, i and x)
-  awkt '$col["flags"] == 0 {u++; phi = $col["packing_fraction_smoothed"]; if (phi > m) {m = phi; ms = $col["packing_fraction_smoothed_se"]}
-          if (phi >= 0.63) {cnt++; tot += $col["normalized_fluidity"]; tot2 += $col["normalized_fluidity"]^2; one_se = $col["normalized_fluidity_se"]}}
-        $col["flags"] == FLAG_STRAIN && $col["packing_fraction_smoothed"] >= 0.63 {cc++; cg += $col["normalized_fluidity"]; cg2 += $col["normalized_fluidity"]^2; cs += $col["strain"]; core_se = $col["normalized_fluidity_se"]}
-        END {printf "%.6g %d %.6g ", window_dv0(), u, m
-             # (the error of a mean over layers: their scatter; of one layer: its own standard error)
-             if (!cnt) printf "none 0 0"; else printf "%.6g %.6g %d", tot / cnt, (cnt > 1 ? sqrt((tot2 - tot * tot / cnt) / (cnt - 1) / cnt) : one_se), cnt
-             printf " %.6g %d ", ms, cc
-             if (!cc) print "none 0 0"; else printf "%.4g %.3g %.3g\n", cg / cc, cs / cc, (cc > 1 ? sqrt((cg2 - cg * cg / cc) / (cc - 1) / cc) : core_se)}' "$1"
+  local w u m ms cs g=none e=0 c=0 cg=none ce=0 cc=0 grp mean se cnt groups
+  read -r w u m ms cs < <(awkt '$col["flags"] == 0 {u++; phi = $col["packing_fraction_smoothed"]; if (phi > m) {m = phi; ms = $col["packing_fraction_smoothed_se"]}}
+        $col["flags"] == FLAG_STRAIN && $col["packing_fraction_smoothed"] >= 0.63 {cc++; cs += $col["strain"]}
+        END {printf "%.6g %d %.6g %.6g %.3g\n", window_dv0(), u, m, ms, (cc ? cs / cc : 0)}' "$1")
+  groups=$(jk_means dense "$1" "$2")
+  while read -r grp mean se cnt _; do
+    if [ "$grp" = dense ]; then g=$mean e=$se c=$cnt; else cg=$(printf '%.4g' "$mean") ce=$(printf '%.3g' "$se") cc=$cnt; fi
+  done <<<"$groups"
+  echo "$w $u $m $g $e $c $ms $cc $cg $cs $ce"
 }
 # flow_index SUMMARY FLOW: the flow's index in an ngf-compare summary (its "flow_N = FLOW (family)" line)
 flow_index() {
@@ -73,9 +106,10 @@ best_A() {
 # points, its cells I | Phi_s | g d/dv ± se | F fit | ln(g d/dv / F fit) (sigma) (nothing: the fit left it out)
 bulk_point() { awk -F' [|] ' -v f="$2" '/^\| flow \| I \| Φs/ {t = 1; next} t && $1 == "| " f {print $2 "|" $3 "|" $4 "|" $5 "|" $6; exit}' "$1"; }
 
-# the flow's own numbers, a Markdown row of flow.md (chutes, gravity flows) or planar.md (planar flows)
+# flow_row NAME PROFILE DIR STATE FLOW [JK-DIR]: the flow's own numbers, a Markdown row of flow.md (chutes,
+# gravity flows; JK-DIR: PROFILE's jackknife) or planar.md (planar flows)
 flow_row() {
-  local name=$1 p=$2 dir=$3 state=$4 flow=$5
+  local name=$1 p=$2 dir=$3 state=$4 flow=$5 jk=${6:-}
   if [[ $flow == planar-* ]]; then
     local point
     point=$(bulk_point "$dir/fit-report.md" "$flow" | awk -F'|' '{print $1 " | " $2 " | " $3 " | " $5}')
@@ -85,7 +119,7 @@ flow_row() {
     return
   fi
   local w u m g e c A rms summary=$dir/summary.tsv
-  read -r w u m g e c _ cc cg cs ce < <(dense_stats "$p")
+  read -r w u m g e c _ cc cg cs ce <<<"$(dense_stats "$p" "$jk")"
   [ -n "$(flow_index "$summary" "$flow")" ] || { echo "analyse.sh: no $flow in $summary" >&2; exit 1; }
   A=$(best_A "$summary" "$flow" | awk '$1 == "none" {print; next} {printf "%.3f ± %.3f", $1, $2}')
   rms=$(awkt -v want="$(flow_index "$summary" "$flow")" '$col["flow"] == want {printf "%.3f", $col["rms_ln_op_pde"]}' "$summary")
@@ -93,47 +127,61 @@ flow_row() {
 }
 
 {
-  echo "| run | state | window (d/V0) | unflagged layers | densest unflagged Φs | g·d/δv at Φs ≥ 0.63 (layers) | A of the flow | PDE RMS \|ln\| (A = 0.44) | below the strain rule: g·d/δv at Φs ≥ 0.63, mean ± its error over the layers (layers; their mean strain) |"
+  echo "| run | state | window (d/V0) | unflagged layers | densest unflagged Φs | g·d/δv at Φs ≥ 0.63 (layers) | A of the flow | PDE RMS \|ln\| (A = 0.44) | below the strain rule: g·d/δv at Φs ≥ 0.63, mean ± its error (layers; their mean strain) |"
   echo "|---|---|---|---|---|---|---|---|---|"
 } > "$out/flow.md"
 {
   echo "| run | state | window (d/V0) | I | Φs | g·d/δv | ln(g·d/δv / F fit) |"
   echo "|---|---|---|---|---|---|---|"
 } > "$out/planar.md"
-# the long bases the rows name, each once (long/FLOW: the long run, its bundled profile)
+dir_of() { [[ $1 == long/* ]] && echo "$long_runs/${1#long/}" || echo "$cell_runs/$1"; }
+# nparts DIR: its parts, counted once per call (a chain still sampling adds parts while this runs: every
+# table is made of the parts counted first)
+declare -A parts_counted=()
+nparts() { echo "${parts_counted[$1]:-$(ls "$1"/parts/part-*.bins.h5 2> /dev/null | wc -l)}"; }
+# the long bases the rows name, each once (long/FLOW: the long run, its bundled profile, made from all its
+# parts with the baseline's options)
 while read -r flow; do
-  headline "long-$flow" "$profiles/$flow.profile.tsv" "$flow"
-  flow_row "long/$flow (base)" "$profiles/$flow.profile.tsv" "$out/long-$flow" done "$flow"
+  n=$(nparts "$long_runs/$flow")
+  [ -f "$out/headlines/long-$flow.headline.tsv" ] || headline "long-$flow" "$profiles/$flow.profile.tsv" "$flow"
+  jackknife "long-$flow" "$long_runs/$flow" "$n"
+  flow_row "long/$flow (base)" "$profiles/$flow.profile.tsv" "$out/long-$flow" done "$flow" "$out/long-$flow@$n.jk"
 done < <(awk -F'\t' '!/^#/ && $1 != "id" && $3 ~ /^long\// {sub(/^long\//, "", $3); print $3}' "$runs" | sort -u)
 ids=()
 flow_of() { awk -F'\t' -v i="$1" '$1 == i {print $2}' "$runs"; }
 while IFS=$'\t' read -r id flow base factor args; do
   d=$cell_runs/$id
+  parts_counted[$d]=$(nparts "$d") n=${parts_counted[$d]}
   table=$([[ $flow == planar-* ]] && echo planar.md || echo flow.md)
-  [ -e "$d/parts/part-0001.bins.h5" ] || { echo "| $id | not sampled yet | | | | | | | |" >> "$out/$table"; continue; }
-  state=$([ -f "$d/.done" ] || grep -q '^CHAIN_DONE' "$d/log.lammps" 2> /dev/null && echo done || echo "interim ($(ls "$d"/parts/part-*.bins.h5 | wc -l) parts)")
-  average "$out/$id.profile.tsv" "" "$d"/parts/part-*.bins.h5
-  headline "$id" "$out/$id.profile.tsv" "$flow"
-  flow_row "$id" "$out/$id.profile.tsv" "$out/$id" "$state" "$flow"
+  # (a mean's error needs the parts' jackknife, so 2 parts at least)
+  [ "$n" -ge 2 ] || { echo "| $id | $([ "$n" = 0 ] && echo "not sampled yet" || echo "1 part, fewer than 2 yet") | | | | | | | |" >> "$out/$table"; continue; }
+  state=$([ -f "$d/.done" ] || grep -q '^CHAIN_DONE' "$d/log.lammps" 2> /dev/null && echo done || echo "interim ($n parts)")
+  # its parts so far, NAME@N (kept from an earlier call), under its own name too: the tables' and the bundle's
+  side "" "$id" "$d" "$n" "$flow"
+  rm -rf "${out:?}/$id" && ln -s "$id@$n" "$out/$id"
+  cp "$out/$id@$n.profile.tsv" "$out/$id.profile.tsv"
+  cp "$out/headlines/$id@$n.headline.tsv" "$out/headlines/$id.headline.tsv"
+  jackknife "$id" "$d" "$n"
+  flow_row "$id" "$out/$id.profile.tsv" "$out/$id" "$state" "$flow" "$out/$id@$n.jk"
   ids+=("$id")
 done < <(awk -F'\t' '!/^#/ && $1 != "id"' "$runs")
 # each run against the base it differs from in one factor, over the same window: a run still sampling
 # is compared with its base cut to as many parts (the parts of both cover the same stretch of time:
 # run.sh scales every step count with sqrt(kappa), so part k of each is the same span in d/V0)
-dir_of() { [[ $1 == long/* ]] && echo "$long_runs/${1#long/}" || echo "$cell_runs/$1"; }
-nparts() { ls "$1"/parts/part-*.bins.h5 2> /dev/null | wc -l; }
 # cut NAME DIR N FLOW: the headline of DIR's first N parts, as NAME@N, and its flow row (a cut made by an
 # earlier call is kept; its row is written all the same)
 cut() {
   side "" "$1" "$2" "$3" "$4"
-  flow_row "$1@$3" "$out/$1@$3.profile.tsv" "$out/$1@$3" "cut to $3 parts" "$4"
+  jackknife "$1" "$2" "$3"
+  flow_row "$1@$3" "$out/$1@$3.profile.tsv" "$out/$1@$3" "cut to $3 parts" "$4" "$out/$1@$3.jk"
 }
 # verdicts.md, the verdict per quantity: each run's shift from its base over the same parts, with its
 # statistical error and the spread the analysis choices give. The flow's own numbers (its best-fit A; its
 # unflagged layers at Phi_s >= 0.63; a planar flow's bulk point) come from two independent runs: the
 # statistical error of the shift is sqrt(se_run^2 + se_base^2). The 20-flow numbers (F's zero, A per family,
-# the offset) differ in one flow of 20: the noise of their shift is at most sqrt(2) se_base (that flow's
-# share of se_base is below se_base on either side), the error given. The spread: both sides analysed again
+# the offset, the PDE RMS) differ in that one flow of 20: the noise of their shift is that flow's, each side's
+# delete-one-part jackknife (jk_headlines: the headline again with one of the flow's parts left out each time),
+# combined as sqrt(jk_run^2 + jk_base^2); the sides show the 20-flow number's own error. The spread: both sides analysed again
 # with each variant of studies/systematics/variants.tsv (one analysis choice changed, the other 19 long flows
 # analysed the same way), the RMS of the variants' shifts about the baseline's shift. A shift of 2 total
 # errors (sqrt(statistical^2 + spread^2)) or more is resolved.
@@ -153,10 +201,11 @@ headline_quantities=("F_zero_phi|F's fitted zero (20 flows)|shared"
                      "A_gravity|A, gravity flows (20 flows)|shared"
                      "F_offset_gravity_vs_chute_window|gravity − chute offset at Φs 0.57–0.59|shared"
                      "pde_rms_all|PDE RMS, all (20 flows)|shared")
-# numbers TOP NAME FLOW: the quantities of one side (its headline TOP/headlines/NAME.headline.tsv and its
-# directory TOP/NAME), a line "key value se" each, "key none" where it has none
+# numbers TOP NAME FLOW [JK-DIR]: the quantities of one side (its headline TOP/headlines/NAME.headline.tsv
+# and its directory TOP/NAME; JK-DIR: its profile's jackknife, for the baseline's errors), a line
+# "key value se" each, "key none" where it has none
 numbers() {
-  local top=$1 name=$2 flow=$3 v
+  local top=$1 name=$2 flow=$3 jk=${4:-} v
   if [[ $flow == planar-* ]]; then
     v=$(bulk_value "$top/$name/fit-report.md" "$flow" 3); echo "bulk_g ${v:-none}"
     v=$(bulk_value "$top/$name/fit-report.md" "$flow" 5); echo "bulk_deficit ${v:-none}"
@@ -164,29 +213,43 @@ numbers() {
     echo "own_A $(best_A "$top/$name/summary.tsv" "$flow")"
     # (the side's profile as its headline used it): dense_stats' fields 4-5, 3 and 7
     local m g e ms
-    read -r _ _ m g e _ ms _ < <(dense_stats "$top/$name/profiles/$flow.profile.tsv")
+    read -r _ _ m g e _ ms _ <<<"$(dense_stats "$top/$name/profiles/$flow.profile.tsv" "$jk")"
     echo "dense_g $g $e"
     echo "densest_phi $m $ms"
   fi
-  local q
-  for q in "${headline_quantities[@]}" "F_zero_beyond_data"; do v=$(hv "$top/headlines/$name.headline.tsv" "${q%%|*}"); echo "${q%%|*} ${v:-none}"; done
+  # (a 20-flow number: its value and error, and where the side has its jackknife's headlines, the
+  # jackknife's error over this flow's parts)
+  local q jh=()
+  if [ -n "$jk" ] && [ -f "$jk/.headlines" ]; then jh=("$jk"/headlines/*.headline.tsv); fi
+  for q in "${headline_quantities[@]}"; do
+    v=$(hv "$top/headlines/$name.headline.tsv" "${q%%|*}")
+    if [ -n "$v" ] && [ "${#jh[@]}" -gt 0 ]; then v="$v $(jk_se "${q%%|*}" "${jh[@]}")"; fi
+    echo "${q%%|*} ${v:-none}"
+  done
+  v=$(hv "$top/headlines/$name.headline.tsv" F_zero_beyond_data); echo "F_zero_beyond_data ${v:-none}"
+}
+# jk_se KEY HEADLINE...: the delete-one-part jackknife error of a headline number over the headlines of a
+# side's jackknife ("none" where one of them lacks it or there are fewer than 2; 0 where all agree to
+# rounding: a number that does not depend on this flow, the gravity flows' A of a chute run)
+jk_se() {
+  awkt -v q="$1" '$col["parameter"] == q && $col["value"] ~ /^[-+]?[0-9.]/ {v[++m] = $col["value"]; t += $col["value"]}
+    END {if (m < 2 || m != ARGC - 1) {print "none"; exit}
+         t /= m; for (j = 1; j <= m; j++) s2 += (v[j] - t)^2; e = sqrt((m - 1) / m * s2)
+         printf "%.6g\n", (e <= 1e-9 * (t < 0 ? -t : t) ? 0 : e)}' "${@:2}"
 }
 # core.md, the dense end at equal Phi_s: a chute run's and its base's layers at Phi_s >= 0.625 over the same
 # parts, unflagged or flagged for their strain alone (the creeping core, in no fit), in bins of 0.0025 in
-# Phi_s: each bin's mean g d/dv with its error (the layers' own standard errors, combined: statistical only,
-# and no variant analyses the flagged ones) and its layers (unflagged of all). A mean over layers whose
+# Phi_s: each bin's mean g d/dv with its error (jk_means: the delete-one-part jackknife; statistical only,
+# and no variant analyses the flagged layers) and its layers (unflagged of all). A mean over layers whose
 # shear stress and rate both vanish (the core of a vertical chute, mu -> 0) is a ratio of two small numbers.
-# core_rows ID LEFT-PROFILE RIGHT-PROFILE
+# core_rows ID LEFT-PROFILE LEFT-JK-DIR RIGHT-PROFILE RIGHT-JK-DIR
 core_rows() {
-  # (names unlike table.awk's own: it uses k, n, i and x)
-  awkt -v id="$1" '
-    FILENAME != last {side++; last = FILENAME}  # (table.awk passes only data rows)
-    (!$col["flags"] || $col["flags"] == FLAG_STRAIN) && $col["packing_fraction_smoothed"] >= 0.625 {
-      b = int(($col["packing_fraction_smoothed"] - 0.625) / 0.0025); if (b > bmax) bmax = b
-      cnt[side, b]++; un[side, b] += !$col["flags"]; gs[side, b] += $col["normalized_fluidity"]; e2[side, b] += $col["normalized_fluidity_se"]^2}
-    function cell(s, b) {return cnt[s, b] ? sprintf("%.3f ± %.3f (%d of %d)", gs[s, b] / cnt[s, b], sqrt(e2[s, b]) / cnt[s, b], un[s, b], cnt[s, b]) : ""}
-    END {for (b = 0; b <= bmax; b++) if (cnt[1, b] || cnt[2, b])
-           printf "| %s | %.4f–%.4f | %s | %s |\n", id, 0.625 + 0.0025 * b, 0.6275 + 0.0025 * b, cell(1, b), cell(2, b)}' "$2" "$3"
+  local left right
+  left=$(jk_means bins "$2" "$3") right=$(jk_means bins "$4" "$5")
+  awk -v id="$1" '
+    {side = (FILENAME == "-" ? 1 : 2); cell[side, $1] = sprintf("%.3f ± %.3f (%d of %d)", $2, $3, $5, $4); if ($1 > bmax) bmax = $1}
+    END {for (b = 0; b <= bmax; b++) if ((1, b) in cell || (2, b) in cell)
+           printf "| %s | %.4f–%.4f | %s | %s |\n", id, 0.625 + 0.0025 * b, 0.6275 + 0.0025 * b, cell[1, b], cell[2, b]}' - <(printf '%s\n' "$right") <<<"$left"
 }
 # verdict_rows ID FACTOR N FLOW NUMBERS-DIR: the rows of one run, from NUMBERS-DIR/{baseline,VARIANT}.{base,run}
 verdict_rows() {
@@ -201,7 +264,7 @@ verdict_rows() {
     local files=("$nd/baseline.base" "$nd/baseline.run") v
     for v in "${variant_names[@]}"; do files+=("$nd/$v.base" "$nd/$v.run"); done
     awk -v key="$key" -v l="$id ($factor)" -v n="$n" -v q="$label" -v k="$kind" -v cells="$out/summary.cells" -v id="$id" '
-      $1 == key {val[FILENAME] = $2; se[FILENAME] = $3}
+      $1 == key {val[FILENAME] = $2; se[FILENAME] = $3; jse[FILENAME] = $4}
       function pmf(e) {return e > 0 ? sprintf(" ± %.2g", e) : " (no statistical error)"}
       function fmt(x, e) {return (x == "" || x == "none") ? "no layer" : sprintf("%.4g%s", x, pmf(e))}
       END {
@@ -209,7 +272,10 @@ verdict_rows() {
         if (val[b] == "" || val[b] == "none" || val[r] == "" || val[r] == "none") {
           printf "| %s | %s | %s | %s | %s | | | | not measured on both |\n", l, n, q, fmt(val[b], se[b]), fmt(val[r], se[r])
           print id "\t" key "\t–" >> cells; exit}
-        d = val[r] - val[b]; e = (k == "own" ? sqrt(se[b]^2 + se[r]^2) : sqrt(2) * se[b])
+        d = val[r] - val[b]
+        # (a 20-flow number: the noise of the one flow in which the sides differ, the jackknife of each side
+        # over its parts; none where a side has none)
+        e = (k == "own" ? sqrt(se[b]^2 + se[r]^2) : (jse[b] ~ /^[0-9]/ && jse[r] ~ /^[0-9]/ ? sqrt(jse[b]^2 + jse[r]^2) : 0))
         # the variants: each one measured on both sides
         for (i = 3; i < ARGC; i += 2) {
           vb = ARGV[i]; vr = ARGV[i + 1]
@@ -220,15 +286,17 @@ verdict_rows() {
         }
         if (!c) {sp = "no variant measures it"; range = ""; t = e}
         else {spread = sqrt(s2 / c); sp = sprintf("%.2g (%d)", spread, c); range = sprintf("%+.3g … %+.3g", lo, hi); t = sqrt(e^2 + spread^2)}
-        # (a number with no statistical error, the PDE RMS, is never resolved: its noise is not known, and
-        # the spread alone does not bound it)
-        v = (e > 0 ? (d * d >= 4 * t * t ? sprintf("**resolved** (%+.1f total errors)", d / t) : sprintf("no resolved shift (%+.1f total errors)", d / t)) \
+        # (a shift with no statistical error, a side without its jackknife, is never resolved: its noise is not
+        # known, and the spread alone does not bound it)
+        # (a 20-flow number whose jackknife does not move on either side does not depend on this flow)
+        free = (k == "shared" && jse[b] == "0" && jse[r] == "0" && d == 0)
+        v = free ? "unaffected: the number does not depend on this flow" : (e > 0 ? (d * d >= 4 * t * t ? sprintf("**resolved** (%+.1f total errors)", d / t) : sprintf("no resolved shift (%+.1f total errors)", d / t)) \
                    : (t > 0 ? sprintf("not judged: no statistical error (%+.1f spreads)", d / t) : "not judged: no error"))
         vs = (c ? sprintf(" (%.2g)", sqrt(sb2 / c)) : ""); vr_s = (c ? sprintf(" (%.2g)", sqrt(sr2 / c)) : "")
         printf "| %s | %s | %s | %.4g%s%s | %.4g%s%s | %+.3g%s | %s | %s | %s |\n", l, n, q, val[b], pmf(se[b]), vs, val[r], pmf(se[r]), vr_s, d, pmf(e), sp, range, v
         # summary.md: the shift ± its statistical error (the spread), in bold where resolved
-        # (a number with no statistical error, the PDE RMS: its shift and the spread alone)
-        cell = sprintf("%+.2g%s (%s)", d, e > 0 ? sprintf(" ± %.2g", e) : "", c ? sprintf("%.2g", spread) : "–")
+        # (a shift with no statistical error: its value and the spread alone)
+        cell = free ? "unaffected" : sprintf("%+.2g%s (%s)", d, e > 0 ? sprintf(" ± %.2g", e) : "", c ? sprintf("%.2g", spread) : "–")
         print id "\t" key "\t" (e > 0 && d * d >= 4 * t * t ? "**" cell "**" : cell) >> cells}' \
       "${files[@]}"
   done
@@ -257,11 +325,15 @@ for id in "${ids[@]}"; do
   { echo "## $id against $b, both over their first $n parts"; echo
     "$build/ngf-systematics" -q "$out/headlines/$left.headline.tsv" "$out/headlines/$right.headline.tsv" -o "$out/$id.shifts.tsv" --report -
     echo; } >> "$out/shifts.md"
-  if [[ $flow != planar-* ]]; then core_rows "$id ($n parts)" "$out/$left/profiles/$flow.profile.tsv" "$out/$right/profiles/$flow.profile.tsv" >> "$out/core.md"; fi
+  if [[ $flow != planar-* ]]; then
+    core_rows "$id ($n parts)" "$out/$left/profiles/$flow.profile.tsv" "$out/$b@$n.jk" "$out/$right/profiles/$flow.profile.tsv" "$out/$id@$n.jk" >> "$out/core.md"
+  fi
   nd=$out/numbers/$id
   mkdir -p "$nd"
-  numbers "$out" "$left" "$flow" > "$nd/baseline.base"
-  numbers "$out" "$right" "$flow" > "$nd/baseline.run"
+  jk_headlines "$b" "$n" "$flow"
+  jk_headlines "$id" "$n" "$flow"
+  numbers "$out" "$left" "$flow" "$out/$b@$n.jk" > "$nd/baseline.base"
+  numbers "$out" "$right" "$flow" "$out/$id@$n.jk" > "$nd/baseline.run"
   for k in "${!variant_names[@]}"; do
     v=${variant_names[$k]}
     side "$k" "$b" "$(dir_of "$base")" "$n" "$flow"

@@ -51,3 +51,30 @@ side() {
   average "$top/$name.profile.tsv" "$opts" "${ps[@]}"
   headline "$name" "$top/$name.profile.tsv" "$5" "$top" "$long"
 }
+# jackknife NAME DIR N: DIR's first N parts averaged N times with part k left out, as OUT/NAME@N.jk/k.profile.tsv
+# (the baseline's options; kept when an earlier call made them). A mean over layers takes its error from
+# these (jk_means in analyse.sh): the layers' own errors are not independent, since neighbouring layers share
+# the shear-rate stencil and the Phi smoothing and a creeping core moves as one.
+jackknife() {
+  local dir=$out/$1@$3.jk k
+  [ ! -f "$dir/.complete" ] || return 0
+  mkdir -p "$dir"
+  mapfile -t ps < <(ls "$2"/parts/part-*.bins.h5 | head -n "$3")
+  # (a part left out from the middle leaves a gap in the window: allowed here)
+  for k in "${!ps[@]}"; do average "$dir/$((k + 1)).profile.tsv" "--allow-gaps" "${ps[@]:0:k}" "${ps[@]:k+1}"; done
+  touch "$dir/.complete"
+}
+# jk_headlines NAME N FLOW: the headline of each of OUT/NAME@N.jk's profiles as FLOW's (part k left out, the
+# other 19 long profiles as they are), OUT/NAME@N.jk/headlines/K.headline.tsv: a 20-flow number's jackknife
+# over this one flow's parts, the noise of a shift between two headlines that differ in this flow alone
+# (kept when an earlier call made them)
+jk_headlines() {
+  local dir=$out/$1@$2.jk f k
+  [ ! -f "$dir/.headlines" ] || return 0
+  for f in "$dir"/*.profile.tsv; do
+    k=$(basename "$f" .profile.tsv)
+    headline "$k" "$f" "$3" "$dir"
+    rm -rf "${dir:?}/$k/profiles"  # (the copies of the 20 profiles: only the headline is read)
+  done
+  touch "$dir/.headlines"
+}

@@ -5,7 +5,8 @@
 #         spread is 0 and nothing is resolved.
 #   late: the base's parts 6-10 as a run of 5. It is compared with the base cut to its first 5 parts (the
 #         cut), so its densest unflagged Phi_s and that value's shift and error are those of two profiles
-#         ngf-average makes here directly, and the same under the variant (the spread is |shift_v - shift|).
+#         ngf-average makes here directly, and the same under the variant (the spread is |shift_v - shift|);
+#         core.md's bins are those two profiles' layers, the run's errors its delete-one-part jackknife.
 # One analysis variant (Phi unsmoothed, which moves the densest Phi_s) keeps it to ~2 min.
 #   tests/scripts/cell-study.sh ROOT BUILD TMP
 set -euo pipefail
@@ -79,6 +80,45 @@ grep -q '^| same | done |' "$tmp/out/flow.md" || bad "flow.md: same is not done"
 rows=$(grep -c '^| same (10 parts) |' "$tmp/out/core.md" || true)
 [ "$rows" -ge 3 ] || bad "core.md: $rows bins for same"
 awk -F' [|] ' 'index($1, "| same (") == 1 && $3 != substr($4, 1, length($3)) {print "cell-study: core.md, same at " $2 ": " $3 " against " $4; bad = 1} END {exit bad}' "$tmp/out/core.md" || fail=1
+# core.md for late: each bin's base and run cells from the two profiles above (parts 1-5 and 6-10), and the
+# run's errors from its own delete-one-part jackknife, made here (parts 6-10, one left out each time)
+for k in 1 2 3 4 5; do
+  mapfile -t keep < <(ls "$tmp/runs/late/parts"/part-*.bins.h5 | sed "${k}d")
+  "$build/ngf-average" -q --check-equilibrium --min-strain 25 --allow-gaps "${keep[@]}" -o "$tmp/late-jk$k.profile.tsv" 2> /dev/null || [ $? = 3 ]
+done
+read -r _ _ _ _ < <(expect "")  # (early.profile.tsv and late.profile.tsv of the baseline again)
+awk -f "$root/lammps-inputs/table.awk" -f <(printf '%s' '
+  FILENAME != last {f++; last = FILENAME}
+  # files: 1 early (the base), 2 late (the run), 3-7 the run with one part left out
+  f <= 2 && (!$col["flags"] || $col["flags"] == FLAG_STRAIN) && $col["packing_fraction_smoothed"] >= 0.625 {
+    b = int(($col["packing_fraction_smoothed"] - 0.625) / 0.0025); s[f, b] += $col["normalized_fluidity"]; c[f, b]++; u[f, b] += !$col["flags"]
+    if (f == 2) bin_of[$col["layer"]] = b; if (b > bmax) bmax = b}
+  f >= 3 && ($col["layer"] in bin_of) {j[f, bin_of[$col["layer"]]] += $col["normalized_fluidity"]}
+  function cellof(side, b,   m, t, q) {
+    if (!c[side, b]) return ""
+    if (side == 1) return sprintf("%.3f (%d of %d)", s[1, b] / c[1, b], u[1, b], c[1, b])
+    m = 0; for (q = 3; q <= 7; q++) m += j[q, b] / c[2, b] / 5
+    t = 0; for (q = 3; q <= 7; q++) t += (j[q, b] / c[2, b] - m)^2
+    return sprintf("%.3f ± %.3f (%d of %d)", s[2, b] / c[2, b], sqrt(4 / 5 * t), u[2, b], c[2, b])}
+  END {for (b = 0; b <= bmax; b++) if (c[1, b] || c[2, b]) print b "|" cellof(1, b) "|" cellof(2, b)}') \
+  "$tmp/early.profile.tsv" "$tmp/late.profile.tsv" "$tmp"/late-jk{1,2,3,4,5}.profile.tsv > "$tmp/core.expected"
+[ "$(wc -l < "$tmp/core.expected")" -ge 3 ] || bad "core.md: fewer than 3 bins expected for late"
+while IFS='|' read -r b eb er; do  # (a side with no layer in a bin: an empty cell)
+  lo=$(awk -v b="$b" 'BEGIN {printf "%.4f", 0.625 + 0.0025 * b}')
+  row=$(awk -F' [|] ' -v lo="$lo" 'index($1, "| late (5 parts)") == 1 && index($2, lo "–") == 1' "$tmp/out/core.md")
+  [ -n "$row" ] || { bad "core.md: late has no bin from $lo"; continue; }
+  IFS='|' read -r _ _ _ cb cr _ <<<"$row"
+  cb=$(echo $cb) cr=$(echo $cr)
+  # the base's cell without its error (its jackknife is the cut's, tested through the run's), the run's whole
+  [ "$(sed 's/ ± [0-9.]*//' <<<"$cb")" = "$eb" ] || bad "core.md, late from $lo: base $cb, expected $eb"
+  [ "$cr" = "$er" ] || bad "core.md, late from $lo: run $cr, expected $er"
+done < "$tmp/core.expected"
+# the 20-flow numbers' shifts carry the jackknife's error (each side's headline with one part of the flow left
+# out at a time), the PDE RMS too: judged, not "no statistical error"
+for q in "PDE RMS, all" "A, chutes" "F's fitted zero"; do
+  IFS='|' read -r _ _ _ _ _ _ shift _ _ verdict _ <<<"$(cells late "$q")"
+  [[ $shift == *' ± '* && $verdict != *'not judged'* ]] || bad "late, $q: shift $shift, verdict $verdict (no jackknife error)"
+done
 # summary.md: a row per run
 for r in same late; do grep -q "^| $r |" "$tmp/out/summary.md" || bad "summary.md has no row for $r"; done
 # a second call keeps its analyses (nothing is made again) and writes the same tables

@@ -333,9 +333,17 @@ TEST(Collapses, CubicSmootherReproducesACubicInLogAndLogRmsCountsPerFamily) {
   const std::vector<double> model{1, 1, 1, 1}, obs{std::exp(0.1), std::exp(-0.1), std::exp(0.3), 0.0};
   const auto r = ngf::rheology::log_rms(pts, obs, model);
   EXPECT_EQ(r.skipped, 1u);
+  EXPECT_EQ(r.model_not_positive, 0u);  // the skipped point is y <= 0, not beyond the model's zero
   EXPECT_EQ(r.n[ngf::io::family_planar], 2u);
   EXPECT_EQ(r.n[4], 3u);
   EXPECT_NEAR(r.rms[ngf::io::family_planar], 0.1, 1e-12);
   EXPECT_NEAR(r.rms[ngf::io::family_chute], 0.3, 1e-12);
   EXPECT_NEAR(r.rms[4], std::sqrt((0.01 + 0.01 + 0.09) / 3), 1e-12);
+  // a model at or below zero where y > 0 (a point beyond a branch's zero) is skipped and counted as such,
+  // one at zero where y is too is skipped only
+  const auto z = ngf::rheology::log_rms(pts, {std::exp(0.1), 1.0, 1.0, 0.0}, {1, 0, -0.5, 0});
+  EXPECT_EQ(z.skipped, 3u);
+  EXPECT_EQ(z.model_not_positive, 2u);
+  EXPECT_EQ(z.n[4], 1u);
+  EXPECT_NEAR(z.rms[4], 0.1, 1e-12);
 }
