@@ -52,7 +52,8 @@ awkt() {
 # flags there), a line "GROUP MEAN SE LAYERS UNFLAGGED" each (SE 0: JK-DIR has fewer than 2 profiles).
 # MODE dense: "dense", the unflagged layers at Phi_s >= 0.63, and "core", the layers there flagged for their
 # strain alone (the creeping core, in no fit); MODE bins: the layers at Phi_s >= 0.625, unflagged or flagged
-# for their strain alone, in bins of 0.0025 in Phi_s (GROUP: the bin's index from 0.625).
+# for their strain alone, in bins of 0.0025 in Phi_s (GROUP: the bin's index from 0.625); MODE pooled: those
+# layers at Phi_s 0.635-0.645 in one group, "pooled" (where the gap's creeping core and its base's meet).
 jk_means() {
   local jk=()
   if [ -n "$3" ]; then jk=("$3"/*.profile.tsv); fi
@@ -62,6 +63,7 @@ jk_means() {
     f == 1 {fl = $col["flags"]; phi = $col["packing_fraction_smoothed"]; grp = ""
             if (mode == "dense" && phi >= 0.63) grp = (fl == 0 ? "dense" : (fl == FLAG_STRAIN ? "core" : ""))
             if (mode == "bins" && phi >= 0.625 && (!fl || fl == FLAG_STRAIN)) grp = int((phi - 0.625) / 0.0025)
+            if (mode == "pooled" && phi >= 0.635 && phi < 0.645 && (!fl || fl == FLAG_STRAIN)) grp = "pooled"
             if (grp == "") next
             if (!(grp in cnt)) gl[++ng] = grp
             of[$col["layer"]] = grp; cnt[grp]++; un[grp] += !fl; tot[grp] += $col["normalized_fluidity"]; next}
@@ -245,11 +247,16 @@ jk_se() {
 # core_rows ID LEFT-PROFILE LEFT-JK-DIR RIGHT-PROFILE RIGHT-JK-DIR
 core_rows() {
   local left right
-  left=$(jk_means bins "$2" "$3") right=$(jk_means bins "$4" "$5")
+  left=$(jk_means bins "$2" "$3"; jk_means pooled "$2" "$3") right=$(jk_means bins "$4" "$5"; jk_means pooled "$4" "$5")
   awk -v id="$1" '
-    {side = (FILENAME == "-" ? 1 : 2); cell[side, $1] = sprintf("%.3f ± %.3f (%d of %d)", $2, $3, $5, $4); if ($1 > bmax) bmax = $1}
+    {side = (FILENAME == "-" ? 1 : 2); cell[side, $1] = sprintf("%.3f ± %.3f (%d of %d)", $2, $3, $5, $4); m[side, $1] = $2; e[side, $1] = $3
+     if ($1 != "pooled" && $1 > bmax) bmax = $1}
     END {for (b = 0; b <= bmax; b++) if ((1, b) in cell || (2, b) in cell)
-           printf "| %s | %.4f–%.4f | %s | %s |\n", id, 0.625 + 0.0025 * b, 0.6275 + 0.0025 * b, cell[1, b], cell[2, b]}' - <(printf '%s\n' "$right") <<<"$left"
+           printf "| %s | %.4f–%.4f | %s | %s |\n", id, 0.625 + 0.0025 * b, 0.6275 + 0.0025 * b, cell[1, b], cell[2, b]
+         # the layers at Phi_s 0.635-0.645 pooled, and run - base with its error (two independent runs)
+         if ((1, "pooled") in cell && (2, "pooled") in cell)
+           printf "| %s | 0.635–0.645, pooled | %s | %s; run − base %+.3f ± %.3f |\n", id, cell[1, "pooled"], cell[2, "pooled"],
+                  m[2, "pooled"] - m[1, "pooled"], sqrt(e[1, "pooled"]^2 + e[2, "pooled"]^2)}' - <(printf '%s\n' "$right") <<<"$left"
 }
 # verdict_rows ID FACTOR N FLOW NUMBERS-DIR: the rows of one run, from NUMBERS-DIR/{baseline,VARIANT}.{base,run}
 verdict_rows() {
@@ -293,7 +300,7 @@ verdict_rows() {
         v = free ? "unaffected: the number does not depend on this flow" : (e > 0 ? (d * d >= 4 * t * t ? sprintf("**resolved** (%+.1f total errors)", d / t) : sprintf("no resolved shift (%+.1f total errors)", d / t)) \
                    : (t > 0 ? sprintf("not judged: no statistical error (%+.1f spreads)", d / t) : "not judged: no error"))
         vs = (c ? sprintf(" (%.2g)", sqrt(sb2 / c)) : ""); vr_s = (c ? sprintf(" (%.2g)", sqrt(sr2 / c)) : "")
-        printf "| %s | %s | %s | %.4g%s%s | %.4g%s%s | %+.3g%s | %s | %s | %s |\n", l, n, q, val[b], pmf(se[b]), vs, val[r], pmf(se[r]), vr_s, d, pmf(e), sp, range, v
+        printf "| %s | %s | %s | %.4g%s%s | %.4g%s%s | %+.3g%s | %s | %s | %s |\n", l, n, q, val[b], pmf(se[b]), vs, val[r], pmf(se[r]), vr_s, d, (free ? "" : pmf(e)), sp, range, v
         # summary.md: the shift ± its statistical error (the spread), in bold where resolved
         # (a shift with no statistical error: its value and the spread alone)
         cell = free ? "unaffected" : sprintf("%+.2g%s (%s)", d, e > 0 ? sprintf(" ± %.2g", e) : "", c ? sprintf("%.2g", spread) : "–")

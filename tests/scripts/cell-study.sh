@@ -92,26 +92,33 @@ awk -f "$root/lammps-inputs/table.awk" -f <(printf '%s' '
   # files: 1 early (the base), 2 late (the run), 3-7 the run with one part left out
   f <= 2 && (!$col["flags"] || $col["flags"] == FLAG_STRAIN) && $col["packing_fraction_smoothed"] >= 0.625 {
     b = int(($col["packing_fraction_smoothed"] - 0.625) / 0.0025); s[f, b] += $col["normalized_fluidity"]; c[f, b]++; u[f, b] += !$col["flags"]
-    if (f == 2) bin_of[$col["layer"]] = b; if (b > bmax) bmax = b}
+    if (f == 2) bin_of[$col["layer"]] = b; if (b > bmax) bmax = b
+    # (the pooled row: Phi_s 0.635-0.645)
+    if ($col["packing_fraction_smoothed"] >= 0.635 && $col["packing_fraction_smoothed"] < 0.645) {
+      s[f, "P"] += $col["normalized_fluidity"]; c[f, "P"]++; u[f, "P"] += !$col["flags"]; if (f == 2) pooled[$col["layer"]] = 1}}
   f >= 3 && ($col["layer"] in bin_of) {j[f, bin_of[$col["layer"]]] += $col["normalized_fluidity"]}
+  f >= 3 && ($col["layer"] in pooled) {j[f, "P"] += $col["normalized_fluidity"]}
   function cellof(side, b,   m, t, q) {
     if (!c[side, b]) return ""
     if (side == 1) return sprintf("%.3f (%d of %d)", s[1, b] / c[1, b], u[1, b], c[1, b])
     m = 0; for (q = 3; q <= 7; q++) m += j[q, b] / c[2, b] / 5
     t = 0; for (q = 3; q <= 7; q++) t += (j[q, b] / c[2, b] - m)^2
     return sprintf("%.3f ± %.3f (%d of %d)", s[2, b] / c[2, b], sqrt(4 / 5 * t), u[2, b], c[2, b])}
-  END {for (b = 0; b <= bmax; b++) if (c[1, b] || c[2, b]) print b "|" cellof(1, b) "|" cellof(2, b)}') \
+  END {for (b = 0; b <= bmax; b++) if (c[1, b] || c[2, b]) print b "|" cellof(1, b) "|" cellof(2, b)
+       if (c[1, "P"] && c[2, "P"]) print "pooled|" cellof(1, "P") "|" cellof(2, "P")}') \
   "$tmp/early.profile.tsv" "$tmp/late.profile.tsv" "$tmp"/late-jk{1,2,3,4,5}.profile.tsv > "$tmp/core.expected"
 [ "$(wc -l < "$tmp/core.expected")" -ge 3 ] || bad "core.md: fewer than 3 bins expected for late"
+grep -q '^pooled|' "$tmp/core.expected" || bad "core.md: no layers at Phi_s 0.635-0.645 on both sides of late (the pooled row goes untested)"
 while IFS='|' read -r b eb er; do  # (a side with no layer in a bin: an empty cell)
-  lo=$(awk -v b="$b" 'BEGIN {printf "%.4f", 0.625 + 0.0025 * b}')
+  if [ "$b" = pooled ]; then lo="0.635"; er="$er; run − base"; else lo=$(awk -v b="$b" 'BEGIN {printf "%.4f", 0.625 + 0.0025 * b}'); fi
   row=$(awk -F' [|] ' -v lo="$lo" 'index($1, "| late (5 parts)") == 1 && index($2, lo "–") == 1' "$tmp/out/core.md")
   [ -n "$row" ] || { bad "core.md: late has no bin from $lo"; continue; }
   IFS='|' read -r _ _ _ cb cr _ <<<"$row"
   cb=$(echo $cb) cr=$(echo $cr)
   # the base's cell without its error (its jackknife is the cut's, tested through the run's), the run's whole
   [ "$(sed 's/ ± [0-9.]*//' <<<"$cb")" = "$eb" ] || bad "core.md, late from $lo: base $cb, expected $eb"
-  [ "$cr" = "$er" ] || bad "core.md, late from $lo: run $cr, expected $er"
+  [[ $cr == "$er"* && ( $b != pooled || $cr == *"run − base"*" ± "* ) ]] || bad "core.md, late from $lo: run $cr, expected $er"
+  [ "$b" = pooled ] || [ "$cr" = "$er" ] || bad "core.md, late from $lo: run $cr, expected $er"
 done < "$tmp/core.expected"
 # the 20-flow numbers' shifts carry the jackknife's error (each side's headline with one part of the flow left
 # out at a time), the PDE RMS too: judged, not "no statistical error"
