@@ -8,7 +8,7 @@
 # and skips every other comment line, so the program sees only the data rows. window_dv0() is a
 # profile's sampling window in d/V0 (V0 = sqrt(6 P0/(pi rho_s)), P0 = kn/(kappa d), as in material.lmp);
 # flagged(f, bit) reads a layer's flags with the bits of src/io/profile_format.hpp (FLAG_WALL,
-# FLAG_STRAIN, FLAG_GRAINS).
+# FLAG_STRAIN, FLAG_GRAINS); jackknife_se(th, m) is the delete-one jackknife's error.
 BEGIN {FS = "\t"; FLAG_WALL = 1; FLAG_STRAIN = 2; FLAG_GRAINS = 4}
 /^# [a-zA-Z0-9_]+ = / {
   k = $0; sub(/^# /, "", k); sub(/ = .*/, "", k)
@@ -22,3 +22,12 @@ function window_dv0(   p0, v0) {
   return meta["averaged_window_s"] * v0 / meta["d_m"]
 }
 function flagged(f, bit) { return int(f / bit) % 2 == 1 }
+# jackknife_se(th, m): the delete-one jackknife error of the m estimates th[1..m], each made with one block
+# left out: sqrt((m - 1)/m sum (th_k - mean)^2) (0 with fewer than 2)
+function jackknife_se(th, m,   j, t, s2) {
+  if (m < 2) return 0
+  for (j = 1; j <= m; j++) t += th[j]
+  t /= m
+  for (j = 1; j <= m; j++) s2 += (th[j] - t)^2
+  return sqrt((m - 1) / m * s2)
+}

@@ -69,13 +69,11 @@ jk_means() {
             of[$col["layer"]] = grp; cnt[grp]++; un[grp] += !fl; tot[grp] += $col["normalized_fluidity"]; next}
     ($col["layer"] in of) {g = of[$col["layer"]]; jt[f, g] += $col["normalized_fluidity"]; jc[f, g]++}
     END {nj = f - 1
-         for (a = 1; a <= ng; a++) {g = gl[a]; se = 0
-           if (nj >= 2) {
-             for (j = 2; j <= f; j++) {
-               if (jc[j, g] != cnt[g]) {print "analyse.sh: the jackknife profile " j - 1 " lacks layers of group " g > "/dev/stderr"; exit 1}
-               th[j] = jt[j, g] / cnt[g]; m += th[j]}
-             m /= nj; s2 = 0; for (j = 2; j <= f; j++) s2 += (th[j] - m)^2; se = sqrt((nj - 1) / nj * s2); m = 0}
-           printf "%s %.6g %.6g %d %d\n", g, tot[g] / cnt[g], se, cnt[g], un[g]}}' "$2" "${jk[@]}"
+         for (a = 1; a <= ng; a++) {g = gl[a]
+           for (j = 2; j <= f; j++) {
+             if (jc[j, g] != cnt[g]) {print "analyse.sh: the jackknife profile " j - 1 " lacks layers of group " g > "/dev/stderr"; exit 1}
+             th[j - 1] = jt[j, g] / cnt[g]}
+           printf "%s %.6g %.6g %d %d\n", g, tot[g] / cnt[g], jackknife_se(th, nj), cnt[g], un[g]}}' "$2" "${jk[@]}"
 }
 # the numbers of one flow, each read in one place (flow.md and planar.md print them, verdicts.md compares
 # them):
@@ -234,10 +232,10 @@ numbers() {
 # side's jackknife ("none" where one of them lacks it or there are fewer than 2; 0 where all agree to
 # rounding: a number that does not depend on this flow, the gravity flows' A of a chute run)
 jk_se() {
-  awkt -v q="$1" '$col["parameter"] == q && $col["value"] ~ /^[-+]?[0-9.]/ {v[++m] = $col["value"]; t += $col["value"]}
+  awkt -v q="$1" '$col["parameter"] == q && $col["value"] ~ /^[-+]?[0-9.]/ {v[++m] = $col["value"]}
     END {if (m < 2 || m != ARGC - 1) {print "none"; exit}
-         t /= m; for (j = 1; j <= m; j++) s2 += (v[j] - t)^2; e = sqrt((m - 1) / m * s2)
-         printf "%.6g\n", (e <= 1e-9 * (t < 0 ? -t : t) ? 0 : e)}' "${@:2}"
+         e = jackknife_se(v, m); t = v[1] < 0 ? -v[1] : v[1]
+         printf "%.6g\n", (e <= 1e-9 * t ? 0 : e)}' "${@:2}"
 }
 # core.md, the dense end at equal Phi_s: a chute run's and its base's layers at Phi_s >= 0.625 over the same
 # parts, unflagged or flagged for their strain alone (the creeping core, in no fit), in bins of 0.0025 in
@@ -260,17 +258,18 @@ core_rows() {
 }
 # verdict_rows ID FACTOR N FLOW NUMBERS-DIR: the rows of one run, from NUMBERS-DIR/{baseline,VARIANT}.{base,run}
 verdict_rows() {
-  local id=$1 factor=$2 n=$3 flow=$4 nd=$5 qs q
+  local id=$1 factor=$2 n=$3 flow=$4 nd=$5 qs q extrap
   if [[ $flow == planar-* ]]; then qs=("${planar_quantities[@]}" "${headline_quantities[@]}"); else qs=("${chute_quantities[@]}" "${headline_quantities[@]}"); fi
   for q in "${qs[@]}"; do
     IFS='|' read -r key label kind <<<"$q"
     # F's zero beyond the densest data on both sides: the fit's extrapolation, the bound is the next row
     if [ "$key" = F_zero_phi ] && [ "$(awk '$1 == "F_zero_beyond_data" {n += ($2 == 1)} END {print n + 0}' "$nd/baseline.base" "$nd/baseline.run")" = 2 ]; then
-      label="$label, beyond the data on both sides (an extrapolation; the bound: the next row)"
+      label="$label, beyond the data on both sides (an extrapolation; the bound: the next row)" extrap=1
+    else extrap=0
     fi
     local files=("$nd/baseline.base" "$nd/baseline.run") v
     for v in "${variant_names[@]}"; do files+=("$nd/$v.base" "$nd/$v.run"); done
-    awk -v key="$key" -v l="$id ($factor)" -v n="$n" -v q="$label" -v k="$kind" -v cells="$out/summary.cells" -v id="$id" '
+    awk -v key="$key" -v l="$id ($factor)" -v n="$n" -v q="$label" -v k="$kind" -v cells="$out/summary.cells" -v id="$id" -v extrap="$extrap" '
       $1 == key {val[FILENAME] = $2; se[FILENAME] = $3; jse[FILENAME] = $4}
       function pmf(e) {return e > 0 ? sprintf(" ± %.2g", e) : " (no statistical error)"}
       function fmt(x, e) {return (x == "" || x == "none") ? "no layer" : sprintf("%.4g%s", x, pmf(e))}
@@ -299,12 +298,15 @@ verdict_rows() {
         free = (k == "shared" && jse[b] == "0" && jse[r] == "0" && d == 0)
         v = free ? "unaffected: the number does not depend on this flow" : (e > 0 ? (d * d >= 4 * t * t ? sprintf("**resolved** (%+.1f total errors)", d / t) : sprintf("no resolved shift (%+.1f total errors)", d / t)) \
                    : (t > 0 ? sprintf("not judged: no statistical error (%+.1f spreads)", d / t) : "not judged: no error"))
+        # (a zero beyond the data on both sides: the fit moves its extrapolation, which measures no zero)
+        res = (e > 0 && d * d >= 4 * t * t)
+        if (extrap && res) {v = sprintf("the extrapolation moves (%+.1f total errors): no measured shift of the zero", d / t); res = 0}
         vs = (c ? sprintf(" (%.2g)", sqrt(sb2 / c)) : ""); vr_s = (c ? sprintf(" (%.2g)", sqrt(sr2 / c)) : "")
         printf "| %s | %s | %s | %.4g%s%s | %.4g%s%s | %+.3g%s | %s | %s | %s |\n", l, n, q, val[b], pmf(se[b]), vs, val[r], pmf(se[r]), vr_s, d, (free ? "" : pmf(e)), sp, range, v
         # summary.md: the shift ± its statistical error (the spread), in bold where resolved
         # (a shift with no statistical error: its value and the spread alone)
-        cell = free ? "unaffected" : sprintf("%+.2g%s (%s)", d, e > 0 ? sprintf(" ± %.2g", e) : "", c ? sprintf("%.2g", spread) : "–")
-        print id "\t" key "\t" (e > 0 && d * d >= 4 * t * t ? "**" cell "**" : cell) >> cells}' \
+        cell = free ? "unaffected" : sprintf("%+.2g%s (%s)%s", d, e > 0 ? sprintf(" ± %.2g", e) : "", c ? sprintf("%.2g", spread) : "–", extrap ? ", extrapolated" : "")
+        print id "\t" key "\t" (res ? "**" cell "**" : cell) >> cells}' \
       "${files[@]}"
   done
 }
