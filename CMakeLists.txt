@@ -71,15 +71,35 @@ add_library(ngf
   src/rheology/collapses.cpp
   src/rheology/f_diagnostics.cpp
   src/tools/fit_command.cpp
+  src/tools/fit_render.cpp
   src/pde/fluidity_pde.cpp
   src/pde/a_scan.cpp
   src/pde/stopping.cpp
   src/tools/pde_command.cpp
   src/pde/profile_problem.cpp
   src/tools/compare_command.cpp
+  src/tools/compare_render.cpp
+  src/tools/compare_figures.cpp
   src/tools/accuracy.cpp
   src/tools/hstop_command.cpp
+  src/tools/hstop_render.cpp
   src/tools/systematics.cpp
+  src/stats/jackknife.cpp
+  src/stats/paired.cpp
+  src/stats/group_mean.cpp
+  src/io/comparison_summary.cpp
+  src/io/study_plan.cpp
+  src/io/chain_ledger.cpp
+  src/study/cell_study.cpp
+  src/study/sampling_goal.cpp
+  src/study/long_status.cpp
+  src/study/cost.cpp
+  src/tools/ledger_command.cpp
+  src/tools/long_status_command.cpp
+  src/tools/study_command.cpp
+  src/tools/study_render.cpp
+  src/tools/bracket_command.cpp
+  src/stats/bracket.cpp
 )
 target_include_directories(ngf PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(ngf PRIVATE ${HDF5_INCLUDE_DIRS})
@@ -94,7 +114,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_G
 endif()
 target_compile_options(ngf PRIVATE ${NGF_WARNINGS})
 
-set(NGF_TOOLS ngf-bin ngf-average ngf-fit ngf-pde-solve ngf-compare ngf-accuracy ngf-systematics ngf-hstop)
+set(NGF_TOOLS ngf-bin ngf-average ngf-fit ngf-pde-solve ngf-compare ngf-accuracy ngf-systematics ngf-hstop ngf-study)
 foreach(tool ${NGF_TOOLS})
   add_executable(${tool} apps/${tool}.cpp)
   target_link_libraries(${tool} PRIVATE ngf CLI11::CLI11)
@@ -114,6 +134,7 @@ set(NGF_NAME_ngf-compare "the three fluidities per flow and family, report and f
 set(NGF_NAME_ngf-accuracy "a profile's noise and its difference from a reference run")
 set(NGF_NAME_ngf-systematics "the spread of the headline numbers over analysis variants")
 set(NGF_NAME_ngf-hstop "NGF's stopping height on a rough incline from a fitted mu(I) and A")
+set(NGF_NAME_ngf-study "a study's tables (means, errors, shifts, verdicts) from its plan")
 find_program(HELP2MAN help2man)
 if(HELP2MAN)
   set(NGF_MAN_PAGES)

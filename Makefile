@@ -235,7 +235,7 @@ long-status: build
 
 # the long chains' CPU ledger into data-samples/README.md (between the ledger markers)
 # (each table whole before it is spliced in: a ledger that fails changes nothing)
-ledger:
+ledger: build
 	@scripts/ledger.sh data-samples/long > data-samples/.ledger.md && scripts/splice.sh ledger data-samples/README.md < data-samples/.ledger.md
 	@if [ -d data-samples/cell-study ]; then scripts/ledger.sh data-samples/cell-study > data-samples/.ledger.md && \
 	  scripts/splice.sh cell-ledger data-samples/README.md < data-samples/.ledger.md; fi

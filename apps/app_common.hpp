@@ -45,6 +45,14 @@ inline std::string remedy_hint(core::Remedy r) {
     case core::Remedy::newton_solver: return "; use --method newton";
     case core::Remedy::allow_gaps: return "; give the missing part, or --allow-gaps to average across the gap";
     case core::Remedy::rebin_with_velocity_square: return "; rerun ngf-bin, or use --mean-velocity interpolated";
+    case core::Remedy::drop_or_trust_density:
+      return "; drop --rho-s (the masses give it), or give --trust rho-s if the dump's masses are not the grains' own";
+    case core::Remedy::drop_or_trust_diameter:
+      return "; drop --d (the diameters give it), or give --trust d if the dump's diameters are not the grains' own";
+    case core::Remedy::drop_or_trust_time_step:
+      return "; drop --dt (ITEM: TIME gives the times), or give --trust dt if the dump's times are not the run's";
+    case core::Remedy::check_metadata: return "; is --meta the metadata of this run? (--trust rho-s, d or dt keeps its value)";
+    case core::Remedy::give_units: return "; give --units lj, or --units si if the numbers are SI";
   }
   return "";
 }

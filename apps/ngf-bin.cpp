@@ -106,9 +106,14 @@ int main(int argc, char** argv) {
                         "2 (disks in a plane: LAMMPS dimension 2) or 3; default: the metadata's, else from the data (no "
                         "grain moving along an axis in a box thinner than two grains there is 2-D). In 2-D: area "
                         "fractions, stresses in N/m, rho_s per area (from the grains' masses unless --rho-s)");
+  std::vector<std::string> trust;
+  ngf::apps::add_word_list(app, "--trust", trust, {"rho-s", "d", "dt"},
+                           "keep these given values (--rho-s, --d, --dt or --meta's) where the dump's own masses, diameters or "
+                           "ITEM: TIME contradict them (refused otherwise; recorded in the output either way)");
   ngf::apps::add_number(app, "-j,--threads", o.threads, "worker threads", Sign::positive);
   ngf::apps::add_quiet(app, quiet, "no progress on stderr");
   return ngf::apps::run_tool(app, "ngf-bin", argc, argv, [&](const ngf::core::Provenance& prov) {
+    for (const auto& t : trust) (t == "rho-s" ? o.trust_rho_s : t == "d" ? o.trust_d : o.trust_dt) = true;
     // the selection as asked, for the output's header (the command line has it too, in the provenance)
     for (const char* name : {"--frames", "--timesteps", "--time-window"})
       if (app.count(name))

@@ -61,7 +61,7 @@ main() {
     # during a run would change it midway; the copy also records what made the data
     mkdir -p "$out/deck"
     cp "$here/in.flow" "$here/chain-setup.lmp" "$here/material.lmp" "$here/fixed-volume.lmp" "$here/metadata.lmp" "$here/scale-$scale.lmp" \
-       "$here/part-done.sh" "$here/part-goal.sh" "$here/table.awk" "$out/deck/"
+       "$here/part-done.sh" "$here/part-goal.sh" "$out/deck/"
     [ ! -f "$here/scale-$scale.flows.tsv" ] || cp "$here/scale-$scale.flows.tsv" "$out/deck/"
     : > "$out/chain/args"
     [ $# -eq 0 ] || printf '%s\n' "$@" > "$out/chain/args"
@@ -92,8 +92,8 @@ main() {
   hook=()
   if [ -n "${NGF_BIN:-}" ]; then
     hook=(-var part_hook "deck/part-done.sh" -var part_hook_on 1)
-    # (ngf-average too: the goal check after each part runs it)
-    chain_copy_tools "$out" "$NGF_BIN" "$(dirname "$NGF_BIN")/ngf-average" || die "the leg's tools are not there"
+    # (ngf-average and ngf-study too: the goal check after each part runs them)
+    chain_copy_tools "$out" "$NGF_BIN" "$(dirname "$NGF_BIN")/ngf-average" "$(dirname "$NGF_BIN")/ngf-study" || die "the leg's tools are not there"
     if [ -n "${NGF_KEEP_DUMPS:-}" ]; then touch "$out/chain/keep-dumps"; else rm -f "$out/chain/keep-dumps"; fi
   fi
 

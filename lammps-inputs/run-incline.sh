@@ -79,8 +79,7 @@ main() {
   done
   mapfile -t extra < "$out/chain/args"
   kappa=$(plan kappa)
-  # tau/dt = sqrt(500 kappa) at G = g0 (material.lmp: dt = sqrt(m/(50 kn)), kn = kappa P0 d, g0 = 0.1 P0 d^2/m)
-  steps_per_tau=$(awk -v k="$kappa" 'BEGIN {printf "%d", sqrt(500 * k) + 0.5}')
+  steps_per_tau=$(chain_steps_per_tau "$kappa")
   tau_steps() { awk -v t="$1" -v s="$steps_per_tau" 'BEGIN {printf "%d", t * s + 0.5}'; }
   approach_steps=$(tau_steps "$(plan approach_tau)") part_steps=$(tau_steps "$(plan part_tau)")
   part_frames=$(plan part_frames)

@@ -13,9 +13,19 @@
 # - a metadata key is named only by its owner (src/io/metadata_keys.hpp): no string literal equal to a
 #   key elsewhere in src/ ({"flow", "1"}, a table column of that name, and lines saying "not key" aside);
 #   a parameter name only by src/io/parameters.hpp (io::param; the headline and PDE formats own theirs).
+# - arithmetic on measured numbers lives in the tested library, not in the scripts: no awk arithmetic
+#   (scripts/awk-arithmetic.pl: an operator between operands, += or -=, a numeric function) in the shell
+#   and awk files under studies/, lammps-inputs/ and scripts/ beyond what scripts/arithmetic-allowed.tsv
+#   lists for that file (FILE, lines, why: a LAMMPS variable from the run's parameters, CPU bookkeeping,
+#   or not yet moved); a file with fewer such lines than listed is a stale entry, also a breach. (Shell
+#   arithmetic, $(( )), is integer only: counting.) Chains' deck copies (*/deck/) are their runs' record.
+# - each formula in one place: the steps per tau (sqrt(500 kappa)) and the stiffness's step scaling
+#   (sqrt(kappa/1e4)) in lammps-inputs/chain-lib.sh, V0 (sqrt(6 P0/(pi rho_s))) in src/core/material.hpp,
+#   the dense end's Phi_s (0.63) as rheology::dense_end_phi, nowhere else in the scripts or src/.
 #   scripts/check-contracts.sh [ROOT]     (ROOT holds src/ and apps/; default: the repository)
 set -euo pipefail
-root=${1:-$(cd "$(dirname "$0")/.." && pwd)}
+here=$(cd "$(dirname "$0")" && pwd)
+root=${1:-$(cd "$here/.." && pwd)}
 cd "$root"
 [ -d src ] || { echo "no src/ under $root"; exit 1; }
 bad=0
@@ -68,5 +78,37 @@ if [ -f "$params_owner" ]; then
       while ($c =~ /"((?:[^"\\]|\\.)*)"/g) { my $w = $1; if ($w =~ /^(?:$k)$/) { print "$ARGV:$.\n"; last } } close ARGV if eof' "$pattern" |
     grep -v -e "^$params_owner:" -e '^src/io/headline_format.hpp:' -e '^src/io/pde_format.hpp:' || true)
 fi
-[ "$bad" = 0 ] && echo "contracts: one number parser, no shell and no option names in the library, profile columns named by their owner, metadata keys and parameter names by theirs"
+# arithmetic in the scripts' awk programs, against the allowed list (FILE<TAB>LINES<TAB>WHY)
+allowed=scripts/arithmetic-allowed.tsv
+declare -A allow=() allow_line=()
+if [ -f "$allowed" ]; then
+  k=0
+  while IFS=$'\t' read -r f n _; do k=$((k + 1)); [[ -z $f || $f == \#* ]] || { allow[$f]=$n; allow_line[$f]=$k; }; done < "$allowed"
+fi
+mapfile -t script_files < <(find studies lammps-inputs scripts \( -name '*.sh' -o -name '*.awk' \) -not -path '*/deck/*' -not -path scripts/check-contracts.sh 2> /dev/null | sort)
+declare -A found=() hits=()
+if [ "${#script_files[@]}" -gt 0 ]; then
+  while IFS=: read -r f l; do found[$f]=$(( ${found[$f]:-0} + 1 )); hits[$f]+="$f:$l "; done < <(perl "$here/awk-arithmetic.pl" "${script_files[@]}")
+fi
+for f in "${!found[@]}"; do
+  if [ "${found[$f]}" -gt "${allow[$f]:-0}" ]; then
+    for h in ${hits[$f]}; do echo "$h: arithmetic in an awk program (${found[$f]} such lines, $allowed allows ${allow[$f]:-0}): put it in the library"; done
+    bad=1
+  fi
+done
+for f in "${!allow[@]}"; do
+  if [ "${found[$f]:-0}" -lt "${allow[$f]}" ]; then echo "$allowed:${allow_line[$f]}: $f has ${found[$f]:-0} lines of awk arithmetic, the list allows ${allow[$f]}: lower it"; bad=1; fi
+done
+# each formula in one place
+formula() {  # PATTERN OWNER WHAT: code (comments and strings aside) matching PATTERN outside OWNER
+  report "$3 outside its one place ($2)" < <(find studies lammps-inputs scripts src apps \( -name '*.sh' -o -name '*.awk' -o -name '*.[ch]pp' \) \
+      -not -path '*/deck/*' -not -path scripts/check-contracts.sh -not -path "$2" -print0 2> /dev/null | sort -z |
+    xargs -0 -r perl -ne 'BEGIN {$p = shift @ARGV} next if /another quantity/; my $c = $_; $c =~ s{//.*}{}; $c =~ s{^\s*#.*}{};
+      $c =~ s/"(?:[^"\\]|\\.)*"/""/g; print "$ARGV:$.\n" if $c =~ /$p/; close ARGV if eof' "$1" || true)
+}
+formula 'sqrt\(500 ?\*' lammps-inputs/chain-lib.sh "the steps per tau, sqrt(500 kappa),"
+formula 'sqrt\([a-z_]+ ?/ ?1e4\)' lammps-inputs/chain-lib.sh "the stiffness's step scaling, sqrt(kappa/1e4),"
+formula 'sqrt\(6 ?\* ?[a-zA-Z_0-9]+ ?/ ?\(' src/core/material.hpp "V0 = sqrt(6 P0/(pi rho_s))"
+formula '(^|[^0-9.])0\.63([^0-9]|$)' src/rheology/f_diagnostics.hpp "the dense end's Phi_s, 0.63 (rheology::dense_end_phi),"
+[ "$bad" = 0 ] && echo "contracts: one number parser, no shell and no option names in the library, profile columns named by their owner, metadata keys and parameter names by theirs, no awk arithmetic beyond $allowed, each formula in one place"
 exit "$bad"

@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # Fails on an include that runs up the library's layers (README, "Layout"): a file in a folder of
 # src/ (or in apps/) may include only its own folder and the folders of lower layers:
-#   core < io < dump < analysis < binning < averaging, rheology < pde < tools < apps
-# (averaging and rheology are side by side: neither includes the other). Lists every violation as
+#   core < stats < io < dump < analysis < binning < averaging, rheology < pde, study < tools < apps
+# (averaging and rheology are side by side, and pde and study: neither includes the other). Lists every violation as
 # FILE:LINE: FOLDER includes HIGHER, exit 1; exit 0 when there are none.
 #   scripts/check-layering.sh [ROOT]     (ROOT holds src/ and apps/; default: the repository)
 set -euo pipefail
 root=${1:-$(cd "$(dirname "$0")/.." && pwd)}
-declare -A rank=([core]=0 [io]=1 [dump]=2 [analysis]=3 [binning]=4 [averaging]=5 [rheology]=5 [pde]=6
-                 [tools]=7 [apps]=8)
+declare -A rank=([core]=0 [stats]=1 [io]=2 [dump]=3 [analysis]=4 [binning]=5 [averaging]=6 [rheology]=6 [pde]=7
+                 [study]=7 [tools]=8 [apps]=9)
 bad=0 files=0
 while IFS= read -r f; do
   files=$((files + 1))

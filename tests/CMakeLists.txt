@@ -15,6 +15,7 @@ add_executable(ngf_unit_tests
   unit/test_accuracy.cpp
   unit/test_core.cpp
   unit/test_formats.cpp
+  unit/test_stats.cpp
 )
 target_link_libraries(ngf_unit_tests PRIVATE ngf GTest::gtest_main ZLIB::ZLIB zstd::libzstd_shared)
 target_compile_definitions(ngf_unit_tests PRIVATE NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
@@ -34,6 +35,7 @@ function(ngf_cli_test name source)
     NGF_ACCURACY="$<TARGET_FILE:ngf-accuracy>"
     NGF_SYSTEMATICS="$<TARGET_FILE:ngf-systematics>"
     NGF_HSTOP="$<TARGET_FILE:ngf-hstop>"
+    NGF_STUDY="$<TARGET_FILE:ngf-study>"
     NGF_SAMPLES="${PROJECT_SOURCE_DIR}/data-samples"
     NGF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
@@ -45,6 +47,7 @@ target_include_directories(ngf_cli_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 ngf_cli_test(ngf_cli_average_tests cli/test_cli_average.cpp)
 ngf_cli_test(ngf_cli_chain_tests cli/test_cli_chain.cpp)
 ngf_cli_test(ngf_cli_guard_tests cli/test_cli_guard.cpp)
+ngf_cli_test(ngf_cli_study_tests cli/test_cli_study.cpp)
 
 # the library's layers (README, Layout): no include runs up them; and the check refuses a tree where one does
 set(NGF_LAYERING ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh)
@@ -57,11 +60,16 @@ add_test(NAME layering.violation-refused
 add_test(NAME part-goal COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/part-goal.sh ${PROJECT_SOURCE_DIR}
          $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/part-goal)
 # the long chains' CPU ledger (scripts/ledger.sh), superseded runs counted, on a made-up run root
-add_test(NAME ledger COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/ledger.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/ledger)
+add_test(NAME ledger COMMAND ${CMAKE_COMMAND} -E env BUILD=$<TARGET_FILE_DIR:ngf-study>
+         ${CMAKE_CURRENT_SOURCE_DIR}/scripts/ledger.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/ledger)
 # the systematics command reproduces its bundled tables (docs/systematics.md; ~3.5 min)
 add_test(NAME systematics COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/systematics.sh ${PROJECT_SOURCE_DIR}
          $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/systematics)
 set_tests_properties(systematics PROPERTIES TIMEOUT 900)
+# the stopping-height bisection (studies/incline/hstop.sh) over a stand-in lmp with a known threshold: the
+# steps are ngf-study bracket's, an undecided layer is rerun twice as long, the ends are checked
+add_test(NAME hstop-bisection COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/hstop.sh ${PROJECT_SOURCE_DIR}
+         $<TARGET_FILE_DIR:ngf-study> ${CMAKE_CURRENT_BINARY_DIR}/tmp/hstop-bisection)
 # the cell study's verdicts (studies/cell/analyse.sh) on made-up runs of the long chute-fv-90's parts whose
 # shifts are known: its own parts (every shift 0), its later half against its earlier, core.md's bins and
 # their jackknife errors (~6 min: 30 jackknife headlines of ~8 s)
@@ -91,12 +99,13 @@ set_tests_properties(python-recipe PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME long-status COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/long-status.sh ${PROJECT_SOURCE_DIR}
          $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/long-status)
 
-# the code's contracts (one number parser, no shell in the library, profile columns named by their owner);
-# and the check refuses a tree that breaks each
+# the code's contracts (one number parser, no shell in the library, profile columns named by their owner, no
+# awk arithmetic in the scripts beyond the allowed list, each formula in one place); and the check refuses a
+# tree that breaks each (a study script's awk sum, a second steps-per-tau formula, a stale allowed entry)
 set(NGF_CONTRACTS ${PROJECT_SOURCE_DIR}/scripts/check-contracts.sh)
 add_test(NAME contracts COMMAND ${NGF_CONTRACTS} ${PROJECT_SOURCE_DIR})
 add_test(NAME contracts.violations-refused
-         COMMAND sh -c "! '${NGF_CONTRACTS}' \"$0\" >/dev/null && test \"$('${NGF_CONTRACTS}' \"$0\" | cut -d: -f1,2 | sort -u | tr '\\n' ' ')\" = 'src/tools/bad.cpp:12 src/tools/bad.cpp:13 src/tools/bad.cpp:15 src/tools/bad.cpp:6 src/tools/bad.cpp:7 src/tools/bad.cpp:8 src/tools/bad.cpp:9 '"
+         COMMAND sh -c "! '${NGF_CONTRACTS}' \"$0\" >/dev/null && test \"$('${NGF_CONTRACTS}' \"$0\" | cut -d: -f1,2 | sort -u | tr '\\n' ' ')\" = 'scripts/arithmetic-allowed.tsv:2 src/tools/bad.cpp:12 src/tools/bad.cpp:13 src/tools/bad.cpp:15 src/tools/bad.cpp:6 src/tools/bad.cpp:7 src/tools/bad.cpp:8 src/tools/bad.cpp:9 studies/bad.sh:3 studies/bad.sh:4 '"
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/contract-violation)
 
 # run-flow.sh hands the caller's -var to LAMMPS before the scale's per-flow knobs, so they override them

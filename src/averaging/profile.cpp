@@ -1,4 +1,5 @@
 #include "averaging/profile.hpp"
+#include "stats/jackknife.hpp"
 #include "io/metadata_keys.hpp"
 
 #include <algorithm>
@@ -311,13 +312,10 @@ Profile compute_profile(const io::LayerSeries& s, std::size_t first, std::size_t
   }
   Deriver derive(g, ps, pr.window_s, pr.gradient_half_layers);
   derive(total, pr.value);
-  // delete-one-block jackknife: var = (nb - 1)/nb * sum_b (q_b - mean)^2, accumulated with Welford's
-  // update (no cancellation for fields whose error is tiny next to their value)
-  std::array<std::vector<double>, quantity_count> mean, m2, q;
-  for (int k = 0; k < quantity_count; ++k) {
-    mean[k].assign(L, 0.0);
-    m2[k].assign(L, 0.0);
-  }
+  // delete-one-block jackknife (stats/jackknife.hpp): each field again from the blocks but one
+  std::array<std::vector<stats::Jackknife>, quantity_count> jk;
+  std::array<std::vector<double>, quantity_count> q;
+  for (int k = 0; k < quantity_count; ++k) jk[k].assign(L, stats::Jackknife{});
   Means loo;
   for (std::size_t b = 0; b < nb; ++b) {
     for (int p = 0; p < primary_count; ++p) {
@@ -327,16 +325,11 @@ Profile compute_profile(const io::LayerSeries& s, std::size_t first, std::size_t
     }
     derive(loo, q);
     for (int k = 0; k < quantity_count; ++k)
-      for (std::size_t j = 0; j < L; ++j) {
-        const double delta = q[k][j] - mean[k][j];
-        mean[k][j] += delta / static_cast<double>(b + 1);
-        m2[k][j] += delta * (q[k][j] - mean[k][j]);
-      }
+      for (std::size_t j = 0; j < L; ++j) jk[k][j].add(q[k][j]);
   }
   for (int k = 0; k < quantity_count; ++k) {
     pr.error[k].assign(L, 0.0);
-    for (std::size_t j = 0; j < L; ++j)
-      pr.error[k][j] = std::sqrt(static_cast<double>(nb - 1) / static_cast<double>(nb) * m2[k][j]);
+    for (std::size_t j = 0; j < L; ++j) pr.error[k][j] = jk[k][j].standard_error();
   }
   for (std::size_t j = 0; j < L; ++j) {
     if (pr.value[q_strain][j] < ps.min_strain) pr.flags[j] |= flag_strain;

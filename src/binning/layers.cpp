@@ -36,6 +36,22 @@ bool has_flowing_grains(const GrainClasses& c, const dump::Frame& f) {
   return false;
 }
 
+FrameCarries frame_carries(const GrainClasses& c, const dump::Frame& f, int dimension) {
+  FrameCarries k;
+  double rho = 0, d = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (!is_flow(c, f.type[i])) continue;
+    ++k.grains;
+    d += f.diameter[i];
+    if (!f.mass.empty()) rho += f.mass[i] / grain_measure(f.diameter[i], dimension);
+  }
+  if (k.grains) {
+    k.mean_diameter = d / static_cast<double>(k.grains);
+    if (!f.mass.empty()) k.density = rho / static_cast<double>(k.grains);
+  }
+  return k;
+}
+
 Plane find_plane(const dump::Frame& f, int normal_axis, int asked) {
   double largest = 0;
   for (double di : f.diameter) largest = std::max(largest, di);

@@ -42,6 +42,16 @@ GrainClasses resolve_wall_types(const GrainClasses& c, const dump::Frame& first)
 // Whether the frame has a grain of a flowing type (a pour's first frames have none).
 bool has_flowing_grains(const GrainClasses& c, const dump::Frame& f);
 
+// What a frame's own columns say of the numbers a user (or a default) also sets, over its flowing grains
+// (wall grains may be made heavier or of one size): the solid density, their masses over their volumes
+// (areas in 2-D; none without a mass column) and their mean diameter. Compared with the given values by
+// the tool. (The time step ITEM: TIME gives takes two frames: a run may reset its timestep, not its time.)
+struct FrameCarries {
+  std::optional<double> density, mean_diameter;
+  std::size_t grains = 0;
+};
+FrameCarries frame_carries(const GrainClasses& c, const dump::Frame& f, int dimension);
+
 // The run's dimension from a frame in the layers' frame (dump::axis_permutation(normal_axis)):
 // 2 when no grain moves along a horizontal axis (LAMMPS's dimension 2 keeps every grain in the plane)
 // and the box is thinner than two of its largest grains there, or 2 is asked; else 3. asked (2 or 3,

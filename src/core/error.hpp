@@ -24,6 +24,11 @@ enum class Remedy {
   allow_gaps,            // parts of a chain with one missing between them
   give_f_start,          // 2-D profiles: the paper's 3-D F(Phi) is no start for area fractions
   give_dimension,        // the data do not tell a 2-D run from a 3-D one
+  drop_or_trust_density,   // a solid density given that the grains' masses contradict
+  drop_or_trust_diameter,  // a grain diameter given that the grains' diameters contradict
+  drop_or_trust_time_step, // a time step given that the dump's ITEM: TIME contradicts
+  check_metadata,          // the metadata file contradicts the dump (another run's?)
+  give_units,              // SI assumed, but the data look like lj units
 };
 
 class Error : public std::runtime_error {

@@ -19,4 +19,12 @@ inline std::string format(const char* spec, double x) {
   return b;
 }
 
+// words joined with a separator ("a,b,c")
+template <class Words>
+std::string joined(const Words& words, const char* sep = ",") {
+  std::string s;
+  for (const auto& w : words) s += (s.empty() ? "" : sep) + std::string(w);
+  return s;
+}
+
 }  // namespace ngf::core

@@ -15,6 +15,9 @@ inline constexpr const char* free_surface_m = "free_surface_m";
 inline constexpr const char* free_surface_sd_m = "free_surface_sd_m";
 inline constexpr const char* scale = "scale";
 inline constexpr const char* kappa = "kappa";
+inline constexpr const char* kn_N_per_m = "kn_N_per_m";
+inline constexpr const char* averaged_window_s = "averaged_window_s";  // ngf-average: the sampled window
+inline constexpr const char* averaged_last_timestep = "averaged_last_timestep";  // ngf-average: its last frame's timestep
 inline constexpr const char* units = "units";  // "lj"; absent: SI
 inline constexpr const char* dimension = "dimension";  // "2": disks in a plane (LAMMPS dimension 2); absent: 3
 // the material and the forcing
@@ -25,6 +28,10 @@ inline constexpr const char* V_wall_m_per_s = "V_wall_m_per_s";
 inline constexpr const char* gravity_m_per_s2 = "gravity_m_per_s2";
 inline constexpr const char* gravity_dump_frame_m_per_s2 = "gravity_dump_frame_m_per_s2";
 inline constexpr const char* dt_s = "dt_s";
+// where ngf-bin took rho_s, d and dt from, and what the dump's own columns said of them
+inline constexpr const char* rho_s_source = "rho_s_source";
+inline constexpr const char* d_source = "d_source";
+inline constexpr const char* dt_source = "dt_source";
 // the grains' classes
 inline constexpr const char* flow_types = "flow_types";
 inline constexpr const char* bottom_wall_types = "bottom_wall_types";

@@ -1,4 +1,8 @@
 #include "io/profile_format.hpp"
+
+#include "core/format.hpp"
+#include "core/material.hpp"
+#include "core/number.hpp"
 #include "io/metadata_keys.hpp"
 
 #include "core/error.hpp"
@@ -32,7 +36,7 @@ const std::array<QuantityInfo, quantity_count> quantity_info = {{
 }};
 
 namespace {
-const std::array<Column, 4> kLayerColumns = {{{"layer", "1"}, {profile_z_column, "m"}, {"z_over_d", "1"}, {profile_flags_column, "1"}}};
+const std::array<Column, 4> kLayerColumns = {{{"layer", "1"}, {profile_z_column, "m"}, {profile_z_over_d_column, "1"}, {profile_flags_column, "1"}}};
 }  // namespace
 
 void set_profile_columns(Table& t, ProfileColumns c) {
@@ -65,6 +69,7 @@ ProfileFile read_profile(Table table) {
   p.layer_col_ = t.find_column(kLayerColumns[0].name);
   p.z_col_ = t.find_column(profile_z_column);
   p.flags_col_ = t.find_column(profile_flags_column);
+  p.z_over_d_col_ = t.find_column(profile_z_over_d_column);
   for (int q = 0; q < quantity_count; ++q) {
     p.value_col_[q] = t.find_column(quantity_info[q].name);
     p.error_col_[q] = t.find_column(std::string(quantity_info[q].name) + "_se");
@@ -132,6 +137,51 @@ FlowFamily ProfileFile::family() const {
 double ProfileFile::d() const { return table.meta.number(io::key::d_m); }
 double ProfileFile::rho_s() const { return table.meta.number(io::key::rho_s_kg_per_m3); }
 double ProfileFile::layer_width() const { return table.meta.number(io::key::layer_width_m); }
+std::string steadiness_key(Quantity q, bool creeping) {
+  return std::string("steadiness_") + (creeping ? "creeping_" : "") + quantity_info[q].name;
+}
+std::string equilibrium_key(const std::string& component, const std::string& field) {
+  return "equilibrium_" + component + "_" + field;
+}
+std::optional<double> ProfileFile::equilibrium_rms_rel(const std::string& component) const {
+  const std::string k = equilibrium_key(component, "rms_rel");
+  if (!table.meta.has(k)) return std::nullopt;
+  return table.meta.number(k);
+}
+std::string steadiness_text(const SteadinessEntry& d) {
+  return "resolved " + std::to_string(d.resolved) + " of " + std::to_string(d.layers) + " (" + core::format("%.2f", d.expected_by_chance) +
+         " by chance), mean shift " + core::format("%+.4g", d.mean_shift) + ", largest " + core::format("%.2f", d.max_sigma) +
+         " sigma at z = " + core::format("%.2f", d.z_over_d_at_max) + " d";
+}
+std::optional<SteadinessEntry> ProfileFile::steadiness(Quantity q, bool creeping) const {
+  const std::string key = steadiness_key(q, creeping);
+  const std::string* t = table.meta.find(key);
+  if (!t) return std::nullopt;
+  // "resolved R of N (E by chance), mean shift S, largest M sigma at z = Z d"
+  std::vector<std::string> w;
+  std::string cur;
+  for (char c : *t + " ") {
+    if (c == ' ' || c == '(' || c == ')' || c == ',') {
+      if (!cur.empty()) w.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  auto num = [&](std::size_t k) {
+    // (the mean shift is written with its sign, "+0.0014")
+    const auto v = k < w.size() ? core::number_field(w[k][0] == '+' ? w[k].substr(1) : w[k]) : std::nullopt;
+    if (!v) throw core::InputError(table.source + ": " + key + " '" + *t + "' is not a steadiness line");
+    return *v;
+  };
+  if (w.size() != 18 || w[0] != "resolved" || w[2] != "of" || w[8] != "shift" || w[10] != "largest")
+    throw core::InputError(table.source + ": " + key + " '" + *t + "' is not a steadiness line");
+  return SteadinessEntry{static_cast<std::size_t>(num(1)), static_cast<std::size_t>(num(3)), num(4), num(9), num(11), num(16)};
+}
+double ProfileFile::window_d_over_V0() const {
+  const Header& m = table.meta;
+  return core::in_d_over_V0(m.number(key::averaged_window_s), m.number(key::kn_N_per_m), m.number(key::kappa), d(), rho_s());
+}
 std::string ProfileFile::equilibrium() const {
   const std::string* e = table.meta.find("equilibrium_pass");
   return e ? *e : "not checked";

@@ -4,6 +4,7 @@
 // standard error (QUANTITY and QUANTITY_se columns), under metadata lines. The format's one owner: the
 // writer builds its columns here and the readers get typed columns, never names.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,7 @@ inline constexpr const char* profile_format_tag = "ngf-profile 1";
 // the layer columns' names (for tools that read profiles and PDE outputs alike, by name)
 inline constexpr const char* profile_z_column = "z";
 inline constexpr const char* profile_flags_column = "flags";
+inline constexpr const char* profile_z_over_d_column = "z_over_d";
 // the flags column: why a layer is left out of the comparisons (0: it is not)
 enum LayerFlag : unsigned {
   flag_wall = 1,    // centre within the wall exclusion of either wall
@@ -85,6 +87,19 @@ struct ProfileColumns {
 };
 void set_profile_columns(Table& t, ProfileColumns c);
 
+// The window's halves compared, per quantity (ngf-average's steadiness check): the layers whose shift
+// between the halves is resolved (> 3 sigma) of those compared, how many noise alone gives, the mean
+// shift (ln for rates), the largest in sigma and where. A metadata line each, steadiness_QUANTITY for the
+// unflagged layers and steadiness_creeping_QUANTITY for those flagged only for their strain.
+struct SteadinessEntry {
+  std::size_t resolved = 0, layers = 0;
+  double expected_by_chance = 0, mean_shift = 0, max_sigma = 0, z_over_d_at_max = 0;
+};
+std::string steadiness_key(Quantity q, bool creeping);
+// the equilibrium check's lines of a stress component ("zz", "xz"): equilibrium_COMPONENT_FIELD
+std::string equilibrium_key(const std::string& component, const std::string& field);
+std::string steadiness_text(const SteadinessEntry& e);
+
 // A profile as read back: typed columns and the metadata the readers need.
 class ProfileFile {
  public:
@@ -96,6 +111,7 @@ class ProfileFile {
   const std::vector<double>& layer() const { return at(layer_col_, "layer"); }
   const std::vector<double>& z() const { return at(z_col_, profile_z_column); }
   const std::vector<double>& flags() const { return at(flags_col_, profile_flags_column); }
+  const std::vector<double>& z_over_d() const { return at(z_over_d_col_, profile_z_over_d_column); }
   const std::vector<double>& value(Quantity q) const { return at(value_col_[q], quantity_info[q].name); }
   const std::vector<double>& error(Quantity q) const { return at(error_col_[q], quantity_info[q].name, "_se"); }
   std::string flow() const;        // the metadata's flow name, else the file name
@@ -103,7 +119,14 @@ class ProfileFile {
   double d() const;                // d_m: the flow's mean diameter, m
   double rho_s() const;            // rho_s_kg_per_m3
   double layer_width() const;      // layer_width_m
+  // the averaged window in d/V0 (core/material.hpp: V0 from kn, kappa, d and rho_s of the metadata)
+  double window_d_over_V0() const;
   std::string equilibrium() const; // equilibrium_pass: yes, no, or "not checked"
+  // the steadiness line of a quantity (none: the profile has none, made before the check or without it);
+  // throws InputError naming the file for a line that is not one
+  std::optional<SteadinessEntry> steadiness(Quantity q, bool creeping) const;
+  // the RMS relative deviation of a stress component from its balance (none: not checked)
+  std::optional<double> equilibrium_rms_rel(const std::string& component) const;
   GrainSize grain_size() const { return grain_size_; }  // the d the profile's I and g d/dv were computed with
   double inertial_diameter(std::size_t row) const;  // that d in a layer's I (and the PDE's), m
   double fluidity_diameter(std::size_t row) const;  // that d in a layer's g d/dv (and F(Phi) dv/d), m
@@ -113,7 +136,7 @@ class ProfileFile {
  private:
   friend ProfileFile read_profile(Table table);
   const std::vector<double>& at(int col, const char* name, const char* suffix = "") const;
-  int layer_col_ = -1, z_col_ = -1, flags_col_ = -1;
+  int layer_col_ = -1, z_col_ = -1, flags_col_ = -1, z_over_d_col_ = -1;
   GrainSize grain_size_ = GrainSize::layer;  // read once from the metadata (the diameters run per row)
   std::array<int, quantity_count> value_col_{}, error_col_{};
 };

@@ -26,6 +26,22 @@ struct StoppingBracket {
   double half_width_d() const { return 0.5 * (h_flows_d - h_stops_d); }
 };
 
+// The file's tests as they stand (a bisection still running, or closed), for the bisection's next step.
+struct StoppingTest {
+  double theta_deg = 0, n_grains = 0, h_d = 0, tau_run = 0, cpu_s = 0;
+  std::string result;  // stopped, flowing, undecided, killed
+  int line = 0;
+};
+struct StoppingTests {
+  std::string source, protocol;
+  std::vector<StoppingTest> tests;
+  bool closed = false;  // a #h_stop line is there
+};
+// Throws InputError naming the file and line of a malformed line, a test at another angle or a second
+// #h_stop line.
+StoppingTests read_stopping_tests(const std::string& path);
+StoppingTests read_stopping_tests(ByteSource& src);
+
 // Throws InputError naming the file and line: no #h_stop line (the bisection has not closed), a test
 // row at another angle, a bracket the tests contradict (a layer at or above h_flows that stopped, or at
 // or below h_stops that flowed), or a malformed line.

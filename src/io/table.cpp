@@ -189,4 +189,33 @@ void write_table(const std::string& path, const Table& t, const core::Provenance
   write_text_output(path, s);
 }
 
+std::vector<std::string> tab_fields(const std::string& line) {
+  std::vector<std::string> f;
+  std::size_t a = 0;
+  for (;;) {
+    const auto b = line.find('\t', a);
+    f.push_back(line.substr(a, b == std::string::npos ? std::string::npos : b - a));
+    if (b == std::string::npos) break;
+    a = b + 1;
+  }
+  return f;
+}
+
+std::vector<TextRow> read_text_rows(ByteSource& src, const std::string& what) {
+  const std::string text = read_all(src, std::size_t{1} << 28, what);
+  std::vector<TextRow> rows;
+  std::size_t a = 0, n = 0;
+  while (a < text.size()) {
+    std::size_t b = text.find('\n', a);
+    if (b == std::string::npos) b = text.size();
+    std::string line = text.substr(a, b - a);
+    a = b + 1;
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    rows.push_back({n, tab_fields(line)});
+  }
+  return rows;
+}
+
 }  // namespace ngf::io

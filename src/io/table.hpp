@@ -44,6 +44,16 @@ void write_table(const std::string& path, const Table& t, const core::Provenance
 // "file: not KIND (no KEY line)" or "file: KEY 'x', expected 'TAG'".
 void require_format(const Table& t, const char* key, const char* tag, const std::string& kind);
 
+// A line's tab-separated fields, empty ones kept ("a\t\tb" -> a, "", b): the small text formats that are
+// not numeric tables (a study's plan, a chain's ledger, stopping tests) split their lines here.
+std::vector<std::string> tab_fields(const std::string& line);
+// The data lines of such a file ('#' lines and empty ones left out), each with its line number.
+struct TextRow {
+  std::size_t line = 0;
+  std::vector<std::string> fields;
+};
+std::vector<TextRow> read_text_rows(ByteSource& src, const std::string& what);
+
 // "name[unit]" -> {name, unit}; no brackets: unit "".
 Column parse_column_label(const std::string& label);
 

@@ -64,4 +64,8 @@ double slowest_growth_rate(const rheology::MuI& m, double A, double d, double mu
   return es.eigenvalues().maxCoeff();
 }
 
+double stopping_angle_deg(const rheology::MuI& mu_law, double A, double H_d, SurfaceCondition surface) {
+  return std::atan(stopping_friction(mu_law, A, 1, H_d, surface)) * 180 / std::numbers::pi;
+}
+
 }  // namespace ngf::pde

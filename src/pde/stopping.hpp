@@ -26,6 +26,10 @@ double stopping_height(const rheology::MuI& mu_law, double A, double d, double m
 
 // The inverse: the mu = tan(theta_stop) at which a layer of thickness H (m) stops (mu_s for H -> inf).
 double stopping_friction(const rheology::MuI& mu_law, double A, double d, double H, SurfaceCondition surface);
+// theta_stop(H) in degrees, H in grain diameters: atan of the friction at which the layer stops
+double stopping_angle_deg(const rheology::MuI& mu_law, double A, double H_d, SurfaceCondition surface);
+// both surface conditions, the one fixed before the data first
+inline constexpr SurfaceCondition surface_conditions[2] = {SurfaceCondition::zero_flux, SurfaceCondition::zero_fluidity};
 
 // The slowest growth rate of the linearised problem on [0, H] discretised as the PDE solver does
 // (second differences on n intervals, g = 0 at z = 0; at z = H a mirror node, or g = 0): the largest

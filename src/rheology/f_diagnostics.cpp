@@ -1,4 +1,5 @@
 #include "rheology/f_diagnostics.hpp"
+#include "stats/jackknife.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -176,14 +177,7 @@ std::optional<LnIDependence> ln_I_dependence(const std::vector<Point>& points, d
     const SlopeSums t = within_bin_slope(points, bin_width, f);
     if (t.sxx > 0) jk.push_back(t.sxy / t.sxx);
   }
-  if (jk.size() >= 2) {
-    double m = 0, v = 0;
-    for (double b : jk) m += b;
-    m /= static_cast<double>(jk.size());
-    for (double b : jk) v += (b - m) * (b - m);
-    const double k = static_cast<double>(jk.size());
-    d.se_jackknife = std::sqrt((k - 1) / k * v);
-  }
+  d.se_jackknife = stats::jackknife_se(jk);  // (0 with fewer than 2 flows)
   return d;
 }
 

@@ -30,7 +30,9 @@ struct ZeroAssessment {
     std::size_t points = 0, flows = 0;
   } dense;
 };
-ZeroAssessment assess_zero(const std::vector<Point>& points, double zero, double band = 0.005, double dense_phi = 0.63);
+// F's dense end as the fits, the reports and the studies count it: the layers at Phi >= this
+inline constexpr double dense_end_phi = 0.63;
+ZeroAssessment assess_zero(const std::vector<Point>& points, double zero, double band = 0.005, double dense_phi = dense_end_phi);
 
 // Mean and standard error over groups: each flow's mean first, then the mean of those with the
 // standard error across flows (one flow: the layers' standard error, flagged).

@@ -64,7 +64,7 @@ inline double normalized_velocity_fluctuation(double dv, double P, double rho_s)
 }
 
 // The locally Newtonian power law of the supplement, g d/dv = A (1 - Phi/Phi_c)^0.75, Phi_c = 0.63.
-constexpr double power_law_phi_c = 0.63, power_law_exponent = 0.75;
+constexpr double power_law_phi_c = 0.63, power_law_exponent = 0.75;  // (the power law's Phi_c: another quantity)
 
 // The fitted laws from an ngf-fit parameter file; throw InputError naming the file and the missing
 // parameter (a file without that fit). A parameter file with the linear mu(I) (mu_form linear: mu_s

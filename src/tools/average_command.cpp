@@ -107,8 +107,8 @@ io::Table profile_table(const AverageResult& res) {
   meta("averaged_frames", std::to_string(p.frames_used));
   meta("averaged_first_frame", std::to_string(p.first_frame));
   meta("averaged_first_timestep", std::to_string(res.first_timestep));
-  meta("averaged_last_timestep", std::to_string(res.last_timestep));
-  meta("averaged_window_s", core::shortest(p.window_s));
+  meta(io::key::averaged_last_timestep, std::to_string(res.last_timestep));
+  meta(io::key::averaged_window_s, core::shortest(p.window_s));
   meta("block_length_frames", std::to_string(p.block_length));
   meta("blocks", std::to_string(p.blocks));
   meta("block_length_choice", p.block_length_reason);
@@ -141,15 +141,15 @@ io::Table profile_table(const AverageResult& res) {
     }
     if (!c.problem.empty()) meta("equilibrium_problem", c.problem);
     for (const auto& k : c.components) {
-      const std::string pre = "equilibrium_" + k.name + "_";
-      meta(pre + "expectation", k.expectation);
-      meta(pre + "layers", std::to_string(k.layers));
-      meta(pre + "max_rel", core::shortest(k.max_rel));
-      meta(pre + "rms_rel", core::shortest(k.rms_rel));
-      meta(pre + "noise_rel", core::shortest(k.noise_rel));
-      meta(pre + "max_excess_rel", core::shortest(k.max_excess));
-      meta(pre + "constant_Pa", core::shortest(k.constant));
-      meta(pre + "constant", k.fitted ? "fitted" : "imposed");
+      auto key = [&](const char* field) { return io::equilibrium_key(k.name, field); };
+      meta(key("expectation"), k.expectation);
+      meta(key("layers"), std::to_string(k.layers));
+      meta(key("max_rel"), core::shortest(k.max_rel));
+      meta(key("rms_rel"), core::shortest(k.rms_rel));
+      meta(key("noise_rel"), core::shortest(k.noise_rel));
+      meta(key("max_excess_rel"), core::shortest(k.max_excess));
+      meta(key("constant_Pa"), core::shortest(k.constant));
+      meta(key("constant"), k.fitted ? "fitted" : "imposed");
     }
   }
   const auto& st = res.steadiness;
@@ -161,11 +161,8 @@ io::Table profile_table(const AverageResult& res) {
                            "the layers flagged only for their strain");
     for (const auto* set : {&st.unflagged, &st.creeping})
       for (const auto& d : *set)
-        meta(std::string("steadiness_") + (set == &st.unflagged ? "" : "creeping_") + io::quantity_info[d.quantity].name,
-             "resolved " + std::to_string(d.resolved) + " of " + std::to_string(d.layers) + " (" +
-                 core::format("%.2f", d.expected_by_chance) + " by chance), mean shift " + core::format("%+.4g", d.mean_shift) +
-                 ", largest " + core::format("%.2f", d.max_sigma) + " sigma at z = " +
-                 core::format("%.2f", d.z_over_d_at_max) + " d");
+        meta(io::steadiness_key(d.quantity, set != &st.unflagged),
+             io::steadiness_text({d.resolved, d.layers, d.expected_by_chance, d.mean_shift, d.max_sigma, d.z_over_d_at_max}));
   }
   t.comments.push_back("# flags: 1 = within the wall exclusion, 2 = strain below min_strain, 4 = fewer grains than "
                        "min_grains; columns *_se are standard errors");

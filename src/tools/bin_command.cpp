@@ -26,6 +26,33 @@ std::string join(const std::vector<int>& v) {
   return s;
 }
 
+// A number the run needs, as given (an option or the metadata) or not, against what the dump's own
+// columns say of it (binning::frame_carries): a contradiction beyond the tolerance is refused unless the
+// user trusts the given value; either way the source goes into the output's metadata.
+enum class Given { option, metadata, none };
+inline constexpr double density_tolerance = 0.02, diameter_tolerance = 0.05, time_step_tolerance = 1e-4;
+// a solid's density in kg/m^3 lies well inside this; a mass over volume outside it says the numbers are not SI
+inline constexpr double plausible_density_lo = 100, plausible_density_hi = 30000;
+bool agree(double a, double b, double tol) { return std::abs(a / b - 1) <= tol; }
+const char* given_name(Given g) { return g == Given::option ? "given" : "the metadata's"; }
+std::string num(double x) { return core::format("%.6g", x); }
+
+// the value to use and its source: a given value checked against the data's (data none: not checked)
+struct Checked {
+  double value;
+  std::string source;
+};
+Checked check_given(double value, Given given, std::optional<double> data, double tol, bool trusted, const std::string& what,
+                    const std::string& data_what, const std::string& where, core::Remedy remedy, const std::string& meta_file) {
+  if (!data) return {value, std::string(given_name(given)) + " (" + num(value) + "; the dump does not carry it)"};
+  if (agree(value, *data, tol)) return {value, std::string(given_name(given)) + " (" + num(value) + "; agrees with " + data_what + ", " + num(*data) + ")"};
+  if (trusted) return {value, std::string(given_name(given)) + " (" + num(value) + "; trusted over " + data_what + ", " + num(*data) + ")"};
+  const std::string msg = where + ": " + what + " " + given_name(given) + (given == Given::metadata ? " (" + meta_file + ")" : std::string()) +
+                          ", " + num(value) + ", contradicts " + data_what + ", " + num(*data);
+  if (given == Given::option) throw core::UsageError(msg, remedy);
+  throw core::InputError(msg, core::Remedy::check_metadata);
+}
+
 class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
  public:
   BinAnalysis(const BinOptions& opt, const core::Provenance& prov, BinSettings base,
@@ -76,18 +103,60 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     if (!asked && meta_ && meta_->has(io::key::dimension)) asked = meta_->unit_system().dimension;
     s.plane = find_plane(first, opt_.normal_axis, asked);
     const core::Units units = resolve_units(first);
-    const bool density_given = opt_.rho_s > 0 || (meta_ && meta_->has(io::key::rho_s_kg_per_m3));
-    if (!density_given && (units == core::Units::lj || s.plane.dimension == 2))  // no SI 3-D default applies: the grains' own
-      s.rho_s = density_of_grains(first, s.plane.dimension, units == core::Units::lj ? "lj units" : "a 2-D run");
     s.classes = resolve_wall_types(s.classes, first);
+    const binning::FrameCarries carried = binning::frame_carries(s.classes, first, s.plane.dimension);
+    const std::string where = first.header.where();
+    const std::string per = s.plane.dimension == 2 ? "areas" : "volumes";
+    // the solid density: given, else the grains' own (lj, 2-D: no default applies), else the SI default
+    const Given rho_given = opt_.rho_s > 0 ? Given::option : meta_ && meta_->has(io::key::rho_s_kg_per_m3) ? Given::metadata : Given::none;
+    const bool units_said = opt_.units || !first.header.units.empty() || (meta_ && meta_->has(io::key::units));
+    if (carried.density && units == core::Units::si && s.plane.dimension == 3 && !units_said &&
+        !(*carried.density > plausible_density_lo && *carried.density < plausible_density_hi) && !opt_.trust_rho_s)
+      throw core::InputError(where + ": the grains' masses over their volumes give a solid density of " + num(*carried.density) +
+                                 ", no solid's in kg/m^3: SI is assumed (the dump has no ITEM: UNITS), are these lj units?",
+                             core::Remedy::give_units);
+    if (rho_given != Given::none) {
+      const Checked c = check_given(s.rho_s, rho_given, carried.density, density_tolerance, opt_.trust_rho_s, "the solid density",
+                                    "the grains' masses over their " + per, where, core::Remedy::drop_or_trust_density, opt_.meta);
+      rho_source_ = c.source;
+    } else if (units == core::Units::lj || s.plane.dimension == 2) {  // no SI 3-D default applies: the grains' own
+      s.rho_s = density_of_grains(first, s.plane.dimension, units == core::Units::lj ? "lj units" : "a 2-D run");
+      rho_source_ = "the grains' masses over their " + per + " (" + num(s.rho_s) + ")";
+    } else if (!carried.density) {
+      rho_source_ = "the SI default (" + num(s.rho_s) + "; no mass column to check it)";
+    } else if (agree(s.rho_s, *carried.density, density_tolerance)) {
+      rho_source_ = "the SI default (" + num(s.rho_s) + "; agrees with the grains' masses over their volumes, " + num(*carried.density) + ")";
+    } else {  // a default the data contradict is not used: the grains' own
+      rho_source_ = "the grains' masses over their volumes (" + num(*carried.density) + "; the SI default " + num(s.rho_s) + " contradicted)";
+      s.rho_s = *carried.density;
+    }
+    // the grain diameter: given, else the mean of the first frame's grains (walls are of the same material)
     double d = opt_.d;
-    if (d <= 0 && meta_ && meta_->has(io::key::d_m)) d = meta_->number(io::key::d_m);
-    if (d <= 0) {  // mean diameter of the first frame's grains (walls are of the same material)
+    Given d_given = d > 0 ? Given::option : Given::none;
+    if (d <= 0 && meta_ && meta_->has(io::key::d_m)) d = meta_->number(io::key::d_m), d_given = Given::metadata;
+    if (d <= 0) {
       double sum = 0;
       for (double di : first.diameter) sum += di;
       d = first.size() ? sum / first.size() : 0;
+      d_source_ = "the first frame's grains' mean diameter (" + num(d) + ")";
+    } else {
+      d_source_ = check_given(d, d_given, carried.mean_diameter, diameter_tolerance, opt_.trust_d, "the grain diameter d",
+                              "the flowing grains' mean diameter", where, core::Remedy::drop_or_trust_diameter, opt_.meta).source;
     }
     if (!(d > 0)) throw core::InputError(first.header.where() + ": cannot determine the mean diameter d");
+    // the time step: ITEM: TIME gives the frames' times; a dt given as well is checked against the spacing
+    // of the first two frames (collect), the first that differ in timestep
+    dt_given_ = opt_.dt > 0 ? Given::option : meta_ && meta_->has(io::key::dt_s) ? Given::metadata : Given::none;
+    dt_ = s.dt;
+    has_time_ = first.header.has_time;
+    where_ = where;
+    if (has_time_ && dt_given_ != Given::none)
+      dt_source_ = std::string("ITEM: TIME (the frames' own times; ") + given_name(dt_given_) + " dt " + num(s.dt) +
+                   (opt_.trust_dt ? " trusted where the frames' spacing differs)" : " agrees with the frames' spacing, or the run is refused)");
+    else if (has_time_)
+      dt_source_ = "ITEM: TIME (the frames' own times)";
+    else if (dt_given_ != Given::none)
+      dt_source_ = std::string(given_name(dt_given_)) + " (" + num(s.dt) + "; the dump has no ITEM: TIME)";
     s.layer_width = opt_.layer_width_d * d;
     // no top wall (a base alone, as on an incline): the top is the flow's free surface, found per frame
     const bool free_top = !s.flat_walls && s.classes.top_wall_types.empty();
@@ -137,6 +206,9 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     }
     a.set(io::key::d_m, core::shortest(d));
     a.set(io::key::rho_s_kg_per_m3, core::shortest(s.rho_s));
+    a.set(io::key::rho_s_source, rho_source_);
+    a.set(io::key::d_source, d_source_);
+    if (!dt_source_.empty()) a.set(io::key::dt_source, dt_source_);
     a.set(io::key::box_x_m, core::shortest(first.header.box.length(0)));
     a.set(io::key::box_y_m, core::shortest(first.header.box.length(1)));
     a.set(io::key::box_z_lo_m, core::shortest(first.header.box.lo[2]));
@@ -170,7 +242,10 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
   }
 
   LayerFrame analyse(const dump::Frame& f) const override { return binner_->bin(f); }
-  void collect(LayerFrame&& r) override { writer_->write(r); }
+  void collect(LayerFrame&& r) override {
+    check_time_step(r);
+    writer_->write(r);
+  }
   void finish() override { writer_->close(); }
   int n_layers() const { return n_layers_; }
   const analysis::LeadingFrames& leading() const { return leading_; }
@@ -180,6 +255,25 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
   const core::Provenance& prov_;
   BinSettings base_;
   std::optional<io::Header> meta_;
+  std::string rho_source_, d_source_, dt_source_;  // where rho_s, d and dt came from (the output's metadata)
+  // a given dt against ITEM: TIME: the first frame's timestep and time, until a second one checks it
+  Given dt_given_ = Given::none;
+  double dt_ = 0;
+  bool has_time_ = false, dt_checked_ = false;
+  std::optional<std::pair<std::int64_t, double>> first_time_;
+  std::string where_;
+  void check_time_step(const LayerFrame& r) {
+    if (!has_time_ || dt_given_ == Given::none || dt_checked_ || opt_.trust_dt) return;
+    if (!first_time_) {
+      first_time_ = {r.timestep, r.time};
+      return;
+    }
+    if (r.timestep == first_time_->first) return;
+    dt_checked_ = true;
+    const double spacing = (r.time - first_time_->second) / static_cast<double>(r.timestep - first_time_->first);
+    check_given(dt_, dt_given_, spacing, time_step_tolerance, false, "the time step",
+                "ITEM: TIME's spacing over the first two frames", where_, core::Remedy::drop_or_trust_time_step, opt_.meta);
+  }
   std::optional<LayerBinner> binner_;
   std::unique_ptr<io::LayerWriter> writer_;
   int n_layers_ = 0;

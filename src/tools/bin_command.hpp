@@ -52,6 +52,9 @@ struct BinOptions {
   std::string selection_text;  // the selection as asked, for the output's header
   std::optional<core::Units> units;  // empty: the dump's ITEM: UNITS, else the metadata's, else SI
   std::optional<int> dimension;      // 2 or 3; none: the metadata's, else from the data (binning::find_plane)
+  // a value given (option or metadata) that the dump's own columns contradict is refused, unless trusted:
+  // the user says the dump's masses, diameters or times are not what they seem
+  bool trust_rho_s = false, trust_d = false, trust_dt = false;
 };
 
 struct BinSummary {

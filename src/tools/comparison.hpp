@@ -145,7 +145,9 @@ io::Table summary_table(const Comparison& c);
 // The quoted numbers: the fit's (from its parameter file) and the comparison's A and RMS per family.
 io::ParameterFile headline_table(const Comparison& c, const io::ParameterFile& fit);
 std::string comparison_report(const Comparison& c);
-// Data files, the gnuplot script and its PNGs in dir; returns the PNGs' paths.
+// Data files, the gnuplot script and its PNGs in dir; returns the PNGs' paths (compare_figures.cpp).
 std::vector<std::string> write_figures(const Comparison& c, const std::string& dir);
+// the endings of the files write_figures writes into its directory (the names follow the flows)
+std::vector<std::string> figure_endings();
 
 }  // namespace ngf::tools

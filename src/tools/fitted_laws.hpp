@@ -37,7 +37,7 @@ struct FitSettings {
   // is what b is at I -> 0 (mu = mu_s + b I + O(I^2))
   double mu_small_I_max = 0.015;
   // F's dense end without the form: the mean g d/dv of the points with Phi >= this
-  double F_dense_phi = 0.63;
+  double F_dense_phi = rheology::dense_end_phi;
   // the families' offsets at equal Phi also over this window (the gravity-chute offset: 0.57-0.59)
   double F_offset_window_lo = 0.57, F_offset_window_hi = 0.59;
   bool fit_mu = true, fit_f = true;
@@ -103,6 +103,8 @@ int branch_by_ln_rms(const std::vector<int>& signs, const std::vector<double>& l
 
 FittedLaws fit_laws(std::vector<io::ProfileFile> profiles, const FitSettings& settings);
 
+// a fit's covariance scaled by its chi^2 per degree of freedom where that exceeds 1 (fit_command.cpp)
+double scaled_cov(const rheology::FitResult& r, std::size_t a, std::size_t b);
 io::ParameterFile parameter_file(const FittedLaws& laws);
 std::string fit_report(const FittedLaws& laws);  // Markdown
 io::Table collapse_table(const FittedLaws& laws);

@@ -9,12 +9,12 @@ row=$(awk -F'\t' -v i="$id" '!/^#/ && $1 == i' "$here/runs.tsv")
 IFS=$'\t' read -r _ flow series value args <<<"$row"
 read -r -a extra <<<"$args"
 if [[ $series == kappa* ]]; then
-  # the same physical time per stage at every stiffness: dt ~ 1/sqrt(kappa), so steps ~ sqrt(kappa)
-  r=$(awk -v k="$value" 'BEGIN {print sqrt(k / 1e4)}')
-  while read -r name steps; do
-    extra+=(-var "$name" "$(awk -v s="$steps" -v r="$r" 'BEGIN {printf "%d", s * r + 0.5}')")
-  done < <(awk '$1 == "variable" && $2 ~ /^(steps_(settle|press|steady_min|steady_max|sample_min|sample_max|steady_chute|sample_chute)|thermo_every)$/ {print $2, $4}' \
-             "$here/../../lammps-inputs/scale-small.lmp")
+  # the same physical time per stage at every stiffness (chain-lib.sh)
+  # shellcheck source=lammps-inputs/chain-lib.sh
+  . "$here/../../lammps-inputs/chain-lib.sh"
+  mapfile -t scaled < <(chain_kappa_steps "$value" "$here/../../lammps-inputs/scale-small.lmp" steps_settle steps_press steps_steady_min \
+                          steps_steady_max steps_sample_min steps_sample_max steps_steady_chute steps_sample_chute thermo_every)
+  for v in "${scaled[@]}"; do read -r -a w <<<"$v"; extra+=("${w[@]}"); done
 fi
 rm -rf "$out.tmp"
 mkdir -p "$out.tmp"

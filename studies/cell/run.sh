@@ -12,13 +12,13 @@ IFS=$'\t' read -r _ flow _ _ args <<<"$row"
 read -r -a extra <<<"$args"
 kappa=$(awk '{for (i = 1; i < NF; i++) if ($i == "kappa") print $(i + 1)}' <<<"$args")
 if [ -n "$kappa" ]; then
-  # the same physical time per stage at every stiffness: dt ~ 1/sqrt(kappa), so steps ~ sqrt(kappa),
-  # from the long scale's base counts (scale-long.flows.tsv does the same for kappa 5e4 and 8e4)
-  r=$(awk -v k="$kappa" 'BEGIN {print sqrt(k / 1e4)}')
-  while read -r name steps; do
-    extra+=(-var "$name" "$(awk -v s="$steps" -v r="$r" 'BEGIN {printf "%d", s * r + 0.5}')")
-  done < <(awk '$1 == "variable" && $2 ~ /^(steps_(settle|press|steady_min|steady_max|steady_chute)|thermo_every|restart_every)$/ {print $2, $4}' \
-             "$root/lammps-inputs/scale-long.lmp")
+  # the same physical time per stage at every stiffness, from the long scale's base counts (chain-lib.sh;
+  # scale-long.flows.tsv does the same for kappa 5e4 and 8e4)
+  # shellcheck source=lammps-inputs/chain-lib.sh
+  . "$root/lammps-inputs/chain-lib.sh"
+  mapfile -t scaled < <(chain_kappa_steps "$kappa" "$root/lammps-inputs/scale-long.lmp" steps_settle steps_press steps_steady_min \
+                          steps_steady_max steps_steady_chute thermo_every restart_every)
+  for v in "${scaled[@]}"; do read -r -a w <<<"$v"; extra+=("${w[@]}"); done
 fi
 mkdir -p "$root/data-samples/cell-study"
 # a chain yields to building and testing: nice alone does not do it where each session is its own

@@ -7,12 +7,17 @@
 #   hstop.sh THETA N_LO N_HI OUT.tsv [TOL_D]    (N_*: all grains on 10 d x 10 d, the base's ~350 among them:
 #   600 give H = 2.7 d, 1200 give 8.3 d; TOL_D: the bracket in H, 1 d; BOX_D=20: a 20 d x 20 d cell, 4x the grains;
 #   SEED: another random packing and base, for the scatter between repeats)
-# Appends one row per test to OUT.tsv (a layer already decided there is taken from it: called again on
-# the same file with a narrower N_LO N_HI, the bisection resumes) (theta, grains, H/d, result, tau run, CPU s) and, when the bracket
-# is below TOL_D, a final "#h_stop" line: the bracket's ends and its midpoint with half its width.
+# Appends one row per test to OUT.tsv (theta, grains, H/d, result, tau run, CPU s) and, when the bracket
+# is below TOL_D (or one lattice row wide), a final "#h_stop" line: the bracket's ends and its midpoint with
+# half its width. What to test next, and when the bracket is closed, is ngf-study bracket's (stats/bracket.hpp:
+# a layer already decided in OUT.tsv is taken from it, so called again on the same file, even with other
+# N_LO N_HI, the bisection resumes; an undecided one is run again twice as long). BUILD: the tools (build/).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
+build=${BUILD:-$root/build}
+# shellcheck source=lammps-inputs/chain-lib.sh
+. "$root/lammps-inputs/chain-lib.sh"
 theta=${1:?usage: hstop.sh THETA N_LO N_HI OUT.tsv [TOL_D]} lo=${2:?} hi=${3:?} out=${4:?} tol=${5:-1}
 start_offset=${START_OFFSET_DEG:-4} start_tau=${START_TAU:-50} tmax_tau=${T_MAX_TAU:-300} kappa=${KAPPA:-5e4}
 # the stopping criterion (in.incline's defaults: 1e-4 m G d for 20 tau); a stricter one tests the bracket's
@@ -25,7 +30,7 @@ box=${BOX_D:-10}
 # (unset: the deck's own seed, named in one place, in.incline)
 seed_args=() seed_note=""
 [ -z "${SEED:-}" ] || { seed_args=(-var seed "$SEED"); seed_note="; seed $SEED"; }
-steps_per_tau=$(awk -v k="$kappa" 'BEGIN {printf "%d", sqrt(500 * k) + 0.5}')  # tau/dt = sqrt(500 kappa) at G = g0
+steps_per_tau=$(chain_steps_per_tau "$kappa")
 [ -s "$out" ] || printf '# stopped: kinetic energy per grain < %s m G d for %s tau within %s tau at theta, after %s tau at theta + %s deg; kappa %s; cell %s d x %s d%s\n#theta_deg\tn_grains\tH_d\tresult\ttau_run\tcpu_s\n' \
   "$stop_ke" "$stop_tau" "$tmax_tau" "$start_tau" "$start_offset" "$kappa" "$box" "$box" "$seed_note" > "$out"
 work=$(mktemp -d)
@@ -49,30 +54,14 @@ test_layer() {
 # the deck fills whole lattice rows of floor(BOX_D/1.6)^2 grains (in.incline's px, py and rows): grain
 # counts in one row make the same layer, so the bisection runs over rows (one row ~0.33 d of H)
 per_row=$(awk -v b="$box" 'BEGIN {p = int(b / 1.6); print p * p}')
-rows() { awk -v n="$1" -v p="$per_row" 'BEGIN {r = n / p; print (r == int(r) ? r : int(r) + 1)}'; }
-decide() {  # a test until it is decided, doubling the time; a layer OUT.tsv already decided is not rerun
-  local n=$1 tau=$tmax_tau r
-  # (a test is deterministic: the same rows of grains, seed and criterion give the same result, so a
-  # bisection resumed on its own file goes on where it stopped)
-  r=$(awk -F'\t' -v want="$(rows "$n")" -v p="$per_row" '!/^#/ && ($4 == "stopped" || $4 == "flowing") {
-        r = $2 / p; if ((r == int(r) ? r : int(r) + 1) == want) {print $4, $3; exit}}' "$out")
-  [ -z "$r" ] || { echo "$r"; return; }
-  while :; do
-    r=$(test_layer "$n" "$tau") || return 1  # (set -e does not reach into $(...): a failed lmp must stop the bisection)
-    [ "${r%% *}" != undecided ] && { echo "$r"; return; }
-    tau=$((2 * tau))
-  done
-}
-r=$(decide "$lo") || exit 1; [ "${r%% *}" = stopped ] || { echo "hstop: the thin end ($lo grains) did not stop: $r" >&2; exit 1; }
-h_lo=${r#* }
-r=$(decide "$hi") || exit 1; [ "${r%% *}" = flowing ] || { echo "hstop: the thick end ($hi grains) did not flow: $r" >&2; exit 1; }
-h_hi=${r#* }
-while awk -v a="$h_lo" -v b="$h_hi" -v t="$tol" 'BEGIN {exit !(b - a > t)}'; do
-  r_lo=$(rows "$lo") r_hi=$(rows "$hi")
-  [ $((r_hi - r_lo)) -gt 1 ] || break  # one row apart: the bracket is at the deck's resolution
-  mid=$(( (r_lo + r_hi) / 2 * per_row ))
-  r=$(decide "$mid") || exit 1
-  if [ "${r%% *}" = stopped ]; then lo=$mid h_lo=${r#* }; else hi=$mid h_hi=${r#* }; fi
+while :; do
+  step=$("$build/ngf-study" bracket "$out" --lo "$lo" --hi "$hi" --grains-per-row "$per_row" --tolerance "$tol" --tau "$tmax_tau") || exit 1
+  case $step in
+    test*) read -r _ n tau <<<"$step"; test_layer "$n" "$tau" > /dev/null || exit 1 ;;  # (a failed lmp stops the bisection)
+    '#h_stop'*) printf '%s\n' "$step" >> "$out"; break ;;
+    done) step=$(grep '^#h_stop' "$out"); break ;;  # (closed by an earlier call)
+    *) echo "hstop: ngf-study bracket said '$step'" >&2; exit 1 ;;
+  esac
 done
-awk -v t="$theta" -v a="$h_lo" -v b="$h_hi" 'BEGIN {printf "#h_stop\t%s\t%s\t%s\t%.3f\t%.3f\n", t, a, b, (a + b) / 2, (b - a) / 2}' >> "$out"
+IFS=$'\t' read -r _ _ h_lo h_hi _ <<<"$step"
 echo "hstop: theta $theta: h_stop between $h_lo d (stops) and $h_hi d (flows)"

@@ -21,11 +21,10 @@ rc=0; NGF_BIN=$build/ngf-bin "$root/lammps-inputs/run-incline.sh" "$theta" "$n" 
 [ $rc -eq 0 ] || exit $rc
 plan() { awk -v k="$1" '$1 == k {print $2}' "$chain/chain/plan"; }
 h=$(awk '$1 == "H_d" {print $3}' "$chain/meta.$flow.txt")
-# the last line of each part (a part redone after a stop appears twice), then the halves
-read -r v1 v2 drift < <(awk '{v[$1] = $2} END {n = 0; for (k in v) n++; h = int(n / 2); if (h < 1) exit 1
-  for (k = 1; k <= h; k++) a += v[k]; for (k = n - h + 1; k <= n; k++) b += v[k]; a /= h; b /= h
-  printf "%.6g %.6g %.4f\n", a, b, (b - a) / ((a + b) / 2)}' "$chain/flow-velocity.txt") ||
-  { echo "steady.sh: $flow: fewer than 2 sampled parts in $chain/flow-velocity.txt: no steadiness test" >&2; exit 1; }
+# the halves of the per-part mean velocity and their drift (ngf-study halves: a part redone after a stop
+# appears twice, its last line counts)
+read -r v1 v2 drift < <("$build/ngf-study" halves "$chain/flow-velocity.txt") ||
+  { echo "steady.sh: $flow: no steadiness test from $chain/flow-velocity.txt" >&2; exit 1; }
 # the checks (equilibrium, mu = tan(theta), ngf-average's own steadiness test) failing is a result, kept
 # with the profile: exit 3 is recorded, anything else is an error
 err=$(mktemp)
@@ -33,7 +32,7 @@ trap 'rm -f "$err"' EXIT
 rc=0; "$build/ngf-average" -q --min-strain 1 --check-equilibrium "$chain"/parts/part-*.bins.h5 -o "$out" 2> "$err" || rc=$?
 [ $rc -eq 0 ] || [ $rc -eq 3 ] || { cat "$err" >&2; exit 1; }
 checks=$([ $rc -eq 0 ] && echo passed || echo "failed: $(grep -m1 -E 'FAILED|failed' "$err" | cut -c1-120)")
-cpu=$(awk -F'\t' '!/^#/ {c += $10} END {printf "%.1f", c}' "$chain/ledger.tsv")
+cpu=$("$build/ngf-study" ledger --chain "$chain/ledger.tsv" | awk -F'\t' '$1 == "total" {print $4}')
 tau=$(awk -v a="$(plan approach_tau)" -v g="$(plan goal_tau)" 'BEGIN {print a + g}')
 ledger=$here/data/steady.tsv
 [ -s "$ledger" ] || printf '#theta_deg\tn_grains\tH_d\ttau_run\tv_first_half_m_per_s\tv_second_half_m_per_s\tdrift\tcpu_s\tprofile\tchecks\tchain\n' > "$ledger"

@@ -76,16 +76,10 @@ analysis from-quarter from-quarter 0.25 1 --min-strain 18.75
   -o "$out/windows.tsv" --report "$out/windows.md"
 
 # the cost: the first 1/8, 1/4, 1/2 of every window (all of it: the baseline), labelled by the CPU hours
-cpu_hours() {  # FRACTION: the 20 chains' CPU hours up to that fraction of their sampled windows
-  local total=0 f
-  for f in $flows; do
-    local steps cpu sampled
-    steps=$(awk '/^Loop time/ {s += $9} END {print s}' "$long/$f/log.lammps")
-    cpu=$(awk -F'\t' '!/^#/ {c += $10} END {print c / 3600}' "$long/$f/ledger.tsv")
-    sampled=$(meta averaged_last_timestep "$out/baseline/$f.profile.tsv")
-    total=$(awk -v t="$total" -v c="$cpu" -v s="$steps" -v w="$sampled" -v x="$1" 'BEGIN {printf "%.4f", t + c * (s - w + x * w) / s}')
-  done
-  echo "$total"
+cpu_hours() {  # FRACTION: the 20 chains' CPU hours up to that fraction of their sampled windows (ngf-study cost)
+  local args=() f
+  for f in $flows; do args+=(--chain "$long/$f" --profile "$out/baseline/$f.profile.tsv"); done
+  "$build/ngf-study" cost --fraction "$1" "${args[@]}"
 }
 cost=()
 : > "$out/cost-notes.md"

@@ -428,3 +428,61 @@ TEST(Cli, OutOfSpaceIsOneLineAndNoCrash) {
     EXPECT_EQ(r.out, "") << "left on the filesystem: " << r.out;
   }
 }
+
+// What a user gives against what the dump carries (issue 48): the planar-V1 sample has diameter and mass
+// columns (masses over volumes: 2500 kg/m^3, mean flowing diameter ~8e-4 m) and ITEM: TIME (its frames'
+// spacing over their timesteps is the run's dt). A contradicted value is refused in one line, with how to
+// resolve it; trusted, or agreeing, it is recorded in the output's metadata. An lj dump without ITEM:
+// UNITS read as SI is refused: its masses give a density of no solid in kg/m^3.
+TEST(Cli, OptionsTheDumpContradicts) {
+  const std::string dump = samples + "/planar-V1/dump.planar-V1.txt.zst";
+  const std::string meta = " --meta " + samples + "/planar-V1/meta.planar-V1.txt ";
+  const fs::path d = tmp() / "contradicts";
+  fs::create_directories(d);
+  // lj numbers (diameter 1, mass pi/6: density 1) with no ITEM: UNITS, walls of type 2 below and above
+  const std::string lj = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n4\nITEM: BOX BOUNDS pp pp ff\n0 10\n0 10\n0 10\n"
+                         "ITEM: ATOMS id type diameter mass z vx vy vz\n1 2 1 0.5235987756 0.5 0 0 0\n"
+                         "2 1 1 0.5235987756 3 0.1 0.02 0\n3 1 1 0.5235987756 5 0.2 0.01 0\n4 3 1 0.5235987756 9.5 0 0 0\n";
+  write(d / "lj.txt", lj);
+  struct Case {
+    std::string name, args;
+    int code;
+    std::string expect;  // in stdout (code 0) or stderr
+  };
+  const std::vector<Case> cases = {
+      {"density given, contradicted", meta + "--rho-s 1000 " + dump, 2,
+       "the solid density given, 1000, contradicts the grains' masses over their volumes, 2500; drop --rho-s (the masses give "
+       "it), or give --trust rho-s if the dump's masses are not the grains' own"},
+      {"density given, trusted", meta + "--rho-s 1000 --trust rho-s " + dump, 0,
+       "# rho_s_source = given (1000; trusted over the grains' masses over their volumes, 2500)\n"},
+      {"density from the metadata, agreeing", meta + dump, 0,
+       "# rho_s_source = the metadata's (2500; agrees with the grains' masses over their volumes, 2500)\n"},
+      {"density by default, agreeing", "--dt 1e-6 --trust dt --wall-types 2,3 --no-stress " + dump, 0,
+       "# rho_s_source = the SI default (2500; agrees with the grains' masses over their volumes, 2500)\n"},
+      {"diameter given, contradicted", meta + "--d 2e-3 " + dump, 2,
+       "the grain diameter d given, 0.002, contradicts the flowing grains' mean diameter, 0.000"},
+      {"diameter given, trusted", meta + "--d 2e-3 --trust d " + dump, 0, "# d_source = given (0.002; trusted over"},
+      {"diameter from the metadata, agreeing", meta + dump, 0, "# d_source = the metadata's (0.0008; agrees with the flowing grains' mean diameter"},
+      {"time step given, contradicted", meta + "--dt 1e-9 " + dump, 2,
+       "the time step given, 1e-09, contradicts ITEM: TIME's spacing over the first two frames, 5.17767e-06; drop --dt"},
+      {"time step given, trusted", meta + "--dt 1e-9 --trust dt " + dump, 0,
+       "# dt_source = ITEM: TIME (the frames' own times; given dt 1e-09 trusted where the frames' spacing differs)\n"},
+      {"time step from the metadata", meta + dump, 0,
+       "# dt_source = ITEM: TIME (the frames' own times; the metadata's dt 5.17767e-06 agrees with the frames' spacing"},
+      {"lj dump read as SI", "--no-stress --dt 1 --wall-types 2,3 " + (d / "lj.txt").string(), 1,
+       "the grains' masses over their volumes give a solid density of 1, no solid's in kg/m^3: SI is assumed (the dump has no "
+       "ITEM: UNITS), are these lj units?; give --units lj, or --units si if the numbers are SI"},
+      {"lj dump read as lj", "--units lj --no-stress --dt 1 --wall-types 2,3 " + (d / "lj.txt").string(), 0,
+       "# rho_s_source = the grains' masses over their volumes (1)\n"},
+      {"lj numbers said to be SI", "--units si --no-stress --dt 1 --wall-types 2,3 " + (d / "lj.txt").string(), 0,
+       "# rho_s_source = the grains' masses over their volumes (1; the SI default 2500 contradicted)\n"},
+      {"a trust list's word", "--trust mass " + dump, 2, "--trust: 'mass' is not one of rho-s, d, dt"},
+  };
+  for (const auto& c : cases) {
+    const RunResult r = run(c.args + " --frames 0:3 -o -");  // (three frames: the time step's check takes two)
+    EXPECT_EQ(r.code, c.code) << c.name << "\nstderr: " << r.err.substr(0, 400);
+    const std::string& text = c.code == 0 ? r.out : r.err;
+    EXPECT_NE(text.find(c.expect), std::string::npos) << c.name << ": got\n" << text.substr(0, 1200);
+    if (c.code != 0) EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.name << ": not one line: " << r.err;
+  }
+}
