@@ -53,6 +53,12 @@ inline std::string remedy_hint(core::Remedy r) {
       return "; drop --dt (ITEM: TIME gives the times), or give --trust dt if the dump's times are not the run's";
     case core::Remedy::check_metadata: return "; is --meta the metadata of this run? (--trust rho-s, d or dt keeps its value)";
     case core::Remedy::give_units: return "; give --units lj, or --units si if the numbers are SI";
+    case core::Remedy::drop_or_trust_given_d: return "; drop --d (the input carries it), or give --trust d to analyse with yours";
+    case core::Remedy::drop_or_trust_given_rho_s: return "; drop --rho-s (the input carries it), or give --trust rho-s to analyse with yours";
+    case core::Remedy::drop_or_trust_given_gravity:
+      return "; drop --gravity (the input carries it), or give --trust gravity to check the balance with yours";
+    case core::Remedy::drop_or_trust_given_wall_pressure:
+      return "; drop --wall-pressure (the input carries it), or give --trust wall-pressure to check the balance with yours";
   }
   return "";
 }

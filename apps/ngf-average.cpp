@@ -68,9 +68,14 @@ int main(int argc, char** argv) {
   ngf::apps::add_grain_size(app, ps.grain_size,
                             "d in I and g d/dv: paper (the flow's mean diameter d_m in I, each layer's cross-section-"
                             "weighted mean in g d/dv, as the paper), flow (d_m in both) or layer (the layer's in both)");
+  std::vector<std::string> trust;
+  ngf::apps::add_word_list(app, "--trust", trust, {"d", "rho-s", "gravity", "wall-pressure"},
+                           "analyse with these given values (--d, --rho-s, --gravity, --wall-pressure) where the input "
+                           "carries others (refused otherwise; recorded as KEY_given in the profile)");
   ngf::apps::add_quiet(app, quiet, "no report or progress on stderr");
   int status = 0;
   const int rc = ngf::apps::run_tool(app, "ngf-average", argc, argv, [&](const ngf::core::Provenance& prov) {
+    for (const auto& t : trust) (t == "d" ? o.trust_d : t == "rho-s" ? o.trust_rho_s : t == "gravity" ? o.trust_gravity : o.trust_wall_pressure) = true;
     const auto res = ngf::tools::run_average(o, prov, ngf::apps::progress_printer("ngf-average", quiet));
     ngf::apps::progress_done(quiet);
     if (o.check_equilibrium || (!quiet && ::isatty(2))) std::fputs(("ngf-average: " + res.report).c_str(), stderr);

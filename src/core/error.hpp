@@ -29,6 +29,10 @@ enum class Remedy {
   drop_or_trust_time_step, // a time step given that the dump's ITEM: TIME contradicts
   check_metadata,          // the metadata file contradicts the dump (another run's?)
   give_units,              // SI assumed, but the data look like lj units
+  drop_or_trust_given_d,   // ngf-average: a d given that the layer data carry otherwise
+  drop_or_trust_given_rho_s,
+  drop_or_trust_given_gravity,
+  drop_or_trust_given_wall_pressure,
 };
 
 class Error : public std::runtime_error {

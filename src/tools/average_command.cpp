@@ -20,10 +20,32 @@ namespace ngf::tools {
 
 using namespace ngf::averaging;  // the tool of this part of the library
 
+namespace {
+std::string num6(double x) { return core::format("%.6g", x); }
+}  // namespace
+
 AverageResult average_series(const io::LayerSeries& merged, const AverageSettings& opt) {
   if (merged.frames() == 0) throw core::InputError(merged.source + ": no frames");
   const io::LayerSeries* series = &merged;
   ProfileSettings ps = opt.profile;
+  // a value given that the layer data carry: the same (to 1e-3), or trusted, or refused
+  std::vector<std::pair<std::string, std::string>> given;  // (key, source) for the profile's header
+  auto check = [&](const char* key, double value, const char* what, bool trusted, core::Remedy remedy) {
+    if (!merged.attributes.find(key)) return;
+    const double carried = merged.attributes.number(key);
+    const bool same = std::abs(value - carried) <= 1e-3 * std::abs(carried);
+    if (!same && !trusted)
+      throw core::UsageError(merged.source + ": " + what + " given, " + num6(value) + ", contradicts the input's " +
+                                 merged.attributes.key_as_written(key) + ", " +
+                                 num6(carried),
+                             remedy);
+    given.emplace_back(key, "given to ngf-average (" + num6(value) + (same ? "; the input's " : "; trusted over the input's ") +
+                                num6(carried) + ")");
+  };
+  if (ps.d > 0) check(io::key::d_m, ps.d, "the grain diameter d", opt.trust_d, core::Remedy::drop_or_trust_given_d);
+  if (ps.rho_s > 0) check(io::key::rho_s_kg_per_m3, ps.rho_s, "the solid density", opt.trust_rho_s, core::Remedy::drop_or_trust_given_rho_s);
+  if (opt.wall_pressure >= 0)
+    check(io::key::P_wall_Pa, opt.wall_pressure, "the top wall's pressure", opt.trust_wall_pressure, core::Remedy::drop_or_trust_given_wall_pressure);
   if (!(ps.d > 0) && merged.attributes.find(io::key::d_m)) ps.d = merged.attributes.number(io::key::d_m);
   if (!(ps.rho_s > 0) && merged.attributes.find(io::key::rho_s_kg_per_m3)) ps.rho_s = merged.attributes.number(io::key::rho_s_kg_per_m3);
 
@@ -34,8 +56,8 @@ AverageResult average_series(const io::LayerSeries& merged, const AverageSetting
   if (opt.time_window) r = select_time_window(*opt.time_window, merged.time);
   if (r.first >= r.last)
     throw core::InputError(merged.source + ": " + r.reason + " selects no frames (" + std::to_string(merged.frames()) +
-                           " frames, times " + core::shortest(merged.time.front()) + " to " +
-                           core::shortest(merged.time.back()) + " s)");
+                           " frames, times " + num6(merged.time.front()) + " to " +
+                           num6(merged.time.back()) + " s)");
   io::LayerSeries thinned;
   if (r.stride > 1) {  // every stride-th frame, averaged as a series of its own
     thinned = thin_frames(merged, r.first, r.last, r.stride);
@@ -68,8 +90,23 @@ AverageResult average_series(const io::LayerSeries& merged, const AverageSetting
     if (const std::string* ax = s.attributes.find(io::key::gradient_axis); ax && (*ax == "x" || *ax == "y"))
       f.gravity = dump::to_layer_frame(f.gravity, *ax == "x" ? 0 : 1);
   }
-  else if (s.attributes.find(io::key::gravity_m_per_s2))
-    f.gravity = io::parse_vector3(*s.attributes.find(io::key::gravity_m_per_s2), s.source + ": gravity_m_per_s2");
+  if (const std::string* g = s.attributes.find(io::key::gravity_m_per_s2)) {
+    const auto carried = io::parse_vector3(*g, s.source + ": gravity_m_per_s2");
+    if (opt.gravity) {  // the same vector (to 1e-3 of its length), or trusted, or refused
+      double d2 = 0, n2 = 0;
+      for (int k = 0; k < 3; ++k) d2 += (f.gravity[k] - carried[k]) * (f.gravity[k] - carried[k]), n2 += carried[k] * carried[k];
+      const bool same = d2 <= 1e-6 * n2;
+      auto text = [](const std::array<double, 3>& v) { return num6(v[0]) + "," + num6(v[1]) + "," + num6(v[2]); };
+      if (!same && !opt.trust_gravity)
+        throw core::UsageError(s.source + ": the gravity given, " + text(f.gravity) + " m/s^2 (in the layers' frame), contradicts the input's " +
+                                   io::key::gravity_m_per_s2 + ", " + text(carried),
+                               core::Remedy::drop_or_trust_given_gravity);
+      given.emplace_back(io::key::gravity_m_per_s2, "given to ngf-average (" + text(f.gravity) + (same ? "; the input's " : "; trusted over the input's ") +
+                                                        text(carried) + ")");
+    } else {
+      f.gravity = carried;
+    }
+  }
   const std::string* top = s.attributes.find(io::key::top_bc);
   f.top_pressure = top && *top == "pressure";  // top_bc: not a column
   f.wall_pressure = opt.wall_pressure >= 0 ? opt.wall_pressure : (s.attributes.find(io::key::P_wall_Pa) ? s.attributes.number(io::key::P_wall_Pa) : 0);
@@ -88,6 +125,8 @@ AverageResult average_series(const io::LayerSeries& merged, const AverageSetting
       throw core::UsageError(s.source + ": the equilibrium check needs the flow's gravity (none in the input's metadata)");
   }
 
+  // the values given in place of the input's, recorded beside them ("d_m_given = given to ngf-average (...)")
+  for (const auto& [key, source] : given) res.attributes.set(key + "_given", source);
   res.steadiness = check_steadiness(s, p, ps);
   res.report += format_report(res.steadiness);
 

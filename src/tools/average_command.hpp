@@ -33,6 +33,9 @@ struct AverageSettings {
   bool check_equilibrium = false;   // make a failed check an error
   double tolerance = 0.02;
   bool allow_gaps = false;          // average parts of a chain with one missing between them (recorded)
+  // a value given (d, rho_s, gravity, wall pressure) that the layer data carry otherwise is refused,
+  // unless trusted: the user means to analyse with another value than the run's (recorded)
+  bool trust_d = false, trust_rho_s = false, trust_gravity = false, trust_wall_pressure = false;
 };
 
 struct AverageOptions : AverageSettings {

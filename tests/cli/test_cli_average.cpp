@@ -83,6 +83,18 @@ TEST(CliAverage, Table) {
        "\n# steadiness_packing_fraction_smoothed = resolved "},
       {"steadiness not done", avg + " -q --block-frames 10 " + planar_tsv, 0,
        "\n# steadiness_problem = fewer than 8 blocks (3)\n"},
+      // a value given that the layer data carry otherwise (issue 48): refused, or trusted and recorded
+      {"d contradicted", avg + " -q --d 2e-3 " + planar_tsv, 2,
+       "the grain diameter d given, 0.002, contradicts the input's d_m, 0.0008; drop --d (the input carries it), or give --trust d"},
+      {"d trusted", avg + " -q --d 2e-3 --trust d " + planar_tsv, 0, "\n# d_m_given = given to ngf-average (0.002; trusted over the input's 0.0008)\n"},
+      {"d the same", avg + " -q --d 8e-4 " + planar_tsv, 0, "\n# d_m_given = given to ngf-average (0.0008; the input's 0.0008)\n"},
+      {"rho_s contradicted", avg + " -q --rho-s 1000 " + planar_tsv, 2, "the solid density given, 1000, contradicts the input's rho_s_kg_per_m3, 2500"},
+      {"wall pressure contradicted", avg + " -q --wall-pressure 99 " + planar_tsv, 2,
+       "the top wall's pressure given, 99, contradicts the input's P_wall_Pa, 62.5; drop --wall-pressure"},
+      {"gravity contradicted", avg + " -q --gravity 0,0,-1 " + gravity_h5, 2,
+       "the gravity given, 0,0,-1 m/s^2 (in the layers' frame), contradicts the input's gravity_m_per_s2, "},
+      {"gravity trusted", avg + " -q --gravity 0,0,-1 --trust gravity " + gravity_h5, 0, "\n# gravity_m_per_s2_given = given to ngf-average (0,0,-1; trusted over"},
+      {"a trust word", avg + " --trust mass " + planar_tsv, 2, "--trust: 'mass' is not one of d, rho-s, gravity, wall-pressure"},
   };
   for (const auto& c : cases) {
     ASSERT_FALSE(c.expect.empty()) << c.name << ": a case must expect something (an empty string is found anywhere)";

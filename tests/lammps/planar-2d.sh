@@ -22,7 +22,8 @@ zstdcat dump.planar-2d.txt.zst | awk -v rho="$(awk '$1 == "variable" && $2 == "r
   END {exit bad > 0}' || fail "the disks' masses are not rho_s pi/6 d^3"
 "$build/ngf-bin" -q --axis y --meta meta.planar-2d.txt dump.planar-2d.txt.zst -o bins.h5
 p=$(meta P_wall_contact_Pa_m)
-rc=0; "$build/ngf-average" -q --min-strain 0 --wall-pressure "$p" --check-equilibrium bins.h5 -o profile.tsv 2> average.err || rc=$?
+# (the contacts' share of the wall's load, not the nominal P_wall the metadata carry: --trust says it is meant)
+rc=0; "$build/ngf-average" -q --min-strain 0 --wall-pressure "$p" --trust wall-pressure --check-equilibrium bins.h5 -o profile.tsv 2> average.err || rc=$?
 [ $rc -eq 0 ] || fail "equilibrium check failed (exit $rc): $(cat average.err)"
 grep -q '^# dimension = 2' profile.tsv && grep -q 'stress_zz\[N/m\]' profile.tsv && grep -q '^# rho_s_kg_per_m2 = ' profile.tsv ||
   fail "the profile is not labelled 2-D"
