@@ -42,6 +42,7 @@ add_library(ngf
   src/dump/reader.cpp
   src/dump/series.cpp
   src/binning/layers.cpp
+  src/binning/cylindrical.cpp
   src/tools/bin_command.cpp
   src/io/header.cpp
   src/io/flow_family.cpp
@@ -75,6 +76,7 @@ add_library(ngf
   src/pde/fluidity_pde.cpp
   src/pde/a_scan.cpp
   src/pde/stopping.cpp
+  src/pde/annulus.cpp
   src/tools/pde_command.cpp
   src/pde/profile_problem.cpp
   src/tools/compare_command.cpp

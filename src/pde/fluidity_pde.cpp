@@ -107,6 +107,8 @@ Coefficients coefficients(const Problem& p, const Material& m) {
   if (p.mu.size() != n || p.P.size() != n || p.d.size() != n) throw core::InputError("coefficient arrays differ in length");
   if (!(m.mu_2 > m.mu_s) || !(m.b > 0) || !(m.A >= 0) || !(m.rho_s > 0))
     throw core::UsageError("material parameters need mu_2 > mu_s, b > 0, A >= 0, rho_s > 0");
+  if (p.coordinate == Coordinate::radial && !(p.z.front() > 0))
+    throw core::InputError(node_at(p, 0) + ": a radial problem needs r > 0 at every node (the axis itself is not a node)");
   Coefficients c;
   c.a.resize(n);
   c.c1.resize(n);
@@ -133,12 +135,21 @@ Coefficients coefficients(const Problem& p, const Material& m) {
 struct Stencil {
   double wm, w0, wp;
 };
-Stencil stencil(const std::vector<double>& z, std::size_t i, bool ghost_left, bool ghost_right) {
+Stencil stencil(const std::vector<double>& z, std::size_t i, bool ghost_left, bool ghost_right, Coordinate c) {
   // a Neumann end mirrors its neighbour (ghost node at the same spacing)
   const double hm = ghost_left ? z[i + 1] - z[i] : z[i] - z[i - 1];
   const double hp = ghost_right ? z[i] - z[i - 1] : z[i + 1] - z[i];
   const double s = hm + hp;
-  return {2 / (hm * s), -2 / (hm * hp), 2 / (hp * s)};
+  Stencil st{2 / (hm * s), -2 / (hm * hp), 2 / (hp * s)};
+  if (c == Coordinate::radial) {
+    // + g'/r, the central first derivative on the same nodes (second order; at a Neumann end the mirrored
+    // ghost makes it vanish, as g' = 0 there says)
+    const double r = z[i];
+    st.wm += -hp / (hm * s) / r;
+    st.w0 += (hp - hm) / (hm * hp) / r;
+    st.wp += hm / (hp * s) / r;
+  }
+  return st;
 }
 
 // One row of the discrete equation, the stencil folded into the coefficients:
@@ -154,7 +165,7 @@ class System {
   System(const Problem& p, const Coefficients& c) : p_(p), n_(p.z.size()), rows_(n_) {
     for (std::size_t i = 0; i < n_; ++i) {
       if (fixed(i)) continue;
-      const Stencil s = stencil(p_.z, i, i == 0, i + 1 == n_);
+      const Stencil s = stencil(p_.z, i, i == 0, i + 1 == n_, p_.coordinate);
       rows_[i] = {c.a[i] * s.wm, c.a[i] * s.w0, c.a[i] * s.wp, c.c1[i], c.c2[i], i < p.source.size() ? p.source[i] : 0.0};
     }
     // a vanishing end: its neighbour's stencil sees g = 0 there

@@ -2,6 +2,7 @@
 // The steady nonlocal granular fluidity equation (Zhang & Kamrin Eq. 2 with dg/dt = 0) across the
 // layers of a flow:
 //   0 = A^2 d^2 g'' - delta_mu (mu_s - mu)/(mu_2 - mu) g - b sqrt(rho_s d^2 / P) mu g^2,
+// or across cylindrical shells, with the radial Laplacian g'' + g'/r in place of g'' (Coordinate::radial),
 // with mu(z), P(z), d(z) given at the nodes. Second-order finite differences on the nodes (uniform or
 // not). Newton's method works on u = ln g, so g > 0 by construction and creeping zones where g falls
 // by many orders of magnitude stay resolved; the discrete equations are those of g (divided by g_i),
@@ -26,8 +27,13 @@ struct Boundary {
   double g = 0;  // 1/s, for dirichlet
 };
 
+// The coordinate across the flow: a planar layer's height z, or the radius r of a cylindrical shell
+// (annular shear, about the axis), where the Laplacian is (1/r) d/dr (r dg/dr) = g'' + g'/r.
+enum class Coordinate { planar, radial };
+
 struct Problem {
-  std::vector<double> z, mu, P, d;  // nodes, increasing z; SI units
+  std::vector<double> z, mu, P, d;  // nodes, increasing z (radial: r > 0); SI units
+  Coordinate coordinate = Coordinate::planar;
   Boundary bottom, top;
   std::vector<std::string> label;   // optional, per node, for messages (e.g. "layer 12 (z = 6.25 d)")
   std::vector<double> source;       // tests only: + s(z) on the right-hand side (manufactured solutions)

@@ -1,6 +1,7 @@
 // The steady NGF PDE solver: exact and manufactured solutions, second-order convergence, the two
 // methods against each other, and the hard cases that must stay numerically stable.
 #include <gtest/gtest.h>
+#include <gsl/gsl_sf_bessel.h>
 
 #include <cmath>
 #include <numbers>
@@ -488,4 +489,148 @@ TEST(Pde, SteadyInclineFlowsOnlyAboveTheStoppingHeight) {
   // just above and below H_stop, on a fine grid, the check and the solver agree
   EXPECT_GT(g_max(1.002 * h_stop), 0);
   EXPECT_THROW(solve(incline(0.998 * h_stop, 401), m, SolveOptions{}), ngf::core::InputError);
+}
+
+// The radial equation (annular shear, issue 45): 0 = a (g'' + g'/r) - c1 g - c2 g^2 (+ s), r in [Ri, Ro].
+namespace {
+// Constant mu below mu_s (a creeping annulus): the linear part a (g'' + g'/r) = c1 g has the solutions
+// I0(r/xi) and K0(r/xi), xi = sqrt(a/c1). A source q = c2 g*^2 cancels the quadratic term, so the
+// problem is the linear one and its solution is the Bessel combination through the two wall values.
+struct BesselAnnulus {
+  Material m;
+  double Ri = 10 * kD, Ro = 40 * kD, mu = 0.3, P = 62.5;
+  double a() const { return m.A * m.A * kD * kD; }
+  double c1() const { return (m.mu_2 - m.mu_s) * (m.mu_s - mu) / (m.mu_2 - mu); }
+  double c2() const { return m.b * mu * std::sqrt(m.rho_s * kD * kD / P); }
+  double xi() const { return std::sqrt(a() / c1()); }
+  double gi = 5.0, go = 1e-3;  // 1/s at the inner and the outer wall
+  double C1 = 0, C2 = 0;
+  BesselAnnulus() {
+    // gi = C1 I0(Ri/xi) + C2 K0(Ri/xi), go = C1 I0(Ro/xi) + C2 K0(Ro/xi)
+    const double i1 = gsl_sf_bessel_I0(Ri / xi()), k1 = gsl_sf_bessel_K0(Ri / xi());
+    const double i2 = gsl_sf_bessel_I0(Ro / xi()), k2 = gsl_sf_bessel_K0(Ro / xi());
+    const double det = i1 * k2 - i2 * k1;
+    C1 = (gi * k2 - go * k1) / det;
+    C2 = (i1 * go - i2 * gi) / det;
+  }
+  double g(double r) const { return C1 * gsl_sf_bessel_I0(r / xi()) + C2 * gsl_sf_bessel_K0(r / xi()); }
+  Problem problem(std::size_t n) const {
+    Problem p;
+    p.coordinate = Coordinate::radial;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = Ri + (Ro - Ri) * i / (n - 1);
+      p.z.push_back(r);
+      p.mu.push_back(mu);
+      p.P.push_back(P);
+      p.d.push_back(kD);
+      p.source.push_back(c2() * g(r) * g(r));
+    }
+    p.bottom = {Boundary::dirichlet, gi};
+    p.top = {Boundary::dirichlet, go};
+    return p;
+  }
+};
+}  // namespace
+
+TEST(PdeRadial, TheLinearCreepingAnnulusIsItsBesselSolution) {
+  BesselAnnulus b;
+  // the nonlocal length against the gap: a few grains, so the annulus creeps over many decades
+  ASSERT_GT(b.xi(), 0.3 * kD);
+  ASSERT_LT(b.xi(), 3 * kD);
+  double prev = 0;
+  for (std::size_t n : {61, 121, 241, 481}) {
+    const auto p = b.problem(n);
+    const auto s = solve(p, b.m, SolveOptions{});
+    double e = 0;
+    for (std::size_t i = 0; i < n; ++i) e = std::max(e, std::abs(s.log_g[i] - std::log(b.g(p.z[i]))));
+    if (prev > 0) {
+      EXPECT_GT(std::log2(prev / e), 1.9) << n << " nodes: max |ln g error| " << e;
+      EXPECT_LT(std::log2(prev / e), 2.1) << n;
+    }
+    prev = e;
+  }
+  EXPECT_LT(prev, 1e-3);
+  // the planar equation on the same nodes (no g'/r) is another solution: the radial term is there
+  auto p = b.problem(241);
+  p.coordinate = Coordinate::planar;
+  const auto planar = solve(p, b.m, SolveOptions{});
+  const std::size_t mid = 120;
+  EXPECT_GT(std::abs(planar.log_g[mid] - std::log(b.g(p.z[mid]))), 0.05);
+}
+
+// A manufactured radial problem with mu crossing mu_s (flowing near the inner wall, creeping outside):
+// second order in ln g, and a zero-flux outer wall (g' = 0 there) as well as a Dirichlet one.
+TEST(PdeRadial, ManufacturedSolutionConvergesAtSecondOrder) {
+  Material m;
+  const double Ri = 10 * kD, Ro = 35 * kD, k = std::numbers::pi / (Ro - Ri);
+  // g* = 200 (1.5 + cos(k (r - Ri))): g*' = 0 at Ro
+  auto gs = [&](double r) { return 200.0 * (1.5 + std::cos(k * (r - Ri))); };
+  auto gs_r = [&](double r) { return -200.0 * k * std::sin(k * (r - Ri)); };
+  auto gs_rr = [&](double r) { return -200.0 * k * k * std::cos(k * (r - Ri)); };
+  auto mu = [&](double r) { return 0.55 * Ri * Ri / (r * r); };  // tau ~ 1/r^2: mu_s crossed inside the gap
+  for (Boundary::Kind outer : {Boundary::dirichlet, Boundary::neumann}) {
+    double prev = 0;
+    for (std::size_t n : {41, 81, 161, 321}) {
+      Problem p;
+      p.coordinate = Coordinate::radial;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double r = Ri + (Ro - Ri) * i / (n - 1);
+        const double P = 62.5;
+        p.z.push_back(r);
+        p.mu.push_back(mu(r));
+        p.P.push_back(P);
+        p.d.push_back(kD);
+        const double a = m.A * m.A * kD * kD;
+        const double c1 = (m.mu_2 - m.mu_s) * (m.mu_s - mu(r)) / (m.mu_2 - mu(r));
+        const double c2 = m.b * mu(r) * std::sqrt(m.rho_s * kD * kD / P);
+        p.source.push_back(-(a * (gs_rr(r) + gs_r(r) / r) - c1 * gs(r) - c2 * gs(r) * gs(r)));
+      }
+      p.bottom = {Boundary::dirichlet, gs(Ri)};
+      p.top = {outer, gs(Ro)};
+      const auto s = solve(p, m, SolveOptions{});
+      double e = 0;
+      for (std::size_t i = 0; i < n; ++i) e = std::max(e, std::abs(s.g[i] - gs(p.z[i])) / gs(p.z[i]));
+      if (prev > 0) {
+        EXPECT_GT(std::log2(prev / e), 1.8) << n << " nodes, outer " << outer << ": error " << e;
+        EXPECT_LT(std::log2(prev / e), 2.2) << n << " nodes, outer " << outer;
+      }
+      prev = e;
+    }
+    EXPECT_LT(prev, 1e-4) << "outer " << outer;
+  }
+}
+
+TEST(PdeRadial, TheAxisIsNotANode) {
+  auto p = uniform(11, 10 * kD, 0.3, 62.5);
+  p.coordinate = Coordinate::radial;
+  p.bottom = {Boundary::dirichlet, 1};
+  p.top = {Boundary::dirichlet, 1};
+  EXPECT_THROW(solve(p, Material{}, SolveOptions{}), ngf::core::InputError);
+}
+
+#include "pde/annulus.hpp"
+
+// The annulus' kinematics: a Newtonian-like g mu = c / r^2 (the torque balance's tau ~ 1/r^2 at a constant
+// viscosity) gives omega(r) = c/2 (1/r^2 - 1/Ro^2) exactly; the trapezoid rule meets it at second order.
+TEST(PdeRadial, AngularVelocityFromTheFluidity) {
+  const double Ri = 0.008, Ro = 0.032, c = 3e-4;
+  double prev = 0;
+  for (std::size_t n : {11, 21, 41, 81}) {
+    std::vector<double> r, g, mu;
+    for (std::size_t i = 0; i < n; ++i) {
+      r.push_back(Ri + (Ro - Ri) * i / (n - 1));
+      mu.push_back(0.5);
+      g.push_back(c / (r.back() * r.back()) / 0.5);
+    }
+    const auto w = ngf::pde::angular_velocity(r, g, mu);
+    EXPECT_EQ(w.back(), 0.0);  // the fixed outer wall
+    double e = 0;
+    for (std::size_t i = 0; i < n; ++i) e = std::max(e, std::abs(w[i] - c / 2 * (1 / (r[i] * r[i]) - 1 / (Ro * Ro))));
+    if (prev > 0) EXPECT_NEAR(std::log2(prev / e), 2.0, 0.15) << n;
+    prev = e;
+  }
+  // the torque through a shell and back
+  EXPECT_NEAR(ngf::pde::shear_stress_from_torque(ngf::pde::torque_per_length(0.01, 42.0), 0.01), 42.0, 1e-12);
+  EXPECT_NEAR(ngf::pde::torque_per_length(0.02, 10.0) / ngf::pde::torque_per_length(0.01, 40.0), 1.0, 1e-12);  // tau ~ 1/r^2
+  EXPECT_THROW(ngf::pde::angular_velocity({0.02, 0.01}, {1, 1}, {1, 1}), ngf::core::InputError);
 }
