@@ -96,6 +96,7 @@ add_library(ngf
   src/study/sampling_goal.cpp
   src/study/long_status.cpp
   src/study/cost.cpp
+  src/study/incline_friction.cpp
   src/tools/ledger_command.cpp
   src/tools/long_status_command.cpp
   src/tools/study_command.cpp

@@ -15,6 +15,7 @@ inline constexpr const char* free_surface_m = "free_surface_m";
 inline constexpr const char* free_surface_sd_m = "free_surface_sd_m";
 inline constexpr const char* scale = "scale";
 inline constexpr const char* kappa = "kappa";
+inline constexpr const char* theta_deg = "theta_deg";  // the incline's (or chute's) angle
 inline constexpr const char* kn_N_per_m = "kn_N_per_m";
 inline constexpr const char* averaged_window_s = "averaged_window_s";  // ngf-average: the sampled window
 inline constexpr const char* averaged_last_timestep = "averaged_last_timestep";  // ngf-average: its last frame's timestep

@@ -35,7 +35,7 @@ void parse(ByteSource& src, StoppingTests& t, StoppingBracket& b) {
     if (f[0] == "#h_stop") {
       if (f.size() < 4) throw core::InputError(where(n) + "expected #h_stop, theta_deg, H_stops_d, H_flows_d, ...");
       if (t.closed) throw core::InputError(where(n) + "a second #h_stop line (one angle per file)");
-      const double th = number(f[1], "theta_deg");
+      const double th = number(f[1], "theta_deg");  // (a field, not key)
       if (!t.tests.empty() && th != b.theta_deg)
         throw core::InputError(where(n) + "#h_stop at " + core::shortest(th) + " degrees, the tests at " + core::shortest(b.theta_deg));
       b.theta_deg = th;
@@ -54,7 +54,7 @@ void parse(ByteSource& src, StoppingTests& t, StoppingBracket& b) {
     }
     if (line[0] == '#') continue;
     if (f.size() < 6) throw core::InputError(where(n) + "expected theta_deg, n_grains, H_d, result, tau_run, cpu_s");
-    const double th = number(f[0], "theta_deg");
+    const double th = number(f[0], "theta_deg");  // (a field, not key)
     if ((!t.tests.empty() || t.closed) && th != b.theta_deg)
       throw core::InputError(where(n) + "a test at " + core::shortest(th) + " degrees in a file of " + core::shortest(b.theta_deg));
     b.theta_deg = th;

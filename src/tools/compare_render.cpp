@@ -47,7 +47,7 @@ std::string row(const std::string& name, const Pairs& p, const std::string& extr
 }  // namespace
 
 bool tests_nonlocal(const Pairs& p) {
-  return p.op_pde.n && kBeats * p.op_pde.rms() < p.op_local.rms() && kBeats * p.op_pde.rms() < p.op_line.rms();
+  return p.op_pde.n && stats::beats(p.op_pde.rms(), p.op_local.rms()) && stats::beats(p.op_pde.rms(), p.op_line.rms());
 }
 
 io::ParameterFile headline_table(const Comparison& c, const io::ParameterFile& fit) {

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "stats/beats.hpp"
+
 #include "core/progress.hpp"
 #include "io/flow_family.hpp"
 #include "io/parameters.hpp"
@@ -54,7 +56,7 @@ struct LogStats {
 // straight line in ln g between the PDE's two boundary values.
 constexpr double kLocalFloor = 1e-2;
 // the PDE tests the nonlocal model in a family where its RMS |ln| is below both baselines' by this factor
-constexpr double kBeats = 2;
+constexpr double kBeats = stats::beat_factor;  // (stats/beats.hpp: the rule fixed before the data)
 
 struct Pairs {
   LogStats op_pde, op_micro, pde_micro, op_local, op_line;

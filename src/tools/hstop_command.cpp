@@ -16,6 +16,7 @@
 #include "io/metadata_keys.hpp"
 #include "io/systematics_format.hpp"
 #include "tools/pde_command.hpp"
+#include "study/incline_friction.hpp"
 
 namespace ngf::tools {
 
@@ -284,6 +285,35 @@ std::string StoppingComparison::verdict() const {
          "condition): ratio local/NGF " + ratio;
 }
 
+void compare_under_tau_over_p(StoppingComparison& c, const rheology::MuI& mu, double A, const std::vector<double>& ratios) {
+  if (ratios.empty()) return;
+  StoppingComparison::TauOverP t;
+  t.ratios = ratios;
+  double s = 0, s2 = 0;
+  for (double x : ratios) s += x, s2 += x * x;
+  const double n = static_cast<double>(ratios.size());
+  t.ratio = s / n;
+  t.ratio_spread = ratios.size() > 1 ? std::sqrt(std::max(0.0, (s2 - n * t.ratio * t.ratio) / (n - 1))) : 0;
+  // the angles under a ratio: NGF's at each H_mid, and the local rheology's
+  auto rms = [&](double ratio, double& ngf, double& local, std::vector<double>* thetas) {
+    double sn = 0, sl = 0;
+    const double loc = deg(std::atan(mu.mu_s / ratio));
+    for (const auto& r : c.rows) {
+      const double th = deg(std::atan(pde::stopping_friction(mu, A, 1, r.dem.midpoint_d(), surfaces[0]) / ratio));
+      if (thetas) thetas->push_back(th);
+      sn += std::pow(th - r.dem.theta_deg, 2);
+      sl += std::pow(loc - r.dem.theta_deg, 2);
+    }
+    ngf = std::sqrt(sn / static_cast<double>(c.rows.size()));
+    local = std::sqrt(sl / static_cast<double>(c.rows.size()));
+    return loc;
+  };
+  t.local_theta_deg = rms(t.ratio, t.rms_ngf_deg, t.rms_local_deg, &t.ngf_theta_deg);
+  for (int j = 0; j < 2; ++j) rms(t.ratio + (j ? t.ratio_spread : -t.ratio_spread), t.rms_ngf_at_spread_deg[j], t.rms_local_at_spread_deg[j], nullptr);
+  t.factor = c.verdict_factor;
+  c.tau_over_p = t;
+}
+
 bool StoppingComparison::verdict_holds_over_spread() const {
   // the verdict at A - spread and at A + spread as at A (the RMS is not monotonic in A: both ends)
   return ngf_beats_local_at(rms_ngf_at_spread_deg[0]) == ngf_beats_local() &&
@@ -363,7 +393,13 @@ void run_hstop(const HstopOptions& opt, const core::Provenance& prov) {
   std::vector<io::StoppingBracket> variants;
   for (const auto& v : opt.variants) variants.push_back(io::read_stopping_bracket(v));
   compare_protocol_variants(c, std::move(variants));
-  for (const auto& f : opt.steady) c.steady.push_back(compare_steady_incline(solve_steady_incline(io::read_profile(f), pf, st.A[0])));
+  std::vector<double> ratios;  // (tau/P)/tan theta of each steady incline (issue 47)
+  for (const auto& f : opt.steady) {
+    const io::ProfileFile p = io::read_profile(f);
+    ratios.push_back(study::friction_over_slope(p).mean);
+    c.steady.push_back(compare_steady_incline(solve_steady_incline(p, pf, st.A[0])));
+  }
+  compare_under_tau_over_p(c, mu, st.A[0], ratios);
   io::OutputSet outputs;  // the table, report and figure together or none
   std::string report = stopping_report(c);
   if (!opt.figures.empty()) {

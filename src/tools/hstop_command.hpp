@@ -4,8 +4,11 @@
 // with nothing refitted; its standard error from mu(I)'s covariance and A's standard error (taken as
 // independent of mu(I)); for each surface condition of the linearised problem.
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "stats/beats.hpp"
 
 #include "core/provenance.hpp"
 #include "io/parameters.hpp"
@@ -87,7 +90,7 @@ struct SteadyIncline {
   double rms_ln_g_ngf = 0, bias_ln_g_ngf = 0, rms_ln_g_local = 0, bias_ln_g_local = 0;
   double rms_v_ngf = 0, rms_v_local = 0;
   std::vector<double> z_d, g_dem, g_ngf, g_local, v_dem, v_ngf, v_local;  // at the nodes, SI
-  bool ngf_beats_local() const { return 2 * rms_ln_g_ngf < rms_ln_g_local; }
+  bool ngf_beats_local() const { return stats::beats(rms_ln_g_ngf, rms_ln_g_local); }
 };
 // Throws InputError naming the file when it was not solved with the incline's conditions.
 SteadyIncline compare_steady_incline(const io::PdeFile& pde);
@@ -136,16 +139,36 @@ struct StoppingComparison {
   double A_spread = 0;
   std::string A_spread_source;
   double rms_ngf_at_spread_deg[2] = {0, 0};
-  bool ngf_beats_local_at(double rms_ngf_deg) const { return rms_ngf_deg * verdict_factor < rms_local_deg; }
+  bool ngf_beats_local_at(double rms_ngf_deg) const { return stats::beats(rms_ngf_deg, rms_local_deg, verdict_factor); }
   bool verdict_holds_over_spread() const;
   std::vector<ProtocolVariant> protocols;  // where brackets under other protocols were given
   bool verdict_holds_over_protocols() const;
-  double verdict_factor = 2;
+  double verdict_factor = stats::beat_factor;
   static constexpr std::size_t verdict_angles = 4;  // the fewest angles a verdict is given on (issue 32)
   bool verdict_given() const { return rows.size() >= verdict_angles; }
   bool ngf_beats_local() const { return ngf_beats_local_at(rms_ngf_deg[0]); }
   std::string verdict() const;
+  // The prediction under the calibration's mu (issue 47): tau/P = ratio tan(theta) on the incline (the steady
+  // inclines' unflagged layers: their mean ratio, and the spread between the inclines as its systematic
+  // error), so a layer of H stops where ratio tan(theta) = mu_stop(H), theta = atan(mu_stop(H)/ratio), and the
+  // local rheology stops every layer below atan(mu_s/ratio). g' = 0 at the surface.
+  struct TauOverP {
+    std::vector<double> ratios;  // per steady incline
+    double ratio = 1, ratio_spread = 0;
+    std::vector<double> ngf_theta_deg;  // at each row's H_mid
+    double local_theta_deg = 0, rms_ngf_deg = 0, rms_local_deg = 0;
+    double rms_ngf_at_spread_deg[2] = {0, 0}, rms_local_at_spread_deg[2] = {0, 0};  // at ratio -+ spread
+    double factor = stats::beat_factor;
+    bool beats() const { return stats::beats(rms_ngf_deg, rms_local_deg, factor); }
+    bool holds_over_spread() const {
+      return stats::beats(rms_ngf_at_spread_deg[0], rms_local_at_spread_deg[0], factor) == beats() &&
+             stats::beats(rms_ngf_at_spread_deg[1], rms_local_at_spread_deg[1], factor) == beats();
+    }
+  };
+  std::optional<TauOverP> tau_over_p;
 };
+// The comparison again under tau/P = ratio tan(theta) (the ratios of the steady inclines).
+void compare_under_tau_over_p(StoppingComparison& c, const rheology::MuI& mu, double A, const std::vector<double>& ratios);
 StoppingComparison compare_stopping(const rheology::MuI& mu, const std::vector<std::vector<double>>& mu_covariance,
                                     double A, double A_se, std::vector<io::StoppingBracket> brackets, double A_spread = 0);
 // Adds the variants, grouped by protocol, to a comparison; throws InputError for a variant with no

@@ -57,6 +57,15 @@ io::Table stopping_table(const StoppingComparison& c) {
   t.meta.set("rms_theta_residual_zero_fluidity_deg", core::format("%.4f", c.rms_ngf_deg[1]));  // not key: a result
   t.meta.set("rms_theta_residual_local_deg", core::format("%.4f", c.rms_local_deg));           // not key: a result
   t.meta.set("verdict", c.verdict());
+  if (c.tau_over_p) {  // not key: results (issue 47: the prediction under the calibration's mu, tau/P)
+    const auto& q = *c.tau_over_p;
+    t.meta.set("tau_over_P_per_tan_theta", core::format("%.4f", q.ratio) + " +- " + core::format("%.4f", q.ratio_spread) + " (the steady inclines' spread)");
+    t.meta.set("rms_theta_residual_tau_over_P_deg", core::format("%.4f", q.rms_ngf_deg));
+    t.meta.set("rms_theta_residual_local_tau_over_P_deg", core::format("%.4f", q.rms_local_deg));
+    t.meta.set("verdict_tau_over_P", std::string(q.beats() ? "NGF beats" : "NGF does not beat") + " the local rheology by the factor " +
+                                         core::shortest(q.factor) + ": ratio local/NGF " + core::format("%.2f", q.rms_local_deg / std::max(q.rms_ngf_deg, 1e-300)) +
+                                         (q.holds_over_spread() ? " (the same across the ratio's spread)" : " (changes within the ratio's spread)"));
+  }
   if (c.A_spread > 0) {  // not key: results
     t.meta.set("A_systematic_spread", core::format("%.4f", c.A_spread) + " (" + c.A_spread_source + ")");
     t.meta.set("rms_theta_residual_zero_flux_at_A_minus_spread_deg", core::format("%.4f", c.rms_ngf_at_spread_deg[0]));
@@ -167,6 +176,27 @@ std::string stopping_report(const StoppingComparison& c) {
        ", local " + core::format("%.2f", c.rms_local_deg) + ".\n\n**Verdict** (the rule stated before the data: NGF must "
        "beat the local rheology's RMS by a factor " + core::shortest(c.verdict_factor) + ", over at least " +
        std::to_string(StoppingComparison::verdict_angles) + " angles): " + c.verdict() + ".\n\n";
+  if (c.tau_over_p) {
+    const auto& t = *c.tau_over_p;
+    r += "## Under the calibration's mu (tau/P, issue 47)\n\nThe prediction above takes mu = tan(theta). The mu of the "
+         "calibration, and of the steady comparison below, is tau/P from the deviator: on the steady inclines' unflagged layers "
+         "(tau/P)/tan(theta) = ";
+    for (std::size_t i = 0; i < t.ratios.size(); ++i) r += (i ? ", " : "") + core::format("%.3f", t.ratios[i]);
+    r += " (mean " + core::format("%.3f", t.ratio) + ", spread " + core::format("%.3f", t.ratio_spread) +
+         "). With mu = " + core::format("%.3f", t.ratio) + " tan(theta) a layer of H stops below theta = atan(mu_stop(H)/" +
+         core::format("%.3f", t.ratio) + ") and the local rheology's angle is " + core::format("%.2f", t.local_theta_deg) +
+         " degrees.\n\n| theta | DEM H_mid (d) | theta_stop(H_mid): NGF g' = 0, tau/P | local, tau/P |\n|---|---|---|---|\n";
+    for (std::size_t i = 0; i < c.rows.size(); ++i)
+      r += "| " + core::shortest(c.rows[i].dem.theta_deg) + " | " + core::format("%.2f", c.rows[i].dem.midpoint_d()) + " | " +
+           core::format("%.2f", t.ngf_theta_deg[i]) + " | " + core::format("%.2f", t.local_theta_deg) + " |\n";
+    r += "\nRMS theta residual: NGF " + core::format("%.2f", t.rms_ngf_deg) + ", local " + core::format("%.2f", t.rms_local_deg) +
+         " degrees (ratio local/NGF " + core::format("%.2f", t.rms_local_deg / std::max(t.rms_ngf_deg, 1e-300)) + "; at the ratio's "
+         "ends " + core::format("%.2f", t.rms_local_at_spread_deg[0] / std::max(t.rms_ngf_at_spread_deg[0], 1e-300)) + " and " +
+         core::format("%.2f", t.rms_local_at_spread_deg[1] / std::max(t.rms_ngf_at_spread_deg[1], 1e-300)) + "). **Verdict under tau/P** "
+         "(the same rule): NGF " + (t.beats() ? "beats" : "does not beat") + " the local rheology by the factor " +
+         core::shortest(t.factor) + (t.holds_over_spread() ? ", across the ratio's spread" : "; the verdict changes within the ratio's spread") +
+         ".\n\n";
+  }
   if (!c.protocols.empty()) {
     r += "## The protocol's choices: brackets under other protocols\n\n"
          "At some of the angles the bisection was redone under another protocol (what it changes from the baseline's). "
@@ -252,10 +282,10 @@ std::string write_stopping_figure(const StoppingComparison& c, const std::string
       "set title 'stopping on a rough incline: DEM brackets, NGF (A = " + core::format("%.3f", A) + ") and the local rheology'\n"
       "set xlabel 'H / d'\nset ylabel 'theta [degrees]'\nset xrange [0:" + core::format("%.0f", x_max) + "]\nset yrange [" +
       core::format("%.1f", y_min) + ":" + core::format("%.1f", y_max) + "]\nset key top right\n"
-      "plot '" + pts.file() + "' u " + pts.col("H_mid_d") + ":" + pts.col("theta_deg") + ":" + pts.col("H_half_d") +
+      "plot '" + pts.file() + "' u " + pts.col("H_mid_d") + ":" + pts.col("theta_deg") + ":" + pts.col("H_half_d") +  // (columns, not key)
       " w xerrorbars pt 7 ps 1.2 lc rgb 'black' t 'DEM: stops below, flows above', \\\n" +
       (c.protocols.empty() ? std::string()
-                           : "  '" + var.file() + "' u " + var.col("H_mid_d") + ":" + var.col("theta_deg") + ":" + var.col("H_half_d") +
+                           : "  '" + var.file() + "' u " + var.col("H_mid_d") + ":" + var.col("theta_deg") + ":" + var.col("H_half_d") +  // (columns, not key)
                                  " w xerrorbars pt 6 ps 1.5 lc rgb 'red' t 'DEM under other protocols', \\\n") +
       "  '" + cur.file() + "' u " + cur.col("H_d") + ":" + cur.col("theta_zero_flux_deg") +
       " w l lw 2 lc rgb 'blue' t \"NGF, g' = 0 at the surface (Kamrin & Henann)\", \\\n"

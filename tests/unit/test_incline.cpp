@@ -111,3 +111,56 @@ TEST(Incline, BracketReaderKeepsTheProtocol) {
     EXPECT_NE(std::string(e.what()).find("t.tsv:2: a second protocol line"), std::string::npos) << e.what();
   }
 }
+
+#include <numbers>
+
+#include "pde/stopping.hpp"
+#include "rheology/laws.hpp"
+#include "study/incline_friction.hpp"
+
+// The prediction under the calibration's mu (issue 47): with (tau/P)/tan theta = 1 it is the tan theta
+// prediction; with a ratio r each angle is atan(mu_stop(H)/r) and the local rheology's atan(mu_s/r).
+TEST(Incline, UnderTauOverPTheAnglesFollowTheRatio) {
+  const ngf::rheology::MuI mu = ngf::rheology::paper_mu_i;
+  const std::vector<std::vector<double>> cov(3, std::vector<double>(3, 0.0));
+  std::vector<ngf::io::StoppingBracket> b(4);
+  const double th[] = {21, 22, 23, 25}, lo[] = {14, 7.7, 5.3, 2.7};
+  for (int k = 0; k < 4; ++k) b[k].theta_deg = th[k], b[k].h_stops_d = lo[k], b[k].h_flows_d = lo[k] + 1, b[k].source = "b";
+  auto c = ngf::tools::compare_stopping(mu, cov, 0.44, 0, b, 0);
+  ngf::tools::compare_under_tau_over_p(c, mu, 0.44, {1.0, 1.0});
+  ASSERT_TRUE(c.tau_over_p);
+  EXPECT_NEAR(c.tau_over_p->rms_ngf_deg, c.rms_ngf_deg[0], 1e-12);
+  EXPECT_NEAR(c.tau_over_p->rms_local_deg, c.rms_local_deg, 1e-12);
+  EXPECT_EQ(c.tau_over_p->ratio_spread, 0.0);
+  ngf::tools::compare_under_tau_over_p(c, mu, 0.44, {1.04, 1.06});
+  const auto& t = *c.tau_over_p;
+  EXPECT_NEAR(t.ratio, 1.05, 1e-12);
+  EXPECT_NEAR(t.ratio_spread, std::sqrt(2) * 0.01, 1e-12);
+  EXPECT_NEAR(t.local_theta_deg, std::atan(mu.mu_s / 1.05) * 180 / std::numbers::pi, 1e-12);
+  for (int k = 0; k < 4; ++k) {
+    const double mu_stop = ngf::pde::stopping_friction(mu, 0.44, 1, b[k].midpoint_d(), ngf::pde::SurfaceCondition::zero_flux);
+    EXPECT_NEAR(t.ngf_theta_deg[k], std::atan(mu_stop / 1.05) * 180 / std::numbers::pi, 1e-12) << k;
+  }
+}
+
+TEST(Incline, FrictionOverTheSlopeOfAProfile) {
+  ngf::io::Table t;
+  t.source = "incline.profile.tsv";
+  t.meta = {{"profile_format", ngf::io::profile_format_tag}, {"d_m", "0.0008"}, {"rho_s_kg_per_m3", "2500"}, {"theta_deg", "23"}};
+  ngf::io::ProfileColumns cols;
+  const double slope = std::tan(23 * std::numbers::pi / 180);
+  const double ratio[] = {1.2, 1.04, 1.06, 1.05, 0.9};
+  const double flags[] = {1, 0, 0, 0, 2};  // the wall layer and the creeping one are left out
+  for (int j = 0; j < 5; ++j) {
+    cols.layer.push_back(j), cols.z.push_back(j * 4e-4), cols.z_over_d.push_back(0.5 * j), cols.flags.push_back(flags[j]);
+  }
+  for (int q = 0; q < ngf::io::quantity_count; ++q) cols.value[q].assign(5, 0.0), cols.error[q].assign(5, 0.0);
+  for (int j = 0; j < 5; ++j) cols.value[ngf::io::q_friction_coefficient][j] = ratio[j] * slope;
+  ngf::io::set_profile_columns(t, std::move(cols));
+  t.row_line.resize(5);
+  const auto f = ngf::study::friction_over_slope(ngf::io::read_profile(std::move(t)));
+  EXPECT_EQ(f.layers, 3u);
+  EXPECT_NEAR(f.mean, 1.05, 1e-12);
+  EXPECT_NEAR(f.sd, 0.01, 1e-12);
+  EXPECT_EQ(f.theta_deg, 23);
+}

@@ -389,3 +389,35 @@ TEST(Bracket, RerunsAndEndsThatContradict) {
   EXPECT_EQ(s.below, 10);
   EXPECT_EQ(s.above, 35);
 }
+
+#include <fstream>
+#include <sstream>
+
+#include "core/material.hpp"
+#include "stats/beats.hpp"
+
+TEST(Beats, TheRuleFixedBeforeTheData) {
+  EXPECT_TRUE(stats::beats(0.1, 0.21));
+  EXPECT_FALSE(stats::beats(0.1, 0.2));  // strictly below half
+  EXPECT_FALSE(stats::beats(0.3, 0.2));
+  EXPECT_TRUE(stats::beats(0.1, 0.31, 3));
+  EXPECT_EQ(stats::beat_factor, 2.0);
+}
+
+// V0 has two homes: the deck's (material.lmp, which sets the chains' sampled window in d/V0) and the
+// analysis' (core/material.hpp, which reads a profile's window in d/V0): the same formula, the same number.
+TEST(Material, TheDecksV0IsTheAnalysis) {
+  std::ifstream in(std::string(NGF_SAMPLES) + "/../lammps-inputs/material.lmp");
+  ASSERT_TRUE(in) << "no lammps-inputs/material.lmp";
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string deck = ss.str();
+  EXPECT_NE(deck.find("variable V0       equal sqrt(6*${P0}/(PI*${rho_s}))"), std::string::npos)
+      << "material.lmp's V0 is no longer sqrt(6 P0/(pi rho_s)): change core/material.hpp with it";
+  EXPECT_NE(deck.find("variable P0       equal 62.5"), std::string::npos);
+  EXPECT_NE(deck.find("variable kn       equal ${kappa}*${P0}*${d}"), std::string::npos) << "P0 = kn/(kappa d) no more";
+  // P0 = 62.5 Pa, rho_s = 2500: V0 = 0.21851 m/s; P0 from kn = kappa P0 d
+  EXPECT_NEAR(core::reference_velocity(62.5, 2500), std::sqrt(6 * 62.5 / (std::numbers::pi * 2500)), 1e-15);
+  EXPECT_NEAR(core::reference_pressure(4000, 80000, 8e-4), 62.5, 1e-12);
+  EXPECT_NEAR(core::in_d_over_V0(1.0, 4000, 80000, 8e-4, 2500), 0.2185096861184158 / 8e-4, 1e-9);
+}
