@@ -15,7 +15,7 @@
 #   --walltime MIN  minutes per leg (default 120)
 #   --legs K        legs submitted per flow (default 4)
 #   --signal S      seconds before the wall time that the leg is told to stop (default 120)
-#   --tools DIR     directory of ngf-bin and ngf-average (default ../build; "none": no conversion in
+#   --tools DIR     directory of ngf-bin, ngf-average and ngf-study (default ../build; "none": no conversion in
 #                   the legs, the finishing job needs them then)
 #   --sbatch ARGS   further sbatch arguments, e.g. "--partition=long --account=x"
 #   --lmp ARGS      lmp arguments for the flows' runs (run-flow.sh's, e.g. "-var kappa 7e4"); a chain keeps
@@ -50,7 +50,7 @@ main() {
   [ $((signal)) -lt $((walltime * 60)) ] || usage "--signal $signal s is not inside the wall time of $walltime min"
   [ -f "$here/scale-$scale.lmp" ] || usage "no scale '$scale' (lammps-inputs/scale-$scale.lmp)"
   if [ "$tools" != none ]; then
-    [ -x "$tools/ngf-bin" ] && [ -x "$tools/ngf-average" ] || usage "no ngf-bin and ngf-average in $tools (--tools DIR or none)"
+    [ -x "$tools/ngf-bin" ] && [ -x "$tools/ngf-average" ] && [ -x "$tools/ngf-study" ] || usage "no ngf-bin, ngf-average and ngf-study in $tools (--tools DIR or none)"
     tools=$(cd "$tools" && pwd)
   fi
   mkdir -p "$root"

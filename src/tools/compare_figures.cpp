@@ -42,6 +42,178 @@ namespace fs = std::filesystem;
 
 void write_file(const fs::path& p, const std::string& s) { io::write_text_output(p.string(), s); }
 
+// gnuplot's conditional column: the value where cond holds, else no point
+std::string when(const std::string& cond, const std::string& value) { return "(" + cond + " ? " + value + " : 1/0)"; }
+std::string pos(const std::string& c) { return c + " > 0"; }
+
+// the per-flow data files of the figures, by the flow's index
+struct FlowFiles {
+  std::vector<io::FigureData> g, gpde, v, stress;
+};
+
+// g(z) with its residual panels, and the velocity, of a family's flows
+std::string family_script(const std::vector<FlowResult>& flows, const FlowFiles& files, int k, std::vector<std::string>& pngs) {
+  std::string gp;
+  auto index_of = [&](const FlowResult* f) { return static_cast<std::size_t>(f - flows.data()); };
+  std::vector<const FlowResult*> members;
+  for (const auto& f : flows)
+    if (f.family == k && !f.layers.empty()) members.push_back(&f);
+  if (members.empty()) return gp;
+  const int cols = members.size() > 4 ? 4 : static_cast<int>(members.size());
+  const int rows = static_cast<int>((members.size() + cols - 1) / cols);
+  const std::string fam_name = io::family_name(k);
+  // each flow's g(z) panel with its residual panel under it (ln of g_pde/g_op and g_micro/g_op)
+  gp += "set output 'g_" + fam_name + ".png'\nset terminal pngcairo size " + std::to_string(300 * cols + 200) + "," +
+        std::to_string(420 * rows + 120) + " font ',9' noenhanced\nset multiplot layout " + std::to_string(2 * rows) + "," +
+        std::to_string(cols) + " title 'g(z), " + fam_name +
+        " flows (paper Fig. 3): g_op (filled; grey: flagged layers), g_pde (line), g_micro (open); under each, ln(g_pde/g_op) "
+        "(line) and ln(g_micro/g_op) (open)'\nset xlabel 'z/d'\n";
+  for (int row = 0; row < rows; ++row) {
+    for (int col = 0; col < cols; ++col) {  // the g panels of this row
+      const std::size_t i = static_cast<std::size_t>(row * cols + col);
+      if (i >= members.size()) {
+        gp += "set multiplot next\n";
+        continue;
+      }
+      const io::FigureData& G = files.g[index_of(members[i])];
+      const io::FigureData& Gn = files.gpde[index_of(members[i])];
+      const std::string z = G.col("z_over_d"), ok = G.col("flags") + "==0", flagged = G.col("flags") + "!=0";
+      gp += "set logscale y\nset ylabel 'g [1/s]'\nset title '" + members[i]->name + "'\nplot '" + G.file() + "' u " + z + ":" +
+            when(ok, G.col("g_op")) + " w p pt 7 ps 0.7 lc 1 t 'op', '' u " + z + ":" +
+            when(flagged + " && " + pos(G.col("g_op")), G.col("g_op")) + " w p pt 7 ps 0.5 lc rgb 'gray70' notitle, '" + Gn.file() +
+            "' u " + Gn.col("z_over_d") + ":" + Gn.col("g_pde") + " w l lw 2 lc 2 t 'pde', '" + G.file() + "' u " + z + ":" +
+            when(ok + " && " + pos(G.col("g_micro")), G.col("g_micro")) + " w p pt 6 ps 0.7 lc 3 t 'micro', '' u " + z + ":" +
+            when(flagged + " && " + pos(G.col("g_micro")), G.col("g_micro")) + " w p pt 6 ps 0.5 lc rgb 'gray70' notitle\n";
+    }
+    for (int col = 0; col < cols; ++col) {  // their residual panels
+      const std::size_t i = static_cast<std::size_t>(row * cols + col);
+      if (i >= members.size()) {
+        gp += "set multiplot next\n";
+        continue;
+      }
+      const io::FigureData& G = files.g[index_of(members[i])];
+      const std::string z = G.col("z_over_d"), op = G.col("g_op");
+      auto ln_ratio = [&](const std::string& c2) {
+        return when(G.col("flags") + "==0 && " + pos(op) + " && " + pos(c2), "log(" + c2 + "/" + op + ")");
+      };
+      gp += "unset logscale y\nset ylabel 'ln(g / g_op)'\nset title ''\nplot 0 w l lc rgb 'gray50' dt 2 notitle, '" + G.file() +
+            "' u " + z + ":" + ln_ratio(G.col("g_pde")) + " w lp pt 7 ps 0.4 lc 2 t 'pde', '' u " + z + ":" +
+            ln_ratio(G.col("g_micro")) + " w p pt 6 ps 0.6 lc 3 t 'micro'\n";
+    }
+  }
+  gp += "unset multiplot\nunset logscale y\n";
+  gp += "set output 'velocity_" + fam_name + ".png'\nset multiplot layout " + std::to_string(rows) + "," +
+        std::to_string(cols) + " title 'velocity: DEM (points) and predicted by the PDE (line), " + fam_name +
+        "'\nset xlabel 'z/d'\nset ylabel 'v_x [m/s]'\n";
+  for (const auto* f : members) {
+    const io::FigureData& V = files.v[index_of(f)];
+    gp += "set title '" + f->name + "'\nplot '" + V.file() + "' u " + V.col("z_over_d") + ":" + V.col("v_dem") +
+          " w p pt 7 ps 0.6 lc 1 t 'DEM', '' u " + V.col("z_over_d") + ":" + V.col("v_pde") + " w l lw 2 lc 2 t 'PDE'\n";
+  }
+  gp += "unset multiplot\n";
+  pngs.push_back("g_" + fam_name + ".png");
+  pngs.push_back("velocity_" + fam_name + ".png");
+  return gp;
+}
+
+// the residuals, ln(g_pde/g_op) and ln(g_micro/g_op) against z, per family (issue 15)
+std::string residuals_script(const std::vector<FlowResult>& flows, const FlowFiles& files, std::vector<std::string>& pngs) {
+  std::string gp;
+  std::string lists[3];
+  const io::FigureData* G = nullptr;  // the column names, the same in every flow's g file
+  for (std::size_t i = 0; i < flows.size(); ++i)
+    if (flows[i].family < 3 && !flows[i].layers.empty()) {
+      lists[flows[i].family] += (lists[flows[i].family].empty() ? "" : " ") + flows[i].name;
+      G = &files.g[i];
+    }
+  gp += "set output 'residuals.png'\nset terminal pngcairo size 1400,700 font ',10' noenhanced\nset multiplot layout 2,3 "
+        "title 'residuals of the two predictions against g_op = shear rate/mu (unflagged layers; one line per flow)'\n"
+        "set xlabel 'z/d'\nset key off\n";
+  for (int row = 0; row < 2; ++row)
+    for (int k = 0; k < 3; ++k) {
+      gp += std::string("set title '") + io::family_name(k) + "'\nset ylabel '" + (row == 0 ? "ln(g_pde/g_op)" : "ln(g_micro/g_op)") + "'\n";
+      if (lists[k].empty()) {
+        gp += "set xrange [0:1]\nplot 1/0\nset autoscale x\n";
+        continue;
+      }
+      const std::string op = G->col("g_op"), other = G->col(row == 0 ? "g_pde" : "g_micro");
+      gp += "plot 0 w l lc rgb 'gray50' dt 2, for [f in '" + lists[k] + "'] 'g_'.f.'.dat' u " + G->col("z_over_d") + ":" +
+            when(G->col("flags") + "==0 && " + pos(op) + " && " + pos(other), "log(" + other + "/" + op + ")") + " w lp pt 7 ps 0.4\n";
+    }
+  gp += "unset multiplot\nset key default\n";
+  pngs.push_back("residuals.png");
+  return gp;
+}
+
+// the A profile: sum of ln^2(g_op/g_pde(A)) over the interior layers, relative to its minimum
+template <class Put>
+std::string a_profile_script(const std::array<AProfile, 4>& fam_A, const AProfile& all_A, Put&& put, std::vector<std::string>& pngs) {
+  std::string gp;
+  io::FigureData a("a_profile.dat", {"A", "S_planar", "S_gravity", "S_chute", "S_all"},
+                   "S(A)/S_min per family and over all (0: family absent)");
+  for (std::size_t i = 0; i < all_A.A.size(); ++i) {
+    std::vector<double> r{all_A.A[i]};
+    for (const AProfile* p : {&fam_A[0], &fam_A[1], &fam_A[2], &all_A}) {
+      const double mn = p->S.empty() ? 0 : *std::min_element(p->S.begin(), p->S.end());
+      r.push_back(p->S.empty() || !(mn > 0) ? 0.0 : p->S[i] / mn);
+    }
+    a.add(r);
+  }
+  put(a);
+  gp += "set output 'a_profile.png'\nset terminal pngcairo size 800,560 font ',10' noenhanced\n"
+        "set title 'the nonlocal amplitude the data prefer: sum ln^2(g_op/g_pde(A)) over the interior layers'\n"
+        "set xlabel 'A'\nset ylabel 'S(A) / S_min'\nset logscale y\nset key top center\n"
+        "set arrow from 0.44, graph 0 to 0.44, graph 1 nohead dt 2 lc rgb 'gray40'\nplot ";
+  const std::pair<const char*, const char*> curves[] = {
+      {"S_planar", "lw 2 t 'planar'"}, {"S_gravity", "lw 2 t 'gravity'"}, {"S_chute", "lw 2 t 'chute'"},
+      {"S_all", "lw 3 lc rgb 'black' t 'all (dashed: the paper, 0.44)'"}};
+  bool first = true;
+  for (const auto& [column, style] : curves) {
+    gp += (first ? "'" + a.file() + "'" : std::string(", ''")) + " u " + a.col("A") + ":" + when(pos(a.col(column)), a.col(column)) +
+          " w l " + style;
+    first = false;
+  }
+  gp += "\nunset arrow\nunset logscale y\nset key default\n";
+  pngs.push_back("a_profile.png");
+  return gp;
+}
+
+// the supplement's stress figure: one flow per family (the paper's: planar V_f = 9, gravity P2-V1, chute 60)
+std::string equilibrium_script(const std::vector<FlowResult>& flows, const FlowFiles& files, std::vector<std::string>& pngs) {
+  std::string gp;
+  auto index_of = [&](const FlowResult* f) { return static_cast<std::size_t>(f - flows.data()); };
+  std::vector<const FlowResult*> eq;
+  for (const char* want : {"planar-V9", "gravity-P2-V1", "chute-fv-60"})
+    for (const auto& f : flows)
+      if (f.name == want && !f.layers.empty()) eq.push_back(&f);
+  for (int k = 0; k < 3 && eq.size() < 3; ++k)
+    for (const auto& f : flows)
+      if (f.family == k && !f.layers.empty() &&
+          std::none_of(eq.begin(), eq.end(), [&](const FlowResult* e) { return e->family == k; })) {
+        eq.push_back(&f);
+        break;
+      }
+  if (!eq.empty()) {
+    gp += "set output 'equilibrium.png'\nset terminal pngcairo size 1400,500 font ',10' noenhanced\nset multiplot layout 1," +
+          std::to_string(eq.size()) +
+          " title 'equilibrium check (supplement): measured (points) and predicted (lines); flagged layers open'\n"
+          "set xlabel 'z/d'\nset ylabel 'stress [Pa]'\n";
+    for (const auto* f : eq) {
+      const io::FigureData& S = files.stress[index_of(f)];
+      const std::string z = S.col("z_over_d"), ok = S.col("flags") + "==0", flagged = S.col("flags") + "!=0";
+      gp += "set title '" + f->name + "'\nplot '" + S.file() + "' u " + z + ":" + when(ok, S.col("minus_szz")) +
+            " w p pt 7 lc rgb 'black' t '-sigma_zz', '' u " + z + ":" + when(flagged, S.col("minus_szz")) +
+            " w p pt 6 lc rgb 'black' notitle, '' u " + z + ":" + S.col("minus_szz_pred") +
+            " w l lw 2 dt 4 lc rgb 'orange' t 'predicted', '' u " + z + ":" + when(ok, S.col("sxz")) +
+            " w p pt 7 lc rgb 'blue' t 'sigma_xz', '' u " + z + ":" + when(flagged, S.col("sxz")) +
+            " w p pt 6 lc rgb 'blue' notitle, '' u " + z + ":" + S.col("sxz_pred") + " w l lw 2 dt 4 lc rgb 'orange' notitle\n";
+    }
+    gp += "unset multiplot\n";
+    pngs.push_back("equilibrium.png");
+  }
+  return gp;
+}
+
 }  // namespace
 
 // What write_figures writes into its directory: files with these endings (the names follow the flows).
@@ -91,7 +263,7 @@ std::vector<std::string> write_figures(const Comparison& c, const std::string& f
     for (const auto* d : {&collapse, &muI, &alt, &curve, &mucurve}) put(*d);
     // per flow: g(z) of the three definitions, velocities, stresses; the first flow's files name the
     // columns for the script (every flow's have the same)
-    std::vector<io::FigureData> g_files, gpde_files, v_files, stress_files;
+    FlowFiles files;
     for (const auto& f : flows) {
       io::FigureData gz("g_" + f.name + ".dat", {"z_over_d", "g_op", "g_pde", "g_micro", "flags"},
                         "every layer of the PDE interval; g in 1/s; flags as in the profile");
@@ -108,15 +280,13 @@ std::vector<std::string> write_figures(const Comparison& c, const std::string& f
       for (std::size_t r = 0; r < f.all_z_d.size(); ++r)
         sz.add({f.all_z_d[r], -f.szz[r], -f.szz_pred[r], f.sxz[r], f.sxz_pred[r], static_cast<double>(f.flags[r])});
       for (const auto* d : {&gz, &gn, &vz, &sz}) put(*d);
-      g_files.push_back(std::move(gz));
-      gpde_files.push_back(std::move(gn));
-      v_files.push_back(std::move(vz));
-      stress_files.push_back(std::move(sz));
+      files.g.push_back(std::move(gz));
+      files.gpde.push_back(std::move(gn));
+      files.v.push_back(std::move(vz));
+      files.stress.push_back(std::move(sz));
     }
     // the gnuplot script: markers as in the paper (crosses planar, circles gravity, triangles chute);
     // every column by its name, asked of the data object that wrote it
-    auto when = [](const std::string& cond, const std::string& value) { return "(" + cond + " ? " + value + " : 1/0)"; };
-    auto pos = [](const std::string& c) { return c + " > 0"; };
     const io::FigureData &C = collapse, &M = muI, &Al = alt, &Fc = curve, &Mc = mucurve;
     std::string gp = std::string("# written by ngf-compare; run: gnuplot figures.gp (in this directory)\n") +
                      io::figure_data_gnuplot_setup() +
@@ -151,152 +321,11 @@ std::vector<std::string> write_figures(const Comparison& c, const std::string& f
     }
     gp += "unset multiplot\nunset logscale y\n";
     std::vector<std::string> pngs = {"collapse.png", "mu_I.png", "alternatives.png"};
-    auto index_of = [&](const FlowResult* f) { return static_cast<std::size_t>(f - flows.data()); };
-    for (int k = 0; k < 3; ++k) {
-      std::vector<const FlowResult*> members;
-      for (const auto& f : flows)
-        if (f.family == k && !f.layers.empty()) members.push_back(&f);
-      if (members.empty()) continue;
-      const int cols = members.size() > 4 ? 4 : static_cast<int>(members.size());
-      const int rows = static_cast<int>((members.size() + cols - 1) / cols);
-      const std::string fam_name = io::family_name(k);
-      // each flow's g(z) panel with its residual panel under it (ln of g_pde/g_op and g_micro/g_op)
-      gp += "set output 'g_" + fam_name + ".png'\nset terminal pngcairo size " + std::to_string(300 * cols + 200) + "," +
-            std::to_string(420 * rows + 120) + " font ',9' noenhanced\nset multiplot layout " + std::to_string(2 * rows) + "," +
-            std::to_string(cols) + " title 'g(z), " + fam_name +
-            " flows (paper Fig. 3): g_op (filled; grey: flagged layers), g_pde (line), g_micro (open); under each, ln(g_pde/g_op) "
-            "(line) and ln(g_micro/g_op) (open)'\nset xlabel 'z/d'\n";
-      for (int row = 0; row < rows; ++row) {
-        for (int col = 0; col < cols; ++col) {  // the g panels of this row
-          const std::size_t i = static_cast<std::size_t>(row * cols + col);
-          if (i >= members.size()) {
-            gp += "set multiplot next\n";
-            continue;
-          }
-          const io::FigureData& G = g_files[index_of(members[i])];
-          const io::FigureData& Gn = gpde_files[index_of(members[i])];
-          const std::string z = G.col("z_over_d"), ok = G.col("flags") + "==0", flagged = G.col("flags") + "!=0";
-          gp += "set logscale y\nset ylabel 'g [1/s]'\nset title '" + members[i]->name + "'\nplot '" + G.file() + "' u " + z + ":" +
-                when(ok, G.col("g_op")) + " w p pt 7 ps 0.7 lc 1 t 'op', '' u " + z + ":" +
-                when(flagged + " && " + pos(G.col("g_op")), G.col("g_op")) + " w p pt 7 ps 0.5 lc rgb 'gray70' notitle, '" + Gn.file() +
-                "' u " + Gn.col("z_over_d") + ":" + Gn.col("g_pde") + " w l lw 2 lc 2 t 'pde', '" + G.file() + "' u " + z + ":" +
-                when(ok + " && " + pos(G.col("g_micro")), G.col("g_micro")) + " w p pt 6 ps 0.7 lc 3 t 'micro', '' u " + z + ":" +
-                when(flagged + " && " + pos(G.col("g_micro")), G.col("g_micro")) + " w p pt 6 ps 0.5 lc rgb 'gray70' notitle\n";
-        }
-        for (int col = 0; col < cols; ++col) {  // their residual panels
-          const std::size_t i = static_cast<std::size_t>(row * cols + col);
-          if (i >= members.size()) {
-            gp += "set multiplot next\n";
-            continue;
-          }
-          const io::FigureData& G = g_files[index_of(members[i])];
-          const std::string z = G.col("z_over_d"), op = G.col("g_op");
-          auto ln_ratio = [&](const std::string& c2) {
-            return when(G.col("flags") + "==0 && " + pos(op) + " && " + pos(c2), "log(" + c2 + "/" + op + ")");
-          };
-          gp += "unset logscale y\nset ylabel 'ln(g / g_op)'\nset title ''\nplot 0 w l lc rgb 'gray50' dt 2 notitle, '" + G.file() +
-                "' u " + z + ":" + ln_ratio(G.col("g_pde")) + " w lp pt 7 ps 0.4 lc 2 t 'pde', '' u " + z + ":" +
-                ln_ratio(G.col("g_micro")) + " w p pt 6 ps 0.6 lc 3 t 'micro'\n";
-        }
-      }
-      gp += "unset multiplot\nunset logscale y\n";
-      gp += "set output 'velocity_" + fam_name + ".png'\nset multiplot layout " + std::to_string(rows) + "," +
-            std::to_string(cols) + " title 'velocity: DEM (points) and predicted by the PDE (line), " + fam_name +
-            "'\nset xlabel 'z/d'\nset ylabel 'v_x [m/s]'\n";
-      for (const auto* f : members) {
-        const io::FigureData& V = v_files[index_of(f)];
-        gp += "set title '" + f->name + "'\nplot '" + V.file() + "' u " + V.col("z_over_d") + ":" + V.col("v_dem") +
-              " w p pt 7 ps 0.6 lc 1 t 'DEM', '' u " + V.col("z_over_d") + ":" + V.col("v_pde") + " w l lw 2 lc 2 t 'PDE'\n";
-      }
-      gp += "unset multiplot\n";
-      pngs.push_back("g_" + fam_name + ".png");
-      pngs.push_back("velocity_" + fam_name + ".png");
-    }
-    // the residuals, ln(g_pde/g_op) and ln(g_micro/g_op) against z, per family (issue 15)
-    {
-      std::string lists[3];
-      const io::FigureData* G = nullptr;  // the column names, the same in every flow's g file
-      for (std::size_t i = 0; i < flows.size(); ++i)
-        if (flows[i].family < 3 && !flows[i].layers.empty()) {
-          lists[flows[i].family] += (lists[flows[i].family].empty() ? "" : " ") + flows[i].name;
-          G = &g_files[i];
-        }
-      gp += "set output 'residuals.png'\nset terminal pngcairo size 1400,700 font ',10' noenhanced\nset multiplot layout 2,3 "
-            "title 'residuals of the two predictions against g_op = shear rate/mu (unflagged layers; one line per flow)'\n"
-            "set xlabel 'z/d'\nset key off\n";
-      for (int row = 0; row < 2; ++row)
-        for (int k = 0; k < 3; ++k) {
-          gp += std::string("set title '") + io::family_name(k) + "'\nset ylabel '" + (row == 0 ? "ln(g_pde/g_op)" : "ln(g_micro/g_op)") + "'\n";
-          if (lists[k].empty()) {
-            gp += "set xrange [0:1]\nplot 1/0\nset autoscale x\n";
-            continue;
-          }
-          const std::string op = G->col("g_op"), other = G->col(row == 0 ? "g_pde" : "g_micro");
-          gp += "plot 0 w l lc rgb 'gray50' dt 2, for [f in '" + lists[k] + "'] 'g_'.f.'.dat' u " + G->col("z_over_d") + ":" +
-                when(G->col("flags") + "==0 && " + pos(op) + " && " + pos(other), "log(" + other + "/" + op + ")") + " w lp pt 7 ps 0.4\n";
-        }
-      gp += "unset multiplot\nset key default\n";
-      pngs.push_back("residuals.png");
-    }
+    for (int k = 0; k < 3; ++k) gp += family_script(flows, files, k, pngs);
+    gp += residuals_script(flows, files, pngs);
     // the A profile: sum of ln^2(g_op/g_pde(A)) over the interior layers, relative to its minimum
-    if (opt.a_profile && !all_A.A.empty()) {
-      io::FigureData a("a_profile.dat", {"A", "S_planar", "S_gravity", "S_chute", "S_all"},
-                       "S(A)/S_min per family and over all (0: family absent)");
-      for (std::size_t i = 0; i < all_A.A.size(); ++i) {
-        std::vector<double> r{all_A.A[i]};
-        for (const AProfile* p : {&fam_A[0], &fam_A[1], &fam_A[2], &all_A}) {
-          const double mn = p->S.empty() ? 0 : *std::min_element(p->S.begin(), p->S.end());
-          r.push_back(p->S.empty() || !(mn > 0) ? 0.0 : p->S[i] / mn);
-        }
-        a.add(r);
-      }
-      put(a);
-      gp += "set output 'a_profile.png'\nset terminal pngcairo size 800,560 font ',10' noenhanced\n"
-            "set title 'the nonlocal amplitude the data prefer: sum ln^2(g_op/g_pde(A)) over the interior layers'\n"
-            "set xlabel 'A'\nset ylabel 'S(A) / S_min'\nset logscale y\nset key top center\n"
-            "set arrow from 0.44, graph 0 to 0.44, graph 1 nohead dt 2 lc rgb 'gray40'\nplot ";
-      const std::pair<const char*, const char*> curves[] = {
-          {"S_planar", "lw 2 t 'planar'"}, {"S_gravity", "lw 2 t 'gravity'"}, {"S_chute", "lw 2 t 'chute'"},
-          {"S_all", "lw 3 lc rgb 'black' t 'all (dashed: the paper, 0.44)'"}};
-      bool first = true;
-      for (const auto& [column, style] : curves) {
-        gp += (first ? "'" + a.file() + "'" : std::string(", ''")) + " u " + a.col("A") + ":" + when(pos(a.col(column)), a.col(column)) +
-              " w l " + style;
-        first = false;
-      }
-      gp += "\nunset arrow\nunset logscale y\nset key default\n";
-      pngs.push_back("a_profile.png");
-    }
-    // the supplement's stress figure: one flow per family (the paper's: planar V_f = 9, gravity P2-V1, chute 60)
-    std::vector<const FlowResult*> eq;
-    for (const char* want : {"planar-V9", "gravity-P2-V1", "chute-fv-60"})
-      for (const auto& f : flows)
-        if (f.name == want && !f.layers.empty()) eq.push_back(&f);
-    for (int k = 0; k < 3 && eq.size() < 3; ++k)
-      for (const auto& f : flows)
-        if (f.family == k && !f.layers.empty() &&
-            std::none_of(eq.begin(), eq.end(), [&](const FlowResult* e) { return e->family == k; })) {
-          eq.push_back(&f);
-          break;
-        }
-    if (!eq.empty()) {
-      gp += "set output 'equilibrium.png'\nset terminal pngcairo size 1400,500 font ',10' noenhanced\nset multiplot layout 1," +
-            std::to_string(eq.size()) +
-            " title 'equilibrium check (supplement): measured (points) and predicted (lines); flagged layers open'\n"
-            "set xlabel 'z/d'\nset ylabel 'stress [Pa]'\n";
-      for (const auto* f : eq) {
-        const io::FigureData& S = stress_files[index_of(f)];
-        const std::string z = S.col("z_over_d"), ok = S.col("flags") + "==0", flagged = S.col("flags") + "!=0";
-        gp += "set title '" + f->name + "'\nplot '" + S.file() + "' u " + z + ":" + when(ok, S.col("minus_szz")) +
-              " w p pt 7 lc rgb 'black' t '-sigma_zz', '' u " + z + ":" + when(flagged, S.col("minus_szz")) +
-              " w p pt 6 lc rgb 'black' notitle, '' u " + z + ":" + S.col("minus_szz_pred") +
-              " w l lw 2 dt 4 lc rgb 'orange' t 'predicted', '' u " + z + ":" + when(ok, S.col("sxz")) +
-              " w p pt 7 lc rgb 'blue' t 'sigma_xz', '' u " + z + ":" + when(flagged, S.col("sxz")) +
-              " w p pt 6 lc rgb 'blue' notitle, '' u " + z + ":" + S.col("sxz_pred") + " w l lw 2 dt 4 lc rgb 'orange' notitle\n";
-      }
-      gp += "unset multiplot\n";
-      pngs.push_back("equilibrium.png");
-    }
+    if (opt.a_profile && !all_A.A.empty()) gp += a_profile_script(fam_A, all_A, put, pngs);
+    gp += equilibrium_script(flows, files, pngs);
     write_file(dir / "figures.gp", gp);
     const int rc = core::run_program({"gnuplot", "figures.gp"}, dir.string(), (dir / "gnuplot.log").string());
     if (rc == 127) throw core::IoError(dir.string() + ": gnuplot could not be started (is it installed?)");

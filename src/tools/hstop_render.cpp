@@ -124,6 +124,31 @@ io::Table stopping_table(const StoppingComparison& c) {
   return t;
 }
 
+// the prediction under the calibration's mu, tau/P (issue 47)
+std::string tau_over_p_report(const StoppingComparison& c) {
+  std::string r;
+  const auto& t = *c.tau_over_p;
+  r += "## Under the calibration's mu (tau/P, issue 47)\n\nThe prediction above takes mu = tan(theta). The mu of the "
+       "calibration, and of the steady comparison below, is tau/P from the deviator: on the steady inclines' unflagged layers "
+       "(tau/P)/tan(theta) = ";
+  for (std::size_t i = 0; i < t.ratios.size(); ++i) r += (i ? ", " : "") + core::format("%.3f", t.ratios[i]);
+  r += " (mean " + core::format("%.3f", t.ratio) + ", spread " + core::format("%.3f", t.ratio_spread) +
+       "). With mu = " + core::format("%.3f", t.ratio) + " tan(theta) a layer of H stops below theta = atan(mu_stop(H)/" +
+       core::format("%.3f", t.ratio) + ") and the local rheology's angle is " + core::format("%.2f", t.local_theta_deg) +
+       " degrees.\n\n| theta | DEM H_mid (d) | theta_stop(H_mid): NGF g' = 0, tau/P | local, tau/P |\n|---|---|---|---|\n";
+  for (std::size_t i = 0; i < c.rows.size(); ++i)
+    r += "| " + core::shortest(c.rows[i].dem.theta_deg) + " | " + core::format("%.2f", c.rows[i].dem.midpoint_d()) + " | " +
+         core::format("%.2f", t.ngf_theta_deg[i]) + " | " + core::format("%.2f", t.local_theta_deg) + " |\n";
+  r += "\nRMS theta residual: NGF " + core::format("%.2f", t.rms_ngf_deg) + ", local " + core::format("%.2f", t.rms_local_deg) +
+       " degrees (ratio local/NGF " + core::format("%.2f", t.rms_local_deg / std::max(t.rms_ngf_deg, 1e-300)) + "; at the ratio's "
+       "ends " + core::format("%.2f", t.rms_local_at_spread_deg[0] / std::max(t.rms_ngf_at_spread_deg[0], 1e-300)) + " and " +
+       core::format("%.2f", t.rms_local_at_spread_deg[1] / std::max(t.rms_ngf_at_spread_deg[1], 1e-300)) + "). **Verdict under tau/P** "
+       "(the same rule): NGF " + (t.beats() ? "beats" : "does not beat") + " the local rheology by the factor " +
+       core::shortest(t.factor) + (t.holds_over_spread() ? ", across the ratio's spread" : "; the verdict changes within the ratio's spread") +
+       ".\n\n";
+  return r;
+}
+
 std::string stopping_report(const StoppingComparison& c) {
   std::string r = "# The stopping height on a rough incline: DEM against NGF and the local rheology\n\n";
   r += "NGF's prediction from the linearised dynamical form with g = 0 at the base, mu(I) from " +
@@ -176,27 +201,7 @@ std::string stopping_report(const StoppingComparison& c) {
        ", local " + core::format("%.2f", c.rms_local_deg) + ".\n\n**Verdict** (the rule stated before the data: NGF must "
        "beat the local rheology's RMS by a factor " + core::shortest(c.verdict_factor) + ", over at least " +
        std::to_string(StoppingComparison::verdict_angles) + " angles): " + c.verdict() + ".\n\n";
-  if (c.tau_over_p) {
-    const auto& t = *c.tau_over_p;
-    r += "## Under the calibration's mu (tau/P, issue 47)\n\nThe prediction above takes mu = tan(theta). The mu of the "
-         "calibration, and of the steady comparison below, is tau/P from the deviator: on the steady inclines' unflagged layers "
-         "(tau/P)/tan(theta) = ";
-    for (std::size_t i = 0; i < t.ratios.size(); ++i) r += (i ? ", " : "") + core::format("%.3f", t.ratios[i]);
-    r += " (mean " + core::format("%.3f", t.ratio) + ", spread " + core::format("%.3f", t.ratio_spread) +
-         "). With mu = " + core::format("%.3f", t.ratio) + " tan(theta) a layer of H stops below theta = atan(mu_stop(H)/" +
-         core::format("%.3f", t.ratio) + ") and the local rheology's angle is " + core::format("%.2f", t.local_theta_deg) +
-         " degrees.\n\n| theta | DEM H_mid (d) | theta_stop(H_mid): NGF g' = 0, tau/P | local, tau/P |\n|---|---|---|---|\n";
-    for (std::size_t i = 0; i < c.rows.size(); ++i)
-      r += "| " + core::shortest(c.rows[i].dem.theta_deg) + " | " + core::format("%.2f", c.rows[i].dem.midpoint_d()) + " | " +
-           core::format("%.2f", t.ngf_theta_deg[i]) + " | " + core::format("%.2f", t.local_theta_deg) + " |\n";
-    r += "\nRMS theta residual: NGF " + core::format("%.2f", t.rms_ngf_deg) + ", local " + core::format("%.2f", t.rms_local_deg) +
-         " degrees (ratio local/NGF " + core::format("%.2f", t.rms_local_deg / std::max(t.rms_ngf_deg, 1e-300)) + "; at the ratio's "
-         "ends " + core::format("%.2f", t.rms_local_at_spread_deg[0] / std::max(t.rms_ngf_at_spread_deg[0], 1e-300)) + " and " +
-         core::format("%.2f", t.rms_local_at_spread_deg[1] / std::max(t.rms_ngf_at_spread_deg[1], 1e-300)) + "). **Verdict under tau/P** "
-         "(the same rule): NGF " + (t.beats() ? "beats" : "does not beat") + " the local rheology by the factor " +
-         core::shortest(t.factor) + (t.holds_over_spread() ? ", across the ratio's spread" : "; the verdict changes within the ratio's spread") +
-         ".\n\n";
-  }
+  if (c.tau_over_p) r += tau_over_p_report(c);
   if (!c.protocols.empty()) {
     r += "## The protocol's choices: brackets under other protocols\n\n"
          "At some of the angles the bisection was redone under another protocol (what it changes from the baseline's). "
