@@ -65,11 +65,20 @@ int main(int argc, char** argv) {
   ngf::apps::add_number(*cost_cmd, "--fraction", cost.fraction, "the fraction of each window", ngf::apps::Sign::positive)->required();
   cost_cmd->add_option("--chain", cost.chains, "a chain's directory (ledger.tsv, log.lammps); repeat, each with its --profile")->required();
   cost_cmd->add_option("--profile", cost.profiles, "the chain's whole-window profile (its sampled steps)")->required();
+  ngf::tools::StepsOptions steps;
+  CLI::App* steps_cmd = app.add_subcommand(
+      "steps", "a stiffness's step counts: the steps per tau (--per-tau), or '-var NAME N' for the scale file's NAMEs, "
+               "their counts at kappa 1e4 scaled to the same physical time at kappa");
+  ngf::apps::add_number(*steps_cmd, "--kappa", steps.kappa, "the stiffness kn/(P0 d)", ngf::apps::Sign::positive)->required();
+  steps_cmd->add_flag("--per-tau", steps.per_tau, "print the steps per tau = sqrt(d/g0)");
+  steps_cmd->add_option("--scale", steps.scale, "a scale file (lammps-inputs/scale-*.lmp)");
+  steps_cmd->add_option("names", steps.names, "the variables of the scale file to scale");
   int status = 0;
   const int rc = ngf::apps::run_tool(app, "ngf-study", argc, argv, [&](const ngf::core::Provenance& prov) {
     if (cell->parsed()) ngf::tools::run_study_cell(o, prov);
     if (bracket->parsed()) std::fputs(ngf::tools::run_study_bracket(b).c_str(), stdout);
     if (halves->parsed()) std::fputs(ngf::tools::run_study_halves(series).c_str(), stdout);
+    if (steps_cmd->parsed()) std::fputs(ngf::tools::run_study_steps(steps).c_str(), stdout);
     if (ledger->parsed()) std::fputs(ngf::tools::run_study_ledger(led).c_str(), stdout);
     if (cost_cmd->parsed()) std::fputs(ngf::tools::run_study_cost(cost).c_str(), stdout);
     if (long_status->parsed()) std::fputs(ngf::tools::run_study_long_status(status_plan).c_str(), stdout);

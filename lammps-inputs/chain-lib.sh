@@ -3,17 +3,6 @@
 # file ckpt_NNNNNN.state.lmp, written after the restart (a checkpoint without it is not one), with the
 # restart's sha256 in the variable chain_restart_sha256.
 
-# The step counts of a stiffness (their one place; LAMMPS variables, not measured numbers):
-# KAPPA: tau/dt at G = g0, sqrt(500 kappa) (material.lmp: dt = sqrt(m/(50 kn)), kn = kappa P0 d, g0 = 0.1 P0 d^2/m)
-chain_steps_per_tau() { awk -v k="$1" 'BEGIN {printf "%d", sqrt(500 * k) + 0.5}'; }
-# KAPPA SCALE_FILE NAME...: "-var NAME STEPS" for each NAME the scale file sets, its count for kappa 1e4
-# scaled to the same physical time at KAPPA: dt ~ 1/sqrt(kappa), so steps ~ sqrt(kappa/1e4)
-chain_kappa_steps() {
-  local kappa=$1 file=$2 names
-  names=$(IFS='|'; echo "${*:3}")
-  awk -v k="$kappa" -v want="^($names)\$" '$1 == "variable" && $2 ~ want {printf "-var %s %d\n", $2, $4 * sqrt(k / 1e4) + 0.5}' "$file"
-}
-
 # OUTDIR: takes the chain's lock on fd 9, which every child inherits (lmp, its hooks), so that it is held
 # until the leg's processes have ended; waits NGF_CHAIN_LOCK_WAIT seconds (20) for it, as the processes of
 # a leg just killed let go of it only as they exit. Returns non-zero when another holds it.

@@ -79,7 +79,7 @@ main() {
   done
   mapfile -t extra < "$out/chain/args"
   kappa=$(plan kappa)
-  steps_per_tau=$(chain_steps_per_tau "$kappa")
+  steps_per_tau=$("$(dirname "$NGF_BIN")/ngf-study" steps --kappa "$kappa" --per-tau) || die "no ngf-study beside $NGF_BIN"
   tau_steps() { awk -v t="$1" -v s="$steps_per_tau" 'BEGIN {printf "%d", t * s + 0.5}'; }
   approach_steps=$(tau_steps "$(plan approach_tau)") part_steps=$(tau_steps "$(plan part_tau)")
   part_frames=$(plan part_frames)

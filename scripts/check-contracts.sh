@@ -20,7 +20,7 @@
 #   or not yet moved); a file with fewer such lines than listed is a stale entry, also a breach. (Shell
 #   arithmetic, $(( )), is integer only: counting.) Chains' deck copies (*/deck/) are their runs' record.
 # - each formula in one place: the steps per tau (sqrt(500 kappa)) and the stiffness's step scaling
-#   (sqrt(kappa/1e4)) in lammps-inputs/chain-lib.sh, V0 (sqrt(6 P0/(pi rho_s))) in src/core/material.hpp,
+#   (sqrt(kappa/1e4)) and V0 (sqrt(6 P0/(pi rho_s))) in src/core/material.hpp,
 #   the dense end's Phi_s (0.63) as rheology::dense_end_phi, nowhere else in the scripts or src/.
 #   scripts/check-contracts.sh [ROOT]     (ROOT holds src/ and apps/; default: the repository)
 set -euo pipefail
@@ -106,8 +106,8 @@ formula() {  # PATTERN OWNER WHAT: code (comments and strings aside) matching PA
     xargs -0 -r perl -ne 'BEGIN {$p = shift @ARGV} next if /another quantity/; my $c = $_; $c =~ s{//.*}{}; $c =~ s{^\s*#.*}{};
       $c =~ s/"(?:[^"\\]|\\.)*"/""/g; print "$ARGV:$.\n" if $c =~ /$p/; close ARGV if eof' "$1" || true)
 }
-formula 'sqrt\(500 ?\*' lammps-inputs/chain-lib.sh "the steps per tau, sqrt(500 kappa),"
-formula 'sqrt\([a-z_]+ ?/ ?1e4\)' lammps-inputs/chain-lib.sh "the stiffness's step scaling, sqrt(kappa/1e4),"
+formula 'sqrt\(500 ?\*' src/core/material.hpp "the steps per tau, sqrt(500 kappa),"
+formula 'sqrt\([a-z_]+ ?/ ?1e4\)' src/core/material.hpp "the stiffness's step scaling, sqrt(kappa/1e4),"
 formula 'sqrt\(6 ?\* ?[a-zA-Z_0-9]+ ?/ ?\(' src/core/material.hpp "V0 = sqrt(6 P0/(pi rho_s))"
 formula '(^|[^0-9.])0\.63([^0-9]|$)' src/rheology/f_diagnostics.hpp "the dense end's Phi_s, 0.63 (rheology::dense_end_phi),"
 [ "$bad" = 0 ] && echo "contracts: one number parser, no shell and no option names in the library, profile columns named by their owner, metadata keys and parameter names by theirs, no awk arithmetic beyond $allowed, each formula in one place"

@@ -15,4 +15,12 @@ inline double in_d_over_V0(double seconds, double kn, double kappa, double d, do
   return seconds * reference_velocity(reference_pressure(kn, kappa, d), rho_s) / d;
 }
 
+// A stiffness's step counts (material.lmp: dt = sqrt(m/(50 kn)), kn = kappa P0 d, g0 = 0.1 P0 d^2/m), their one
+// place: tau = sqrt(d/g0) is sqrt(500 kappa) steps; a scale file's counts are for kappa 1e4, and the same
+// physical time at kappa takes sqrt(kappa/1e4) as many (dt ~ 1/sqrt(kappa)). Rounded to the nearest step.
+inline long steps_per_tau(double kappa) { return static_cast<long>(std::sqrt(500 * kappa) + 0.5); }
+inline long steps_at_stiffness(double steps_at_kappa_1e4, double kappa) {
+  return static_cast<long>(steps_at_kappa_1e4 * std::sqrt(kappa / 1e4) + 0.5);
+}
+
 }  // namespace ngf::core

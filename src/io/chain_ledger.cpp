@@ -48,4 +48,22 @@ double read_loop_steps(const std::string& log_path) {
   return steps;
 }
 
+std::vector<std::pair<std::string, double>> read_index_variables(const std::string& path) {
+  auto src = open_source(path);
+  std::istringstream in(read_all(*src, std::size_t{1} << 24, "a LAMMPS input"));
+  std::vector<std::pair<std::string, double>> v;
+  std::string line;
+  std::size_t n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    std::stringstream ss(line);
+    std::string w0, name, style, value;
+    if (!(ss >> w0 >> name >> style >> value) || w0 != "variable" || style != "index") continue;
+    const auto x = core::number_field(value);
+    if (!x) throw core::InputError(src->name() + ":" + std::to_string(n) + ": variable " + name + " = '" + value + "' is not a number");
+    v.emplace_back(name, *x);
+  }
+  return v;
+}
+
 }  // namespace ngf::io

@@ -5,6 +5,7 @@
 // ledgers' sums (scripts/ledger.sh, the studies' costs) are read here.
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ngf::io {
@@ -20,5 +21,9 @@ LedgerTotals read_ledger(const std::string& path);
 // The steps a chain ran: the sum over its LAMMPS log's "Loop time of T on P procs for N steps with A atoms"
 // lines (every run of every leg). Throws InputError naming the file when it has none.
 double read_loop_steps(const std::string& log_path);
+
+// A LAMMPS input's index variables ("variable NAME index VALUE"), as (name, value) in file order (the scale
+// files' step counts). Throws InputError naming the file and line of one whose value is not a number.
+std::vector<std::pair<std::string, double>> read_index_variables(const std::string& path);
 
 }  // namespace ngf::io

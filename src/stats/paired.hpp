@@ -60,7 +60,6 @@ struct PairedShift {
   double base_spread = 0, run_spread = 0;  // RMS of (a variant's value - the baseline's), per side
   double total_error = 0;             // sqrt(statistical^2 + spread^2) (the statistical alone without variants)
   double in_total_errors() const { return total_error > 0 ? shift / total_error : 0; }
-  bool shift_resolved() const { return outcome == Outcome::resolved; }
 };
 
 PairedShift paired_shift(const PairedInput& in);

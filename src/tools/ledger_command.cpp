@@ -1,6 +1,9 @@
 // ngf-study ledger: the CPU ledgers' sums (chains, stopping brackets, the incline's steady runs); ngf-study
 // cost: what the first fraction of every chain's window cost (the systematics' cost curve).
+#include <algorithm>
+
 #include "core/error.hpp"
+#include "core/material.hpp"
 #include "core/format.hpp"
 #include "core/number.hpp"
 #include "io/byte_source.hpp"
@@ -69,6 +72,16 @@ std::string run_study_cost(const CostOptions& opt) {
     total += study::cost_of_window_fraction(c, opt.fraction);
   }
   return core::format("%.4f", total) + "\n";
+}
+
+std::string run_study_steps(const StepsOptions& opt) {
+  if (opt.per_tau) return std::to_string(core::steps_per_tau(opt.kappa)) + "\n";
+  if (opt.scale.empty()) throw core::UsageError("give the steps per tau, or a scale file and the variables to scale");
+  std::string out;
+  for (const auto& [name, value] : io::read_index_variables(opt.scale))
+    if (std::find(opt.names.begin(), opt.names.end(), name) != opt.names.end())
+      out += "-var " + name + " " + std::to_string(core::steps_at_stiffness(value, opt.kappa)) + "\n";
+  return out;
 }
 
 }  // namespace ngf::tools

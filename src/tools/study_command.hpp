@@ -116,3 +116,17 @@ struct CostOptions {
 std::string run_study_cost(const CostOptions& opt);
 
 }  // namespace ngf::tools
+
+namespace ngf::tools {
+
+// steps: a stiffness's step counts (core/material.hpp): the steps per tau, or "-var NAME N" for each of
+// the names a scale file sets, its count at kappa 1e4 scaled to kappa
+struct StepsOptions {
+  double kappa = 0;
+  bool per_tau = false;
+  std::string scale;               // a lammps-inputs/scale-*.lmp file
+  std::vector<std::string> names;  // the variables to scale
+};
+std::string run_study_steps(const StepsOptions& opt);
+
+}  // namespace ngf::tools

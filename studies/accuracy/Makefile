@@ -11,7 +11,7 @@ runs: $(foreach r,$(RUNS),$(OUT)/runs/$(r)/.done)
 # order-only: editing the run table must not silently redo an hour of LAMMPS (rm the stamp to rerun)
 $(OUT)/runs/%/.done: | runs.tsv study-run.sh
 	@echo "lammps: $*"
-	@./study-run.sh $* $(OUT)/runs/$* || { echo "lammps: $* failed, log in $(OUT)/runs/$*.tmp/log.lammps" >&2; exit 1; }
+	@BUILD=$(abspath $(BUILD)) ./study-run.sh $* $(OUT)/runs/$* || { echo "lammps: $* failed, log in $(OUT)/runs/$*.tmp/log.lammps" >&2; exit 1; }
 	@touch $@
 
 # stage 2: our tools over the runs; reruns whenever the runs, the tools or the scripts change

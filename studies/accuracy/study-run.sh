@@ -9,10 +9,8 @@ row=$(awk -F'\t' -v i="$id" '!/^#/ && $1 == i' "$here/runs.tsv")
 IFS=$'\t' read -r _ flow series value args <<<"$row"
 read -r -a extra <<<"$args"
 if [[ $series == kappa* ]]; then
-  # the same physical time per stage at every stiffness (chain-lib.sh)
-  # shellcheck source=lammps-inputs/chain-lib.sh
-  . "$here/../../lammps-inputs/chain-lib.sh"
-  mapfile -t scaled < <(chain_kappa_steps "$value" "$here/../../lammps-inputs/scale-small.lmp" steps_settle steps_press steps_steady_min \
+  # the same physical time per stage at every stiffness (ngf-study steps, core/material.hpp; BUILD: the tools)
+  mapfile -t scaled < <("${BUILD:-$here/../../build}/ngf-study" steps --kappa "$value" --scale "$here/../../lammps-inputs/scale-small.lmp" steps_settle steps_press steps_steady_min \
                           steps_steady_max steps_sample_min steps_sample_max steps_steady_chute steps_sample_chute thermo_every)
   for v in "${scaled[@]}"; do read -r -a w <<<"$v"; extra+=("${w[@]}"); done
 fi

@@ -12,11 +12,9 @@ IFS=$'\t' read -r _ flow _ _ args <<<"$row"
 read -r -a extra <<<"$args"
 kappa=$(awk '{for (i = 1; i < NF; i++) if ($i == "kappa") print $(i + 1)}' <<<"$args")
 if [ -n "$kappa" ]; then
-  # the same physical time per stage at every stiffness, from the long scale's base counts (chain-lib.sh;
+  # the same physical time per stage at every stiffness, from the long scale's base counts (ngf-study steps, core/material.hpp;
   # scale-long.flows.tsv does the same for kappa 5e4 and 8e4)
-  # shellcheck source=lammps-inputs/chain-lib.sh
-  . "$root/lammps-inputs/chain-lib.sh"
-  mapfile -t scaled < <(chain_kappa_steps "$kappa" "$root/lammps-inputs/scale-long.lmp" steps_settle steps_press steps_steady_min \
+  mapfile -t scaled < <("$build/ngf-study" steps --kappa "$kappa" --scale "$root/lammps-inputs/scale-long.lmp" steps_settle steps_press steps_steady_min \
                           steps_steady_max steps_steady_chute thermo_every restart_every)
   for v in "${scaled[@]}"; do read -r -a w <<<"$v"; extra+=("${w[@]}"); done
 fi

@@ -16,8 +16,6 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 build=${BUILD:-$root/build}
-# shellcheck source=lammps-inputs/chain-lib.sh
-. "$root/lammps-inputs/chain-lib.sh"
 theta=${1:?usage: hstop.sh THETA N_LO N_HI OUT.tsv [TOL_D]} lo=${2:?} hi=${3:?} out=${4:?} tol=${5:-1}
 start_offset=${START_OFFSET_DEG:-4} start_tau=${START_TAU:-50} tmax_tau=${T_MAX_TAU:-300} kappa=${KAPPA:-5e4}
 # the stopping criterion (in.incline's defaults: 1e-4 m G d for 20 tau); a stricter one tests the bracket's
@@ -30,7 +28,7 @@ box=${BOX_D:-10}
 # (unset: the deck's own seed, named in one place, in.incline)
 seed_args=() seed_note=""
 [ -z "${SEED:-}" ] || { seed_args=(-var seed "$SEED"); seed_note="; seed $SEED"; }
-steps_per_tau=$(chain_steps_per_tau "$kappa")
+steps_per_tau=$("$build/ngf-study" steps --kappa "$kappa" --per-tau)  # (core/material.hpp)
 [ -s "$out" ] || printf '# stopped: kinetic energy per grain < %s m G d for %s tau within %s tau at theta, after %s tau at theta + %s deg; kappa %s; cell %s d x %s d%s\n#theta_deg\tn_grains\tH_d\tresult\ttau_run\tcpu_s\n' \
   "$stop_ke" "$stop_tau" "$tmax_tau" "$start_tau" "$start_offset" "$kappa" "$box" "$box" "$seed_note" > "$out"
 work=$(mktemp -d)

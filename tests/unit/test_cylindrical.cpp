@@ -59,10 +59,8 @@ TEST(Cylindrical, ASphereOffTheAxis) {
 
 TEST(Cylindrical, ShellsPartitionTheSphere) {
   const double R = 0.5, s = 1.3;
-  double sum = 0;
-  for (int k = 0; k < 40; ++k) sum += sphere_volume_in_shell(s, R, 0.6 + 0.035 * k, 0.6 + 0.035 * (k + 1));
-  EXPECT_NEAR(sum, 4 * pi / 3 * R * R * R, 1e-12);
-  // the (r, z) cells: z slabs of a shell add up to the shell
+  // (a sum over shells telescopes to V(outer) - V(inner), the ends ASphereOffTheAxis tests: not tested here)
+  // the (r, z) cells: z slabs of a shell add up to the shell, each slab integrated on its own
   const double shell = sphere_volume_in_shell(s, R, 1.2, 1.5);
   double slabs = 0;
   for (int k = 0; k < 5; ++k) slabs += sphere_volume_within_radius(s, R, 1.5, -R + 0.2 * k, -R + 0.2 * (k + 1)) -

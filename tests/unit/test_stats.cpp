@@ -421,3 +421,13 @@ TEST(Material, TheDecksV0IsTheAnalysis) {
   EXPECT_NEAR(core::reference_pressure(4000, 80000, 8e-4), 62.5, 1e-12);
   EXPECT_NEAR(core::in_d_over_V0(1.0, 4000, 80000, 8e-4, 2500), 0.2185096861184158 / 8e-4, 1e-9);
 }
+
+// The step counts of a stiffness: tau = sqrt(500 kappa) steps (5000 at kappa 5e4, exactly), and a count at
+// kappa 1e4 scaled by sqrt(kappa/1e4) (30000 at 2e5: 134164.08 -> 134164), rounded to the nearest step.
+TEST(Material, StepsOfAStiffness) {
+  EXPECT_EQ(core::steps_per_tau(5e4), 5000);
+  EXPECT_EQ(core::steps_per_tau(8e4), 6325);  // sqrt(4e7) = 6324.56
+  EXPECT_EQ(core::steps_at_stiffness(30000, 2e5), 134164);
+  EXPECT_EQ(core::steps_at_stiffness(4000000, 1e4), 4000000);
+  EXPECT_EQ(core::steps_at_stiffness(20000, 4e4), 40000);
+}
