@@ -35,6 +35,7 @@ configure_file(src/core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cor
 
 add_library(ngf
   src/core/progress.cpp
+  src/core/given.cpp
   src/core/process.cpp
   src/core/provenance.cpp
   src/core/units.cpp
@@ -91,17 +92,22 @@ add_library(ngf
   src/stats/group_mean.cpp
   src/io/comparison_summary.cpp
   src/io/study_plan.cpp
+  src/io/accuracy_format.cpp
+  src/io/accuracy_plan.cpp
   src/io/chain_ledger.cpp
   src/study/cell_study.cpp
   src/study/sampling_goal.cpp
   src/study/long_status.cpp
   src/study/cost.cpp
   src/study/incline_friction.cpp
+  src/study/accuracy_study.cpp
   src/tools/ledger_command.cpp
   src/tools/long_status_command.cpp
   src/tools/study_command.cpp
   src/tools/study_render.cpp
   src/tools/bracket_command.cpp
+  src/tools/accuracy_study_command.cpp
+  src/tools/accuracy_study_render.cpp
   src/stats/bracket.cpp
 )
 target_include_directories(ngf PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "app_common.hpp"
+#include "tools/accuracy_study.hpp"
 #include "tools/study_command.hpp"
 
 int main(int argc, char** argv) {
@@ -22,6 +23,19 @@ int main(int argc, char** argv) {
       "summary.md); a shift of 2 total errors or more is resolved");
   cell->add_option("plan", o.plan, "the study plan (- for stdin)")->required();
   cell->add_option("--out-dir", o.out_dir, "the directory of the tables (made if missing)")->required();
+  ngf::tools::AccuracyStudyOptions acc;
+  CLI::App* accuracy = app.add_subcommand(
+      "accuracy",
+      "the accuracy-vs-cost study (studies/accuracy): each knob's table (tables/*.tsv), the plot's data (plot/*.dat) and "
+      "the report (README.md) from the plan its shell wrote: what each setting cost (LAMMPS from its time file and log, "
+      "the tools from theirs), its error in g, N_eff = N (se_naive/se)^2, the law shifts, the cost's power of kappa");
+  accuracy->add_option("plan", acc.plan, "the accuracy plan (io/accuracy_plan.hpp; - for stdin)")->required();
+  accuracy->add_option("--out-dir", acc.out_dir, "the study's output directory (tables/, plot/, README.md; made if missing)")->required();
+  std::string selections_meta;
+  CLI::App* selections = app.add_subcommand(
+      "accuracy-selections", "the accuracy study's frame selections of a run: 'NAME FRAMES_SPEC MIN_STRAIN' a line, for "
+                             "ngf-average --frames and --min-strain (the paper's strain 25 scaled to the window)");
+  selections->add_option("metadata", selections_meta, "the run's metadata file (its frames)")->required();
   ngf::tools::BracketOptions b;
   CLI::App* bracket = app.add_subcommand(
       "bracket",
@@ -76,6 +90,8 @@ int main(int argc, char** argv) {
   int status = 0;
   const int rc = ngf::apps::run_tool(app, "ngf-study", argc, argv, [&](const ngf::core::Provenance& prov) {
     if (cell->parsed()) ngf::tools::run_study_cell(o, prov);
+    if (accuracy->parsed()) ngf::tools::run_study_accuracy(acc, prov);
+    if (selections->parsed()) std::fputs(ngf::tools::run_study_accuracy_selections(selections_meta).c_str(), stdout);
     if (bracket->parsed()) std::fputs(ngf::tools::run_study_bracket(b).c_str(), stdout);
     if (halves->parsed()) std::fputs(ngf::tools::run_study_halves(series).c_str(), stdout);
     if (steps_cmd->parsed()) std::fputs(ngf::tools::run_study_steps(steps).c_str(), stdout);

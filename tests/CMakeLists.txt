@@ -17,6 +17,7 @@ add_executable(ngf_unit_tests
   unit/test_formats.cpp
   unit/test_stats.cpp
   unit/test_cylindrical.cpp
+  unit/test_accuracy_study.cpp
 )
 target_link_libraries(ngf_unit_tests PRIVATE ngf GTest::gtest_main ZLIB::ZLIB zstd::libzstd_shared)
 target_compile_definitions(ngf_unit_tests PRIVATE NGF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"

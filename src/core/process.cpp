@@ -5,6 +5,11 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+#include <thread>
 
 #include "core/error.hpp"
 
@@ -31,6 +36,35 @@ int run_program(const std::vector<std::string>& argv, const std::string& cwd, co
   if (WIFEXITED(st)) return WEXITSTATUS(st);
   if (WIFSIGNALED(st)) return 128 + WTERMSIG(st);
   return 127;
+}
+
+std::string machine_description() {
+  std::string model = "unknown";
+  std::ifstream cpu("/proc/cpuinfo");
+  for (std::string line; std::getline(cpu, line);)
+    if (line.rfind("model name", 0) == 0 && line.find(": ") != std::string::npos) {
+      model = line.substr(line.find(": ") + 2);
+      break;
+    }
+  std::string mem = "unknown";
+  std::ifstream meminfo("/proc/meminfo");
+  for (std::string line; std::getline(meminfo, line);)
+    if (line.rfind("MemTotal:", 0) == 0) {
+      std::istringstream ss(line.substr(9));
+      double kib = 0;
+      if (ss >> kib) mem = std::to_string(static_cast<long long>(std::llround(kib / 1048576.0)));
+      break;
+    }
+  return std::to_string(std::thread::hardware_concurrency()) + " cores of \"" + model + "\" with " + mem + " GiB";
+}
+
+std::string utc_date() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[16];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d", &tm);
+  return buf;
 }
 
 }  // namespace ngf::core

@@ -10,4 +10,10 @@ namespace ngf::core {
 // its exit status (127 when it could not be started, 128 + N when killed by signal N).
 int run_program(const std::vector<std::string>& argv, const std::string& cwd, const std::string& log_path);
 
+// What a study ran on, for its report: 'N cores of "CPU MODEL" with M GiB' (from /proc; "unknown" parts
+// where it cannot be read).
+std::string machine_description();
+// Today's date in UTC, YYYY-MM-DD.
+std::string utc_date();
+
 }  // namespace ngf::core

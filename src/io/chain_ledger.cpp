@@ -48,6 +48,78 @@ double read_loop_steps(const std::string& log_path) {
   return steps;
 }
 
+namespace {
+std::vector<std::string> words(const std::string& line) {
+  std::vector<std::string> w;
+  std::stringstream ss(line);
+  for (std::string x; ss >> x;) w.push_back(x);
+  return w;
+}
+}  // namespace
+
+std::vector<ProcessTime> read_process_times(const std::string& path) {
+  auto src = open_source(path);
+  std::istringstream in(read_all(*src, std::size_t{1} << 24, "a time file"));
+  std::vector<ProcessTime> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    // "X s wall, Y s user, Z s sys": each number before its "s NAME" pair
+    const auto w = words(line);
+    ProcessTime t;
+    bool user = false, sys = false;
+    for (std::size_t i = 0; i + 2 < w.size(); ++i) {
+      if (w[i + 1] != "s") continue;
+      const auto x = core::number_field(w[i]);
+      if (!x) continue;
+      if (w[i + 2] == "wall,") t.wall_s = *x;
+      if (w[i + 2] == "user,") t.user_s = *x, user = true;
+      if (w[i + 2] == "sys") t.sys_s = *x, sys = true;
+    }
+    if (user && sys) out.push_back(t);
+  }
+  if (out.empty()) throw core::InputError(src->name() + ": no '... s user, ... s sys' line (not a /usr/bin/time record)");
+  return out;
+}
+
+double total_cpu_s(const std::vector<ProcessTime>& t) {
+  double s = 0;
+  for (const auto& x : t) s += x.cpu_s();
+  return s;
+}
+
+double LoopTiming::total_loop_s() const {
+  double s = 0;
+  for (double x : loop_s) s += x;
+  return s;
+}
+
+LoopTiming read_loop_timing(const std::string& log_path) {
+  auto src = open_source(log_path);
+  std::istringstream in(read_all(*src, std::size_t{1} << 30, "a LAMMPS log"));
+  LoopTiming t;
+  bool output_after_last = false;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("Loop time of ", 0) == 0) {
+      const auto w = words(line);
+      const auto x = w.size() > 3 ? core::number_field(w[3]) : std::nullopt;
+      if (!x) throw core::InputError(src->name() + ": a 'Loop time' line without its time: '" + line + "'");
+      t.loop_s.push_back(*x);
+      output_after_last = false;
+    } else if (line.rfind("Output  |", 0) == 0) {  // "Output  | min | avg | max | %varavg | %total"
+      const auto w = words(line);
+      const auto x = w.size() > 2 ? core::number_field(w[2]) : std::nullopt;
+      if (!x) throw core::InputError(src->name() + ": an 'Output' timing line without its time: '" + line + "'");
+      t.last_output_s = *x;
+      output_after_last = true;
+    }
+  }
+  if (t.loop_s.empty()) throw core::InputError(src->name() + ": no 'Loop time' line (not a LAMMPS log, or no run finished)");
+  if (!output_after_last) throw core::InputError(src->name() + ": no 'Output' timing line after the last run's 'Loop time'");
+  if (!(t.total_loop_s() > 0)) throw core::InputError(src->name() + ": the runs' loop times sum to zero");
+  return t;
+}
+
 std::vector<std::pair<std::string, double>> read_index_variables(const std::string& path) {
   auto src = open_source(path);
   std::istringstream in(read_all(*src, std::size_t{1} << 24, "a LAMMPS input"));

@@ -32,6 +32,8 @@ ComparisonSummary read_comparison_summary(const Table& t) {
   s.source = t.source;
   const auto& index = t.column(summary_flow_column);
   const auto& rms = t.column(summary_rms_op_pde_column);
+  const auto& micro = t.column(summary_rms_op_micro_column);
+  const auto& layers = t.column(summary_layers_column);
   for (std::size_t i = 0;; ++i) {
     const std::string* named = t.meta.find(summary_flow_key(i));
     if (!named) break;
@@ -52,6 +54,8 @@ ComparisonSummary read_comparison_summary(const Table& t) {
     for (std::size_t r = 0; r < t.rows(); ++r)
       if (index[r] == static_cast<double>(i)) {
         f.rms_ln_op_pde = rms[r];
+        f.rms_ln_op_micro = micro[r];
+        f.layers = static_cast<std::size_t>(layers[r]);
         found = true;
         break;
       }

@@ -15,6 +15,8 @@ namespace ngf::io {
 
 inline constexpr const char* summary_flow_column = "flow";  // the flow's index (not key)
 inline constexpr const char* summary_rms_op_pde_column = "rms_ln_op_pde";
+inline constexpr const char* summary_layers_column = "layers";
+inline constexpr const char* summary_rms_op_micro_column = "rms_ln_op_micro";
 std::string summary_flow_key(std::size_t i);    // "flow_N": "NAME (family)"
 std::string summary_best_A_key(std::size_t i);  // "flow_N_best_A": "A +- se"
 std::string summary_best_A_text(double best, double se);
@@ -23,6 +25,8 @@ struct SummaryFlow {
   std::string name, family;
   std::optional<double> best_A, best_A_se;  // none: the flow has no best-fit A
   double rms_ln_op_pde = 0;                 // RMS |ln g_op/g_pde| at the comparison's A
+  double rms_ln_op_micro = 0;               // RMS |ln g_op/g_micro|
+  std::size_t layers = 0;                   // the layers compared
 };
 struct ComparisonSummary {
   std::string source;

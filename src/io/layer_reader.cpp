@@ -247,7 +247,7 @@ void LayerSeries::append_frame(const LayerSeries& from, std::size_t i) {
 namespace {
 // the frame interval of a series in timesteps: its metadata's, else the smallest spacing of its frames
 std::int64_t frame_interval(const LayerSeries& s) {
-  if (const std::string* v = s.attributes.find("dump_interval_steps"))
+  if (const std::string* v = s.attributes.find(key::dump_interval_steps))
     if (const auto x = core::to_number(*v); x && *x > 0) return static_cast<std::int64_t>(*x);
   std::int64_t m = 0;
   for (std::size_t i = 1; i < s.frames(); ++i)

@@ -159,7 +159,7 @@ class Hdf5Writer final : public LayerWriter {
       else
         attr_text(f_, name, v);
     }
-    H5Handle gf(check(H5Gcreate2(f_, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group frames"), H5Gclose);
+    H5Handle gf(check(H5Gcreate2(f_, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group frames"), H5Gclose);  // not key
     H5Handle gl(check(H5Gcreate2(f_, "layers", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group layers"), H5Gclose);
     const hsize_t n = static_cast<hsize_t>(h.n_layers);
     {  // layer centres above the grid origin

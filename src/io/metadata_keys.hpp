@@ -20,7 +20,12 @@ inline constexpr const char* kn_N_per_m = "kn_N_per_m";
 inline constexpr const char* averaged_window_s = "averaged_window_s";  // ngf-average: the sampled window
 inline constexpr const char* averaged_last_timestep = "averaged_last_timestep";  // ngf-average: its last frame's timestep
 inline constexpr const char* units = "units";  // "lj"; absent: SI
-inline constexpr const char* dimension = "dimension";  // "2": disks in a plane (LAMMPS dimension 2); absent: 3
+inline constexpr const char* dimension = "dimension";
+// the run's record (the deck's metadata.lmp): its dump's spacing and frames, its flowing grains, its LAMMPS
+inline constexpr const char* dump_interval_steps = "dump_interval_steps";
+inline constexpr const char* frames = "frames";
+inline constexpr const char* n_grains_flow = "n_grains_flow";
+inline constexpr const char* lammps_version = "lammps_version";  // "2": disks in a plane (LAMMPS dimension 2); absent: 3
 // the material and the forcing
 inline constexpr const char* d_m = "d_m";
 inline constexpr const char* rho_s_kg_per_m3 = "rho_s_kg_per_m3";

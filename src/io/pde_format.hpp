@@ -43,6 +43,11 @@ inline constexpr const char* pde_key_top_bc = "top_bc_pde";
 // z/d of the interval's first layer: below it (a zero base's nodes) the DEM columns come from the flagged
 // layers near the base, which the comparisons leave out
 inline constexpr const char* pde_key_first_layer_d = "interval_first_layer_d";
+// the solve's own record (the accuracy study reads them: nodes, Newton iterations or transient steps, the
+// solver's CPU seconds by its own timer)
+inline constexpr const char* pde_key_nodes = "nodes";
+inline constexpr const char* pde_key_iterations = "iterations";
+inline constexpr const char* pde_key_solve_seconds = "solve_seconds";
 
 // The writer's side: the columns in order (ln_g empty: no ln g column).
 void set_pde_columns(Table& t, std::array<std::vector<double>, pde_column_count> cols, std::vector<double> ln_g);

@@ -177,7 +177,7 @@ std::vector<Accuracy> assess(const io::Table& t, const io::Table* reference, con
     const io::ParameterFile& pf = *parameters;
     for (bool mu_law : {true, false}) {
       const Series sr = reference ? law_series(*reference, rr, pf, mu_law) : Series{};
-      out.push_back(compare_series(mu_law ? "mu_law" : "F_law", law_series(t, r, pf, mu_law), reference ? &sr : nullptr,
+      out.push_back(compare_series(mu_law ? io::accuracy_mu_law : io::accuracy_F_law, law_series(t, r, pf, mu_law), reference ? &sr : nullptr,
                                    false, t.source));
     }
   }
@@ -201,15 +201,8 @@ std::string format_accuracy(const std::vector<Accuracy>& a, const io::Table& t, 
   h.set("table", t.source);
   h.set("reference", reference ? reference->source : "none");
   o += h.lines();
-  o += "#quantity\tlayers[1]\trelative_se_median[1]\tvalue[column unit]\tvalue_se[column unit]\tbias[1]\tbias_se[1]\t"
-       "rms_difference[1]\tmax_difference[1]\trms_z[1]\n";
-  for (const Accuracy& x : a) {
-    o.append(x.quantity).append("\t").append(std::to_string(x.layers));
-    for (double v : {x.relative_se_median, x.value, x.value_se, x.bias, x.bias_se, x.rms_difference, x.max_difference,
-                     x.rms_z})
-      o.append("\t").append(std::isfinite(v) ? core::shortest(v) : "NA");
-    o += "\n";
-  }
+  o += io::accuracy_columns_line();
+  for (const Accuracy& x : a) o += io::accuracy_row_line(x);
   return o;
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/provenance.hpp"
+#include "io/accuracy_format.hpp"
 #include "io/parameters.hpp"
 #include "io/table.hpp"
 
@@ -24,14 +25,7 @@ struct AccuracyOptions {
   std::string output = "-";
 };
 
-struct Accuracy {
-  std::string quantity;  // a column name, or mu_law / F_law
-  std::size_t layers = 0;
-  double relative_se_median = 0;   // median over layers of se/|x| (law rows: se of the log residual)
-  double value = 0, value_se = 0;  // law rows: mean log residual, and its error (fully correlated layers)
-  // against the reference (NaN without one): field rows relative to |ref|, law rows the shift in the mean log residual
-  double bias = 0, bias_se = 0, rms_difference = 0, max_difference = 0, rms_z = 0;
-};
+using Accuracy = io::AccuracyRow;  // the table's row (io/accuracy_format.hpp)
 
 // Throws InputError naming the file (missing columns, no overlap, no unflagged layers).
 // parameters: ngf-fit's, for the law rows (nullptr: none)

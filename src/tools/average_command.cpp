@@ -9,6 +9,7 @@
 #include "averaging/selection.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "core/given.hpp"
 #include "core/units.hpp"
 #include "dump/frame.hpp"
 #include "io/layer_reader.hpp"
@@ -22,25 +23,22 @@ using namespace ngf::averaging;  // the tool of this part of the library
 
 namespace {
 std::string num6(double x) { return core::format("%.6g", x); }
+// a value given that the layer data carry agrees to this (relative): they carry it at full precision
+inline constexpr double given_tolerance = 1e-3;
 }  // namespace
 
 AverageResult average_series(const io::LayerSeries& merged, const AverageSettings& opt) {
   if (merged.frames() == 0) throw core::InputError(merged.source + ": no frames");
   const io::LayerSeries* series = &merged;
   ProfileSettings ps = opt.profile;
-  // a value given that the layer data carry: the same (to 1e-3), or trusted, or refused
+  // a value given that the layer data carry: the same, or trusted, or refused (core::check_given)
   std::vector<std::pair<std::string, std::string>> given;  // (key, source) for the profile's header
   auto check = [&](const char* key, double value, const char* what, bool trusted, core::Remedy remedy) {
     if (!merged.attributes.find(key)) return;
-    const double carried = merged.attributes.number(key);
-    const bool same = std::abs(value - carried) <= 1e-3 * std::abs(carried);
-    if (!same && !trusted)
-      throw core::UsageError(merged.source + ": " + what + " given, " + num6(value) + ", contradicts the input's " +
-                                 merged.attributes.key_as_written(key) + ", " +
-                                 num6(carried),
-                             remedy);
-    given.emplace_back(key, "given to ngf-average (" + num6(value) + (same ? "; the input's " : "; trusted over the input's ") +
-                                num6(carried) + ")");
+    const core::CheckedValue c = core::check_given(
+        value, core::Given::option, merged.attributes.number(key), trusted,
+        {what, "the input's " + merged.attributes.key_as_written(key), merged.source, given_tolerance, remedy, "", "given to ngf-average"});
+    given.emplace_back(key, c.source);
   };
   if (ps.d > 0) check(io::key::d_m, ps.d, "the grain diameter d", opt.trust_d, core::Remedy::drop_or_trust_given_d);
   if (ps.rho_s > 0) check(io::key::rho_s_kg_per_m3, ps.rho_s, "the solid density", opt.trust_rho_s, core::Remedy::drop_or_trust_given_rho_s);

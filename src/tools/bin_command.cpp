@@ -11,6 +11,7 @@
 #include "binning/layers.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "core/given.hpp"
 #include "io/layer_writer.hpp"
 #include "io/header.hpp"
 
@@ -26,32 +27,14 @@ std::string join(const std::vector<int>& v) {
   return s;
 }
 
-// A number the run needs, as given (an option or the metadata) or not, against what the dump's own
-// columns say of it (binning::frame_carries): a contradiction beyond the tolerance is refused unless the
-// user trusts the given value; either way the source goes into the output's metadata.
-enum class Given { option, metadata, none };
+// rho_s, d and dt as given (an option or the metadata) are checked against what the dump's own columns say
+// of them (binning::frame_carries, core::check_given); either way the source goes into the output's metadata.
+using core::Given;
 inline constexpr double density_tolerance = 0.02, diameter_tolerance = 0.05, time_step_tolerance = 1e-4;
 // a solid's density in kg/m^3 lies well inside this; a mass over volume outside it says the numbers are not SI
 inline constexpr double plausible_density_lo = 100, plausible_density_hi = 30000;
 bool agree(double a, double b, double tol) { return std::abs(a / b - 1) <= tol; }
-const char* given_name(Given g) { return g == Given::option ? "given" : "the metadata's"; }
 std::string num(double x) { return core::format("%.6g", x); }
-
-// the value to use and its source: a given value checked against the data's (data none: not checked)
-struct Checked {
-  double value;
-  std::string source;
-};
-Checked check_given(double value, Given given, std::optional<double> data, double tol, bool trusted, const std::string& what,
-                    const std::string& data_what, const std::string& where, core::Remedy remedy, const std::string& meta_file) {
-  if (!data) return {value, std::string(given_name(given)) + " (" + num(value) + "; the dump does not carry it)"};
-  if (agree(value, *data, tol)) return {value, std::string(given_name(given)) + " (" + num(value) + "; agrees with " + data_what + ", " + num(*data) + ")"};
-  if (trusted) return {value, std::string(given_name(given)) + " (" + num(value) + "; trusted over " + data_what + ", " + num(*data) + ")"};
-  const std::string msg = where + ": " + what + " " + given_name(given) + (given == Given::metadata ? " (" + meta_file + ")" : std::string()) +
-                          ", " + num(value) + ", contradicts " + data_what + ", " + num(*data);
-  if (given == Given::option) throw core::UsageError(msg, remedy);
-  throw core::InputError(msg, core::Remedy::check_metadata);
-}
 
 class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
  public:
@@ -116,9 +99,10 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
                                  ", no solid's in kg/m^3: SI is assumed (the dump has no ITEM: UNITS), are these lj units?",
                              core::Remedy::give_units);
     if (rho_given != Given::none) {
-      const Checked c = check_given(s.rho_s, rho_given, carried.density, density_tolerance, opt_.trust_rho_s, "the solid density",
-                                    "the grains' masses over their " + per, where, core::Remedy::drop_or_trust_density, opt_.meta);
-      rho_source_ = c.source;
+      rho_source_ = core::check_given(s.rho_s, rho_given, carried.density, opt_.trust_rho_s,
+                                      {"the solid density", "the grains' masses over their " + per, where, density_tolerance,
+                                       core::Remedy::drop_or_trust_density, opt_.meta})
+                        .source;
     } else if (units == core::Units::lj || s.plane.dimension == 2) {  // no SI 3-D default applies: the grains' own
       s.rho_s = density_of_grains(first, s.plane.dimension, units == core::Units::lj ? "lj units" : "a 2-D run");
       rho_source_ = "the grains' masses over their " + per + " (" + num(s.rho_s) + ")";
@@ -140,8 +124,10 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
       d = first.size() ? sum / first.size() : 0;
       d_source_ = "the first frame's grains' mean diameter (" + num(d) + ")";
     } else {
-      d_source_ = check_given(d, d_given, carried.mean_diameter, diameter_tolerance, opt_.trust_d, "the grain diameter d",
-                              "the flowing grains' mean diameter", where, core::Remedy::drop_or_trust_diameter, opt_.meta).source;
+      d_source_ = core::check_given(d, d_given, carried.mean_diameter, opt_.trust_d,
+                                    {"the grain diameter d", "the flowing grains' mean diameter", where, diameter_tolerance,
+                                     core::Remedy::drop_or_trust_diameter, opt_.meta})
+                      .source;
     }
     if (!(d > 0)) throw core::InputError(first.header.where() + ": cannot determine the mean diameter d");
     // the time step: ITEM: TIME gives the frames' times; a dt given as well is checked against the spacing
@@ -151,12 +137,12 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     has_time_ = first.header.has_time;
     where_ = where;
     if (has_time_ && dt_given_ != Given::none)
-      dt_source_ = std::string("ITEM: TIME (the frames' own times; ") + given_name(dt_given_) + " dt " + num(s.dt) +
+      dt_source_ = "ITEM: TIME (the frames' own times; " + core::given_label(dt_given_, {}) + " dt " + num(s.dt) +
                    (opt_.trust_dt ? " trusted where the frames' spacing differs)" : " agrees with the frames' spacing, or the run is refused)");
     else if (has_time_)
       dt_source_ = "ITEM: TIME (the frames' own times)";
     else if (dt_given_ != Given::none)
-      dt_source_ = std::string(given_name(dt_given_)) + " (" + num(s.dt) + "; the dump has no ITEM: TIME)";
+      dt_source_ = core::given_label(dt_given_, {}) + " (" + num(s.dt) + "; the dump has no ITEM: TIME)";
     s.layer_width = opt_.layer_width_d * d;
     // no top wall (a base alone, as on an incline): the top is the flow's free surface, found per frame
     const bool free_top = !s.flat_walls && s.classes.top_wall_types.empty();
@@ -271,8 +257,9 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     if (r.timestep == first_time_->first) return;
     dt_checked_ = true;
     const double spacing = (r.time - first_time_->second) / static_cast<double>(r.timestep - first_time_->first);
-    check_given(dt_, dt_given_, spacing, time_step_tolerance, false, "the time step",
-                "ITEM: TIME's spacing over the first two frames", where_, core::Remedy::drop_or_trust_time_step, opt_.meta);
+    core::check_given(dt_, dt_given_, spacing, false,
+                      {"the time step", "ITEM: TIME's spacing over the first two frames", where_, time_step_tolerance,
+                       core::Remedy::drop_or_trust_time_step, opt_.meta});
   }
   std::optional<LayerBinner> binner_;
   std::unique_ptr<io::LayerWriter> writer_;

@@ -214,6 +214,46 @@ std::string equilibrium_script(const std::vector<FlowResult>& flows, const FlowF
   return gp;
 }
 
+// the laws' figures: the collapse against F(Phi), mu(I), the supplement's alternative collapses. Markers as in
+// the paper (crosses planar, circles gravity, triangles chute); every column by its name, asked of the data
+// object that wrote it
+std::string laws_script(const io::FigureData& C, const io::FigureData& M, const io::FigureData& Al, const io::FigureData& Fc,
+                        const io::FigureData& Mc) {
+  std::string gp = std::string("# written by ngf-compare; run: gnuplot figures.gp (in this directory)\n") +
+                   io::figure_data_gnuplot_setup() +
+                   "set terminal pngcairo size 1100,800 font ',11' noenhanced\nset grid\n"
+                   "pt(f) = f == 0 ? 2 : (f == 1 ? 7 : 9)\nlc(f) = f == 0 ? 1 : (f == 1 ? 2 : 3)\n"
+                   "set output 'collapse.png'\nset title 'g d/dv against Phi (paper Fig. 2)'\nset xlabel 'Phi (smoothed +-2d)'\n"
+                   "set ylabel 'g d / dv'\nset logscale y\nset yrange [0.01:*]\n";
+  gp += "plot for [f=0:2] '" + C.file() + "' u " + C.col("phi_smoothed") + ":" + when(C.col("family_code") + "==f", C.col("g_d_over_dv")) +
+        " w p pt pt(f) lc lc(f) ps 1.3 t word('planar gravity chute', f+1), \\\n"
+        "  '" + Fc.file() + "' u " + Fc.col("phi") + ":" + when(pos(Fc.col("F_fit")), Fc.col("F_fit")) + " w l lw 2 lc rgb 'black' t 'fitted F', \\\n"
+        "  '" + Fc.file() + "' u " + Fc.col("phi") + ":" + when(pos(Fc.col("F_paper")), Fc.col("F_paper")) +
+        " w l lw 2 dt 2 lc rgb 'gray40' t 'paper F (-sqrt branch)'\n"
+        "unset logscale y\nset yrange [*:*]\n"
+        "set output 'mu_I.png'\nset title 'mu(I)'\nset logscale x\nset xlabel 'I'\nset ylabel 'mu'\n";
+  gp += "plot for [f=0:2] '" + M.file() + "' u " + M.col("I") + ":" + when(M.col("family_code") + "==f", M.col("mu")) +
+        " w p pt pt(f) lc lc(f) ps 1.3 t word('planar gravity chute', f+1), \\\n"
+        "  '" + Mc.file() + "' u " + Mc.col("I") + ":" + Mc.col("mu_fit") + " w l lw 2 lc rgb 'black' t 'fit', '" + Mc.file() +
+        "' u " + Mc.col("I") + ":" + Mc.col("mu_paper") + " w l lw 2 dt 2 lc rgb 'gray40' t 'paper'\n"
+        "unset logscale x\n"
+        "set output 'alternatives.png'\nset multiplot layout 2,2 title 'the supplement''s alternative collapses'\nset logscale y\n"
+        "set xlabel 'dv / sqrt(P/rho_s)'\nset ylabel 'g d/dv'\nset logscale x\n";
+  const std::string in_family = Al.col("family_code") + "==f";
+  gp += "plot for [f=0:2] '" + Al.file() + "' u " + when(in_family, Al.col("dv_norm")) + ":" + Al.col("g_d_over_dv") +
+        " w p pt pt(f) lc lc(f) t word('planar gravity chute', f+1)\n"
+        "unset logscale x\nset xlabel 'Phi'\nset ylabel 'g d sqrt(rho_s/P)'\n";
+  const std::pair<const char*, const char*> alt_panels[] = {
+      {"g_P", nullptr}, {"eos", "P / (rho_s dv^2)"}, {"kinetic", "d rho_s dv / eta"}};
+  for (const auto& [column, label] : alt_panels) {
+    if (label) gp += std::string("set ylabel '") + label + "'\n";
+    gp += "plot for [f=0:2] '" + Al.file() + "' u " + when(in_family, Al.col("phi")) + ":" + Al.col(column) +
+          " w p pt pt(f) lc lc(f) notitle\n";
+  }
+  gp += "unset multiplot\nunset logscale y\n";
+  return gp;
+}
+
 }  // namespace
 
 // What write_figures writes into its directory: files with these endings (the names follow the flows).
@@ -285,41 +325,7 @@ std::vector<std::string> write_figures(const Comparison& c, const std::string& f
       files.v.push_back(std::move(vz));
       files.stress.push_back(std::move(sz));
     }
-    // the gnuplot script: markers as in the paper (crosses planar, circles gravity, triangles chute);
-    // every column by its name, asked of the data object that wrote it
-    const io::FigureData &C = collapse, &M = muI, &Al = alt, &Fc = curve, &Mc = mucurve;
-    std::string gp = std::string("# written by ngf-compare; run: gnuplot figures.gp (in this directory)\n") +
-                     io::figure_data_gnuplot_setup() +
-                     "set terminal pngcairo size 1100,800 font ',11' noenhanced\nset grid\n"
-                     "pt(f) = f == 0 ? 2 : (f == 1 ? 7 : 9)\nlc(f) = f == 0 ? 1 : (f == 1 ? 2 : 3)\n"
-                     "set output 'collapse.png'\nset title 'g d/dv against Phi (paper Fig. 2)'\nset xlabel 'Phi (smoothed +-2d)'\n"
-                     "set ylabel 'g d / dv'\nset logscale y\nset yrange [0.01:*]\n";
-    gp += "plot for [f=0:2] '" + C.file() + "' u " + C.col("phi_smoothed") + ":" + when(C.col("family_code") + "==f", C.col("g_d_over_dv")) +
-          " w p pt pt(f) lc lc(f) ps 1.3 t word('planar gravity chute', f+1), \\\n"
-          "  '" + Fc.file() + "' u " + Fc.col("phi") + ":" + when(pos(Fc.col("F_fit")), Fc.col("F_fit")) + " w l lw 2 lc rgb 'black' t 'fitted F', \\\n"
-          "  '" + Fc.file() + "' u " + Fc.col("phi") + ":" + when(pos(Fc.col("F_paper")), Fc.col("F_paper")) +
-          " w l lw 2 dt 2 lc rgb 'gray40' t 'paper F (-sqrt branch)'\n"
-          "unset logscale y\nset yrange [*:*]\n"
-          "set output 'mu_I.png'\nset title 'mu(I)'\nset logscale x\nset xlabel 'I'\nset ylabel 'mu'\n";
-    gp += "plot for [f=0:2] '" + M.file() + "' u " + M.col("I") + ":" + when(M.col("family_code") + "==f", M.col("mu")) +
-          " w p pt pt(f) lc lc(f) ps 1.3 t word('planar gravity chute', f+1), \\\n"
-          "  '" + Mc.file() + "' u " + Mc.col("I") + ":" + Mc.col("mu_fit") + " w l lw 2 lc rgb 'black' t 'fit', '" + Mc.file() +
-          "' u " + Mc.col("I") + ":" + Mc.col("mu_paper") + " w l lw 2 dt 2 lc rgb 'gray40' t 'paper'\n"
-          "unset logscale x\n"
-          "set output 'alternatives.png'\nset multiplot layout 2,2 title 'the supplement''s alternative collapses'\nset logscale y\n"
-          "set xlabel 'dv / sqrt(P/rho_s)'\nset ylabel 'g d/dv'\nset logscale x\n";
-    const std::string in_family = Al.col("family_code") + "==f";
-    gp += "plot for [f=0:2] '" + Al.file() + "' u " + when(in_family, Al.col("dv_norm")) + ":" + Al.col("g_d_over_dv") +
-          " w p pt pt(f) lc lc(f) t word('planar gravity chute', f+1)\n"
-          "unset logscale x\nset xlabel 'Phi'\nset ylabel 'g d sqrt(rho_s/P)'\n";
-    const std::pair<const char*, const char*> alt_panels[] = {
-        {"g_P", nullptr}, {"eos", "P / (rho_s dv^2)"}, {"kinetic", "d rho_s dv / eta"}};
-    for (const auto& [column, label] : alt_panels) {
-      if (label) gp += std::string("set ylabel '") + label + "'\n";
-      gp += "plot for [f=0:2] '" + Al.file() + "' u " + when(in_family, Al.col("phi")) + ":" + Al.col(column) +
-            " w p pt pt(f) lc lc(f) notitle\n";
-    }
-    gp += "unset multiplot\nunset logscale y\n";
+    std::string gp = laws_script(collapse, muI, alt, curve, mucurve);
     std::vector<std::string> pngs = {"collapse.png", "mu_I.png", "alternatives.png"};
     for (int k = 0; k < 3; ++k) gp += family_script(flows, files, k, pngs);
     gp += residuals_script(flows, files, pngs);

@@ -76,8 +76,8 @@ io::Table summary_table(const Comparison& c) {
                         core::shortest(kLocalFloor) + " of the flow's median g_op), line = straight line in ln g between "
                         "the PDE's boundary values; family: 0 planar, 1 gravity, 2 chute, 3 other");
   // columns, not keys
-  st.columns = {{io::summary_flow_column, "1"}, {"family", "1"}, {"layers", "1"}, {io::summary_rms_op_pde_column, "1"},
-                {"max_ln_op_pde", "1"}, {"rms_ln_op_micro", "1"}, {"max_ln_op_micro", "1"}, {"rms_ln_pde_micro", "1"},
+  st.columns = {{io::summary_flow_column, "1"}, {"family", "1"}, {io::summary_layers_column, "1"}, {io::summary_rms_op_pde_column, "1"},
+                {"max_ln_op_pde", "1"}, {io::summary_rms_op_micro_column, "1"}, {"max_ln_op_micro", "1"}, {"rms_ln_pde_micro", "1"},
                 {"max_ln_pde_micro", "1"}, {"velocity_rel_rms", "1"}, {"bias_ln_op_pde", "1"}, {"bias_ln_op_micro", "1"},
                 {"rms_ln_op_local", "1"}, {"local_zero_layers", "1"}, {"rms_ln_op_line", "1"}};
   st.data.assign(st.columns.size(), {});

@@ -211,6 +211,162 @@ io::ParameterFile parameter_file(const FittedLaws& L) {
   return pf;
 }
 
+namespace {
+// the report's mu(I) section
+std::string mu_report(const FittedLaws& L) {
+  const FitSettings& opt = L.settings;
+  auto list = [](const std::vector<std::string>& v) { return joined(v, ", "); };
+  std::string rep;
+  const FitResult& r = L.mu->fit.r;
+  const MuI pm = paper_mu_i;
+  if (!L.beyond_mu_range.empty())
+    rep += "μ(I) points beyond the paper's range, I > " + core::shortest(opt.mu_max_I) + " (not used): " +
+           list(L.beyond_mu_range) + ".\n\n";
+  rep += "## μ(I) = μs + Δμ/(I0/I + 1)\n\n" + std::to_string(r.points) + " points (" + to_string(opt.mu_points) +
+         ", families " + joined(opt.mu_families) + "), " + std::to_string(r.iterations) +
+         " iterations, χ²/dof = " + core::format("%.3g", r.chi2_per_dof()) + " with an intrinsic scatter of " +
+         core::format("%.3g", 100 * L.mu->fit.eps) + " % of μ added to the standard errors.\n\n| parameter | fit | paper |\n|---|---|---|\n";
+  rep += "| μs | " + core::format("%.4f", r.p[0]) + " ± " + core::format("%.4f", r.se[0]) + " | " + core::format("%.4g", pm.mu_s) + " |\n";
+  if (L.mu->law.linear()) {
+    rep += "| μ2 | undetermined | " + core::format("%.3g", pm.mu_2()) + " |\n| I0 | undetermined | " + core::format("%.3g", pm.I0) + " |\n";
+  } else {
+    rep += "| μ2 | " + core::format("%.4f", L.mu->law.mu_2()) + " ± " + core::format("%.4f", L.mu->mu_2_se) + " | " + core::format("%.3g", pm.mu_2()) + " |\n";
+    rep += "| I0 | " + core::format("%.4f", r.p[2]) + " ± " + core::format("%.4f", r.se[2]) + " | " + core::format("%.3g", pm.I0) + " |\n";
+  }
+  rep += "| b = Δμ/I0 | " + core::format("%.4f", L.mu->law.b()) + " ± " + core::format("%.4f", L.mu->b_se) + " | " + core::format("%.4g", pm.b()) + " |\n\n";
+  if (L.mu->law.linear())
+    rep += "**The form is degenerate on these data** (" + L.mu->linear_reason + "): they determine μs and the slope b only, "
+           "and its linear limit μ = μs + b I was fitted. Δμ, I0 and μ2 are undetermined; the PDE takes the limit "
+           "(μ2 → ∞ at fixed b). Longer or faster flows reach the curvature; the strict fit refuses such data.\n\n";
+  // b without the form, and each point against the fit and the paper: where a b off the paper's comes from
+  const std::string small_max = core::shortest(opt.mu_small_I_max);
+  if (const auto& s = L.mu->small_I)
+    rep += "b measured without the form: the weighted line through the " + std::to_string(s->points) +
+           " points with I ≤ " + small_max + " has slope " + core::format("%.3f", s->slope) + " ± " +
+           core::format("%.3f", s->slope_se) + " and intercept " + core::format("%.4f", s->intercept) + " ± " +
+           core::format("%.4f", s->intercept_se) +
+           " (μ = μs + b I + O(I²): the slope at I → 0 is b, the intercept μs).\n\n";
+  else
+    rep += "b measured without the form: none (" + L.mu->small_I_problem + "; points with I ≤ " + small_max + ").\n\n";
+  const Dataset& d = L.mu->data;
+  if (d.size() <= 40) {
+    rep += "| point | I | μ | μ − fit | μ − paper |\n|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      const double se = d.sigma_y[i], rf = d.y[i] - L.mu->law(d.x[i]), rp = d.y[i] - pm(d.x[i]);
+      rep += "| " + L.mu->data_flow[i] + " | " + core::format("%.3g", d.x[i]) + " | " + core::format("%.4f", d.y[i]) +
+             " ± " + core::format("%.4f", se) + " | " + core::format("%+.4f", rf) + " (" + core::format("%+.1f", rf / se) +
+             " σ) | " + core::format("%+.4f", rp) + " (" + core::format("%+.1f", rp / se) + " σ) |\n";
+    }
+    rep += "\n";
+  }
+  return rep;
+}
+
+// the F(Phi) section: the branches, the parameters, the zero and the dense end, the families
+std::string F_report(const FittedLaws& L) {
+  std::string rep;
+  const auto& best = L.F->branches.branches[L.F->best];
+  const FitResult& r = best.fit.r;
+  const Hyperbola& h = L.F->law;
+  const Hyperbola ph = paper_hyperbola;
+  rep += "## F(Φ) = F0 + [−(Φ−Φ*) ± sqrt((Φ−Φ*)² + w²)]/c\n\n" + std::to_string(r.points) +
+         " points (planar flows: one bulk point each; other flows: every unflagged layer). ";
+  for (const auto& b : L.F->branches.branches) {
+    rep += std::string(b.sign < 0 ? "−sqrt" : "+sqrt") + " branch: ";
+    if (b.ok)
+      rep += "χ²/dof " + core::format("%.3g", b.fit.r.chi2_per_dof()) + " with intrinsic scatter " +
+             core::format("%.3g", 100 * b.fit.eps) + " %" + (b.w_at_bound ? ", w at its bound 0 (a sharp corner)" : "") + ". ";
+    else
+      rep += "failed (" + b.error + "). ";
+  }
+  auto branch_name = [](int sign) { return std::string(sign < 0 ? "−sqrt" : "+sqrt"); };
+  rep += "The data choose the **" + branch_name(best.sign) + "** branch by the smaller intrinsic scatter (the fit used below)";
+  std::string rms_text;
+  for (std::size_t k = 0; k < L.F->branches.branches.size(); ++k)
+    if (std::isfinite(L.F->ln_rms[k]))
+      rms_text += (rms_text.empty() ? "" : ", ") + branch_name(L.F->branches.branches[k].sign) + " " +
+                  core::format("%.3f", L.F->ln_rms[k]) +
+                  (k < L.F->beyond_zero.size() && L.F->beyond_zero[k]
+                       ? " with " + std::to_string(L.F->beyond_zero[k]) + " flowing points beyond its zero left out"
+                       : "");
+  if (!L.F->branch_by_ln_rms)
+    rep += "; no branch has an RMS of ln residuals";
+  else
+    rep += "; by the RMS of ln residuals (" + rms_text + (beyond_zero_text(*L.F).empty() ? "" : "; fewer points beyond a zero win first") + ") the **" + branch_name(L.F->branch_by_ln_rms) + "** branch" +
+           (L.F->branch_by_ln_rms == L.F->branch_by_scatter() ? ": the criteria agree" : ": **the criteria disagree**");
+  rep += ".\n\n| parameter | fit | paper (−sqrt) |\n|---|---|---|\n";
+  rep += "| F0 | " + core::format("%.3f", h.F0) + " ± " + core::format("%.3f", r.se[0]) + " | " + core::format("%.1f", ph.F0) + " |\n";
+  rep += "| Φ* | " + core::format("%.4f", h.phi_star) + " ± " + core::format("%.4f", r.se[1]) + " | " + core::format("%.2f", ph.phi_star) + " |\n";
+  rep += "| w | " +
+         (best.w_at_bound ? "0, at its bound: a sharp corner (" + w_upper_text(best, "%.4f") + ", profile χ²)"
+                          : core::format("%.4f", h.w) + " ± " + core::format("%.4f", r.se[2])) +
+         " | " + core::format("%.4f", ph.w) + " |\n";
+  rep += "| c | " + core::format("%.4f", h.c) + " ± " + core::format("%.4f", r.se[3]) + " | " + core::format("%.3g", ph.c) + " |\n";
+  const auto& z = L.F->zero_check;
+  if (!L.F->one_sided.empty())
+    rep += "**F0 and Φ\\* are undetermined**: " + L.F->one_sided + ". The curve is what the later tools use, over the data's range.\n\n";
+  rep += "| Φ where F = 0 | " +
+         (z.beyond_data
+              ? "beyond the data: > " + core::format("%.4f", z.densest_phi) + " (the fit extrapolates to " +
+                    (std::isfinite(L.F->zero) ? core::format("%.4f", L.F->zero) + " ± " + core::format("%.4f", L.F->zero_se)
+                                              : std::string("no zero")) + ")"
+              : core::format("%.4f", L.F->zero) + " ± " + core::format("%.4f", L.F->zero_se)) +
+         " | " + core::format("%.4f", ph.zero()) + " |\n\n";
+  rep += "F at the dense end: the " + std::to_string(z.densest_points) + " points within 0.005 of the densest Φ (" +
+         core::format("%.4f", z.densest_phi) + ", " + std::to_string(z.densest_flows) + " flows) have g·d/δv = " +
+         core::format("%.3f", z.densest_gn) + " ± " + core::format("%.3f", z.densest_gn_se) +
+         " (standard error across flows). " +
+         (z.beyond_data ? "F has not fallen to 0 inside the data: its zero lies beyond Φ = " + core::format("%.4f", z.densest_phi) +
+                              " and is a bound, not a measurement.\n\n"
+                        : "The fitted zero lies inside the data.\n\n");
+  rep += family_report(L.F->families, L.F->ln_I, L.F->ln_I_family);
+  return rep;
+}
+
+// the homogeneous planar flows' points against F
+std::string planar_points_report(const FittedLaws& L) {
+  std::string rep;
+  // the homogeneous planar flows, one bulk point each, in order of I: F(Phi) in simple shear, where
+  // Phi follows I; a point off the curve by many of its own errors is the data disagreeing with F(Phi)
+  std::vector<std::size_t> planar;  // indices into L.points (and the collapses' F_fit, F_paper)
+  for (std::size_t i = 0; i < L.points.size(); ++i)
+    if (L.points[i].family == io::family_planar) planar.push_back(i);
+  std::sort(planar.begin(), planar.end(), [&](std::size_t a, std::size_t b) { return L.points[a].I < L.points[b].I; });
+  if (!planar.empty()) {
+    rep += "The homogeneous planar flows' points (σ: the point's own standard error of g·d/δv):\n\n"
+           "| flow | I | Φs | g·d/δv | F fit | ln(g·d/δv / F fit) | F paper | ln(g·d/δv / F paper) |\n"
+           "|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t i : planar) {
+      const Point* p = &L.points[i];
+      const double fit = L.F->collapses.F_fit[i], paper = L.F->collapses.F_paper[i];
+      const double rel = p->gn > 0 ? p->gn_se / p->gn : 0;
+      auto ln_vs = [&](double F) {
+        if (!(F > 0) || !(p->gn > 0)) return std::string("–");
+        const double l = std::log(p->gn / F);
+        return core::format("%+.3f", l) + (rel > 0 ? " (" + core::format("%+.1f", l / rel) + " σ)" : "");
+      };
+      rep += "| " + L.flows[static_cast<std::size_t>(p->flow)].name + " | " + core::format("%.3g", p->I) + " | " +
+             core::format("%.4f", p->phi) + " | " + core::format("%.3f", p->gn) + " ± " + core::format("%.3f", p->gn_se) +
+             " | " + core::format("%.3f", fit) + " | " + ln_vs(fit) + " | " + core::format("%.3f", paper) + " | " +
+             ln_vs(paper) + " |\n";
+    }
+    rep += "\n";
+  }
+  return rep;
+}
+
+// the collapses compared
+std::string collapses_report(const FittedLaws& L) {
+  std::string rep;
+  rep += "## Collapses compared (RMS of ln residuals; points in brackets)\n\n";
+  rep += "| model or collapse | all | planar | gravity | chute |\n|---|---|---|---|---|\n";
+  for (const auto& [name, rms] : L.F->collapses.rows) rep += rms_row(name, rms);
+  rep += "\nThe smoother rows measure how well one single-valued curve collapses the data (a cubic in the "
+         "abscissa for ln of the ordinate), so they compare the candidate variables on equal terms.\n";
+  return rep;
+}
+}  // namespace
+
 std::string fit_report(const FittedLaws& L) {
   const FitSettings& opt = L.settings;
   auto list = [](const std::vector<std::string>& v) { return joined(v, ", "); };
@@ -221,138 +377,8 @@ std::string fit_report(const FittedLaws& L) {
                ? " Failed their equilibrium check (used, as asked; see their profiles): " + list(L.failed_equilibrium) + "."
                : " Failed their equilibrium check (not used: their stresses are not trusted): " + list(L.failed_equilibrium) + ".";
   rep += "\n\n";
-  if (L.mu) {
-    const FitResult& r = L.mu->fit.r;
-    const MuI pm = paper_mu_i;
-    if (!L.beyond_mu_range.empty())
-      rep += "μ(I) points beyond the paper's range, I > " + core::shortest(opt.mu_max_I) + " (not used): " +
-             list(L.beyond_mu_range) + ".\n\n";
-    rep += "## μ(I) = μs + Δμ/(I0/I + 1)\n\n" + std::to_string(r.points) + " points (" + to_string(opt.mu_points) +
-           ", families " + joined(opt.mu_families) + "), " + std::to_string(r.iterations) +
-           " iterations, χ²/dof = " + core::format("%.3g", r.chi2_per_dof()) + " with an intrinsic scatter of " +
-           core::format("%.3g", 100 * L.mu->fit.eps) + " % of μ added to the standard errors.\n\n| parameter | fit | paper |\n|---|---|---|\n";
-    rep += "| μs | " + core::format("%.4f", r.p[0]) + " ± " + core::format("%.4f", r.se[0]) + " | " + core::format("%.4g", pm.mu_s) + " |\n";
-    if (L.mu->law.linear()) {
-      rep += "| μ2 | undetermined | " + core::format("%.3g", pm.mu_2()) + " |\n| I0 | undetermined | " + core::format("%.3g", pm.I0) + " |\n";
-    } else {
-      rep += "| μ2 | " + core::format("%.4f", L.mu->law.mu_2()) + " ± " + core::format("%.4f", L.mu->mu_2_se) + " | " + core::format("%.3g", pm.mu_2()) + " |\n";
-      rep += "| I0 | " + core::format("%.4f", r.p[2]) + " ± " + core::format("%.4f", r.se[2]) + " | " + core::format("%.3g", pm.I0) + " |\n";
-    }
-    rep += "| b = Δμ/I0 | " + core::format("%.4f", L.mu->law.b()) + " ± " + core::format("%.4f", L.mu->b_se) + " | " + core::format("%.4g", pm.b()) + " |\n\n";
-    if (L.mu->law.linear())
-      rep += "**The form is degenerate on these data** (" + L.mu->linear_reason + "): they determine μs and the slope b only, "
-             "and its linear limit μ = μs + b I was fitted. Δμ, I0 and μ2 are undetermined; the PDE takes the limit "
-             "(μ2 → ∞ at fixed b). Longer or faster flows reach the curvature; the strict fit refuses such data.\n\n";
-    // b without the form, and each point against the fit and the paper: where a b off the paper's comes from
-    const std::string small_max = core::shortest(opt.mu_small_I_max);
-    if (const auto& s = L.mu->small_I)
-      rep += "b measured without the form: the weighted line through the " + std::to_string(s->points) +
-             " points with I ≤ " + small_max + " has slope " + core::format("%.3f", s->slope) + " ± " +
-             core::format("%.3f", s->slope_se) + " and intercept " + core::format("%.4f", s->intercept) + " ± " +
-             core::format("%.4f", s->intercept_se) +
-             " (μ = μs + b I + O(I²): the slope at I → 0 is b, the intercept μs).\n\n";
-    else
-      rep += "b measured without the form: none (" + L.mu->small_I_problem + "; points with I ≤ " + small_max + ").\n\n";
-    const Dataset& d = L.mu->data;
-    if (d.size() <= 40) {
-      rep += "| point | I | μ | μ − fit | μ − paper |\n|---|---|---|---|---|\n";
-      for (std::size_t i = 0; i < d.size(); ++i) {
-        const double se = d.sigma_y[i], rf = d.y[i] - L.mu->law(d.x[i]), rp = d.y[i] - pm(d.x[i]);
-        rep += "| " + L.mu->data_flow[i] + " | " + core::format("%.3g", d.x[i]) + " | " + core::format("%.4f", d.y[i]) +
-               " ± " + core::format("%.4f", se) + " | " + core::format("%+.4f", rf) + " (" + core::format("%+.1f", rf / se) +
-               " σ) | " + core::format("%+.4f", rp) + " (" + core::format("%+.1f", rp / se) + " σ) |\n";
-      }
-      rep += "\n";
-    }
-  }
-  if (L.F) {
-    const auto& best = L.F->branches.branches[L.F->best];
-    const FitResult& r = best.fit.r;
-    const Hyperbola& h = L.F->law;
-    const Hyperbola ph = paper_hyperbola;
-    rep += "## F(Φ) = F0 + [−(Φ−Φ*) ± sqrt((Φ−Φ*)² + w²)]/c\n\n" + std::to_string(r.points) +
-           " points (planar flows: one bulk point each; other flows: every unflagged layer). ";
-    for (const auto& b : L.F->branches.branches) {
-      rep += std::string(b.sign < 0 ? "−sqrt" : "+sqrt") + " branch: ";
-      if (b.ok)
-        rep += "χ²/dof " + core::format("%.3g", b.fit.r.chi2_per_dof()) + " with intrinsic scatter " +
-               core::format("%.3g", 100 * b.fit.eps) + " %" + (b.w_at_bound ? ", w at its bound 0 (a sharp corner)" : "") + ". ";
-      else
-        rep += "failed (" + b.error + "). ";
-    }
-    auto branch_name = [](int sign) { return std::string(sign < 0 ? "−sqrt" : "+sqrt"); };
-    rep += "The data choose the **" + branch_name(best.sign) + "** branch by the smaller intrinsic scatter (the fit used below)";
-    std::string rms_text;
-    for (std::size_t k = 0; k < L.F->branches.branches.size(); ++k)
-      if (std::isfinite(L.F->ln_rms[k]))
-        rms_text += (rms_text.empty() ? "" : ", ") + branch_name(L.F->branches.branches[k].sign) + " " +
-                    core::format("%.3f", L.F->ln_rms[k]) +
-                    (k < L.F->beyond_zero.size() && L.F->beyond_zero[k]
-                         ? " with " + std::to_string(L.F->beyond_zero[k]) + " flowing points beyond its zero left out"
-                         : "");
-    if (!L.F->branch_by_ln_rms)
-      rep += "; no branch has an RMS of ln residuals";
-    else
-      rep += "; by the RMS of ln residuals (" + rms_text + (beyond_zero_text(*L.F).empty() ? "" : "; fewer points beyond a zero win first") + ") the **" + branch_name(L.F->branch_by_ln_rms) + "** branch" +
-             (L.F->branch_by_ln_rms == L.F->branch_by_scatter() ? ": the criteria agree" : ": **the criteria disagree**");
-    rep += ".\n\n| parameter | fit | paper (−sqrt) |\n|---|---|---|\n";
-    rep += "| F0 | " + core::format("%.3f", h.F0) + " ± " + core::format("%.3f", r.se[0]) + " | " + core::format("%.1f", ph.F0) + " |\n";
-    rep += "| Φ* | " + core::format("%.4f", h.phi_star) + " ± " + core::format("%.4f", r.se[1]) + " | " + core::format("%.2f", ph.phi_star) + " |\n";
-    rep += "| w | " +
-           (best.w_at_bound ? "0, at its bound: a sharp corner (" + w_upper_text(best, "%.4f") + ", profile χ²)"
-                            : core::format("%.4f", h.w) + " ± " + core::format("%.4f", r.se[2])) +
-           " | " + core::format("%.4f", ph.w) + " |\n";
-    rep += "| c | " + core::format("%.4f", h.c) + " ± " + core::format("%.4f", r.se[3]) + " | " + core::format("%.3g", ph.c) + " |\n";
-    const auto& z = L.F->zero_check;
-    if (!L.F->one_sided.empty())
-      rep += "**F0 and Φ\\* are undetermined**: " + L.F->one_sided + ". The curve is what the later tools use, over the data's range.\n\n";
-    rep += "| Φ where F = 0 | " +
-           (z.beyond_data
-                ? "beyond the data: > " + core::format("%.4f", z.densest_phi) + " (the fit extrapolates to " +
-                      (std::isfinite(L.F->zero) ? core::format("%.4f", L.F->zero) + " ± " + core::format("%.4f", L.F->zero_se)
-                                                : std::string("no zero")) + ")"
-                : core::format("%.4f", L.F->zero) + " ± " + core::format("%.4f", L.F->zero_se)) +
-           " | " + core::format("%.4f", ph.zero()) + " |\n\n";
-    rep += "F at the dense end: the " + std::to_string(z.densest_points) + " points within 0.005 of the densest Φ (" +
-           core::format("%.4f", z.densest_phi) + ", " + std::to_string(z.densest_flows) + " flows) have g·d/δv = " +
-           core::format("%.3f", z.densest_gn) + " ± " + core::format("%.3f", z.densest_gn_se) +
-           " (standard error across flows). " +
-           (z.beyond_data ? "F has not fallen to 0 inside the data: its zero lies beyond Φ = " + core::format("%.4f", z.densest_phi) +
-                                " and is a bound, not a measurement.\n\n"
-                          : "The fitted zero lies inside the data.\n\n");
-    rep += family_report(L.F->families, L.F->ln_I, L.F->ln_I_family);
-    // the homogeneous planar flows, one bulk point each, in order of I: F(Phi) in simple shear, where
-    // Phi follows I; a point off the curve by many of its own errors is the data disagreeing with F(Phi)
-    std::vector<std::size_t> planar;  // indices into L.points (and the collapses' F_fit, F_paper)
-    for (std::size_t i = 0; i < L.points.size(); ++i)
-      if (L.points[i].family == io::family_planar) planar.push_back(i);
-    std::sort(planar.begin(), planar.end(), [&](std::size_t a, std::size_t b) { return L.points[a].I < L.points[b].I; });
-    if (!planar.empty()) {
-      rep += "The homogeneous planar flows' points (σ: the point's own standard error of g·d/δv):\n\n"
-             "| flow | I | Φs | g·d/δv | F fit | ln(g·d/δv / F fit) | F paper | ln(g·d/δv / F paper) |\n"
-             "|---|---|---|---|---|---|---|---|\n";
-      for (std::size_t i : planar) {
-        const Point* p = &L.points[i];
-        const double fit = L.F->collapses.F_fit[i], paper = L.F->collapses.F_paper[i];
-        const double rel = p->gn > 0 ? p->gn_se / p->gn : 0;
-        auto ln_vs = [&](double F) {
-          if (!(F > 0) || !(p->gn > 0)) return std::string("–");
-          const double l = std::log(p->gn / F);
-          return core::format("%+.3f", l) + (rel > 0 ? " (" + core::format("%+.1f", l / rel) + " σ)" : "");
-        };
-        rep += "| " + L.flows[static_cast<std::size_t>(p->flow)].name + " | " + core::format("%.3g", p->I) + " | " +
-               core::format("%.4f", p->phi) + " | " + core::format("%.3f", p->gn) + " ± " + core::format("%.3f", p->gn_se) +
-               " | " + core::format("%.3f", fit) + " | " + ln_vs(fit) + " | " + core::format("%.3f", paper) + " | " +
-               ln_vs(paper) + " |\n";
-      }
-      rep += "\n";
-    }
-    rep += "## Collapses compared (RMS of ln residuals; points in brackets)\n\n";
-    rep += "| model or collapse | all | planar | gravity | chute |\n|---|---|---|---|---|\n";
-    for (const auto& [name, rms] : L.F->collapses.rows) rep += rms_row(name, rms);
-    rep += "\nThe smoother rows measure how well one single-valued curve collapses the data (a cubic in the "
-           "abscissa for ln of the ordinate), so they compare the candidate variables on equal terms.\n";
-  }
+  if (L.mu) rep += mu_report(L);
+  if (L.F) rep += F_report(L) + planar_points_report(L) + collapses_report(L);
   return rep;
 }
 

@@ -102,7 +102,7 @@ io::Table pde_table(const ProfileSolution& ps, const io::Table& t, const PdeSett
   meta(io::pde_key_b, core::shortest(m.b));
   meta("material_from", source);
   meta("interval_d", core::shortest(pr.z.front() / d_flow) + " to " + core::shortest(pr.z.back() / d_flow));
-  meta("nodes", std::to_string(n));
+  meta(io::pde_key_nodes, std::to_string(n));
   meta("refine", std::to_string(opt.refine));
   auto end = [](Boundary::Kind k, double g) {
     return k == Boundary::dirichlet ? "dirichlet g = " + core::shortest(g) + " 1/s (DEM g at the end)"
@@ -114,11 +114,11 @@ io::Table pde_table(const ProfileSolution& ps, const io::Table& t, const PdeSett
   meta(io::pde_key_top_bc, end(opt.top, pr.top.g));
   meta("method", to_string(opt.method));
   meta("start", opt.flat_start ? "flat" : "local solution");
-  meta("iterations", std::to_string(s.iterations));
+  meta(io::pde_key_iterations, std::to_string(s.iterations));
   meta("residual_norm", core::shortest(s.residual_norm));
   meta("continuation", s.continuation ? "yes" : "no");
   meta("convergence", s.log);
-  meta("solve_seconds", core::shortest(seconds));
+  meta(io::pde_key_solve_seconds, core::shortest(seconds));
   const Resolution& res = s.resolution;
   const std::string resolution_text = resolution_words(ps);
   meta("boundary_layers", resolution_text);

@@ -15,5 +15,5 @@ $(OUT)/runs/%/.done: | runs.tsv study-run.sh
 	@touch $@
 
 # stage 2: our tools over the runs; reruns whenever the runs, the tools or the scripts change
-$(OUT)/README.md: runs analyse.sh report.sh $(wildcard $(BUILD)/ngf-*)
+$(OUT)/README.md: runs analyse.sh accuracy-cost.gp $(wildcard $(BUILD)/ngf-*)
 	./analyse.sh $(OUT) $(BUILD)

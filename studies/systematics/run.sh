@@ -23,7 +23,7 @@ out=$(cd "$out" && pwd)
 long=$root/data-samples/long
 flows=$(for d in "$long"/*/parts/part-0001.bins.h5; do basename "$(dirname "$(dirname "$d")")"; done)
 [ "$(echo "$flows" | wc -w)" = 20 ] || { echo "run.sh: expected the 20 long chains' parts in $long" >&2; exit 1; }
-meta() { awk -f "$root/lammps-inputs/table.awk" -f <(printf 'END {print meta["%s"]}' "$1") "$2"; }
+meta() { sed -n "s/^# $1 = //p" "$2" | head -n 1; }  # a "# key = value" line of a table
 
 # analysis NAME LABEL FROM TO [ngf-average options]: the 20 profiles over the fraction FROM..TO of each
 # chain's window (frames), their fit and comparison, and the headline OUT/headlines/NAME.headline.tsv

@@ -86,8 +86,8 @@ TEST(CliAverage, Table) {
       // a value given that the layer data carry otherwise (issue 48): refused, or trusted and recorded
       {"d contradicted", avg + " -q --d 2e-3 " + planar_tsv, 2,
        "the grain diameter d given, 0.002, contradicts the input's d_m, 0.0008; drop --d (the input carries it), or give --trust d"},
-      {"d trusted", avg + " -q --d 2e-3 --trust d " + planar_tsv, 0, "\n# d_m_given = given to ngf-average (0.002; trusted over the input's 0.0008)\n"},
-      {"d the same", avg + " -q --d 8e-4 " + planar_tsv, 0, "\n# d_m_given = given to ngf-average (0.0008; the input's 0.0008)\n"},
+      {"d trusted", avg + " -q --d 2e-3 --trust d " + planar_tsv, 0, "\n# d_m_given = given to ngf-average (0.002; trusted over the input's d_m, 0.0008)\n"},
+      {"d the same", avg + " -q --d 8e-4 " + planar_tsv, 0, "\n# d_m_given = given to ngf-average (0.0008; agrees with the input's d_m, 0.0008)\n"},
       {"rho_s contradicted", avg + " -q --rho-s 1000 " + planar_tsv, 2, "the solid density given, 1000, contradicts the input's rho_s_kg_per_m3, 2500"},
       {"wall pressure contradicted", avg + " -q --wall-pressure 99 " + planar_tsv, 2,
        "the top wall's pressure given, 99, contradicts the input's P_wall_Pa, 62.5; drop --wall-pressure"},

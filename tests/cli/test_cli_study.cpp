@@ -76,3 +76,63 @@ TEST(CliStudy, Table) {
   }
   EXPECT_FALSE(fs::exists(d / "o")) << "a failed run left its output directory";
 }
+
+// ngf-study accuracy on a plan whose costs and errors are known: a base run of 100 CPU s whose sampled stage
+// took 80 % of the loop time and its dump 10 %, 1000 frames (the scale's 200 charged); every 5th frame kept
+TEST(CliStudy, AccuracyTablesOfAKnownPlan) {
+  const fs::path d = tmp() / "study-accuracy";
+  fs::remove_all(d);
+  fs::create_directories(d / "run");
+  write(d / "scale.lmp", "variable frames index 200\n");
+  write(d / "run/meta.x.txt", "flow = x\nframes = 1000\ndump_interval_steps = 100\nn_grains_flow = 1926\nlammps_version = 2 Aug 2023\n");
+  write(d / "run/time.txt", "110 s wall, 99 s user, 1 s sys\n");
+  write(d / "run/log.lammps",
+        "Loop time of 20 on 1 procs for 10 steps with 5 atoms\nOutput  | 1 | 1 | 1 | 0 | 5\n"
+        "Loop time of 80 on 1 procs for 40 steps with 5 atoms\nOutput  | 10 | 10 | 10 | 0 | 12.5\n");
+  write(d / "bin.time", "10 s user, 0 s sys\n0.25 s user, 0 s sys\n");
+  write(d / "avg.time", "0.5 s user, 0 s sys\n");
+  const std::string cols = "#quantity\tlayers[1]\trelative_se_median[1]\tvalue[column unit]\tvalue_se[column unit]\tbias[1]\tbias_se[1]\t"
+                           "rms_difference[1]\tmax_difference[1]\trms_z[1]\n";
+  auto acc = [&](double se_g) {
+    return cols + "packing_fraction\t10\t0.001\t0.6\t0.001\t0\t0\t0\t0\tNA\nvelocity_fluctuation\t10\t0.01\t1\t0.1\t0\t0\t0\t0\tNA\n"
+                  "friction_coefficient\t10\t0.02\t0.3\t0.01\t0\t0\t0\t0\tNA\nfluidity\t10\t" +
+           std::to_string(se_g) + "\t5\t0.1\t-0.01\t0.005\t0.02\t0.04\tNA\nmu_law\t10\t0.01\t0.003\t0.002\t0.004\t0.002\tNA\tNA\tNA\n"
+                                  "F_law\t10\t0.03\t-0.02\t0.01\t0.05\t0.02\tNA\tNA\tNA\n";
+  };
+  write(d / "sel.acc", acc(0.04));
+  write(d / "naive.acc", acc(0.02));
+  const std::string run = (d / "run").string();
+  write(d / "plan.tsv", "# accuracy_plan = ngf-accuracy-plan 1\nscale\t" + (d / "scale.lmp").string() + "\nrun\tbase-x\tx\tbase\t" + run +
+                            "\nframes\tbase-x\tstride-5\t" + (d / "bin.time").string() + "\t" + (d / "avg.time").string() + "\t" +
+                            (d / "sel.acc").string() + "\t" + (d / "naive.acc").string() + "\nseries\tkappa-x\tbase-x\t1e4\tbase-x\t" +
+                            (d / "sel.acc").string() + "\n");
+  const RunResult r = study("accuracy " + (d / "plan.tsv").string() + " --out-dir " + (d / "out").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream f(d / "out/tables/frames.tsv");
+  const std::string frames((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  // LAMMPS: 100 (0.2 + 0.7 + 0.1/5) = 92; tools: 10/5 + 0.5 = 2.5; N_eff = 200 (0.02/0.04)^2 = 50; interval 5 x 100
+  EXPECT_NE(frames.find("x\tstride-5\t200\t500\t92.0\t2.500\t0.001\t0.01\t0.02\t0.04\t50.0\t-0.01\t0.005\n"), std::string::npos) << frames;
+  EXPECT_EQ(frames.rfind("# ngf-study ", 0), 0u) << "no provenance first";
+  std::ifstream s(d / "out/tables/kappa-x.tsv");
+  const std::string series((std::istreambuf_iterator<char>(s)), std::istreambuf_iterator<char>());
+  // charged the scale's 200 of its 1000 frames: 100 (1 - 0.1 (1 - 0.2)) = 92
+  EXPECT_NE(series.find("base-x\tx\t1e4\t1926\t92.00\t1.00\t10\t0.004\t0.002\t0.05\t0.02\t0\t0\n"), std::string::npos) << series;
+  std::ifstream m(d / "out/README.md");
+  const std::string report((std::istreambuf_iterator<char>(m)), std::istreambuf_iterator<char>());
+  EXPECT_NE(report.find("| x | stride-5 | 200 | 500 | 92 | 2.50 | 0.001 | 0.01 | 0.02 | 0.04 | 50.0 | 0.566 | -0.010 ± 0.005 |"), std::string::npos);
+  EXPECT_TRUE(fs::exists(d / "out/plot/frames-stride.dat"));
+  // a plan naming a run it has no row for, and a run without its frames: one line each, nothing written
+  write(d / "orphan.tsv", "# accuracy_plan = ngf-accuracy-plan 1\nscale\ts\nframes\tbase-y\tstride-5\ta\tb\tc\td\n");
+  const RunResult o = study("accuracy " + (d / "orphan.tsv").string() + " --out-dir " + (d / "out2").string());
+  EXPECT_EQ(o.code, 1);
+  EXPECT_NE(o.err.find("orphan.tsv:3: run 'base-y' has no run row"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(d / "out2"));
+  write(d / "run/meta.nof.txt", "flow = nof\n");
+  const RunResult n = study("accuracy-selections " + (d / "run/meta.nof.txt").string());
+  EXPECT_EQ(n.code, 1);
+  EXPECT_NE(n.err.find("frames"), std::string::npos) << n.err;
+  const RunResult sel = study("accuracy-selections " + (d / "run/meta.x.txt").string());
+  EXPECT_EQ(sel.code, 0) << sel.err;
+  EXPECT_NE(sel.out.find("stride-3\t") == std::string::npos ? sel.out.find("first-250\t0:250\t6.25\n") : std::string::npos, std::string::npos)
+      << sel.out;
+}

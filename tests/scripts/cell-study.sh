@@ -42,7 +42,7 @@ done < <(awk -F' [|] ' 'index($1, "| same (") == 1 && !/not measured on both/' "
 
 # late: the densest unflagged Phi_s of parts 1-5 and 6-10, each with its standard error, from ngf-average
 densest() {
-  awk -f "$root/lammps-inputs/table.awk" -f <(printf '%s' '$col["flags"] == 0 && $col["packing_fraction_smoothed"] > m {m = $col["packing_fraction_smoothed"]; s = $col["packing_fraction_smoothed_se"]}
+  awk -f "$root/tests/scripts/table.awk" -f <(printf '%s' '$col["flags"] == 0 && $col["packing_fraction_smoothed"] > m {m = $col["packing_fraction_smoothed"]; s = $col["packing_fraction_smoothed_se"]}
                                                     END {printf "%.10g %.10g\n", m, s}') "$1"
 }
 expect() {  # OPTIONS: the expected base, run and shift of the densest Phi_s under those ngf-average options
@@ -87,7 +87,7 @@ for k in 1 2 3 4 5; do
   "$build/ngf-average" -q --check-equilibrium --min-strain 25 --allow-gaps "${keep[@]}" -o "$tmp/late-jk$k.profile.tsv" 2> /dev/null || [ $? = 3 ]
 done
 read -r _ _ _ _ < <(expect "")  # (early.profile.tsv and late.profile.tsv of the baseline again)
-awk -f "$root/lammps-inputs/table.awk" -f <(printf '%s' '
+awk -f "$root/tests/scripts/table.awk" -f <(printf '%s' '
   FILENAME != last {f++; last = FILENAME}
   # files: 1 early (the base), 2 late (the run), 3-7 the run with one part left out
   f <= 2 && (!$col["flags"] || $col["flags"] == FLAG_STRAIN) && $col["packing_fraction_smoothed"] >= 0.625 {

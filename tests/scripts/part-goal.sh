@@ -15,7 +15,7 @@ done
 # table.awk's flag bits are profile_format.hpp's
 for b in wall strain grains; do
   cxx=$(sed -n "s/^ *flag_$b = \([0-9]*\),.*/\1/p" "$src/src/io/profile_format.hpp")
-  awk_bit=$(grep -o "FLAG_${b^^} = [0-9]*" "$src/lammps-inputs/table.awk" | awk '{print $3}')
+  awk_bit=$(grep -o "FLAG_${b^^} = [0-9]*" "$src/tests/scripts/table.awk" | awk '{print $3}')
   [ -n "$cxx" ] && [ "$cxx" = "$awk_bit" ] || fail "flag $b: profile_format.hpp has '$cxx', table.awk '$awk_bit'"
 done
 n=0

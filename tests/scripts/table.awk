@@ -1,6 +1,6 @@
-# Reading our TSV tables (a profile, ngf-fit's collapse data, ngf-accuracy's table) in awk, for the
-# accuracy study's scripts (studies/accuracy/) and the tests, which mawk runs; what they compute is to move
-# into the library (issue 44: ngf-study), and this file goes with it. Include it
+# Reading our TSV tables (a profile, ngf-fit's collapse data) in awk, for the tests' own checks (a second,
+# independent reading of what a tool wrote), which mawk runs; no study or deck reads tables with it (their
+# numbers are the tools', ngf-study's). Include it
 # first, awk -f table.awk -f PROGRAM (a program in a string: -f <(printf %s "$prog")). It fills
 #   meta[key]  the header's "# key = value" lines
 #   col[name]  the column number of each name in the column header ("#name[unit]<TAB>...": the one line
