@@ -44,6 +44,7 @@ add_library(ngf
   src/dump/series.cpp
   src/binning/layers.cpp
   src/binning/cylindrical.cpp
+  src/binning/cylinder_cells.cpp
   src/tools/bin_command.cpp
   src/io/header.cpp
   src/io/flow_family.cpp

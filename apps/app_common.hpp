@@ -38,6 +38,8 @@ inline std::string remedy_hint(core::Remedy r) {
     case core::Remedy::give_time_step: return "; give --dt or --meta";
     case core::Remedy::give_wall_types:
       return "; set the wall types with --wall-types, --bottom-wall-types/--top-wall-types or --meta, or use --origin box";
+    case core::Remedy::give_cylinder_walls:
+      return "; give the inner cylinder's types with --bottom-wall-types and the outer's with --top-wall-types, or check --cylinder";
     case core::Remedy::give_stress_columns: return "; name them with --stress-columns, or use --no-stress";
     case core::Remedy::give_binary_columns: return "; give them with --binary-columns";
     case core::Remedy::fewer_block_frames: return "; give a smaller --block-frames";

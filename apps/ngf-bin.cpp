@@ -56,6 +56,16 @@ int main(int argc, char** argv) {
   ngf::apps::add_choice(app, "--axis", o.normal_axis, {{"x", 0}, {"y", 1}, {"z", 2}},
                         "the dump's axis the layers are normal to (the gradient direction): x, y or z; it becomes z of the "
                         "layer data, by swapping it with z (velocities, stresses, box and the metadata's gravity follow)");
+  ngf::apps::add_parsed(
+      app, "--cylinder", "X,Y", "expected the axis' position X,Y in m",
+      [](const std::string& text, std::string&) { return ngf::apps::numbers_of<2>(text); },
+      [&o](const std::array<double, 2>& p) { o.cylinder_axis = p; },
+      "cylindrical shells instead of layers (annular shear): about an axis along --axis through X,Y of the other two "
+      "axes, m; each shell --layer-width wide from the inner cylinder's face (wall types: inner or outer by radius) to "
+      "the outer's; velocities and stresses in polar components, the angular velocity, fluctuations about the local "
+      "mean flow")
+      ->excludes(app.get_option("--walls"))
+      ->excludes(app.get_option("--origin"));
   ngf::apps::add_number(app, "--layers", o.n_layers, "number of layers (default: up to the box top)", Sign::positive);
   ngf::apps::add_number(app, "--rho-s", o.rho_s, "solid density, kg/m^3 (default: --meta, else 2500)", Sign::positive);
   ngf::apps::add_number(app, "--d", o.d, "mean diameter d, m (default: --meta, else mean of the first frame)", Sign::positive);

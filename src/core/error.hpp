@@ -15,6 +15,7 @@ enum class Remedy {
   give_solid_density,    // rho_s unknown
   give_time_step,        // no ITEM: TIME and no dt
   give_wall_types,       // no wall grains where the walls were expected
+  give_cylinder_walls,   // a wall type neither inside nor outside the flowing grains about a cylinder's axis
   give_stress_columns,   // no per-atom stress, or not the named one
   give_binary_columns,   // an old binary dump without column names
   fewer_block_frames,    // blocks too long for the frames

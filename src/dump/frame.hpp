@@ -36,6 +36,9 @@ struct ColumnMap {
   int id = -1, type = -1, diameter = -1, radius = -1, mass = -1, z = -1;
   Height height = Height::plain;
   int vx = -1, vy = -1, vz = -1;
+  // the in-plane coordinates (the layers' frame x and y), when asked for (ReaderOptions::positions)
+  int x = -1, y = -1;
+  bool x_scaled = false, y_scaled = false;
   std::array<int, 6> stress{-1, -1, -1, -1, -1, -1};  // xx yy zz xy xz yz
   bool has_stress() const { return stress[0] >= 0; }
 };
@@ -47,6 +50,7 @@ struct Frame {
   std::vector<double> diameter;  // always filled (from radius if needed)
   std::vector<double> mass;      // empty when the dump has no mass column
   std::vector<double> z;         // box coordinates (scaled heights converted)
+  std::vector<double> x, y;      // the in-plane coordinates, filled only when asked for (ReaderOptions::positions)
   std::vector<double> vx, vy, vz;
   std::array<std::vector<double>, 6> stress;  // per-atom stress*volume (LAMMPS stress/atom), empty if absent
   std::size_t size() const { return id.size(); }
@@ -82,6 +86,7 @@ struct ReaderOptions {
   std::string stress_prefix;               // e.g. "c_stress" for c_stress[1..6]; empty: first c_*[1] set
   bool require_stress = true;
   int normal_axis = 2;                     // the dump's axis the layers are normal to (0 x, 1 y, 2 z)
+  bool positions = false;                  // also read the in-plane coordinates (cylindrical cells about the normal)
   std::vector<std::string> binary_columns;  // column names for binary dumps without a column header
   std::int64_t max_atoms = 1'000'000'000;   // refuse larger headers before allocating
 };

@@ -461,6 +461,13 @@ ColumnMap map_columns(const std::vector<std::string>& cols, const ReaderOptions&
   } else if ((m.z = find(h + "s")) >= 0) {
     m.height = ColumnMap::Height::scaled;
   }
+  if (opt.positions) {  // box coordinates, or scaled ones (a cylinder's axis lies in a box that is not periodic across it)
+    for (int a = 0; a < 2; ++a) {
+      int& c = a == 0 ? m.x : m.y;
+      bool& scaled = a == 0 ? m.x_scaled : m.y_scaled;
+      if ((c = find(axis_name(p[a]))) < 0 && (c = find(std::string(axis_name(p[a])) + "s")) >= 0) scaled = true;
+    }
+  }
   m.vx = find(std::string("v") + axis_name(p[0]));
   m.vy = find(std::string("v") + axis_name(p[1]));
   m.vz = find(std::string("v") + axis_name(p[2]));
@@ -472,6 +479,10 @@ ColumnMap map_columns(const std::vector<std::string>& cols, const ReaderOptions&
   need(m.type, "type");
   if (m.diameter < 0 && m.radius < 0) need(-1, "diameter or radius");
   need(m.z, (h + " (or " + h + "u, " + h + "s)").c_str());
+  if (opt.positions) {
+    need(m.x, (std::string(axis_name(p[0])) + " (or " + axis_name(p[0]) + "s)").c_str());
+    need(m.y, (std::string(axis_name(p[1])) + " (or " + axis_name(p[1]) + "s)").c_str());
+  }
   need(m.vx, ("v" + std::string(axis_name(p[0]))).c_str());
   need(m.vy, ("v" + std::string(axis_name(p[1]))).c_str());
   need(m.vz, ("v" + std::string(axis_name(p[2]))).c_str());
@@ -554,6 +565,8 @@ void parse_frame(const RawFrame& raw, const ReaderOptions& opt, Frame& f) {
   f.type.resize(n);
   f.diameter.resize(n);
   f.z.resize(n);
+  if (m.x >= 0) f.x.resize(n), f.y.resize(n);
+  else f.x.clear(), f.y.clear();
   f.vx.resize(n);
   f.vy.resize(n);
   f.vz.resize(n);
@@ -576,6 +589,7 @@ void parse_frame(const RawFrame& raw, const ReaderOptions& opt, Frame& f) {
   dest[m.diameter >= 0 ? m.diameter : m.radius] = f.diameter.data();  // radius doubled below
   if (m.mass >= 0) dest[m.mass] = f.mass.data();
   dest[m.z] = f.z.data();
+  if (m.x >= 0) dest[m.x] = f.x.data(), dest[m.y] = f.y.data();
   dest[m.vx] = f.vx.data();
   dest[m.vy] = f.vy.data();
   dest[m.vz] = f.vz.data();
@@ -647,6 +661,10 @@ void parse_frame(const RawFrame& raw, const ReaderOptions& opt, Frame& f) {
       throw InputError(h.where() + ": atom " + std::to_string(f.id[i]) + ": diameter must be positive");
     if (m.height == ColumnMap::Height::scaled) f.z[i] = zlo + f.z[i] * lz;
   }
+  if (m.x_scaled)
+    for (std::size_t i = 0; i < n; ++i) f.x[i] = f.header.box.lo[0] + f.x[i] * f.header.box.length(0);
+  if (m.y_scaled)
+    for (std::size_t i = 0; i < n; ++i) f.y[i] = f.header.box.lo[1] + f.y[i] * f.header.box.length(1);
 }
 
 }  // namespace ngf::dump

@@ -17,6 +17,10 @@
 
 namespace ngf::io {
 
+LayerGeometry LayerSeries::geometry() const {
+  const std::string* g = attributes.find(key::geometry);
+  return g && *g == geometry_cylindrical ? LayerGeometry::cylindrical : LayerGeometry::planar;
+}
 
 namespace {
 
@@ -33,6 +37,10 @@ bool is_hdf5(const std::string& path) {
 }
 
 void fill_origin(LayerSeries& s) {
+  if (s.geometry() == LayerGeometry::cylindrical) {  // shells: a fixed inner radius
+    s.origin_z.assign(s.frames(), s.attributes.number(io::key::grid_r_min_m));
+    return;
+  }
   const std::string* o = s.attributes.find(io::key::grid_origin);
   const bool box = o && o->rfind("box", 0) == 0;
   s.origin_z = box ? std::vector<double>(s.frames(), s.attributes.number(io::key::box_z_lo_m)) : s.wall_bottom_z;
@@ -66,7 +74,8 @@ LayerSeries from_table(const Table& t) {
                            std::to_string(n) + " layers (truncated?)");
   const std::size_t nf = t.rows() / n;
   std::array<int, field_count> col;
-  for (int f = 0; f < field_count; ++f) col[f] = t.find_column(field_info[f].name);
+  const auto& names = field_info_for(s.geometry());
+  for (int f = 0; f < field_count; ++f) col[f] = t.find_column(names[f].name);
   for (int f = 0; f < field_count; ++f)
     if (col[f] >= 0) s.field[f].resize(nf * n);
   for (std::size_t i = 0; i < nf; ++i) {
@@ -178,7 +187,7 @@ LayerSeries from_hdf5(hid_t f, const std::string& path) {
     throw core::InputError(path + ": one of frames/wall_bottom_face_z and frames/wall_top_face_z is missing");
   s.free_surface_z = read_dataset<double>(f, "frames/free_surface_z", H5T_NATIVE_DOUBLE, nf, path, true);
   for (int k = 0; k < field_count; ++k)
-    s.field[k] = read_dataset<double>(f, std::string("layers/") + field_info[k].name, H5T_NATIVE_DOUBLE,
+    s.field[k] = read_dataset<double>(f, std::string("layers/") + field_info_for(s.geometry())[k].name, H5T_NATIVE_DOUBLE,
                                       nf * s.n_layers, path, /*optional=*/true);
   return s;
 }
@@ -278,7 +287,7 @@ LayerSeries merge_layer_series(std::vector<LayerSeries> parts, bool allow_gaps) 
       throw core::InputError(b.source + ": wall faces present in one part only (layer data of another ngf-bin version)");
     for (int f = 0; f < field_count; ++f)
       if (b.has(static_cast<Field>(f)) != a.has(static_cast<Field>(f)))
-        throw core::InputError(b.source + ": field " + field_info[f].name + " present in one part only");
+        throw core::InputError(b.source + ": field " + field_info_for(a.geometry())[f].name + " present in one part only");
   }
   std::sort(parts.begin(), parts.end(), [](const LayerSeries& x, const LayerSeries& y) {
     return (x.frames() ? x.timestep.front() : 0) < (y.frames() ? y.timestep.front() : 0);
@@ -331,7 +340,7 @@ LayerSeries checked(LayerSeries s) {
     for (std::size_t j = 0; j < s.field[f].size(); ++j)
       if (!std::isfinite(s.field[f][j]))
         throw core::InputError(s.source + ": frame " + std::to_string(j / s.n_layers) + " layer " +
-                               std::to_string(j % s.n_layers) + ": " + field_info[f].name + " is not finite");
+                               std::to_string(j % s.n_layers) + ": " + field_info_for(s.geometry())[f].name + " is not finite");
   return s;
 }
 }  // namespace

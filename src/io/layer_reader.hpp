@@ -30,6 +30,8 @@ struct LayerSeries {
   std::array<std::vector<double>, field_count> field;
 
   std::size_t frames() const { return timestep.size(); }
+  // the attributes' key::geometry: cylindrical shells (ngf-bin --cylinder), else planar layers
+  LayerGeometry geometry() const;
   bool has(Field f) const { return !field[f].empty(); }
   double at(Field f, std::size_t frame, int k) const { return field[f][frame * n_layers + k]; }
   // appends frame i of from (same layer grid) to this series

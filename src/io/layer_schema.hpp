@@ -36,7 +36,15 @@ struct FieldInfo {
   const char* name;
   const char* unit;
 };
-extern const std::array<FieldInfo, field_count> field_info;
+extern const std::array<FieldInfo, field_count> field_info;  // planar layers'
+
+// What a "layer" is: a planar slab (the default), or a cylindrical shell about an axis parallel to the
+// layers' z (binning/cylinder_cells.hpp), whose fields' slots hold polar components under their own names:
+// velocity_r, angular_velocity, velocity_z; stress_*_rr, tt, zz, rt, rz, tz. The metadata say which
+// (key::geometry); a file's fields are read and written under its geometry's names.
+enum class LayerGeometry { planar, cylindrical };
+inline constexpr const char* geometry_cylindrical = "cylindrical shells";  // the value of key::geometry
+const std::array<FieldInfo, field_count>& field_info_for(LayerGeometry g);
 
 struct LayerFrame {
   std::int64_t timestep = 0;

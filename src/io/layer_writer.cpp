@@ -51,8 +51,8 @@ class TsvWriter final : public LayerWriter {
     const std::string m = unit_in(h, "m");
     s += "#frame\ttimestep\ttime[" + unit_in(h, "s") + "]\twall_bottom_z[" + m + "]\twall_top_z[" + m +
          "]\twall_bottom_face_z[" + m + "]\twall_top_face_z[" + m + "]" + (h.free_surface ? "\tfree_surface_z[" + m + "]" : "") +
-         "\tflow_grains\tlayer\tz[" + m + "]";
-    for (const auto& f : field_info) s += std::string("\t") + f.name + "[" + unit_in(h, f.unit) + "]";
+         "\tflow_grains\tlayer\t" + (h.geometry == LayerGeometry::cylindrical ? "r[" : "z[") + m + "]";
+    for (const auto& f : field_info_for(h.geometry)) s += std::string("\t") + f.name + "[" + unit_in(h, f.unit) + "]";
     s += "\n";
     put(s);
   }
@@ -73,7 +73,8 @@ class TsvWriter final : public LayerWriter {
       if (header_.free_surface) num(fr.free_surface_z);
       num(fr.flow_grains);
       num(static_cast<std::int64_t>(k));
-      num((k + 0.5) * header_.layer_width);
+      // a layer's height above the grid's origin; a shell's radius
+      num((header_.geometry == LayerGeometry::cylindrical ? fr.origin_z : 0.0) + (k + 0.5) * header_.layer_width);
       for (int f = 0; f < field_count; ++f) num(fr.field[f][k]);
       line_.back() = '\n';
     }
@@ -183,7 +184,7 @@ class Hdf5Writer final : public LayerWriter {
     frame_ds_.push_back(make(gf, "wall_top_face_z", 1, H5T_NATIVE_DOUBLE, unit("m")));
     free_surface_ = h.free_surface;
     if (free_surface_) frame_ds_.push_back(make(gf, "free_surface_z", 1, H5T_NATIVE_DOUBLE, unit("m")));
-    for (const auto& fi : field_info) field_ds_.push_back(make(gl, fi.name, 2, H5T_NATIVE_DOUBLE, unit(fi.unit)));
+    for (const auto& fi : field_info_for(h.geometry)) field_ds_.push_back(make(gl, fi.name, 2, H5T_NATIVE_DOUBLE, unit(fi.unit)));
   }
 
   void write(const LayerFrame& fr) override {

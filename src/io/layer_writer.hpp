@@ -19,6 +19,7 @@ struct LayerFileHeader {
   double layer_width = 0;
   int n_layers = 0;
   bool free_surface = false;  // write each frame's free_surface_z
+  LayerGeometry geometry = LayerGeometry::planar;  // the fields' names (and the TSV's layer coordinate, r for shells)
 };
 
 class LayerWriter {

@@ -43,6 +43,10 @@ inline constexpr const char* flow_types = "flow_types";
 inline constexpr const char* bottom_wall_types = "bottom_wall_types";
 inline constexpr const char* top_wall_types = "top_wall_types";
 // the binning
+inline constexpr const char* geometry = "geometry";  // io::geometry_cylindrical; absent: planar layers
+inline constexpr const char* axis_x_m = "axis_x_m";  // cylindrical shells: the axis' position in the layers' x-y plane
+inline constexpr const char* axis_y_m = "axis_y_m";
+inline constexpr const char* grid_r_min_m = "grid_r_min_m";  // cylindrical shells: the first shell's inner radius
 inline constexpr const char* layer_width_m = "layer_width_m";
 inline constexpr const char* layer_width_d = "layer_width_d";
 inline constexpr const char* n_layers = "n_layers";

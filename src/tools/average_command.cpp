@@ -29,6 +29,9 @@ inline constexpr double given_tolerance = 1e-3;
 
 AverageResult average_series(const io::LayerSeries& merged, const AverageSettings& opt) {
   if (merged.frames() == 0) throw core::InputError(merged.source + ": no frames");
+  if (merged.geometry() == io::LayerGeometry::cylindrical)
+    throw core::InputError(merged.source + ": cylindrical shells: ngf-average makes profiles of planar layers "
+                           "only; the shells' radial profile is not built yet");
   const io::LayerSeries* series = &merged;
   ProfileSettings ps = opt.profile;
   // a value given that the layer data carry: the same, or trusted, or refused (core::check_given)

@@ -8,6 +8,7 @@
 
 #include "analysis/frame_loop.hpp"
 #include "binning/geometry.hpp"
+#include "binning/cylinder_cells.hpp"
 #include "binning/layers.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
@@ -75,6 +76,71 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     return sum / static_cast<double>(f.size());
   }
 
+  binning::CylinderAxis axis() const { return {(*opt_.cylinder_axis)[0], (*opt_.cylinder_axis)[1]}; }
+  // a cylinder's run is 2-D (disks in the plane normal to the axis) when no grain moves along the axis and
+  // the box is thinner than two of its largest grains there, or when asked (the data must agree)
+  binning::Plane cylinder_plane(const dump::Frame& f, int asked) const {
+    double largest = 0;
+    for (double di : f.diameter) largest = std::max(largest, di);
+    const bool still = std::all_of(f.vz.begin(), f.vz.end(), [](double v) { return v == 0; });
+    const bool flat = still && f.header.box.length(2) < 2 * largest;
+    if (asked == 3 && flat)
+      throw core::InputError(f.header.where() + ": 3-D asked for, but no grain moves along the axis and the box is " +
+                             num(f.header.box.length(2)) + " thick there: disks in a plane");
+    if (asked == 2 && !still) throw core::InputError(f.header.where() + ": 2-D asked for, but grains move along the axis");
+    return binning::Plane{asked ? asked : flat ? 2 : 3, 2};
+  }
+
+  // the largest circle about the axis in the box; a usage error when the axis lies outside it
+  double check_axis_in_box(const dump::Frame& first) const {
+    const auto& box = first.header.box;
+    const binning::CylinderAxis a = axis();
+    const double inscribed = std::min({a.x0 - box.lo[0], box.hi[0] - a.x0, a.y0 - box.lo[1], box.hi[1] - a.y0});
+    if (!(inscribed > 0))
+      throw core::UsageError(first.header.where() + ": the cylinder's axis (" + num(a.x0) + ", " + num(a.y0) + ") lies outside the box");
+    return inscribed;
+  }
+
+  // cylindrical shells (binning/cylinder_cells.hpp) from the inner cylinder's face (the axis without one) to
+  // the outer's (the largest circle in the box without one), each layer_width wide
+  void begin_shells(const dump::Frame& first, const BinSettings& s, double d, core::Units units) {
+    binning::CylinderSettings cs;
+    cs.grid.axis = axis();
+    cs.dimension = s.plane.dimension;
+    cs.rho_s = s.rho_s, cs.dt = s.dt, cs.classes = s.classes, cs.stress = s.stress;
+    cs.grid.dr = s.layer_width, cs.grid.n_r = 1;
+    const auto wr = binning::CylinderBinner(cs).wall_radii(first);
+    const double inscribed = check_axis_in_box(first);
+    cs.grid.r_min = cs.classes.bottom_wall_types.empty() ? 0.0 : wr.inner_face;
+    const double r_max = cs.classes.top_wall_types.empty() ? inscribed : wr.outer_face;
+    cs.grid.n_r = opt_.n_layers > 0 ? opt_.n_layers : static_cast<int>(std::ceil((r_max - cs.grid.r_min) / cs.grid.dr));
+    if (cs.grid.n_r <= 0)
+      throw core::InputError(first.header.where() + ": the inner cylinder's face (r = " + num(cs.grid.r_min) + ") is at or beyond " +
+                             num(r_max) + ", the outer edge");
+    if (cs.grid.n_r > 1'000'000) throw core::UsageError("more than 10^6 shells: check the shell width");
+    bin_ = [b = binning::CylinderBinner(cs)](const dump::Frame& f) { return b.bin(f); };
+    n_layers_ = cs.grid.n_r;
+    io::LayerFileHeader h;
+    h.layer_width = cs.grid.dr;
+    h.n_layers = cs.grid.n_r;
+    h.geometry = io::LayerGeometry::cylindrical;
+    auto& a = h.attributes;
+    a.set(io::key::geometry, io::geometry_cylindrical);
+    a.set(io::key::axis_x_m, num(cs.grid.axis.x0));
+    a.set(io::key::axis_y_m, num(cs.grid.axis.y0));
+    a.set(io::key::grid_r_min_m, core::shortest(cs.grid.r_min));
+    a.set(io::key::weighting, cs.dimension == 2 ? "exact area of the disk in the shell" : "exact volume of the sphere in the shell");
+    a.set(io::key::grid_origin, cs.classes.bottom_wall_types.empty() ? "the axis" : "the inner cylinder's face in the first frame (fixed)");
+    a.set("wall_faces", "wall_bottom_*: the inner cylinder's radii (mean r+R of its grains, and of those within one diameter of the "
+                        "outermost), wall_top_*: the outer's (mean r-R)");
+    a.set(io::key::bottom_wall_types, cs.classes.bottom_wall_types.empty() ? "none" : join(cs.classes.bottom_wall_types));
+    a.set(io::key::top_wall_types, cs.classes.top_wall_types.empty() ? "none" : join(cs.classes.top_wall_types));
+    a.set("cylinder_walls", "bottom_wall_types: the inner cylinder's grains, top_wall_types: the outer's");
+    a.set("velocity", "polar: velocity_r, angular_velocity = sum w v_theta / sum w r (exact for a rigid rotation), velocity_z");
+    a.set("stress_kinetic", "from velocity fluctuations about the local mean flow: v_r and v_z interpolated in r, omega(r) r in theta");
+    open_output(h, s, d, units, first);
+  }
+
   // a frame with no grains to bin: no atoms yet (a pour's first frames), or only wall grains
   bool nothing_to_analyse(const dump::Frame& f) const override { return !has_flowing_grains(base_.classes, f); }
 
@@ -84,9 +150,11 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     // the dimension asked for, else the metadata's (our 2-D deck writes it), else the data's
     int asked = opt_.dimension.value_or(0);
     if (!asked && meta_ && meta_->has(io::key::dimension)) asked = meta_->unit_system().dimension;
-    s.plane = find_plane(first, opt_.normal_axis, asked);
+    const bool shells = opt_.cylinder_axis.has_value();
+    if (shells) check_axis_in_box(first);
+    s.plane = shells ? cylinder_plane(first, asked) : find_plane(first, opt_.normal_axis, asked);
     const core::Units units = resolve_units(first);
-    s.classes = resolve_wall_types(s.classes, first);
+    s.classes = shells ? binning::resolve_cylinder_walls(s.classes, axis(), first) : resolve_wall_types(s.classes, first);
     const binning::FrameCarries carried = binning::frame_carries(s.classes, first, s.plane.dimension);
     const std::string where = first.header.where();
     const std::string per = s.plane.dimension == 2 ? "areas" : "volumes";
@@ -144,6 +212,7 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     else if (dt_given_ != Given::none)
       dt_source_ = core::given_label(dt_given_, {}) + " (" + num(s.dt) + "; the dump has no ITEM: TIME)";
     s.layer_width = opt_.layer_width_d * d;
+    if (shells) return begin_shells(first, s, d, units);
     // no top wall (a base alone, as on an incline): the top is the flow's free surface, found per frame
     const bool free_top = !s.flat_walls && s.classes.top_wall_types.empty();
     if (free_top) s.free_surface_skip = 2 * d;
@@ -154,18 +223,14 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
                                    : static_cast<int>(std::ceil((first.header.box.hi[2] - z0) / s.layer_width));
     if (s.n_layers <= 0) throw core::InputError(first.header.where() + ": the bottom wall is at or above the box top");
     if (s.n_layers > 1'000'000) throw core::UsageError("more than 10^6 layers: check the layer width");
-    binner_.emplace(s);
+    bin_ = [b = LayerBinner(s)](const dump::Frame& f) { return b.bin(f); };
     n_layers_ = s.n_layers;
 
     io::LayerFileHeader h;
-    h.provenance = prov_;
     h.layer_width = s.layer_width;
     h.n_layers = s.n_layers;
     h.free_surface = free_top;
     auto& a = h.attributes;
-    a.set(io::key::layer_width_m, core::shortest(s.layer_width));
-    a.set(io::key::layer_width_d, core::shortest(opt_.layer_width_d));
-    a.set(io::key::n_layers, std::to_string(s.n_layers));
     a.set(io::key::weighting, to_string(s.weighting));
     if (free_top)
       a.set(io::key::top_boundary, "free surface (no top wall): per frame free_surface_z, where the layers' packing "
@@ -183,13 +248,24 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
       a.set(io::key::bottom_wall_types, s.classes.bottom_wall_types.empty() ? "none" : join(s.classes.bottom_wall_types));
       a.set(io::key::top_wall_types, s.classes.top_wall_types.empty() ? "none" : join(s.classes.top_wall_types));
     }
-    if (units == core::Units::lj) a.set(io::key::units, "lj");  // absent: SI
-    if (s.plane.dimension == 2) {  // absent: 3
-      a.set(io::key::dimension, "2");
+    if (s.plane.dimension == 2)
       a.set("plane", std::string("disks in the dump's ") + dump::dump_axis_name(opt_.normal_axis, 1 - s.plane.out_of_plane) + "-" +
                          dump::dump_axis_name(opt_.normal_axis, 2) + " plane; packing fraction = area fraction from the chords at "
                          "each layer's mid-line, stresses per unit length (N/m), densities per area");
-    }
+    a.set("stress_kinetic", "from velocity fluctuations about the interpolated layer mean");
+    open_output(h, s, d, units, first);
+  }
+
+  // the header items of every geometry (the geometry's own are set before: the metadata's keys come last and
+  // never override them), and the writer
+  void open_output(io::LayerFileHeader& h, const BinSettings& s, double d, core::Units units, const dump::Frame& first) {
+    h.provenance = prov_;
+    auto& a = h.attributes;
+    a.set(io::key::layer_width_m, core::shortest(s.layer_width));
+    a.set(io::key::layer_width_d, core::shortest(opt_.layer_width_d));
+    a.set(io::key::n_layers, std::to_string(h.n_layers));
+    if (units == core::Units::lj) a.set(io::key::units, "lj");  // absent: SI
+    if (s.plane.dimension == 2) a.set(io::key::dimension, "2");  // absent: 3
     a.set(io::key::d_m, core::shortest(d));
     a.set(io::key::rho_s_kg_per_m3, core::shortest(s.rho_s));
     a.set(io::key::rho_s_source, rho_source_);
@@ -200,7 +276,6 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     a.set(io::key::box_z_lo_m, core::shortest(first.header.box.lo[2]));
     a.set(io::key::box_z_hi_m, core::shortest(first.header.box.hi[2]));
     a.set(io::key::flow_types, s.classes.flow_types.empty() ? "all non-wall" : join(s.classes.flow_types));
-    a.set("stress_kinetic", "from velocity fluctuations about the interpolated layer mean");
     a.set("stress_contact", s.stress ? "per-atom virial (LAMMPS stress/atom), xy xz yz = dx*fy dx*fz dy*fz"
                                               : "not computed (no stress asked for)");
     a.set("stress_sign", "Cauchy (compression negative)");
@@ -216,10 +291,10 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
       a.set(io::key::gravity_m_per_s2, core::shortest(gl[0]) + " " + core::shortest(gl[1]) + " " + core::shortest(gl[2]));
       a.set(io::key::gravity_dump_frame_m_per_s2, meta_->text(io::key::gravity_m_per_s2));
     }
-    if (leading.count > 0)
-      a.set("frames_without_grains_skipped", std::to_string(leading.count) + " (timesteps " +
-                                                 std::to_string(leading.first_timestep) + " to " +
-                                                 std::to_string(leading.last_timestep) + ", before the first grains)");
+    if (leading_.count > 0)
+      a.set("frames_without_grains_skipped", std::to_string(leading_.count) + " (timesteps " +
+                                                 std::to_string(leading_.first_timestep) + " to " +
+                                                 std::to_string(leading_.last_timestep) + ", before the first grains)");
     if (!opt_.selection_text.empty()) a.set("frame_selection", opt_.selection_text);
     if (meta_)  // the flow's metadata, carried forward for later tools (keys set above win)
       for (const auto& entry : meta_->entries())
@@ -227,7 +302,7 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     writer_ = io::open_layer_writer(opt_.output, h, io::WriterOptions{opt_.threads > 1});
   }
 
-  LayerFrame analyse(const dump::Frame& f) const override { return binner_->bin(f); }
+  LayerFrame analyse(const dump::Frame& f) const override { return bin_(f); }
   void collect(LayerFrame&& r) override {
     check_time_step(r);
     writer_->write(r);
@@ -261,7 +336,7 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
                       {"the time step", "ITEM: TIME's spacing over the first two frames", where_, time_step_tolerance,
                        core::Remedy::drop_or_trust_time_step, opt_.meta});
   }
-  std::optional<LayerBinner> binner_;
+  std::function<LayerFrame(const dump::Frame&)> bin_;  // the planar layers' or the cylindrical shells' binner
   std::unique_ptr<io::LayerWriter> writer_;
   int n_layers_ = 0;
   analysis::LeadingFrames leading_;
@@ -332,6 +407,9 @@ BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
   ro.require_stress = !opt.no_stress;
   ro.binary_columns = opt.binary_columns;
   ro.normal_axis = opt.normal_axis;
+  ro.positions = opt.cylinder_axis.has_value();
+  if (opt.cylinder_axis && (!opt.flat_walls.empty() || opt.origin == Origin::box_bottom))
+    throw core::UsageError("cylindrical shells take no flat walls and no layer origin");
   dump::DumpSeries series(dumps, ro);
   BinAnalysis an(opt, prov, s, std::move(meta));
   analysis::LoopOptions lo;

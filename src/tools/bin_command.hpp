@@ -1,5 +1,6 @@
 #pragma once
 // ngf-bin's job as a library call: dumps -> per-frame layer data.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -34,6 +35,9 @@ struct BinOptions {
   std::vector<std::string> binary_columns;
   int threads = 1;
   int normal_axis = 2;              // the dump's axis the layers are normal to (0 x, 1 y, 2 z)
+  // cylindrical shells about an axis along normal_axis through this point of the other two (the layers'
+  // x, y), m (binning/cylinder_cells.hpp); layer_width_d is then the shells' width, n_layers their count
+  std::optional<std::array<double, 2>> cylinder_axis;
   // frame selection (any of them; a frame must pass each given): by index in the input, by timestep, by time
   struct IndexRange {
     std::int64_t first = 0;

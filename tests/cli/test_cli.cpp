@@ -486,3 +486,69 @@ TEST(Cli, OptionsTheDumpContradicts) {
     if (c.code != 0) EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.name << ": not one line: " << r.err;
   }
 }
+
+// cylindrical shells (issue 45): an annulus of grains between a ring of inner-wall and one of outer-wall grains,
+// turning rigidly at 2 rad/s about (0.02, 0.02): every shell's angular velocity is 2, its temperature about the
+// local mean flow 0, the shells' radii from the inner wall's face; ngf-average refuses the shells in one line
+TEST(Cli, CylindricalShellsOfARigidRotation) {
+  const fs::path d = tmp() / "shells";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const double c = 0.02, omega = 2, g = 0.001;
+  auto core_number = [](double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.17g", x);
+    return std::string(b);
+  };
+  std::string rows;
+  int n = 0;
+  auto add = [&](int type, double x, double y, double z) {
+    rows += std::to_string(++n) + " " + std::to_string(type) + " " + core_number(g) + " " + core_number(x) + " " + core_number(y) + " " +
+            core_number(z) + " " + core_number(-omega * (y - c)) + " " + core_number(omega * (x - c)) + " 0\n";
+  };
+  for (int k = 0; k < 48; ++k)
+    for (double z : {0.0005, 0.0015}) {
+      const double t = 2 * 3.141592653589793 * k / 48;
+      add(2, c + 0.004 * std::cos(t), c + 0.004 * std::sin(t), z);
+      add(3, c + 0.016 * std::cos(t), c + 0.016 * std::sin(t), z);
+    }
+  for (double x = c - 0.015; x <= c + 0.015; x += 0.00105)
+    for (double y = c - 0.015; y <= c + 0.015; y += 0.00105) {
+      const double r = std::hypot(x - c, y - c);
+      if (r > 0.0055 && r < 0.0145)
+        for (double z : {0.0005, 0.0015}) add(1, x, y, z);
+    }
+  write(d / "annulus.txt", "ITEM: TIMESTEP\n0\nITEM: TIME\n0\nITEM: NUMBER OF ATOMS\n" + std::to_string(n) +
+                               "\nITEM: BOX BOUNDS ff ff pp\n0 0.04\n0 0.04\n0 0.002\nITEM: ATOMS id type diameter x y z vx vy vz\n" + rows);
+  const std::string in = (d / "annulus.txt").string(), out = (d / "shells.tsv").string();
+  const RunResult r = run("-q --no-stress --cylinder 0.02,0.02 --wall-types 2,3 --layer-width 1 " + in + " -o " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream f(out);
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("# geometry = cylindrical shells\n"), std::string::npos);
+  EXPECT_NE(text.find("\tangular_velocity[1/s]\t"), std::string::npos);
+  EXPECT_NE(text.find("\tstress_kinetic_rt[Pa]\t"), std::string::npos);
+  const Tsv t = parse_tsv(text);
+  const auto omega_col = t.column("angular_velocity"), rad = t.column("r"), temp = t.column("granular_temperature"),
+             phi = t.column("packing_fraction");
+  ASSERT_GE(t.rows.size(), 9u);
+  // the inner wall's face: its ring at 4 mm, grains of 0.5 mm radius: the first shell's centre half a d beyond
+  EXPECT_NEAR(rad[0], 0.0045 + 0.0005, 1e-6);
+  for (std::size_t k = 1; k + 1 < t.rows.size(); ++k) {
+    if (!(phi[k] > 0.2)) continue;
+    EXPECT_NEAR(omega_col[k], omega, 1e-9) << k;
+    EXPECT_NEAR(temp[k], 0, 1e-18) << k;
+  }
+  const RunResult h5 = run("-q --no-stress --cylinder 0.02,0.02 --wall-types 2,3 " + in + " -o " + (d / "shells.h5").string());
+  ASSERT_EQ(h5.code, 0) << h5.err;
+  for (const std::string& file : {out, (d / "shells.h5").string()}) {
+    const RunResult a = sh(std::string(NGF_AVERAGE) + " -q " + file + " -o " + (d / "p.tsv").string());
+    EXPECT_EQ(a.code, 1) << file;
+    EXPECT_NE(a.err.find("cylindrical shells: ngf-average makes profiles of planar layers only"), std::string::npos) << a.err;
+    EXPECT_FALSE(fs::exists(d / "p.tsv"));
+  }
+  // the axis outside the box
+  const RunResult o = run("-q --no-stress --cylinder 0.5,0.02 --wall-types 2,3 " + in + " -o " + (d / "x.tsv").string());
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_NE(o.err.find("the cylinder's axis (0.5, 0.02) lies outside the box"), std::string::npos) << o.err;
+}

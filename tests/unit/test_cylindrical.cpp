@@ -5,7 +5,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "binning/cylinder_cells.hpp"
 #include "binning/cylindrical.hpp"
+#include "core/error.hpp"
 
 using namespace ngf::binning;
 constexpr double pi = std::numbers::pi;
@@ -106,4 +108,161 @@ TEST(Cylindrical, StressInPolarComponents) {
     EXPECT_NEAR(p[1], 0, 1e-12);
     EXPECT_NEAR(p[0] + p[1] + p[2], cart[0] + cart[1] + cart[2], 1e-12);
   }
+}
+
+// ---------------------------------------------------------------- binning/cylinder_cells: the fields in cells
+namespace {
+// a frame of grains of diameter d on a square lattice of spacing a in x-y (and along z over the box height
+// lz), those with centres between r1 and r2 of the axis (x0, y0) flowing (type 1), with velocities v(x, y)
+// and per-atom stresses s(x, y) (stress times volume, LAMMPS's)
+template <class V, class S>
+ngf::dump::Frame lattice_frame(double x0, double y0, double r1, double r2, double a, double d, double lz, int dimension, V&& vel, S&& str) {
+  ngf::dump::Frame f;
+  f.header.has_time = true;
+  f.header.time = 1;
+  f.header.source = "lattice";
+  f.header.box.lo = {x0 - r2 - 2, y0 - r2 - 2, 0};
+  f.header.box.hi = {x0 + r2 + 2, y0 + r2 + 2, dimension == 2 ? a : lz};
+  const int nz = dimension == 2 ? 1 : static_cast<int>(std::round(lz / a));
+  std::int64_t id = 0;
+  for (double x = x0 - r2; x <= x0 + r2; x += a)
+    for (double y = y0 - r2; y <= y0 + r2; y += a) {
+      const double r = std::hypot(x - x0, y - y0);
+      if (r < r1 || r > r2) continue;
+      for (int k = 0; k < nz; ++k) {
+        f.id.push_back(++id);
+        f.type.push_back(1);
+        f.diameter.push_back(d);
+        f.x.push_back(x);
+        f.y.push_back(y);
+        f.z.push_back(dimension == 2 ? 0.5 * a : (k + 0.5) * a);
+        const std::array<double, 3> v = vel(x - x0, y - y0);
+        f.vx.push_back(v[0]), f.vy.push_back(v[1]), f.vz.push_back(v[2]);
+        const std::array<double, 6> s = str(x - x0, y - y0);
+        for (int c = 0; c < 6; ++c) f.stress[c].push_back(s[c]);
+      }
+    }
+  return f;
+}
+CylinderSettings shells(double x0, double y0, double r_min, double dr, int n, int dimension = 3) {
+  CylinderSettings s;
+  s.grid.axis = {x0, y0};
+  s.grid.r_min = r_min, s.grid.dr = dr, s.grid.n_r = n;
+  s.dimension = dimension;
+  return s;
+}
+auto no_stress = [](double, double) { return std::array<double, 6>{}; };
+}  // namespace
+
+// every grain's volume lands in the cells (exact shares), and a lattice's bulk packing fraction is its own
+TEST(CylinderCells, PackingFractionOfALattice) {
+  for (int dim : {3, 2}) {
+    const double d = 0.9, lz = 4;
+    const auto f = lattice_frame(0.3, -0.2, 3, 12, 1.0, d, lz, dim, [](double, double) { return std::array<double, 3>{}; }, no_stress);
+    const auto out = CylinderBinner(shells(0.3, -0.2, 2, 1.0, 12, dim)).bin(f);
+    double total = 0;
+    for (int k = 0; k < 12; ++k) {
+      const double a = 2 + k, b = a + 1, measure = pi * (b * b - a * a) * (dim == 2 ? 1.0 : lz);
+      total += out.field[packing_fraction][k] * measure;
+    }
+    const double one = dim == 2 ? pi * d * d / 4 : pi * d * d * d / 6;
+    EXPECT_NEAR(total, one * static_cast<double>(f.size()), 1e-6 * one * static_cast<double>(f.size())) << dim;
+    // a wide shell in the bulk holds the lattice's own fraction, within the lattice's discreteness in r
+    const double lattice = dim == 2 ? pi * d * d / 4 : pi * d * d * d / 6;
+    for (int k = 3; k < 8; ++k) EXPECT_NEAR(out.field[packing_fraction][k], lattice, 0.05 * lattice) << dim << " shell " << k;
+    EXPECT_NEAR(out.field[mean_diameter][5], d, 1e-12);
+  }
+}
+
+// a rigid rotation: omega the same in every cell, no radial or axial flow, and no fluctuation about the local
+// mean flow (the planar mean velocity would leave omega^2 r^2 of "temperature")
+TEST(CylinderCells, ARigidRotationHasNoTemperature) {
+  const double omega = 3;
+  auto rotation = [&](double x, double y) { return std::array<double, 3>{-omega * y, omega * x, 0}; };
+  for (int dim : {3, 2}) {
+    const auto f = lattice_frame(0.3, -0.2, 3, 12, 1.0, 0.9, 3, dim, rotation, no_stress);
+    const auto out = CylinderBinner(shells(0.3, -0.2, 2, 0.5, 24, dim)).bin(f);
+    for (int k = 2; k < 20; ++k) {
+      EXPECT_NEAR(out.field[velocity_y][k], omega, 1e-12) << k;  // omega
+      EXPECT_NEAR(out.field[velocity_x][k], 0, 1e-12) << k;      // v_r
+      EXPECT_NEAR(out.field[granular_temperature][k], 0, 1e-20) << k;
+      for (int a = 0; a < 6; ++a) EXPECT_NEAR(out.field[stress_kinetic_xx + a][k], 0, 1e-18) << k;
+    }
+  }
+}
+
+// omega linear in r: each cell's omega at its centre to the shell width's second order, and the fluctuation
+// about the interpolated mean flow small against the flow's own v^2
+TEST(CylinderCells, ALinearOmegaProfile) {
+  const double a = 2, b = 0.5;
+  auto shear = [&](double x, double y) {
+    const double w = a + b * std::hypot(x, y);
+    return std::array<double, 3>{-w * y, w * x, 0};
+  };
+  const auto f = lattice_frame(0, 0, 3, 12, 0.5, 0.45, 2, 3, shear, no_stress);
+  const auto out = CylinderBinner(shells(0, 0, 2, 0.5, 24, 3)).bin(f);
+  for (int k = 4; k < 18; ++k) {
+    const double r = 2 + (k + 0.5) * 0.5;
+    EXPECT_NEAR(out.field[velocity_y][k], a + b * r, 0.01 * b) << k;
+    EXPECT_LT(out.field[granular_temperature][k], 1e-3 * out.field[velocity_square_mean][k]) << k;
+  }
+}
+
+// a stress given in polar components comes back in them: each cell's contact stress is Phi times it
+TEST(CylinderCells, StressInPolarComponents) {
+  const std::array<double, 6> polar{-3, -2, -1, 0.5, 0.25, -0.125};  // rr, tt, zz, rt, rz, tz
+  const double d = 0.9, vol = pi * d * d * d / 6;
+  auto given = [&](double x, double y) {
+    auto s = polar_stress(polar, -std::atan2(y, x));  // back to x, y, z at the grain's angle
+    for (double& c : s) c *= vol;
+    return s;
+  };
+  const auto f = lattice_frame(0, 0, 3, 12, 1.0, d, 3, 3, [](double, double) { return std::array<double, 3>{}; }, given);
+  const auto out = CylinderBinner(shells(0, 0, 2, 1.0, 12, 3)).bin(f);
+  for (int k = 2; k < 9; ++k)
+    for (int c = 0; c < 6; ++c)
+      EXPECT_NEAR(out.field[stress_contact_xx + c][k], out.field[packing_fraction][k] * polar[c], 1e-9) << k << " " << c;
+}
+
+// (r, z) cells: the shells' numbers split in height, the volumes still all there
+TEST(CylinderCells, RingsInHeight) {
+  const auto f = lattice_frame(0, 0, 3, 12, 1.0, 0.9, 4, 3, [](double, double) { return std::array<double, 3>{0, 0, 1}; }, no_stress);
+  CylinderSettings s = shells(0, 0, 2, 1.0, 12, 3);
+  s.grid.z_min = 0, s.grid.dz = 1, s.grid.n_z = 4;
+  const auto rings = CylinderBinner(s).bin(f);
+  const auto whole = CylinderBinner(shells(0, 0, 2, 1.0, 12, 3)).bin(f);
+  ASSERT_EQ(rings.field[packing_fraction].size(), 48u);
+  for (int ir = 0; ir < 12; ++ir) {
+    double mean = 0;
+    for (int iz = 0; iz < 4; ++iz) mean += rings.field[packing_fraction][s.grid.index(ir, iz)] / 4;
+    EXPECT_NEAR(mean, whole.field[packing_fraction][ir], 1e-9) << ir;
+    EXPECT_NEAR(rings.field[velocity_z][s.grid.index(ir, 2)], ir >= 1 && ir <= 9 ? 1.0 : rings.field[velocity_z][s.grid.index(ir, 2)], 1e-12);
+  }
+}
+
+// the walls: a type nearer the axis than every flowing grain is the inner cylinder, one farther the outer;
+// one among the flowing grains is refused
+TEST(CylinderCells, WallsByRadius) {
+  auto f = lattice_frame(0, 0, 5, 10, 1.0, 0.9, 2, 3, [](double, double) { return std::array<double, 3>{}; }, no_stress);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const double r = std::hypot(f.x[i], f.y[i]);
+    if (r < 6) f.type[i] = 2;
+    if (r > 9) f.type[i] = 3;
+  }
+  GrainClasses c;
+  c.wall_types = {2, 3};
+  const auto w = resolve_cylinder_walls(c, {0, 0}, f);
+  EXPECT_EQ(w.bottom_wall_types, std::vector<int>{2});
+  EXPECT_EQ(w.top_wall_types, std::vector<int>{3});
+  CylinderSettings s = shells(0, 0, 4, 0.5, 14, 3);
+  s.classes = w;
+  const auto radii = CylinderBinner(s).wall_radii(f);
+  EXPECT_GT(radii.inner_face, 5.0);
+  EXPECT_LT(radii.inner_face, 6.5);
+  EXPECT_GT(radii.outer_face, 8.5);
+  EXPECT_LT(radii.outer_face, 10.0);
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (std::hypot(f.x[i], f.y[i]) > 7.4 && std::hypot(f.x[i], f.y[i]) < 7.6) f.type[i] = 4;
+  c.wall_types = {2, 3, 4};
+  EXPECT_THROW(resolve_cylinder_walls(c, {0, 0}, f), ngf::core::InputError);
 }
