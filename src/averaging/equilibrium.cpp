@@ -128,6 +128,92 @@ EquilibriumCheck check_equilibrium(const Profile& p, const Forcing& f, double to
   return out;
 }
 
+namespace {
+// the deviation figures of a component from its prediction over the checked layers (relative to the local
+// |prediction| or to scale)
+void judge(EquilibriumComponent& c, const std::vector<std::size_t>& use, const std::vector<double>& measured,
+           const std::vector<double>& error, const std::vector<double>& predicted, bool local) {
+  double scale = 0;
+  for (std::size_t j : use) scale = std::max(scale, std::abs(predicted[j]));
+  c.scale = scale;
+  double mx = 0, ss = 0, excess = 0;
+  std::vector<double> se;
+  for (std::size_t j : use) {
+    const double sc = local && std::abs(predicted[j]) > 0 ? std::abs(predicted[j]) : scale;
+    const double r = sc > 0 ? (measured[j] - predicted[j]) / sc : 0.0;
+    mx = std::max(mx, std::abs(r));
+    ss += r * r;
+    se.push_back(sc > 0 ? error[j] / sc : 0.0);
+    excess = std::max(excess, std::abs(r) - 3 * (sc > 0 ? error[j] / sc : 0.0));
+  }
+  c.layers = use.size();
+  c.max_excess = std::max(0.0, excess);
+  c.max_rel = mx;
+  c.rms_rel = std::sqrt(ss / static_cast<double>(use.size()));
+  c.noise_rel = median(se);
+}
+}  // namespace
+
+EquilibriumCheck check_annulus_balance(const Profile& p, double tolerance, unsigned excluded_flags) {
+  EquilibriumCheck out;
+  out.tolerance = tolerance;
+  out.excluded_flags = excluded_flags;
+  std::vector<std::size_t> use;
+  for (std::size_t j = 0; j < p.layer.size(); ++j)
+    if (!(p.flags[j] & excluded_flags)) use.push_back(j);
+  if (use.size() < 3) {
+    out.problem = "only " + std::to_string(use.size()) +
+                  " shells are unflagged (wall exclusion, strain, grain count): nothing to check; lower the strain or "
+                  "wall-exclusion thresholds, or sample longer";
+    return out;
+  }
+  const std::size_t L = p.layer.size();
+  const auto& rt = p.value[q_stress_xy];  // the shells' slots: xy holds rt (io::quantity_info_for)
+  const auto& rr = p.value[q_stress_xx];
+  const auto& tt = p.value[q_stress_yy];
+  // rt: C / r^2, C minimising sum (sigma_rt - C/r^2)^2
+  EquilibriumComponent torque;
+  torque.name = "rt";
+  torque.expectation = "r^2 sigma_rt constant (the same torque on every shell, C fitted)";
+  double num = 0, den = 0;
+  for (std::size_t j : use) {
+    const double r2 = p.radius(j) * p.radius(j);
+    num += rt[j] / r2, den += 1 / (r2 * r2);
+  }
+  torque.constant = num / den;
+  std::vector<double> pred_rt(L);
+  for (std::size_t j = 0; j < L; ++j) pred_rt[j] = torque.constant / (p.radius(j) * p.radius(j));
+  torque.relative_to = "the largest predicted |sigma_rt|";
+  judge(torque, use, rt, p.error[q_stress_xy], pred_rt, false);
+  // rr: C_rr - int (sigma_rr - sigma_tt)/r dr from the first checked shell (midpoint rule over the shells)
+  EquilibriumComponent radial;
+  radial.name = "rr";
+  radial.expectation = "d sigma_rr/dr = -(sigma_rr - sigma_tt)/r (C fitted)";
+  std::vector<double> shape(L, 0.0);
+  double acc = 0;
+  for (std::size_t j = 0; j < L; ++j) {
+    const double f = (rr[j] - tt[j]) / p.radius(j) * p.layer_width;
+    shape[j] = -(acc + 0.5 * f);
+    acc += f;
+  }
+  double s = 0;
+  for (std::size_t j : use) s += rr[j] - shape[j];
+  radial.constant = s / static_cast<double>(use.size());
+  std::vector<double> pred_rr(L);
+  for (std::size_t j = 0; j < L; ++j) pred_rr[j] = radial.constant + shape[j];
+  radial.relative_to = "the local predicted |sigma_rr|";
+  judge(radial, use, rr, p.error[q_stress_xx], pred_rr, true);
+  out.components = {radial, torque};
+  out.pass = radial.max_excess <= tolerance && torque.max_excess <= tolerance;
+  return out;
+}
+
+double annulus_torque_per_length(const EquilibriumCheck& c) {
+  for (const auto& k : c.components)
+    if (k.name == "rt") return 2 * 3.14159265358979323846 * k.constant;
+  return std::nan("");
+}
+
 std::string format_report(const EquilibriumCheck& c, const std::string& flow, const std::string& stress_unit) {
   std::string s = "equilibrium check" + (flow.empty() ? std::string() : " of " + flow) + ":";
   if (!c.problem.empty()) return s + " FAILED: " + c.problem + "\n";

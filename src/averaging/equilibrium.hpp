@@ -60,6 +60,16 @@ std::vector<double> predicted_stress(const std::vector<double>& phi, double laye
 EquilibriumCheck check_equilibrium(const Profile& p, const Forcing& f, double tolerance,
                                    unsigned excluded_flags = flag_wall | flag_strain | flag_grains);
 
+// The balance of steady annular flow without body forces (cylindrical shells): the azimuthal momentum
+// d(r^2 sigma_rt)/dr = 0, so r^2 sigma_rt = C on every shell (the torque per unit length on each cylinder,
+// T/L = 2 pi C, the same at the inner and the outer wall), and the radial d sigma_rr/dr + (sigma_rr -
+// sigma_tt)/r = 0, so sigma_rr(r) = C_rr - int_r0^r (sigma_rr - sigma_tt)/r' dr' (the hoop difference as
+// measured). Components "rt" (C by least squares, relative to the largest predicted |sigma_rt|) and "rr"
+// (relative to the local predicted |sigma_rr|), judged as check_equilibrium's.
+EquilibriumCheck check_annulus_balance(const Profile& p, double tolerance, unsigned excluded_flags = flag_wall | flag_strain | flag_grains);
+// the torque per unit length on each cylinder from the check's rt component, 2 pi C (N m/m)
+double annulus_torque_per_length(const EquilibriumCheck& c);
+
 // A few lines for stderr: per component, layers, max and RMS deviation, noise level, verdict; the
 // constants in stress_unit (Pa; N/m in 2-D; the lj unit in an lj run).
 std::string format_report(const EquilibriumCheck& c, const std::string& flow, const std::string& stress_unit = "Pa");

@@ -53,6 +53,8 @@ struct Grid {
   std::vector<int> layer;
   std::vector<double> height;
   double width = 0;
+  bool shells = false;        // cylindrical shells: the velocity's y slot holds omega
+  double radius_offset = 0;   // shells: the radius of height 0 (the inner cylinder's surface)
 };
 
 // Everything derived from one set of means (the estimate itself, or a leave-one-block-out copy).
@@ -101,7 +103,7 @@ class Deriver {
       q[q_pressure][k] = P;
       q[q_shear_stress][k] = tau;
       // shear rate: the equivalent rate sqrt(2 D':D') of v(z) = (vx, vy, 0), central differences over
-      // +-m layers, one-sided within m layers of the ends
+      // +-m layers, one-sided within m layers of the ends; shells: of v_theta(r) = omega(r) r, |r d omega/dr|
       const std::size_t a = k >= static_cast<std::size_t>(m_) ? k - m_ : 0;
       const std::size_t b = std::min(L - 1, k + m_);
       double gdot = 0;
@@ -109,7 +111,7 @@ class Deriver {
         const double dz = g_.height[b] - g_.height[a];
         const double dvx = (M[p_vx][b] - M[p_vx][a]) / dz;
         const double dvy = (M[p_vy][b] - M[p_vy][a]) / dz;
-        gdot = std::sqrt(dvx * dvx + dvy * dvy);
+        gdot = g_.shells ? std::abs((g_.radius_offset + g_.height[k]) * dvy) : std::sqrt(dvx * dvx + dvy * dvy);
       }
       q[q_shear_rate][k] = gdot;
       q[q_strain][k] = gdot * window_;
@@ -146,7 +148,7 @@ Profile compute_profile(const io::LayerSeries& s, std::size_t first, std::size_t
   if (N0 < 2) throw core::InputError(s.source + ": one frame selected; error bars need at least 2");
   for (Field f : {packing_fraction, mean_diameter, grain_count, velocity_x, velocity_y, velocity_z,
                   granular_temperature, stress_contact_xx, stress_kinetic_xx})
-    if (!s.has(f)) throw core::InputError(s.source + ": no field " + field_info[f].name + " in the layer data");
+    if (!s.has(f)) throw core::InputError(s.source + ": no field " + io::field_info_for(s.geometry())[f].name + " in the layer data");
   if (ps.mean_velocity != MeanVelocity::interpolated && !s.has(velocity_square_mean))
     throw core::InputError(s.source + ": the mean velocity '" + to_string(ps.mean_velocity) +
                                "' needs the field velocity_square_mean (not in this layer data)",
@@ -155,6 +157,10 @@ Profile compute_profile(const io::LayerSeries& s, std::size_t first, std::size_t
   Profile pr;
   pr.settings = ps;
   pr.layer_width = s.layer_width;
+  pr.geometry = s.geometry();
+  const bool shells = pr.geometry == io::LayerGeometry::cylindrical;
+  if (shells && ps.mean_velocity != MeanVelocity::interpolated)
+    throw core::UsageError(s.source + ": cylindrical shells take the fluctuations about the local mean flow (ngf-bin's, interpolated) only");
   const int n = s.n_layers;
   const double w = s.layer_width;
 
@@ -188,6 +194,11 @@ Profile compute_profile(const io::LayerSeries& s, std::size_t first, std::size_t
   for (double gp : gaps) pr.gap_m += gp / N0;
   Grid g;
   g.width = w;
+  g.shells = shells;
+  if (shells) {  // the inner cylinder's surface, averaged over the frames: height 0
+    for (std::size_t i = first; i < last; ++i) pr.radius_offset_m += bottom[i] / N0;
+    g.radius_offset = pr.radius_offset_m;
+  }
   for (int k = 0; k < n; ++k) {
     const double h = offset + (k + 0.5) * w;
     if (h > 0 && h < pr.gap_m) {

@@ -72,6 +72,11 @@ struct Profile {
   double gap_se_m = 0;
   int gradient_half_layers = 1;        // stencil half width in layers
   double layer_width = 0;
+  // the layer data's geometry (io::LayerSeries::geometry); cylindrical shells: the heights are above the
+  // inner cylinder's surface, whose mean radius is radius_offset_m, and the shear rate is |r d omega/dr|
+  io::LayerGeometry geometry = io::LayerGeometry::planar;
+  double radius_offset_m = 0;
+  double radius(std::size_t j) const { return radius_offset_m + height[j]; }  // shells: from the axis, m
   ProfileSettings settings;
 };
 

@@ -47,6 +47,10 @@ inline constexpr const char* geometry = "geometry";  // io::geometry_cylindrical
 inline constexpr const char* axis_x_m = "axis_x_m";  // cylindrical shells: the axis' position in the layers' x-y plane
 inline constexpr const char* axis_y_m = "axis_y_m";
 inline constexpr const char* grid_r_min_m = "grid_r_min_m";  // cylindrical shells: the first shell's inner radius
+// a profile of shells: the inner cylinder's surface radius (height 0 of the wall exclusion), and the torque per
+// unit length on each cylinder from the balance r^2 sigma_rt = C, 2 pi C (N m/m)
+inline constexpr const char* inner_wall_r_m = "inner_wall_r_m";
+inline constexpr const char* torque_per_length_N = "torque_per_length_N";
 inline constexpr const char* layer_width_m = "layer_width_m";
 inline constexpr const char* layer_width_d = "layer_width_d";
 inline constexpr const char* n_layers = "n_layers";

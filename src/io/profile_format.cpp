@@ -36,16 +36,41 @@ const std::array<QuantityInfo, quantity_count> quantity_info = {{
 }};
 
 namespace {
-const std::array<Column, 4> kLayerColumns = {{{"layer", "1"}, {profile_z_column, "m"}, {profile_z_over_d_column, "1"}, {profile_flags_column, "1"}}};
+const auto cylindrical_quantity_info = [] {
+  std::array<QuantityInfo, quantity_count> q = quantity_info;
+  q[q_velocity_x] = {"velocity_r", "m/s"};
+  q[q_velocity_y] = {"angular_velocity", "1/s"};
+  q[q_stress_xx] = {"stress_rr", "Pa"};
+  q[q_stress_yy] = {"stress_tt", "Pa"};
+  q[q_stress_xy] = {"stress_rt", "Pa"};
+  q[q_stress_xz] = {"stress_rz", "Pa"};
+  q[q_stress_yz] = {"stress_tz", "Pa"};
+  return q;
+}();
 }  // namespace
 
+auto quantity_info_for(LayerGeometry g) -> const std::array<QuantityInfo, quantity_count>& {  // (a trailing return type: the contracts find the quantity table by its first line)
+  return g == LayerGeometry::cylindrical ? cylindrical_quantity_info : quantity_info;
+}
+const char* profile_coordinate_column(LayerGeometry g) { return g == LayerGeometry::cylindrical ? "r" : profile_z_column; }
+const char* profile_coordinate_over_d_column(LayerGeometry g) {
+  return g == LayerGeometry::cylindrical ? "r_over_d" : profile_z_over_d_column;
+}
+
+void require_planar(const ProfileFile& p, const std::string& job) {
+  if (p.geometry() == LayerGeometry::cylindrical)
+    throw core::InputError(p.source() + ": a profile of cylindrical shells: " + job + " is planar only (not built for shells yet)");
+}
+
 void set_profile_columns(Table& t, ProfileColumns c) {
-  t.columns.assign(kLayerColumns.begin(), kLayerColumns.end());
+  t.columns = {{"layer", "1"}, {profile_coordinate_column(c.geometry), "m"}, {profile_coordinate_over_d_column(c.geometry), "1"},
+               {profile_flags_column, "1"}};
   t.data = {std::move(c.layer), std::move(c.z), std::move(c.z_over_d), std::move(c.flags)};
+  const auto& names = quantity_info_for(c.geometry);
   for (int q = 0; q < quantity_count; ++q) {
-    t.columns.push_back({quantity_info[q].name, quantity_info[q].unit});
+    t.columns.push_back({names[q].name, names[q].unit});
     t.data.push_back(std::move(c.value[q]));
-    t.columns.push_back({std::string(quantity_info[q].name) + "_se", quantity_info[q].unit});
+    t.columns.push_back({std::string(names[q].name) + "_se", names[q].unit});
     t.data.push_back(std::move(c.error[q]));
   }
 }
@@ -66,13 +91,19 @@ ProfileFile read_profile(Table table) {
       throw core::InputError(t.source + ": grain_size '" + *g + "', expected '" + to_string(GrainSize::paper) + "', '" +
                              to_string(GrainSize::flow) + "' or '" + to_string(GrainSize::layer) + "'");
   }
-  p.layer_col_ = t.find_column(kLayerColumns[0].name);
-  p.z_col_ = t.find_column(profile_z_column);
+  if (const std::string* g = t.meta.find(key::geometry)) {
+    if (*g != geometry_cylindrical)
+      throw core::InputError(t.source + ": geometry '" + *g + "', expected '" + geometry_cylindrical + "' (or none: planar layers)");
+    p.geometry_ = LayerGeometry::cylindrical;
+  }
+  p.layer_col_ = t.find_column("layer");
+  p.z_col_ = t.find_column(profile_coordinate_column(p.geometry_));
   p.flags_col_ = t.find_column(profile_flags_column);
-  p.z_over_d_col_ = t.find_column(profile_z_over_d_column);
+  p.z_over_d_col_ = t.find_column(profile_coordinate_over_d_column(p.geometry_));
+  const auto& names = quantity_info_for(p.geometry_);
   for (int q = 0; q < quantity_count; ++q) {
-    p.value_col_[q] = t.find_column(quantity_info[q].name);
-    p.error_col_[q] = t.find_column(std::string(quantity_info[q].name) + "_se");
+    p.value_col_[q] = t.find_column(names[q].name);
+    p.error_col_[q] = t.find_column(std::string(names[q].name) + "_se");
   }
   return p;
 }

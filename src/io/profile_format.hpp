@@ -10,6 +10,7 @@
 
 #include "io/flow_family.hpp"
 #include "io/header.hpp"
+#include "io/layer_schema.hpp"
 #include "io/table.hpp"
 
 namespace ngf::io {
@@ -44,7 +45,13 @@ struct QuantityInfo {
   const char* name;
   const char* unit;
 };
-extern const std::array<QuantityInfo, quantity_count> quantity_info;
+extern const std::array<QuantityInfo, quantity_count> quantity_info;  // planar layers'
+// A profile of cylindrical shells (io/layer_schema.hpp, key::geometry) names its polar quantities as such:
+// velocity_r, angular_velocity (1/s), velocity_z, stress_rr, tt, zz, rt, rz, tz; its layers by their radius
+// (r, r_over_d: from the axis) instead of z and z_over_d.
+const std::array<QuantityInfo, quantity_count>& quantity_info_for(LayerGeometry g);
+const char* profile_coordinate_column(LayerGeometry g);          // "z" or "r"
+const char* profile_coordinate_over_d_column(LayerGeometry g);   // "z_over_d" or "r_over_d"
 // A quantity's column in a profile, and the column of its standard error.
 Column quantity_column(Quantity q);
 Column quantity_error_column(Quantity q);
@@ -82,7 +89,8 @@ inline double grain_diameter(bool use_layer_d, double layer_mean_d, double d_m) 
 // The layer columns of a profile table (the writer's side): layer index, height (m), z/d, flags, then
 // each quantity and its standard error.
 struct ProfileColumns {
-  std::vector<double> layer, z, z_over_d, flags;
+  LayerGeometry geometry = LayerGeometry::planar;  // the columns' names
+  std::vector<double> layer, z, z_over_d, flags;   // shells: z the radius, z_over_d r/d
   std::array<std::vector<double>, quantity_count> value, error;
 };
 void set_profile_columns(Table& t, ProfileColumns c);
@@ -109,11 +117,13 @@ class ProfileFile {
   // the columns; each throws InputError naming the file if the profile lacks it (a profile made by
   // hand, or cut down, needs only the columns its reader uses, in any order)
   const std::vector<double>& layer() const { return at(layer_col_, "layer"); }
-  const std::vector<double>& z() const { return at(z_col_, profile_z_column); }
+  // the layers' coordinate: z (planar), or the shells' radius r from the axis
+  const std::vector<double>& z() const { return at(z_col_, profile_coordinate_column(geometry_)); }
   const std::vector<double>& flags() const { return at(flags_col_, profile_flags_column); }
-  const std::vector<double>& z_over_d() const { return at(z_over_d_col_, profile_z_over_d_column); }
-  const std::vector<double>& value(Quantity q) const { return at(value_col_[q], quantity_info[q].name); }
-  const std::vector<double>& error(Quantity q) const { return at(error_col_[q], quantity_info[q].name, "_se"); }
+  const std::vector<double>& z_over_d() const { return at(z_over_d_col_, profile_coordinate_over_d_column(geometry_)); }
+  const std::vector<double>& value(Quantity q) const { return at(value_col_[q], quantity_info_for(geometry_)[q].name); }
+  const std::vector<double>& error(Quantity q) const { return at(error_col_[q], quantity_info_for(geometry_)[q].name, "_se"); }
+  LayerGeometry geometry() const { return geometry_; }  // the metadata's key::geometry
   std::string flow() const;        // the metadata's flow name, else the file name
   FlowFamily family() const;       // the metadata's family (family_other if none)
   double d() const;                // d_m: the flow's mean diameter, m
@@ -138,12 +148,16 @@ class ProfileFile {
   const std::vector<double>& at(int col, const char* name, const char* suffix = "") const;
   int layer_col_ = -1, z_col_ = -1, flags_col_ = -1, z_over_d_col_ = -1;
   GrainSize grain_size_ = GrainSize::layer;  // read once from the metadata (the diameters run per row)
+  LayerGeometry geometry_ = LayerGeometry::planar;
   std::array<int, quantity_count> value_col_{}, error_col_{};
 };
 
 // The profiles of one fit or comparison are all 2-D or all 3-D: an area fraction and a volume fraction
 // on one F(Phi) axis mean nothing. Throws InputError naming the first profile that differs.
 void require_one_dimension(const std::vector<ProfileFile>& profiles);
+// A tool whose model is planar (the PDE in z, the comparisons, the stopping height) refuses a profile of
+// cylindrical shells: throws InputError naming the file and what cannot be done (job).
+void require_planar(const ProfileFile& p, const std::string& job);
 
 // Reads an ngf-average profile (path or "-"); throws InputError naming the file if it is not one
 // (no profile_format line, or another version).

@@ -29,9 +29,6 @@ inline constexpr double given_tolerance = 1e-3;
 
 AverageResult average_series(const io::LayerSeries& merged, const AverageSettings& opt) {
   if (merged.frames() == 0) throw core::InputError(merged.source + ": no frames");
-  if (merged.geometry() == io::LayerGeometry::cylindrical)
-    throw core::InputError(merged.source + ": cylindrical shells: ngf-average makes profiles of planar layers "
-                           "only; the shells' radial profile is not built yet");
   const io::LayerSeries* series = &merged;
   ProfileSettings ps = opt.profile;
   // a value given that the layer data carry: the same, or trusted, or refused (core::check_given)
@@ -116,7 +113,11 @@ AverageResult average_series(const io::LayerSeries& merged, const AverageSetting
   const bool know_forcing = opt.gravity || s.attributes.find(io::key::gravity_m_per_s2);
   if (f.top_pressure && !(f.wall_pressure > 0))
     throw core::InputError(s.source + ": a pressure-controlled flow without P_wall_Pa (the top wall's pressure is not known)");
-  if (know_forcing) {
+  if (p.geometry == io::LayerGeometry::cylindrical) {  // no body force: the torque and the radial balance
+    res.check = check_annulus_balance(p, opt.tolerance);
+    res.stress_checked = true;
+    res.report = format_report(res.check, res.flow, core::unit_label("Pa", s.attributes.unit_system()));
+  } else if (know_forcing) {
     res.check = check_equilibrium(p, f, opt.tolerance);
     res.stress_checked = true;
     res.report = format_report(res.check, res.flow, core::unit_label("Pa", s.attributes.unit_system()));
@@ -208,10 +209,19 @@ io::Table profile_table(const AverageResult& res) {
                        "min_grains; columns *_se are standard errors");
   const std::size_t L = p.layer.size();
   io::ProfileColumns cols;
+  const bool shells = p.geometry == io::LayerGeometry::cylindrical;
+  cols.geometry = p.geometry;
+  if (shells) {
+    meta(io::key::geometry, io::geometry_cylindrical);
+    meta(io::key::inner_wall_r_m, core::shortest(p.radius_offset_m));
+    if (res.stress_checked && res.check.problem.empty())
+      meta(io::key::torque_per_length_N, core::shortest(averaging::annulus_torque_per_length(res.check)));
+  }
   for (std::size_t j = 0; j < L; ++j) {
     cols.layer.push_back(p.layer[j]);
-    cols.z.push_back(p.height[j]);
-    cols.z_over_d.push_back(p.height[j] / ps.d);
+    const double coordinate = shells ? p.radius(j) : p.height[j];  // shells: the radius from the axis
+    cols.z.push_back(coordinate);
+    cols.z_over_d.push_back(coordinate / ps.d);
     cols.flags.push_back(p.flags[j]);
   }
   cols.value = p.value;

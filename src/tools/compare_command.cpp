@@ -292,6 +292,7 @@ CompareSummary run_compare(const CompareOptions& opt, const core::Provenance& pr
   std::vector<io::ProfileFile> profiles;
   for (const auto& path : opt.profiles) {
     profiles.push_back(io::read_profile(path));
+    io::require_planar(profiles.back(), "the comparison with the PDE in z");
     if (opt.grain_size) profiles.back().use_grain_size(*opt.grain_size);
   }
   std::vector<io::PdeFile> pde;

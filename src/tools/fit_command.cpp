@@ -273,6 +273,7 @@ FitSummary run_fit(const FitOptions& opt, const core::Provenance& prov) {
   std::vector<io::ProfileFile> profiles;
   for (const auto& path : opt.profiles) {
     profiles.push_back(io::read_profile(path));
+    io::require_planar(profiles.back(), "the calibration on the planar families");
     if (opt.grain_size) profiles.back().use_grain_size(*opt.grain_size);
   }
   const FittedLaws L = fit_laws(std::move(profiles), opt);

@@ -396,6 +396,7 @@ void run_hstop(const HstopOptions& opt, const core::Provenance& prov) {
   std::vector<double> ratios;  // (tau/P)/tan theta of each steady incline (issue 47)
   for (const auto& f : opt.steady) {
     const io::ProfileFile p = io::read_profile(f);
+    io::require_planar(p, "an incline's steady layer");
     ratios.push_back(study::friction_over_slope(p).mean);
     c.steady.push_back(compare_steady_incline(solve_steady_incline(p, pf, st.A[0])));
   }

@@ -141,6 +141,7 @@ io::Table pde_table(const ProfileSolution& ps, const io::Table& t, const PdeSett
 PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
   io::refuse_outputs_onto_inputs({{opt.profile, opt.parameters}, {opt.output}, {}});
   io::ProfileFile pf = io::read_profile(opt.profile);
+  io::require_planar(pf, "the PDE's solution in z");
   if (opt.grain_size) pf.use_grain_size(*opt.grain_size);
   const io::Table& t = pf.table;
   std::optional<io::ParameterFile> params;

@@ -489,7 +489,8 @@ TEST(Cli, OptionsTheDumpContradicts) {
 
 // cylindrical shells (issue 45): an annulus of grains between a ring of inner-wall and one of outer-wall grains,
 // turning rigidly at 2 rad/s about (0.02, 0.02): every shell's angular velocity is 2, its temperature about the
-// local mean flow 0, the shells' radii from the inner wall's face; ngf-average refuses the shells in one line
+// local mean flow 0, the shells' radii from the inner wall's face; ngf-average makes their radial profile (r,
+// the angular velocity, the torque balance) and ngf-pde-solve refuses it in one line
 TEST(Cli, CylindricalShellsOfARigidRotation) {
   const fs::path d = tmp() / "shells";
   fs::remove_all(d);
@@ -502,9 +503,11 @@ TEST(Cli, CylindricalShellsOfARigidRotation) {
   };
   std::string rows;
   int n = 0;
+  // an isotropic 100 Pa on every grain (stress times volume, as LAMMPS's stress/atom)
+  const std::string p = core_number(-100 * 3.141592653589793 / 6 * g * g * g), stress = p + " " + p + " " + p + " 0 0 0";
   auto add = [&](int type, double x, double y, double z) {
     rows += std::to_string(++n) + " " + std::to_string(type) + " " + core_number(g) + " " + core_number(x) + " " + core_number(y) + " " +
-            core_number(z) + " " + core_number(-omega * (y - c)) + " " + core_number(omega * (x - c)) + " 0\n";
+            core_number(z) + " " + core_number(-omega * (y - c)) + " " + core_number(omega * (x - c)) + " 0 " + stress + "\n";
   };
   for (int k = 0; k < 48; ++k)
     for (double z : {0.0005, 0.0015}) {
@@ -518,10 +521,14 @@ TEST(Cli, CylindricalShellsOfARigidRotation) {
       if (r > 0.0055 && r < 0.0145)
         for (double z : {0.0005, 0.0015}) add(1, x, y, z);
     }
-  write(d / "annulus.txt", "ITEM: TIMESTEP\n0\nITEM: TIME\n0\nITEM: NUMBER OF ATOMS\n" + std::to_string(n) +
-                               "\nITEM: BOX BOUNDS ff ff pp\n0 0.04\n0 0.04\n0 0.002\nITEM: ATOMS id type diameter x y z vx vy vz\n" + rows);
+  std::string frames;
+  for (int k = 0; k < 4; ++k)
+    frames += "ITEM: TIMESTEP\n" + std::to_string(100 * k) + "\nITEM: TIME\n" + std::to_string(0.01 * k) + "\nITEM: NUMBER OF ATOMS\n" +
+              std::to_string(n) + "\nITEM: BOX BOUNDS ff ff pp\n0 0.04\n0 0.04\n0 0.002\n"
+              "ITEM: ATOMS id type diameter x y z vx vy vz c_s[1] c_s[2] c_s[3] c_s[4] c_s[5] c_s[6]\n" + rows;
+  write(d / "annulus.txt", frames);
   const std::string in = (d / "annulus.txt").string(), out = (d / "shells.tsv").string();
-  const RunResult r = run("-q --no-stress --cylinder 0.02,0.02 --wall-types 2,3 --layer-width 1 " + in + " -o " + out);
+  const RunResult r = run("-q --cylinder 0.02,0.02 --wall-types 2,3 --layer-width 1 " + in + " -o " + out);
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream f(out);
   const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
@@ -539,16 +546,29 @@ TEST(Cli, CylindricalShellsOfARigidRotation) {
     EXPECT_NEAR(omega_col[k], omega, 1e-9) << k;
     EXPECT_NEAR(temp[k], 0, 1e-18) << k;
   }
-  const RunResult h5 = run("-q --no-stress --cylinder 0.02,0.02 --wall-types 2,3 " + in + " -o " + (d / "shells.h5").string());
+  const RunResult h5 = run("-q --cylinder 0.02,0.02 --wall-types 2,3 " + in + " -o " + (d / "shells.h5").string());
   ASSERT_EQ(h5.code, 0) << h5.err;
   for (const std::string& file : {out, (d / "shells.h5").string()}) {
-    const RunResult a = sh(std::string(NGF_AVERAGE) + " -q " + file + " -o " + (d / "p.tsv").string());
-    EXPECT_EQ(a.code, 1) << file;
-    EXPECT_NE(a.err.find("cylindrical shells: ngf-average makes profiles of planar layers only"), std::string::npos) << a.err;
-    EXPECT_FALSE(fs::exists(d / "p.tsv"));
+    const RunResult a = sh(std::string(NGF_AVERAGE) + " -q --min-strain 0 --wall-exclusion 1 " + file + " -o " + (d / "p.tsv").string());
+    ASSERT_EQ(a.code, 0) << file << ": " << a.err;
+    std::ifstream pf(d / "p.tsv");
+    const std::string ptext((std::istreambuf_iterator<char>(pf)), std::istreambuf_iterator<char>());
+    EXPECT_NE(ptext.find("# geometry = cylindrical shells\n"), std::string::npos);
+    const Tsv prof = parse_tsv(ptext);
+    const auto w = prof.column("angular_velocity"), rp = prof.column("r"), P = prof.column("pressure");
+    ASSERT_GE(w.size(), 5u) << ptext.substr(0, 2000);
+    for (std::size_t k = 2; k + 2 < w.size(); ++k) {
+      EXPECT_NEAR(w[k], omega, 1e-9) << k;
+      EXPECT_GT(rp[k], 0.005);
+      EXPECT_LT(rp[k], 0.015);
+    }
+    const RunResult q = sh(std::string(NGF_PDE) + " -q " + (d / "p.tsv").string() + " -o " + (d / "pde.tsv").string());
+    EXPECT_NE(q.code, 0);
+    EXPECT_NE(q.err.find("a profile of cylindrical shells: the PDE's solution in z is planar only"), std::string::npos) << q.err;
+    EXPECT_FALSE(fs::exists(d / "pde.tsv"));
   }
   // the axis outside the box
-  const RunResult o = run("-q --no-stress --cylinder 0.5,0.02 --wall-types 2,3 " + in + " -o " + (d / "x.tsv").string());
+  const RunResult o = run("-q --cylinder 0.5,0.02 --wall-types 2,3 " + in + " -o " + (d / "x.tsv").string());
   EXPECT_EQ(o.code, 2) << o.err;
   EXPECT_NE(o.err.find("the cylinder's axis (0.5, 0.02) lies outside the box"), std::string::npos) << o.err;
 }

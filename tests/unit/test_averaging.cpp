@@ -717,3 +717,64 @@ TEST(Steadiness, StationaryDriftingCreepingAndTooShort) {
   EXPECT_NE(stt.problem.find("a half could not be averaged: "), std::string::npos) << stt.problem;
   EXPECT_NE(stt.problem.find("Pa <= 0"), std::string::npos) << stt.problem;
 }
+
+// cylindrical shells (issue 45): an annulus from its inner cylinder's surface at R_i = 10 d outwards, omega(r) =
+// a + b r so that the shear rate is |r d omega/dr| = b r, and the stresses of a steady annular flow: sigma_rt =
+// C / r^2 (one torque on every shell), sigma_rr = sigma_tt = -P (no hoop difference: sigma_rr constant)
+namespace {
+LayerSeries annulus_series(double rt_power, unsigned seed) {
+  LayerSeries s;
+  s.source = "annulus";
+  s.layer_width = kW;
+  s.n_layers = 40;
+  s.attributes = {{"d_m", "0.001"}, {"rho_s_kg_per_m3", "2500"}, {"flow", "annulus"}, {"geometry", ngf::io::geometry_cylindrical}};
+  const double Ri = 10 * kD, a = 4, b = -150, C = 30 * Ri * Ri, P = 100;
+  const std::size_t n = 40, frames = 256;
+  for (auto& f : s.field) f.assign(frames * n, 0.0);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> e(0.0, 1.0);
+  for (std::size_t i = 0; i < frames; ++i) {
+    s.timestep.push_back(1000 * static_cast<std::int64_t>(i));
+    s.time.push_back(1e-3 * i);
+    s.wall_bottom_z.push_back(Ri);
+    s.wall_top_z.push_back(Ri + n * kW);
+    s.origin_z.push_back(Ri);
+    s.flow_grains.push_back(1000);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double r = Ri + (k + 0.5) * kW;
+      const std::size_t j = i * n + k;
+      s.field[B::packing_fraction][j] = 0.6;
+      s.field[B::mean_diameter][j] = kD;
+      s.field[B::grain_count][j] = 50;
+      s.field[B::velocity_y][j] = a + b * r;  // omega
+      s.field[B::granular_temperature][j] = 1e-4;
+      s.field[B::stress_contact_xx][j] = -P * (1 + 0.001 * e(rng));  // rr
+      s.field[B::stress_contact_yy][j] = -P;                         // tt
+      s.field[B::stress_contact_zz][j] = -P;
+      s.field[B::stress_contact_xy][j] = C / std::pow(r, rt_power) * (1 + 0.001 * e(rng));  // rt
+    }
+  }
+  return s;
+}
+}  // namespace
+
+TEST(Profile, ShellsShearRateAndTheTorqueBalance) {
+  const auto s = annulus_series(2, 3);
+  ASSERT_EQ(s.geometry(), ngf::io::LayerGeometry::cylindrical);
+  const Profile p = compute_profile(s, 0, s.frames(), settings());
+  ASSERT_EQ(p.geometry, ngf::io::LayerGeometry::cylindrical);
+  EXPECT_NEAR(p.radius_offset_m, 10 * kD, 1e-15);
+  for (std::size_t j = 2; j + 2 < p.layer.size(); ++j) {
+    const double r = p.radius(j);
+    EXPECT_NEAR(p.value[q_shear_rate][j], 150 * r, 1e-9 * 150 * r) << j;  // |r d omega/dr| = |b| r, exact for a linear omega
+    EXPECT_NEAR(p.value[q_velocity_y][j], 4 - 150 * r, 1e-12) << j;
+  }
+  const auto chk = check_annulus_balance(p, 0.02);
+  ASSERT_TRUE(chk.problem.empty()) << chk.problem;
+  EXPECT_TRUE(chk.pass) << format_report(chk, "");
+  EXPECT_NEAR(annulus_torque_per_length(chk), 2 * std::numbers::pi * 30 * 1e-4, 1e-3 * 2 * std::numbers::pi * 30 * 1e-4);
+  // a shear stress constant in r (a planar shear's) breaks the torque balance
+  const Profile q = compute_profile(annulus_series(0, 3), 0, s.frames(), settings());
+  const auto bad = check_annulus_balance(q, 0.02);
+  EXPECT_FALSE(bad.pass) << format_report(bad, "");
+}
