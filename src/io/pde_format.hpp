@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "io/layer_schema.hpp"
 #include "io/table.hpp"
 #include "io/metadata_keys.hpp"
 
@@ -28,6 +29,9 @@ enum PdeColumn : int {
   pde_column_count
 };
 extern const std::array<Column, pde_column_count> pde_columns;  // names and units, in file order
+// a solution across cylindrical shells (key::geometry): its nodes' radius from the axis (r, r_over_d) and the
+// angular velocity (angular_velocity_pde, angular_velocity_dem, 1/s) in place of z, z_over_d and the velocity
+const std::array<Column, pde_column_count>& pde_columns_for(LayerGeometry g);
 inline constexpr const char* pde_ln_fluidity_column = "ln_fluidity_pde";  // optional last column, ln(1/s)
 inline constexpr const char* pde_format_key = "pde_format";  // the metadata line naming the format
 inline constexpr const char* pde_format_tag = "ngf-pde 1";
@@ -50,7 +54,8 @@ inline constexpr const char* pde_key_iterations = "iterations";
 inline constexpr const char* pde_key_solve_seconds = "solve_seconds";
 
 // The writer's side: the columns in order (ln_g empty: no ln g column).
-void set_pde_columns(Table& t, std::array<std::vector<double>, pde_column_count> cols, std::vector<double> ln_g);
+void set_pde_columns(Table& t, std::array<std::vector<double>, pde_column_count> cols, std::vector<double> ln_g,
+                     LayerGeometry geometry = LayerGeometry::planar);
 
 // An ngf-pde-solve output as read back.
 class PdeFile {

@@ -28,9 +28,12 @@ ProfileSolution solve_profile(const io::ProfileFile& pf, const Material& m, cons
 
   // the interval
   using namespace io;
+  // shells: the nodes are radii, the equation's Laplacian radial, the velocity the angular velocity and its
+  // shear stress sigma_rt (the profile's slots for them: io::quantity_info_for)
+  const bool shells = pf.geometry() == io::LayerGeometry::cylindrical;
   const auto &z = pf.z(), &flags = pf.flags(), &mu = pf.value(q_friction_coefficient), &P = pf.value(q_pressure),
-             &g = pf.value(q_fluidity), &vx = pf.value(q_velocity_x),
-             &sxz = pf.value(q_stress_xz);
+             &g = pf.value(q_fluidity), &vx = pf.value(shells ? q_velocity_y : q_velocity_x),
+             &sxz = pf.value(shells ? q_stress_xy : q_stress_xz);
   const auto& layer = pf.layer();
   std::vector<double> dd(t.rows());  // the grain size of the profile's I: the PDE's d
   for (std::size_t r = 0; r < t.rows(); ++r) dd[r] = pf.inertial_diameter(r);
@@ -58,10 +61,13 @@ ProfileSolution solve_profile(const io::ProfileFile& pf, const Material& m, cons
   if (iv.top == Boundary::vanishing)
     throw core::UsageError("g = 0 is the rough base's condition: at the top end use neumann (a free surface) or dirichlet");
   const bool base_node = iv.bottom == Boundary::vanishing;
+  if (shells && base_node)
+    throw core::UsageError("g = 0 at a rough base's surface is a planar condition: across shells use dirichlet or neumann ends");
   if (base_node && !(z[lo] > 0))
     throw core::InputError(t.source + ": the interval's first layer (z = " + core::format("%.4g", z[lo] / d_flow) +
                            " d) is not above the base's surface (z = 0), where g = 0 is placed");
   Problem pr;
+  if (shells) pr.coordinate = Coordinate::radial;
   std::vector<double> zl(z.begin() + lo, z.begin() + hi + 1);
   auto sub = [&](const std::vector<double>& v) {
     std::vector<double> r(v.begin() + lo, v.begin() + hi + 1);
@@ -101,7 +107,8 @@ ProfileSolution solve_profile(const io::ProfileFile& pf, const Material& m, cons
   Solution s = solve(pr, m, so);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  // the velocity the model predicts: dv/dz = sign(sigma_xz) g mu from the bottom of the interval
+  // the velocity the model predicts: dv/dz = sign(sigma_xz) g mu from the bottom of the interval; across
+  // shells the angular velocity, d omega/dr = sign(sigma_rt) g mu / r from the innermost node
   const std::size_t n = pr.z.size();
   std::vector<double> v(n), vdem(n), gdem(n), sx(n), rate(n);
   const auto vl = sub(vx), gl = sub(g), sl = sub(sxz);
@@ -124,8 +131,9 @@ ProfileSolution solve_profile(const io::ProfileFile& pf, const Material& m, cons
     rate[i] = s.g[i] * pr.mu[i];
   }
   v[0] = vdem[0];
+  auto slope = [&](std::size_t i) { return std::copysign(rate[i], sx[i]) / (shells ? pr.z[i] : 1.0); };
   for (std::size_t i = 1; i < n; ++i) {
-    const double r0 = std::copysign(rate[i - 1], sx[i - 1]), r1 = std::copysign(rate[i], sx[i]);
+    const double r0 = slope(i - 1), r1 = slope(i);
     v[i] = v[i - 1] + 0.5 * (r0 + r1) * (pr.z[i] - pr.z[i - 1]);
   }
 

@@ -95,7 +95,10 @@ io::Table pde_table(const ProfileSolution& ps, const io::Table& t, const PdeSett
   auto meta = [&](const std::string& k, const std::string& v2) { out.meta.set(k, v2); };
   meta(io::pde_format_key, io::pde_format_tag);
   meta("profile", t.source);
-  meta("equation", "0 = A^2 d^2 g'' - delta_mu (mu_s - mu)/(mu_2 - mu) g - b sqrt(rho_s d^2/P) mu g^2");
+  const bool shells = pr.coordinate == pde::Coordinate::radial;
+  if (shells) meta(io::key::geometry, io::geometry_cylindrical);
+  meta("equation", shells ? "0 = A^2 d^2 (g'' + g'/r) - delta_mu (mu_s - mu)/(mu_2 - mu) g - b sqrt(rho_s d^2/P) mu g^2 (r from the axis)"
+                          : "0 = A^2 d^2 g'' - delta_mu (mu_s - mu)/(mu_2 - mu) g - b sqrt(rho_s d^2/P) mu g^2");
   meta(io::pde_key_A, core::shortest(m.A));
   meta(io::pde_key_mu_s, core::shortest(m.mu_s));
   meta(io::pde_key_mu_2, core::shortest(m.mu_2));
@@ -134,14 +137,13 @@ io::Table pde_table(const ProfileSolution& ps, const io::Table& t, const PdeSett
   for (double x : s.log_g) finite_log = finite_log && std::isfinite(x);
   // ln g stays representable where g itself would underflow
   io::set_pde_columns(out, {pr.z, zd, pr.mu, pr.P, pr.d, s.g, s.g_local, gdem, s.residual, rate, v, vdem},
-                      finite_log ? s.log_g : std::vector<double>{});
+                      finite_log ? s.log_g : std::vector<double>{}, shells ? io::LayerGeometry::cylindrical : io::LayerGeometry::planar);
   return out;
 }
 
 PdeSummary run_pde(const PdeOptions& opt, const core::Provenance& prov) {
   io::refuse_outputs_onto_inputs({{opt.profile, opt.parameters}, {opt.output}, {}});
   io::ProfileFile pf = io::read_profile(opt.profile);
-  io::require_planar(pf, "the PDE's solution in z");
   if (opt.grain_size) pf.use_grain_size(*opt.grain_size);
   const io::Table& t = pf.table;
   std::optional<io::ParameterFile> params;

@@ -490,7 +490,7 @@ TEST(Cli, OptionsTheDumpContradicts) {
 // cylindrical shells (issue 45): an annulus of grains between a ring of inner-wall and one of outer-wall grains,
 // turning rigidly at 2 rad/s about (0.02, 0.02): every shell's angular velocity is 2, its temperature about the
 // local mean flow 0, the shells' radii from the inner wall's face; ngf-average makes their radial profile (r,
-// the angular velocity, the torque balance) and ngf-pde-solve refuses it in one line
+// the angular velocity, the torque balance), ngf-pde-solve solves across it in r and ngf-fit refuses it in one line
 TEST(Cli, CylindricalShellsOfARigidRotation) {
   const fs::path d = tmp() / "shells";
   fs::remove_all(d);
@@ -562,10 +562,25 @@ TEST(Cli, CylindricalShellsOfARigidRotation) {
       EXPECT_GT(rp[k], 0.005);
       EXPECT_LT(rp[k], 0.015);
     }
+    // the PDE takes the shells (tests/unit/test_pde_profiles.cpp, ShellsAreSolvedInR, solves some): this rigid
+    // rotation's g at the ends is 0 or round-off, so it is solved across r (the output names its columns for
+    // shells) or a Dirichlet end refuses it in one line, never the planar refusal; the calibration refuses shells
     const RunResult q = sh(std::string(NGF_PDE) + " -q " + (d / "p.tsv").string() + " -o " + (d / "pde.tsv").string());
-    EXPECT_NE(q.code, 0);
-    EXPECT_NE(q.err.find("a profile of cylindrical shells: the PDE's solution in z is planar only"), std::string::npos) << q.err;
-    EXPECT_FALSE(fs::exists(d / "pde.tsv"));
+    EXPECT_EQ(q.err.find("planar only"), std::string::npos) << q.err;
+    if (q.code == 0) {
+      std::ifstream qf(d / "pde.tsv");
+      const std::string qtext((std::istreambuf_iterator<char>(qf)), std::istreambuf_iterator<char>());
+      EXPECT_NE(qtext.find("# geometry = cylindrical shells\n"), std::string::npos);
+      EXPECT_NE(qtext.find("\tangular_velocity_pde[1/s]\t"), std::string::npos);
+      fs::remove(d / "pde.tsv");
+    } else {
+      EXPECT_NE(q.err.find("a Dirichlet boundary value must be a fluidity > 0"), std::string::npos) << q.err;
+      EXPECT_FALSE(fs::exists(d / "pde.tsv"));
+    }
+    const RunResult fit = sh(std::string(NGF_FIT) + " -q " + (d / "p.tsv").string() + " -o " + (d / "fit.tsv").string());
+    EXPECT_EQ(fit.code, 1);
+    EXPECT_NE(fit.err.find("a profile of cylindrical shells: the calibration on the planar families is planar only"), std::string::npos) << fit.err;
+    EXPECT_FALSE(fs::exists(d / "fit.tsv"));
   }
   // the axis outside the box
   const RunResult o = run("-q --cylinder 0.5,0.02 --wall-types 2,3 " + in + " -o " + (d / "x.tsv").string());

@@ -170,3 +170,57 @@ TEST(AScan, AProfileMadeAtAKnownAGivesItBack) {
     EXPECT_EQ(std::string(e.what()).rfind("A = -0.1: ", 0), 0u) << e.what();
   }
 }
+
+// a profile of cylindrical shells (issue 45): solve_profile takes the radial Laplacian and integrates the
+// angular velocity, d omega/dr = sign(sigma_rt) g mu / r from the innermost node. mu(r) = mu_i (R_i/r)^2 at a
+// constant P, as the torque balance gives, flowing near the inner wall and creeping beyond the local yield
+// radius R_i sqrt(mu_i/mu_s)
+TEST(PdeProfiles, ShellsAreSolvedInR) {
+  const double d = 1e-3, Ri = 10 * d, P = 100, mu_i = 0.6, rho = 2500;
+  io::Table t;
+  t.source = "shells";
+  t.meta = {{"profile_format", io::profile_format_tag}, {"d_m", "0.001"}, {"rho_s_kg_per_m3", "2500"}, {"geometry", io::geometry_cylindrical},
+            {"layer_width_m", "0.0005"}, {"flow", "annulus"}};
+  io::ProfileColumns c;
+  c.geometry = io::LayerGeometry::cylindrical;
+  const int n = 40;
+  for (int j = 0; j < n; ++j) {
+    const double r = Ri + (j + 0.5) * 0.5 * d;
+    c.layer.push_back(j), c.z.push_back(r), c.z_over_d.push_back(r / d), c.flags.push_back(0);
+  }
+  for (int q = 0; q < io::quantity_count; ++q) c.value[q].assign(n, 0.0), c.error[q].assign(n, 0.0);
+  for (int j = 0; j < n; ++j) {
+    const double r = c.z[j], mu = mu_i * Ri * Ri / (r * r);
+    c.value[io::q_friction_coefficient][j] = mu;
+    c.value[io::q_pressure][j] = P;
+    c.value[io::q_mean_diameter][j] = d;
+    c.value[io::q_fluidity][j] = 10 * std::exp(-(r - Ri) / (2 * d));
+    c.value[io::q_velocity_y][j] = 5 * std::exp(-(r - Ri) / (2 * d));  // omega
+    c.value[io::q_stress_xy][j] = mu * P;                               // sigma_rt > 0
+  }
+  io::set_profile_columns(t, std::move(c));
+  t.row_line.resize(n);
+  const io::ProfileFile pf = io::read_profile(std::move(t));
+  ASSERT_EQ(pf.geometry(), io::LayerGeometry::cylindrical);
+  const pde::Material m = pde::material_from(kMu, 0.44, rho);
+  const pde::ProfileSolution s = pde::solve_profile(pf, m, pde::Interval{}, pde::SolveOptions{});
+  ASSERT_EQ(s.problem.coordinate, pde::Coordinate::radial);
+  EXPECT_LE(s.solution.residual_norm, 1e-10);
+  // the same problem in z (no g'/r term) has another solution: the radial term is in
+  pde::Problem planar = s.problem;
+  planar.coordinate = pde::Coordinate::planar;
+  const pde::Solution sp = pde::solve(planar, m, pde::SolveOptions{});
+  double most = 0;
+  for (std::size_t i = 0; i < sp.g.size(); ++i) most = std::max(most, std::abs(std::log(sp.g[i] / s.solution.g[i])));
+  EXPECT_GT(most, 1e-3);
+  // omega: the DEM's at the innermost node, then the trapezoid of g mu / r (sigma_rt > 0 everywhere)
+  EXPECT_DOUBLE_EQ(s.velocity_pde[0], s.velocity_dem[0]);
+  for (std::size_t i = 1; i < s.problem.z.size(); ++i) {
+    const double r0 = s.problem.z[i - 1], r1 = s.problem.z[i];
+    const double f0 = s.solution.g[i - 1] * s.problem.mu[i - 1] / r0, f1 = s.solution.g[i] * s.problem.mu[i] / r1;
+    EXPECT_NEAR(s.velocity_pde[i] - s.velocity_pde[i - 1], 0.5 * (f0 + f1) * (r1 - r0), 1e-12 * std::abs(s.velocity_pde[0])) << i;
+  }
+  pde::Interval zero;
+  zero.bottom = pde::Boundary::vanishing;
+  EXPECT_THROW(pde::solve_profile(pf, m, zero, pde::SolveOptions{}), core::UsageError);
+}
