@@ -102,6 +102,7 @@ add_library(ngf
   src/study/cost.cpp
   src/study/incline_friction.cpp
   src/study/accuracy_study.cpp
+  src/study/surface_condition.cpp
   src/tools/ledger_command.cpp
   src/tools/long_status_command.cpp
   src/tools/study_command.cpp

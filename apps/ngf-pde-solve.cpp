@@ -34,7 +34,11 @@ int main(int argc, char** argv) {
   ngf::apps::add_choice(app, "--bottom", o.bottom, bottom_ends,
                         "bottom end: dirichlet (the DEM g there), neumann (g' = 0) or zero (g = 0 at the base's surface, "
                         "z = 0: Kamrin & Henann's rough base on an incline)");
-  ngf::apps::add_choice(app, "--top", o.top, ends, "top end: dirichlet or neumann (g' = 0: a free surface)");
+  auto top_ends = ends;
+  top_ends.emplace_back("zero", Boundary::vanishing);
+  ngf::apps::add_choice(app, "--top", o.top, top_ends,
+                        "top end: dirichlet, neumann (g' = 0: Kamrin & Henann's free surface, as we read it) or zero (g = 0 at "
+                        "the profile's free surface, a node added there)");
   auto z_range = [](const std::string& t, std::string&) -> std::optional<std::pair<std::optional<double>, std::optional<double>>> {
     const auto c = t.find(':');
     if (c == std::string::npos) return std::nullopt;

@@ -76,6 +76,7 @@ class PdeFile {
   // an incline's conditions: g = 0 at the base's surface (its first node), g' = 0 at the top
   bool bottom_vanishes() const { return starts(pde_key_bottom_bc, "zero"); }
   bool top_zero_flux() const { return starts(pde_key_top_bc, "neumann"); }
+  bool top_vanishes() const { return starts(pde_key_top_bc, "zero"); }  // g = 0 at the free surface (its last node)
   // z/d of the interval's first layer (the first node where the file has none)
   double first_layer_d() const {
     return table.meta.find(pde_key_first_layer_d) ? table.meta.number(pde_key_first_layer_d) : column(pde_z_over_d).front();

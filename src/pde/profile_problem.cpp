@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/interpolate.hpp"
+#include "io/metadata_keys.hpp"
 
 namespace ngf::pde {
 
@@ -58,8 +59,19 @@ ProfileSolution solve_profile(const io::ProfileFile& pf, const Material& m, cons
   // bottom is the base's surface itself (z = 0, where heights start), a node below the first layer with
   // that layer's mu and d and the pressure extrapolated to it (the node carries no unknown: they only
 // size its interval)
-  if (iv.top == Boundary::vanishing)
-    throw core::UsageError("g = 0 is the rough base's condition: at the top end use neumann (a free surface) or dirichlet");
+  // a vanishing top is a free surface's g = 0 (the condition the incline's arrest depends on, issue 47): a node
+  // at the profile's mean free-surface height above the interval's last layer, with that layer's mu and d and
+  // the pressure extrapolated to it (it carries no unknown either)
+  const bool surface_node = iv.top == Boundary::vanishing;
+  double z_surface = 0;
+  if (surface_node) {
+    const std::string* fs = t.meta.find(io::key::free_surface_m);
+    if (!fs || shells) throw core::UsageError("g = 0 at the top is a free surface's condition: the profile has no free surface");
+    z_surface = t.meta.number(io::key::free_surface_m);
+    if (!(z_surface > z[hi]))
+      throw core::InputError(t.source + ": the free surface (z = " + core::format("%.4g", z_surface / d_flow) +
+                             " d) is not above the interval's last layer, where g = 0 is placed");
+  }
   const bool base_node = iv.bottom == Boundary::vanishing;
   if (shells && base_node)
     throw core::UsageError("g = 0 at a rough base's surface is a planar condition: across shells use dirichlet or neumann ends");
@@ -72,6 +84,7 @@ ProfileSolution solve_profile(const io::ProfileFile& pf, const Material& m, cons
   auto sub = [&](const std::vector<double>& v) {
     std::vector<double> r(v.begin() + lo, v.begin() + hi + 1);
     if (base_node) r.insert(r.begin(), r.front());
+    if (surface_node) r.push_back(r.back());
     return r;
   };
   const auto mul = sub(mu), dl = sub(dd);
@@ -81,6 +94,11 @@ ProfileSolution solve_profile(const io::ProfileFile& pf, const Material& m, cons
     // the base's pressure: linear from the first two layers (the weight of the grains in between), never
     // below the first layer's
     Pl[0] = std::max(Pl[1], Pl[1] - (Pl[2] - Pl[1]) / (zl[2] - zl[1]) * zl[1]);
+  }
+  if (surface_node) {  // the surface's pressure: linear from the last two layers, toward zero, above a thousandth of the last's
+    zl.push_back(z_surface);
+    const std::size_t k = zl.size() - 2;
+    Pl.back() = std::max(1e-3 * Pl[k], Pl[k] + (Pl[k] - Pl[k - 1]) / (zl[k] - zl[k - 1]) * (z_surface - zl[k]));
   }
   for (std::size_t r = 0; r + 1 < zl.size(); ++r)
     for (int k = 0; k < iv.refine; ++k) pr.z.push_back(zl[r] + (zl[r + 1] - zl[r]) * k / iv.refine);
@@ -96,6 +114,8 @@ ProfileSolution solve_profile(const io::ProfileFile& pf, const Material& m, cons
     const std::size_t r = std::min(lo + i / iv.refine - (base_node && i >= static_cast<std::size_t>(iv.refine) ? 1 : 0), hi);
     if (base_node && i == 0)
       std::snprintf(b, sizeof b, "%s: the base's surface (z = 0)", t.source.c_str());
+    else if (surface_node && i + 1 == pr.z.size())
+      std::snprintf(b, sizeof b, "%s: the free surface (z = %.4g d)", t.source.c_str(), pr.z[i] / d_flow);
     else
       std::snprintf(b, sizeof b, "%s:%lld: layer %.0f (z = %.4g d)", t.source.c_str(),
                     static_cast<long long>(t.row_line[r]), layer[r], pr.z[i] / d_flow);
@@ -124,7 +144,7 @@ ProfileSolution solve_profile(const io::ProfileFile& pf, const Material& m, cons
     }
   const double z_first = z[lo];
   for (std::size_t i = 0; i < n; ++i) {
-    const bool below = base_node && pr.z[i] < z_first && !zg.empty();
+    const bool below = ((base_node && pr.z[i] < z_first) || (surface_node && pr.z[i] > z[hi])) && !zg.empty();
     vdem[i] = core::interpolate(below ? zg : zl, below ? vg : vl, pr.z[i]);
     gdem[i] = core::interpolate(below ? zg : zl, below ? gg : gl, pr.z[i]);
     sx[i] = core::interpolate(zl, sl, pr.z[i]);

@@ -222,10 +222,11 @@ void compare_protocol_variants(StoppingComparison& c, std::vector<io::StoppingBr
 }
 
 SteadyIncline compare_steady_incline(const io::PdeFile& pf) {
-  if (!pf.bottom_vanishes() || !pf.top_zero_flux())
-    throw core::InputError(pf.source() + ": not solved with an incline's conditions (ngf-pde-solve's zero base and "
-                           "Neumann top)");
+  if (!pf.bottom_vanishes() || !(pf.top_zero_flux() || pf.top_vanishes()))
+    throw core::InputError(pf.source() + ": not solved with an incline's conditions (ngf-pde-solve's zero base, and a "
+                           "Neumann or zero top)");
   SteadyIncline s;
+  s.surface = pf.top_vanishes() ? pde::SurfaceCondition::zero_fluidity : pde::SurfaceCondition::zero_flux;
   s.source = pf.source();
   s.flow = pf.table.meta.find(io::key::flow) ? pf.flow() : pf.source();
   s.A = pf.A();
@@ -243,13 +244,22 @@ SteadyIncline compare_steady_incline(const io::PdeFile& pf) {
   for (double x : vd) vmax = std::max(vmax, std::abs(x));
   double sn = 0, bn = 0, sl = 0, bl = 0, svn = 0, svl = 0;
   const double first = pf.first_layer_d() - 1e-9;
-  for (std::size_t i = 1; i < n; ++i) {  // node 0: the base, g = 0 by the condition; the flagged layers below the interval's first left out
-    if (zd[i] < first || !(gd[i] > 0) || !(g[i] > 0) || !(gl[i] > 0)) continue;
+  // node 0: the base, g = 0 by the condition; the flagged layers below the interval's first left out; a zero
+  // top's last node (the free surface, g = 0) likewise
+  auto compared = [&](std::size_t i) { return i > 0 && zd[i] >= first && gd[i] > 0 && g[i] > 0 && gl[i] > 0; };
+  double top_d = -INFINITY;
+  for (std::size_t i = 0; i < n; ++i)
+    if (compared(i)) top_d = std::max(top_d, zd[i]);
+  double sb = 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    if (!compared(i)) continue;
     const double a = std::log(g[i] / gd[i]), b = std::log(gl[i] / gd[i]);
     sn += a * a, bn += a, sl += b * b, bl += b;
     svn += std::pow((v[i] - vd[i]) / vmax, 2), svl += std::pow((s.v_local[i] - vd[i]) / vmax, 2);
     ++s.nodes;
+    if (zd[i] >= top_d - study::surface_band_d) sb += a * a, ++s.band_nodes;
   }
+  s.rms_ln_g_band = s.band_nodes ? std::sqrt(sb / static_cast<double>(s.band_nodes)) : 0.0;
   if (s.nodes == 0 || !(vmax > 0)) throw core::InputError(pf.source() + ": no node with a DEM fluidity to compare");
   const double k = static_cast<double>(s.nodes);
   s.rms_ln_g_ngf = std::sqrt(sn / k), s.bias_ln_g_ngf = bn / k, s.rms_ln_g_local = std::sqrt(sl / k), s.bias_ln_g_local = bl / k;
@@ -258,7 +268,8 @@ SteadyIncline compare_steady_incline(const io::PdeFile& pf) {
   return s;
 }
 
-io::PdeFile solve_steady_incline(const io::ProfileFile& profile, const io::ParameterFile& parameters, double A) {
+io::PdeFile solve_steady_incline(const io::ProfileFile& profile, const io::ParameterFile& parameters, double A,
+                                 pde::SurfaceCondition surface) {
   if (!profile.table.meta.find(io::key::free_surface_m)) {
     const std::string* top = profile.table.meta.find(io::key::top_bc);
     throw core::InputError(profile.source() + ": not a free-surface flow (no " + io::key::free_surface_m + "; top_bc " +
@@ -267,7 +278,7 @@ io::PdeFile solve_steady_incline(const io::ProfileFile& profile, const io::Param
   PdeSettings ps;
   ps.A = A;
   ps.bottom = pde::Boundary::vanishing;
-  ps.top = pde::Boundary::neumann;
+  ps.top = surface == pde::SurfaceCondition::zero_fluidity ? pde::Boundary::vanishing : pde::Boundary::neumann;
   ps.refine = 2;
   const pde::ProfileSolution sol = solve_as_asked(profile, &parameters, ps);
   io::Table t = pde_table(sol, profile.table, ps);
@@ -399,6 +410,12 @@ void run_hstop(const HstopOptions& opt, const core::Provenance& prov) {
     io::require_planar(p, "an incline's steady layer");
     ratios.push_back(study::friction_over_slope(p).mean);
     c.steady.push_back(compare_steady_incline(solve_steady_incline(p, pf, st.A[0])));
+    c.steady_zero.push_back(compare_steady_incline(solve_steady_incline(p, pf, st.A[0], pde::SurfaceCondition::zero_fluidity)));
+  }
+  if (!c.steady.empty()) {  // the surface condition the steady inclines select, by their top band
+    std::vector<std::array<double, 2>> band;
+    for (std::size_t i = 0; i < c.steady.size(); ++i) band.push_back({c.steady[i].rms_ln_g_band, c.steady_zero[i].rms_ln_g_band});
+    c.surface_choice = study::choose_surface(band);
   }
   compare_under_tau_over_p(c, mu, st.A[0], ratios);
   io::OutputSet outputs;  // the table, report and figure together or none

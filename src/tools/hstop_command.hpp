@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "stats/beats.hpp"
+#include "study/surface_condition.hpp"
 
 #include "core/provenance.hpp"
 #include "io/parameters.hpp"
@@ -85,19 +86,25 @@ struct StoppingRow {
 // when its RMS ln g is below half the local one.
 struct SteadyIncline {
   std::string flow, source;
+  pde::SurfaceCondition surface = pde::SurfaceCondition::zero_flux;  // the top's: g' = 0 (Neumann) or g = 0 at the free surface
   double A = 0;
+  // the top band (study::surface_band_d below the highest compared node): RMS ln(g/g_dem) there, and its nodes
+  double rms_ln_g_band = 0;
+  std::size_t band_nodes = 0;
   std::size_t nodes = 0;
   double rms_ln_g_ngf = 0, bias_ln_g_ngf = 0, rms_ln_g_local = 0, bias_ln_g_local = 0;
   double rms_v_ngf = 0, rms_v_local = 0;
   std::vector<double> z_d, g_dem, g_ngf, g_local, v_dem, v_ngf, v_local;  // at the nodes, SI
   bool ngf_beats_local() const { return stats::beats(rms_ln_g_ngf, rms_ln_g_local); }
 };
-// Throws InputError naming the file when it was not solved with the incline's conditions.
+// Throws InputError naming the file when it was not solved with an incline's conditions (a zero base; a
+// Neumann top or g = 0 at the free surface).
 SteadyIncline compare_steady_incline(const io::PdeFile& pde);
 // An incline's profile (ngf-average, free surface) solved with those conditions, this A and mu(I) from
 // the parameters (as ngf-pde-solve --bottom zero --top neumann --refine 2), as its PDE file; throws
 // InputError when the profile has no free surface.
-io::PdeFile solve_steady_incline(const io::ProfileFile& profile, const io::ParameterFile& parameters, double A);
+io::PdeFile solve_steady_incline(const io::ProfileFile& profile, const io::ParameterFile& parameters, double A,
+                                 pde::SurfaceCondition surface = pde::SurfaceCondition::zero_flux);
 
 // A bracket at one of the baseline's angles under another protocol (the "# stopped: " line says which):
 // its midpoint's shift from the baseline's, the range of shifts of h_stop both brackets allow
@@ -132,7 +139,9 @@ struct StoppingComparison {
   // proportional to A, so each scales every h_stop by its ratio to the A used
   std::vector<std::pair<std::string, double>> other_A;
   std::vector<StoppingRow> rows;
-  std::vector<SteadyIncline> steady;
+  std::vector<SteadyIncline> steady;       // g' = 0 at the top (the condition fixed before the data)
+  std::vector<SteadyIncline> steady_zero;  // the same inclines with g = 0 at the free surface
+  std::optional<study::SurfaceChoice> surface_choice;  // what the steady inclines select (study/surface_condition.hpp)
   double rms_ngf_deg[2] = {0, 0}, rms_local_deg = 0;
   // A's systematic error (the spread of A over the analysis variants, ngf-systematics), where given:
   // the RMS theta residual of the prediction (g' = 0) redone at A - spread and A + spread

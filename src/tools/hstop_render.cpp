@@ -87,6 +87,12 @@ io::Table stopping_table(const StoppingComparison& c) {
                                                 std::to_string(r.packing_draws) + " draws" : ""));
   }
   if (!c.protocols.empty()) t.meta.set("verdict_over_protocols", c.verdict_holds_over_protocols() ? "the same" : "changes");
+  if (c.surface_choice) {  // not key: results
+    t.meta.set("surface_condition_selected", c.surface_choice->selected ? "g = 0 at the free surface" : "g' = 0");
+    t.meta.set("surface_condition_decisive", c.surface_choice->decisive ? "yes" : "no");
+    t.meta.set("surface_band_rms_ln_g", core::format("%.4f", c.surface_choice->mean_band_rms[0]) + " (g' = 0) " +
+                                            core::format("%.4f", c.surface_choice->mean_band_rms[1]) + " (g = 0)");
+  }
   for (std::size_t i = 0; i < c.steady.size(); ++i) {  // not key: results
     const SteadyIncline& f = c.steady[i];
     const std::string pre = "steady_" + std::to_string(i) + "_";
@@ -148,6 +154,45 @@ std::string tau_over_p_report(const StoppingComparison& c) {
        ".\n\n";
   return r;
 }
+
+namespace {
+// which free-surface condition the steady inclines select, and the verdict under each
+std::string surface_section(const StoppingComparison& c) {
+  if (!c.surface_choice || c.steady_zero.size() != c.steady.size()) return "";
+  const study::SurfaceChoice& s = *c.surface_choice;
+  const char* name[2] = {"g' = 0", "g = 0"};
+  std::string r =
+      "## The surface condition the steady inclines select\n\n"
+      "The same inclines solved again with g = 0 at the free surface (its mean height, a node added there) instead of "
+      "g' = 0 at the top of the interval, everything else the same (the calibration's mu(I) and A, nothing refitted). "
+      "The rule, fixed before these numbers: the condition with the smaller mean, over the inclines, of the RMS "
+      "ln(g_pde/g_dem) over the compared nodes within " + core::shortest(study::surface_band_d) +
+      " d of the highest is selected, decisively when it beats the other by the factor " + core::shortest(stats::beat_factor) +
+      " (else a lean). The stopping brackets take no part in it. (g' = 0 is the condition fixed before the data; that it is "
+      "Kamrin & Henann's is our reading, their paper's text was not available to us.)\n\n"
+      "| flow | nodes in the band | band RMS ln g, g' = 0 | band RMS ln g, g = 0 | whole RMS ln g, g' = 0 | whole RMS ln g, g = 0 |\n"
+      "|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < c.steady.size(); ++i) {
+    const SteadyIncline &a = c.steady[i], &b = c.steady_zero[i];
+    r += "| " + a.flow + " | " + std::to_string(a.band_nodes) + " | " + core::format("%.3f", a.rms_ln_g_band) + " | " +
+         core::format("%.3f", b.rms_ln_g_band) + " | " + core::format("%.3f", a.rms_ln_g_ngf) + " | " + core::format("%.3f", b.rms_ln_g_ngf) + " |\n";
+  }
+  r += "\nMean band RMS: " + core::format("%.3f", s.mean_band_rms[0]) + " under g' = 0, " + core::format("%.3f", s.mean_band_rms[1]) +
+       " under g = 0: the steady data select **" + name[s.selected] + "** (" + (s.decisive ? "decisively" : "a lean, not by the factor") +
+       "). The h_stop verdict under each: RMS theta residual " + core::format("%.2f", c.rms_ngf_deg[0]) + " degrees under g' = 0 (ratio "
+       "local/NGF " + core::format("%.2f", c.rms_local_deg / std::max(c.rms_ngf_deg[0], 1e-300)) + "), " +
+       core::format("%.2f", c.rms_ngf_deg[1]) + " under g = 0 (ratio " + core::format("%.2f", c.rms_local_deg / std::max(c.rms_ngf_deg[1], 1e-300)) +
+       "); under the selected condition NGF " + (c.ngf_beats_local_at(c.rms_ngf_deg[s.selected]) ? "beats" : "does not beat") +
+       " the local rheology by the factor asked (these in tan theta" +
+       (c.tau_over_p && s.selected == 0
+            ? std::string("; under the calibration's tau/P the ratio is ") +
+                  core::format("%.2f", c.tau_over_p->rms_local_deg / std::max(c.tau_over_p->rms_ngf_deg, 1e-300)) + ", and NGF " +
+                  (c.tau_over_p->beats() ? "beats" : "does not beat") + " it there either"
+            : std::string()) +
+       ").\n\n";
+  return r;
+}
+}  // namespace
 
 std::string stopping_report(const StoppingComparison& c) {
   std::string r = "# The stopping height on a rough incline: DEM against NGF and the local rheology\n\n";
@@ -250,7 +295,7 @@ std::string stopping_report(const StoppingComparison& c) {
            core::format("%+.3f", f.bias_ln_g_local) + " | " + core::format("%.3f", f.rms_v_ngf) + " | " +
            core::format("%.3f", f.rms_v_local) + " | " + core::format("%.2f", f.rms_ln_g_ngf / f.rms_ln_g_local) + " | " +
            (f.ngf_beats_local() ? "yes" : "no") + " |\n";
-    r += "\n";
+    r += "\n" + surface_section(c);
   }
   r += "The DEM values are brackets under the study's criterion, thickness convention and cell "
        "(studies/incline/README.md), not measurements with an error of their own; '(in)' marks an NGF h_stop inside "

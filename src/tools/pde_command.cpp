@@ -112,9 +112,12 @@ io::Table pde_table(const ProfileSolution& ps, const io::Table& t, const PdeSett
            : k == Boundary::vanishing ? std::string("zero: g = 0 at the base's surface (z = 0, a node added there)")
                                       : std::string("neumann");
   };
+  auto top_end = [&](Boundary::Kind k, double g) {
+    return k == Boundary::vanishing ? std::string("zero: g = 0 at the free surface (z = H, a node added there)") : end(k, g);
+  };
   meta(io::pde_key_first_layer_d, core::shortest(ps.first_layer_z / d_flow));
   meta(io::pde_key_bottom_bc, end(opt.bottom, pr.bottom.g));
-  meta(io::pde_key_top_bc, end(opt.top, pr.top.g));
+  meta(io::pde_key_top_bc, top_end(opt.top, pr.top.g));
   meta("method", to_string(opt.method));
   meta("start", opt.flat_start ? "flat" : "local solution");
   meta(io::pde_key_iterations, std::to_string(s.iterations));

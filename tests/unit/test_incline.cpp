@@ -164,3 +164,64 @@ TEST(Incline, FrictionOverTheSlopeOfAProfile) {
   EXPECT_NEAR(f.sd, 0.01, 1e-12);
   EXPECT_EQ(f.theta_deg, 23);
 }
+
+// The free-surface condition the steady inclines select (issue 47): the top band's RMS ln(g/g_dem), and the
+// rule over the inclines
+#include "study/surface_condition.hpp"
+
+namespace {
+// nodes at z/d = 0, 0.5, ..., 9.5, the first layer at 1 d; ln(g/g_dem) = 0.1 z/d; a zero top's last node has g = 0
+ngf::io::PdeFile tall(const std::string& top) {
+  ngf::io::Table t;
+  t.source = "tall.pde.tsv";
+  t.meta.set(ngf::io::pde_format_key, ngf::io::pde_format_tag);
+  t.meta.set(ngf::io::key::flow, "tall");
+  for (const char* k : {ngf::io::pde_key_A, ngf::io::pde_key_mu_s, ngf::io::pde_key_mu_2, ngf::io::pde_key_b}) t.meta.set(k, "0.5");
+  t.meta.set(ngf::io::pde_key_bottom_bc, "zero: g = 0 at the base's surface");
+  t.meta.set(ngf::io::pde_key_top_bc, top);
+  t.meta.set(ngf::io::pde_key_first_layer_d, "1");
+  std::array<std::vector<double>, ngf::io::pde_column_count> c;
+  const bool zero_top = top.rfind("zero", 0) == 0;
+  for (int i = 0; i < 20; ++i) {
+    const double zd = 0.5 * i, gd = 10;
+    const double g = i == 0 || (zero_top && i == 19) ? 0.0 : gd * std::exp(0.1 * zd), v = 0.01 * zd;
+    const double row[] = {zd * 1e-3, zd, 0.45, 100, 1e-3, g, gd, gd, 0, 0.45 * g, v, v};
+    for (int k = 0; k < ngf::io::pde_column_count; ++k) c[k].push_back(row[k]);
+  }
+  ngf::io::set_pde_columns(t, std::move(c), {});
+  return ngf::io::read_pde(std::move(t));
+}
+double band_rms(double top_d) {  // RMS of 0.1 z/d over the nodes z/d in [top - 4, top]
+  double s = 0;
+  int n = 0;
+  for (double zd = 0; zd <= top_d + 1e-9; zd += 0.5)
+    if (zd >= top_d - ngf::study::surface_band_d - 1e-9) s += 0.01 * zd * zd, ++n;
+  return std::sqrt(s / n);
+}
+}  // namespace
+
+TEST(Incline, TheTopBandOfASteadyIncline) {
+  const auto n = ngf::tools::compare_steady_incline(tall("neumann"));
+  EXPECT_EQ(n.surface, ngf::pde::SurfaceCondition::zero_flux);
+  EXPECT_EQ(n.band_nodes, 9u);  // z/d 5.5 to 9.5
+  EXPECT_NEAR(n.rms_ln_g_band, band_rms(9.5), 1e-12);
+  const auto z = ngf::tools::compare_steady_incline(tall("zero: g = 0 at the free surface"));
+  EXPECT_EQ(z.surface, ngf::pde::SurfaceCondition::zero_fluidity);
+  EXPECT_EQ(z.band_nodes, 9u);  // the surface node (g = 0) left out: z/d 5 to 9
+  EXPECT_NEAR(z.rms_ln_g_band, band_rms(9.0), 1e-12);
+}
+
+TEST(Incline, TheSurfaceConditionRule) {
+  auto c = ngf::study::choose_surface({{0.3, 0.8}, {0.2, 0.7}});
+  EXPECT_EQ(c.selected, 0);
+  EXPECT_NEAR(c.mean_band_rms[0], 0.25, 1e-15);
+  EXPECT_NEAR(c.mean_band_rms[1], 0.75, 1e-15);
+  EXPECT_TRUE(c.decisive);  // 2 x 0.25 < 0.75
+  c = ngf::study::choose_surface({{0.3, 0.5}});
+  EXPECT_EQ(c.selected, 0);
+  EXPECT_FALSE(c.decisive);  // a lean: 2 x 0.3 > 0.5
+  c = ngf::study::choose_surface({{0.6, 0.2}, {0.5, 0.2}});
+  EXPECT_EQ(c.selected, 1);
+  EXPECT_TRUE(c.decisive);
+  EXPECT_THROW(ngf::study::choose_surface({}), std::invalid_argument);
+}

@@ -13,6 +13,7 @@
 #include <map>
 
 #include "core/error.hpp"
+#include "io/metadata_keys.hpp"
 #include "io/profile_format.hpp"
 #include "core/interpolate.hpp"
 #include "pde/a_scan.hpp"
@@ -223,4 +224,29 @@ TEST(PdeProfiles, ShellsAreSolvedInR) {
   pde::Interval zero;
   zero.bottom = pde::Boundary::vanishing;
   EXPECT_THROW(pde::solve_profile(pf, m, zero, pde::SolveOptions{}), core::UsageError);
+}
+
+// g = 0 at a free surface (issue 47): the last node at the profile's free_surface_m with g = 0, the interval's
+// layers below it solved; a profile without a free surface refuses the condition
+TEST(PdeProfiles, ZeroFluidityAtTheFreeSurface) {
+  const io::ProfileFile pf = io::read_profile(std::string(NGF_SAMPLES) + "/incline/incline-23-1500.profile.tsv");
+  const double H = pf.table.meta.number(io::key::free_surface_m);
+  pde::Interval iv;
+  iv.bottom = pde::Boundary::vanishing;
+  iv.top = pde::Boundary::vanishing;
+  const pde::Material m = pde::material_from(kMu, 0.44, pf.rho_s());
+  const pde::ProfileSolution s = pde::solve_profile(pf, m, iv, pde::SolveOptions{});
+  EXPECT_LE(s.solution.residual_norm, 1e-10);
+  EXPECT_DOUBLE_EQ(s.problem.z.back(), H);
+  EXPECT_EQ(s.solution.g.back(), 0.0);
+  EXPECT_EQ(s.solution.g.front(), 0.0);
+  for (std::size_t i = 1; i + 1 < s.solution.g.size(); ++i) EXPECT_GT(s.solution.g[i], 0) << i;
+  // g' = 0 instead: a larger g near the top (the condition lets it stay up)
+  iv.top = pde::Boundary::neumann;
+  const pde::ProfileSolution n = pde::solve_profile(pf, m, iv, pde::SolveOptions{});
+  EXPECT_GT(n.solution.g.back(), s.solution.g[s.solution.g.size() - 2]);
+  const io::ProfileFile walls = io::read_profile(std::string(NGF_SAMPLES) + "/profiles-small/planar-V1.profile.tsv");
+  iv = pde::Interval{};
+  iv.top = pde::Boundary::vanishing;
+  EXPECT_THROW(pde::solve_profile(walls, m, iv, pde::SolveOptions{}), core::UsageError);
 }
