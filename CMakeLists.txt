@@ -46,6 +46,7 @@ add_library(ngf
   src/binning/cylindrical.cpp
   src/binning/cylinder_cells.cpp
   src/tools/bin_command.cpp
+  src/tools/bin_selection.cpp
   src/io/header.cpp
   src/io/flow_family.cpp
   src/io/atomic_file.cpp
@@ -75,6 +76,7 @@ add_library(ngf
   src/rheology/f_diagnostics.cpp
   src/tools/fit_command.cpp
   src/tools/fit_render.cpp
+  src/tools/fit_collapse_table.cpp
   src/pde/fluidity_pde.cpp
   src/pde/a_scan.cpp
   src/pde/stopping.cpp
@@ -87,6 +89,7 @@ add_library(ngf
   src/tools/accuracy.cpp
   src/tools/hstop_command.cpp
   src/tools/hstop_render.cpp
+  src/tools/hstop_steady.cpp
   src/tools/systematics.cpp
   src/stats/jackknife.cpp
   src/stats/paired.cpp

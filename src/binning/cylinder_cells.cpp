@@ -80,6 +80,18 @@ GrainClasses resolve_cylinder_walls(const GrainClasses& c, const CylinderAxis& a
   return out;
 }
 
+Plane cylinder_plane(const dump::Frame& f, int asked) {
+  double largest = 0;
+  for (double di : f.diameter) largest = std::max(largest, di);
+  const bool still = std::all_of(f.vz.begin(), f.vz.end(), [](double v) { return v == 0; });
+  const bool flat = still && f.header.box.length(2) < 2 * largest;
+  if (asked == 3 && flat)
+    throw core::InputError(f.header.where() + ": 3-D asked for, but no grain moves along the axis and the box is " +
+                           core::shortest(f.header.box.length(2)) + " thick there: disks in a plane");
+  if (asked == 2 && !still) throw core::InputError(f.header.where() + ": 2-D asked for, but grains move along the axis");
+  return Plane{asked ? asked : flat ? 2 : 3, 2};
+}
+
 CylinderBinner::CylinderBinner(CylinderSettings s) : s_(std::move(s)) {
   if (!(s_.grid.dr > 0) || s_.grid.n_r < 1 || s_.grid.r_min < 0 || (s_.grid.n_z > 0 && !(s_.grid.dz > 0)))
     throw core::InputError("cylindrical cells: a grid without cells (dr, n_r, or dz and n_z)");

@@ -45,6 +45,11 @@ struct CylinderSettings {
 // naming the frame for a type that does neither (it straddles the flowing grains), or without grains.
 GrainClasses resolve_cylinder_walls(const GrainClasses& c, const CylinderAxis& axis, const dump::Frame& first);
 
+// A cylinder's run is 2-D (disks in the plane normal to the axis, the layers' z) when no grain moves along the
+// axis and the box is thinner than two of its largest grains there, or when asked (2 or 3, 0: from the data);
+// throws InputError naming the frame when the data contradict what is asked.
+Plane cylinder_plane(const dump::Frame& f, int asked);
+
 class CylinderBinner {
  public:
   explicit CylinderBinner(CylinderSettings s);

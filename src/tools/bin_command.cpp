@@ -77,20 +77,6 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
   }
 
   binning::CylinderAxis axis() const { return {(*opt_.cylinder_axis)[0], (*opt_.cylinder_axis)[1]}; }
-  // a cylinder's run is 2-D (disks in the plane normal to the axis) when no grain moves along the axis and
-  // the box is thinner than two of its largest grains there, or when asked (the data must agree)
-  binning::Plane cylinder_plane(const dump::Frame& f, int asked) const {
-    double largest = 0;
-    for (double di : f.diameter) largest = std::max(largest, di);
-    const bool still = std::all_of(f.vz.begin(), f.vz.end(), [](double v) { return v == 0; });
-    const bool flat = still && f.header.box.length(2) < 2 * largest;
-    if (asked == 3 && flat)
-      throw core::InputError(f.header.where() + ": 3-D asked for, but no grain moves along the axis and the box is " +
-                             num(f.header.box.length(2)) + " thick there: disks in a plane");
-    if (asked == 2 && !still) throw core::InputError(f.header.where() + ": 2-D asked for, but grains move along the axis");
-    return binning::Plane{asked ? asked : flat ? 2 : 3, 2};
-  }
-
   // the largest circle about the axis in the box; a usage error when the axis lies outside it
   double check_axis_in_box(const dump::Frame& first) const {
     const auto& box = first.header.box;
@@ -152,7 +138,7 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
     if (!asked && meta_ && meta_->has(io::key::dimension)) asked = meta_->unit_system().dimension;
     const bool shells = opt_.cylinder_axis.has_value();
     if (shells) check_axis_in_box(first);
-    s.plane = shells ? cylinder_plane(first, asked) : find_plane(first, opt_.normal_axis, asked);
+    s.plane = shells ? binning::cylinder_plane(first, asked) : find_plane(first, opt_.normal_axis, asked);
     const core::Units units = resolve_units(first);
     s.classes = shells ? binning::resolve_cylinder_walls(s.classes, axis(), first) : resolve_wall_types(s.classes, first);
     const binning::FrameCarries carried = binning::frame_carries(s.classes, first, s.plane.dimension);
@@ -342,27 +328,6 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
   analysis::LeadingFrames leading_;
 };
 
-// The frame selection: by index in the input (0-based, last exclusive), by timestep (inclusive) and by
-// time (s, inclusive; a frame without ITEM: TIME at timestep * dt).
-std::function<bool(const dump::FrameHeader&, std::int64_t)> frame_selection(const BinOptions& opt, double dt) {
-  if (!opt.frames && !opt.timesteps && !opt.time_window) return {};
-  if (opt.time_window && !(dt > 0))
-    throw core::UsageError("a time window needs the frames' times: the dump has no ITEM: TIME here and no time step is known");
-  return [opt, dt](const dump::FrameHeader& h, std::int64_t index) {
-    if (const auto& f = opt.frames) {
-      if (index < f->first || (f->last && index >= *f->last) || (index - f->first) % f->stride != 0) return false;
-    }
-    if (const auto& t = opt.timesteps) {
-      if ((t->first && h.timestep < *t->first) || (t->last && h.timestep > *t->last)) return false;
-    }
-    if (const auto& w = opt.time_window) {
-      const double time = h.has_time ? h.time : static_cast<double>(h.timestep) * dt;
-      if ((w->t0 && time < *w->t0) || (w->t1 && time > *w->t1)) return false;
-    }
-    return true;
-  };
-}
-
 }  // namespace
 
 BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
@@ -415,7 +380,7 @@ BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
   analysis::LoopOptions lo;
   lo.threads = opt.threads;
   lo.progress = std::move(progress);
-  lo.select = frame_selection(opt, s.dt);
+  lo.select = bin_frame_selection(opt, s.dt);
   const analysis::LoopCounts counts = analysis::run_frame_loop(series, an, lo);
   BinSummary sum;
   sum.frames = counts.used;

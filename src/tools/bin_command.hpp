@@ -69,6 +69,11 @@ struct BinSummary {
   int n_layers = 0;
 };
 
+// The frame selection a frame must pass: by index in the input (0-based, last exclusive), by timestep
+// (inclusive) and by time (s, inclusive; a frame without ITEM: TIME at timestep * dt); empty: every frame.
+// Throws UsageError for a time window without the frames' times.
+std::function<bool(const dump::FrameHeader&, std::int64_t)> bin_frame_selection(const BinOptions& opt, double dt);
+
 BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
                    std::function<void(const core::Progress&)> progress = {});
 
