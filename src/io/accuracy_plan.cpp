@@ -1,6 +1,5 @@
 #include "io/accuracy_plan.hpp"
 
-#include <sstream>
 
 #include "core/error.hpp"
 #include "io/byte_source.hpp"
@@ -17,27 +16,14 @@ const AccuracyPlanRun& AccuracyPlan::run(const std::string& id) const {
 
 AccuracyPlan read_accuracy_plan(const std::string& path) {
   auto src = open_source(path);
-  std::istringstream in(read_all(*src, std::size_t(1) << 26, "an accuracy plan"));
   AccuracyPlan p;
   p.source = src->name();
-  std::string line;
   std::size_t n = 0;
-  bool tagged = false;
   auto fail = [&](const std::string& what) { throw core::InputError(p.source + ":" + std::to_string(n) + ": " + what); };
   std::vector<std::pair<std::size_t, std::string>> named_runs;  // (line, run) to check once all runs are read
-  while (std::getline(in, line)) {
-    ++n;
-    if (line.empty()) continue;
-    if (line[0] == '#') {
-      std::string k, v;
-      if (line.rfind("# ", 0) == 0 && parse_header_entry(std::string_view(line).substr(2), k, v) && k == accuracy_plan_key) {
-        if (v != accuracy_plan_version) fail(std::string(accuracy_plan_key) + " '" + v + "', expected '" + accuracy_plan_version + "'");
-        tagged = true;
-      }
-      continue;
-    }
-    if (!tagged) fail(std::string("not an accuracy plan (no '# ") + accuracy_plan_key + " = " + accuracy_plan_version + "' line first)");
-    const auto f = tab_fields(line);
+  for (const auto& row : read_tagged_rows(*src, accuracy_plan_key, accuracy_plan_version, "an accuracy plan")) {
+    n = row.line;
+    const auto& f = row.fields;
     auto need = [&](std::size_t k) {
       if (f.size() != k) fail("a '" + f[0] + "' row has " + std::to_string(f.size()) + " fields, expected " + std::to_string(k));
     };
@@ -75,7 +61,6 @@ AccuracyPlan read_accuracy_plan(const std::string& path) {
       fail("a row of kind '" + kind + "', expected scale, run, frames, series, exclusion, layers, pde or highp");
     }
   }
-  if (!tagged) fail("not an accuracy plan (empty)");
   for (const auto& [line_no, id] : named_runs) {
     bool found = false;
     for (const auto& r : p.runs) found = found || r.id == id;

@@ -47,26 +47,13 @@ std::vector<std::string> jackknife_headlines(const std::string& dir) {
 
 StudyPlan read_study_plan(const std::string& path) {
   auto src = open_source(path);
-  std::istringstream in(read_all(*src, std::size_t(1) << 28, "a study plan"));
   StudyPlan p;
   p.source = src->name();
-  std::string line;
   std::size_t n = 0;
-  bool tagged = false;
   auto fail = [&](const std::string& what) { throw core::InputError(p.source + ":" + std::to_string(n) + ": " + what); };
-  while (std::getline(in, line)) {
-    ++n;
-    if (line.empty()) continue;
-    if (line[0] == '#') {
-      std::string k, v;
-      if (line.rfind("# ", 0) == 0 && parse_header_entry(std::string_view(line).substr(2), k, v) && k == study_plan_key) {
-        if (v != study_plan_version) fail(std::string(study_plan_key) + " '" + v + "', expected '" + study_plan_version + "'");
-        tagged = true;
-      }
-      continue;
-    }
-    if (!tagged) fail(std::string("not a study plan (no '# ") + study_plan_key + " = " + study_plan_version + "' line first)");
-    const auto f = tab_fields(line);
+  for (const auto& row : read_tagged_rows(*src, study_plan_key, study_plan_version, "a study plan")) {
+    n = row.line;
+    const auto& f = row.fields;
     auto need = [&](std::size_t k) {
       if (f.size() != k) fail("a '" + f[0] + "' row has " + std::to_string(f.size()) + " fields, expected " + std::to_string(k));
     };
@@ -116,7 +103,6 @@ StudyPlan read_study_plan(const std::string& path) {
       fail("a row of kind '" + f[0] + "', expected flow, note, compare, side, core, status_flow, status_fit or status_half");
     }
   }
-  if (!tagged) fail("not a study plan (empty)");
   for (const auto& c : p.comparisons) {
     const bool paired = c.sides.size() >= 2 && c.sides.size() % 2 == 0;
     bool ok = paired;

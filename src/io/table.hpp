@@ -53,6 +53,10 @@ struct TextRow {
   std::vector<std::string> fields;
 };
 std::vector<TextRow> read_text_rows(ByteSource& src, const std::string& what);
+// The rows of a file whose format a "# KEY = VERSION" line names before its first row (the studies' plans).
+// Throws InputError naming the file and line of a row before that line, of another version, or for a file
+// without it (what: "a study plan").
+std::vector<TextRow> read_tagged_rows(ByteSource& src, const char* key, const char* version, const std::string& what);
 
 // "name[unit]" -> {name, unit}; no brackets: unit "".
 Column parse_column_label(const std::string& label);
