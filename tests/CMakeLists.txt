@@ -127,6 +127,10 @@ if(LMP)
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/ci-flow.sh ${PROJECT_SOURCE_DIR}/lammps-inputs ${flow}
                      ${CMAKE_CURRENT_BINARY_DIR}/tmp/lammps)
   endforeach()
+  # the annular shear deck at a small size: load held, torques of the stress against LAMMPS's, the creeping tail
+  add_test(NAME lammps.annulus
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/annulus.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/annulus)
+  set_tests_properties(lammps.annulus PROPERTIES SKIP_RETURN_CODE 77)
   set_tests_properties(lammps.ci-flow.chute-fv-90 PROPERTIES FIXTURES_SETUP ci_fv90)
   set_tests_properties(lammps.ci-flow.chute-p-90 PROPERTIES FIXTURES_REQUIRED ci_fv90)
   # a ci run stopped by SIGTERM mid-sampling and resumed gives the uninterrupted run's frames and profile
