@@ -201,50 +201,52 @@ std::vector<std::string> tab_fields(const std::string& line) {
   return f;
 }
 
-std::vector<TextRow> read_tagged_rows(ByteSource& src, const char* key, const char* version, const std::string& what) {
-  const std::string text = read_all(src, std::size_t{1} << 28, what);
-  std::vector<TextRow> rows;
-  bool tagged = false;
+namespace {
+// each line of text (its '\r' dropped) with its number, from 1
+template <class Fn>
+void for_each_line(const std::string& text, Fn&& fn) {
   std::size_t a = 0, n = 0;
-  auto fail = [&](const std::string& why) { throw core::InputError(src.name() + ":" + std::to_string(n) + ": " + why); };
-  const std::string no_tag = "not " + what + " (no '# " + key + " = " + version + "' line first)";
   while (a < text.size()) {
     std::size_t b = text.find('\n', a);
     if (b == std::string::npos) b = text.size();
     std::string line = text.substr(a, b - a);
     a = b + 1;
-    ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
+    fn(++n, line);
+  }
+}
+}  // namespace
+
+std::vector<TextRow> read_tagged_rows(ByteSource& src, const char* key, const char* version, const std::string& what) {
+  const std::string text = read_all(src, std::size_t{1} << 28, what);
+  std::vector<TextRow> rows;
+  bool tagged = false;
+  std::size_t n = 0;
+  auto fail = [&](const std::string& why) { throw core::InputError(src.name() + ":" + std::to_string(n) + ": " + why); };
+  const std::string no_tag = "not " + what + " (no '# " + key + " = " + version + "' line first)";
+  for_each_line(text, [&](std::size_t line_no, const std::string& line) {
+    n = line_no;
+    if (line.empty()) return;
     if (line[0] == '#') {
       std::string k, v;
       if (line.rfind("# ", 0) == 0 && parse_header_entry(std::string_view(line).substr(2), k, v) && k == key) {
         if (v != version) fail(std::string(key) + " '" + v + "', expected '" + version + "'");
         tagged = true;
       }
-      continue;
+      return;
     }
     if (!tagged) fail(no_tag);
     rows.push_back({n, tab_fields(line)});
-  }
+  });
   if (!tagged) fail(no_tag.substr(0, no_tag.find(" (")) + " (empty)");
   return rows;
 }
 
 std::vector<TextRow> read_text_rows(ByteSource& src, const std::string& what) {
-  const std::string text = read_all(src, std::size_t{1} << 28, what);
   std::vector<TextRow> rows;
-  std::size_t a = 0, n = 0;
-  while (a < text.size()) {
-    std::size_t b = text.find('\n', a);
-    if (b == std::string::npos) b = text.size();
-    std::string line = text.substr(a, b - a);
-    a = b + 1;
-    ++n;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    rows.push_back({n, tab_fields(line)});
-  }
+  for_each_line(read_all(src, std::size_t{1} << 28, what), [&](std::size_t n, const std::string& line) {
+    if (!line.empty() && line[0] != '#') rows.push_back({n, tab_fields(line)});
+  });
   return rows;
 }
 
