@@ -105,8 +105,8 @@ bench-memory: build
 bench-lammps: deps
 	tests/bench/bench-lammps.sh
 
-# The accuracy-vs-cost study (issue 8): 12 LAMMPS runs (~3100 core-seconds, ~26 min at -j2), then our
-# tools over them; tables, plot and report in results/accuracy/README.md. Finished runs are kept.
+# The accuracy-vs-cost study (issue 8): 14 LAMMPS runs (4187 CPU s on 2026-12-22), then our
+# tools over them and ngf-study accuracy; tables, plot and report in results/accuracy/README.md. Finished runs are kept.
 accuracy-study: build
 	$(MAKE) -C studies/accuracy -j $(JOBS) OUT=$(abspath results/accuracy) BUILD=$(abspath $(BUILD))
 
