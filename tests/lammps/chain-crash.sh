@@ -97,6 +97,10 @@ for mode in lmp-mid-part lmp-in-checkpoint wrapper-and-lmp; do
   # which end only now that the hold FIFO is open); a SIGKILLed process lets go of it only when it has
   # exited, which on a loaded machine may come after the resume below starts: wait for them all
   flock -w 120 "$d/chain/lock" true || fail "$mode: the killed leg's processes still hold chain/lock after 120 s"
+  # the newest checkpoint complete at the kill (its state file is written last): stage and part, where the
+  # resumed leg must start
+  newest=$(ls "$d"/chain/ckpt_*.state.lmp 2> /dev/null | sort | tail -n 1)
+  at_kill=$(awk '$2 == "chain_stage" {s = $4} $2 == "chain_part" {p = $4} END {print s " " p}' "$newest")
   # how far the killed leg got: its log (LAMMPS writes it in blocks) and the frames it dumped
   dumped=$(last_dumped "$d/parts/dump.part-0002.txt.zst")
   # resumed until done (each call a leg; 75 means call again)
@@ -121,7 +125,15 @@ for mode in lmp-mid-part lmp-in-checkpoint wrapper-and-lmp; do
   upper=$killed_last
   [ $mode = lmp-in-checkpoint ] || upper=$((killed_last + 2000))
   redone=$((killed_last - resumed_first)) redone_max=$((upper - resumed_first))
-  [ "$redone" -ge 0 ] && [ "$redone_max" -le "$restart_every" ] ||
+  # the second leg started at the newest checkpoint complete at the kill (the ledger's start stage and part)
+  resumed_at=$(awk -F'\t' '$1 == "leg-002" {print $5 " " $6}' "$d/ledger.tsv")
+  [ "$resumed_at" = "$at_kill" ] || fail "$mode: resumed at stage/part $resumed_at, not at the newest complete checkpoint's $at_kill"
+  # at most restart_every steps redone; one frame interval more where a loaded machine let the leg run on
+  # into the next checkpoint's write before the kill (that checkpoint had no state file yet: resumed from
+  # the one before, as the line above checks)
+  slack=0
+  [ $mode = lmp-mid-part ] && [ "$killed_last" -ge $((resumed_first + restart_every)) ] && slack=2000
+  [ "$redone" -ge 0 ] && [ "$redone_max" -le $((restart_every + slack)) ] ||
     fail "$mode: killed between steps $killed_last and $upper, resumed at $resumed_first: up to $redone_max steps redone, more than restart_every $restart_every"
   echo "chain-crash: $mode: every frame once, the uninterrupted profile; killed between steps $killed_last and $upper" \
     "(logged or dumped), resumed at $resumed_first: $redone to $redone_max steps redone (restart_every $restart_every)"
