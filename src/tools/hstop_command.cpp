@@ -256,7 +256,6 @@ void compare_under_tau_over_p(StoppingComparison& c, const rheology::MuI& mu, do
   };
   t.local_theta_deg = rms(t.ratio, t.rms_ngf_deg, t.rms_local_deg, &t.ngf_theta_deg);
   for (int j = 0; j < 2; ++j) rms(t.ratio + (j ? t.ratio_spread : -t.ratio_spread), t.rms_ngf_at_spread_deg[j], t.rms_local_at_spread_deg[j], nullptr);
-  t.factor = c.verdict_factor;
   c.tau_over_p = t;
 }
 

@@ -167,11 +167,11 @@ struct StoppingComparison {
     std::vector<double> ngf_theta_deg;  // at each row's H_mid
     double local_theta_deg = 0, rms_ngf_deg = 0, rms_local_deg = 0;
     double rms_ngf_at_spread_deg[2] = {0, 0}, rms_local_at_spread_deg[2] = {0, 0};  // at ratio -+ spread
-    double factor = stats::beat_factor;
-    bool beats() const { return stats::beats(rms_ngf_deg, rms_local_deg, factor); }
-    bool holds_over_spread() const {
-      return stats::beats(rms_ngf_at_spread_deg[0], rms_local_at_spread_deg[0], factor) == beats() &&
-             stats::beats(rms_ngf_at_spread_deg[1], rms_local_at_spread_deg[1], factor) == beats();
+    // the comparison's rule (StoppingComparison::verdict_factor) applied here, and at ratio -+ spread
+    bool beats(double factor) const { return stats::beats(rms_ngf_deg, rms_local_deg, factor); }
+    bool holds_over_spread(double factor) const {
+      return stats::beats(rms_ngf_at_spread_deg[0], rms_local_at_spread_deg[0], factor) == beats(factor) &&
+             stats::beats(rms_ngf_at_spread_deg[1], rms_local_at_spread_deg[1], factor) == beats(factor);
     }
   };
   std::optional<TauOverP> tau_over_p;

@@ -62,9 +62,9 @@ io::Table stopping_table(const StoppingComparison& c) {
     t.meta.set("tau_over_P_per_tan_theta", core::format("%.4f", q.ratio) + " +- " + core::format("%.4f", q.ratio_spread) + " (the steady inclines' spread)");
     t.meta.set("rms_theta_residual_tau_over_P_deg", core::format("%.4f", q.rms_ngf_deg));
     t.meta.set("rms_theta_residual_local_tau_over_P_deg", core::format("%.4f", q.rms_local_deg));
-    t.meta.set("verdict_tau_over_P", std::string(q.beats() ? "NGF beats" : "NGF does not beat") + " the local rheology by the factor " +
-                                         core::shortest(q.factor) + ": ratio local/NGF " + core::format("%.2f", q.rms_local_deg / std::max(q.rms_ngf_deg, 1e-300)) +
-                                         (q.holds_over_spread() ? " (the same across the ratio's spread)" : " (changes within the ratio's spread)"));
+    t.meta.set("verdict_tau_over_P", std::string(q.beats(c.verdict_factor) ? "NGF beats" : "NGF does not beat") + " the local rheology by the factor " +
+                                         core::shortest(c.verdict_factor) + ": ratio local/NGF " + core::format("%.2f", q.rms_local_deg / std::max(q.rms_ngf_deg, 1e-300)) +
+                                         (q.holds_over_spread(c.verdict_factor) ? " (the same across the ratio's spread)" : " (changes within the ratio's spread)"));
   }
   if (c.A_spread > 0) {  // not key: results
     t.meta.set("A_systematic_spread", core::format("%.4f", c.A_spread) + " (" + c.A_spread_source + ")");
@@ -149,8 +149,8 @@ std::string tau_over_p_report(const StoppingComparison& c) {
        " degrees (ratio local/NGF " + core::format("%.2f", t.rms_local_deg / std::max(t.rms_ngf_deg, 1e-300)) + "; at the ratio's "
        "ends " + core::format("%.2f", t.rms_local_at_spread_deg[0] / std::max(t.rms_ngf_at_spread_deg[0], 1e-300)) + " and " +
        core::format("%.2f", t.rms_local_at_spread_deg[1] / std::max(t.rms_ngf_at_spread_deg[1], 1e-300)) + "). **Verdict under tau/P** "
-       "(the same rule): NGF " + (t.beats() ? "beats" : "does not beat") + " the local rheology by the factor " +
-       core::shortest(t.factor) + (t.holds_over_spread() ? ", across the ratio's spread" : "; the verdict changes within the ratio's spread") +
+       "(the same rule): NGF " + (t.beats(c.verdict_factor) ? "beats" : "does not beat") + " the local rheology by the factor " +
+       core::shortest(c.verdict_factor) + (t.holds_over_spread(c.verdict_factor) ? ", across the ratio's spread" : "; the verdict changes within the ratio's spread") +
        ".\n\n";
   return r;
 }
@@ -187,7 +187,7 @@ std::string surface_section(const StoppingComparison& c) {
        (c.tau_over_p && s.selected == 0
             ? std::string("; under the calibration's tau/P the ratio is ") +
                   core::format("%.2f", c.tau_over_p->rms_local_deg / std::max(c.tau_over_p->rms_ngf_deg, 1e-300)) + ", and NGF " +
-                  (c.tau_over_p->beats() ? "beats" : "does not beat") + " it there either"
+                  (c.tau_over_p->beats(c.verdict_factor) ? "beats" : "does not beat") + " it there either"
             : std::string()) +
        ").\n\n";
   return r;
