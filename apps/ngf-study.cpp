@@ -85,6 +85,9 @@ int main(int argc, char** argv) {
                "their counts at kappa 1e4 scaled to the same physical time at kappa");
   ngf::apps::add_number(*steps_cmd, "--kappa", steps.kappa, "the stiffness kn/(P0 d)", ngf::apps::Sign::positive)->required();
   steps_cmd->add_flag("--per-tau", steps.per_tau, "print the steps per tau = sqrt(d/g0)");
+  ngf::apps::add_number(*steps_cmd, "--travel", steps.travel_d, "with --speed: print the steps a wall takes to travel this many d",
+                        ngf::apps::Sign::positive);
+  ngf::apps::add_number(*steps_cmd, "--speed", steps.speed_V0, "the wall's speed, in V0 = sqrt(6 P0/(pi rho_s))", ngf::apps::Sign::positive);
   steps_cmd->add_option("--scale", steps.scale, "a scale file (lammps-inputs/scale-*.lmp)");
   steps_cmd->add_option("names", steps.names, "the variables of the scale file to scale");
   int status = 0;

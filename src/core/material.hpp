@@ -22,5 +22,11 @@ inline long steps_per_tau(double kappa) { return static_cast<long>(std::sqrt(500
 inline long steps_at_stiffness(double steps_at_kappa_1e4, double kappa) {
   return static_cast<long>(steps_at_kappa_1e4 * std::sqrt(kappa / 1e4) + 0.5);
 }
+// d/V0 is sqrt(50 kappa) steps (V0 = sqrt(P0 d^3/m), dt = sqrt(m/(50 kappa P0 d))); a wall moving at
+// speed_V0 V0 travels travel_d grain diameters in travel_d/speed_V0 of them. Rounded to the nearest step.
+inline double steps_per_d_over_V0(double kappa) { return std::sqrt(50 * kappa); }
+inline long steps_for_travel(double travel_d, double speed_V0, double kappa) {
+  return static_cast<long>(travel_d / speed_V0 * steps_per_d_over_V0(kappa) + 0.5);
+}
 
 }  // namespace ngf::core

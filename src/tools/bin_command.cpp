@@ -328,11 +328,37 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
   analysis::LeadingFrames leading_;
 };
 
+
+// The cylinder's axis: as asked, else the metadata's (a deck that writes geometry = cylindrical shells and the
+// axis, as in.annulus does); an axis asked that the metadata contradict is refused, as is metadata that say
+// cylindrical without an axis.
+std::optional<std::array<double, 2>> resolve_cylinder_axis(const std::optional<std::array<double, 2>>& asked,
+                                                           const std::optional<io::Header>& meta, const std::string& meta_path) {
+  if (!meta || !meta->has(io::key::geometry)) return asked;
+  const std::string geometry = meta->text(io::key::geometry);
+  if (geometry != io::geometry_cylindrical) {
+    if (asked) throw core::UsageError(meta_path + ": the metadata say the scene is " + geometry + ", not cylindrical shells about an axis");
+    return asked;
+  }
+  if (!meta->has(io::key::axis_x_m) || !meta->has(io::key::axis_y_m))
+    throw core::InputError(meta_path + ": geometry " + geometry + " without axis_x_m and axis_y_m");
+  const std::array<double, 2> axis{meta->number(io::key::axis_x_m), meta->number(io::key::axis_y_m)};
+  if (asked && (std::abs((*asked)[0] - axis[0]) > 1e-9 * (1 + std::abs(axis[0])) ||
+                std::abs((*asked)[1] - axis[1]) > 1e-9 * (1 + std::abs(axis[1]))))
+    throw core::UsageError(meta_path + ": the metadata put the axis at (" + num(axis[0]) + ", " + num(axis[1]) + ") m, not at the (" +
+                           num((*asked)[0]) + ", " + num((*asked)[1]) + ") asked");
+  return axis;
+}
+
 }  // namespace
 
-BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
+BinSummary run_bin(const BinOptions& asked_opt, const core::Provenance& prov,
                    std::function<void(const core::Progress&)> progress) {
-  if (opt.inputs.empty()) throw core::UsageError("no input dump files given");
+  if (asked_opt.inputs.empty()) throw core::UsageError("no input dump files given");
+  std::optional<io::Header> meta;
+  if (!asked_opt.meta.empty()) meta = io::read_metadata(asked_opt.meta);
+  BinOptions opt = asked_opt;
+  opt.cylinder_axis = resolve_cylinder_axis(asked_opt.cylinder_axis, meta, asked_opt.meta);
   // the dumps a pattern names, once: checked against the outputs, then read
   const std::vector<std::string> dumps = dump::expand_inputs(opt.inputs);
   {
@@ -341,8 +367,6 @@ BinSummary run_bin(const BinOptions& opt, const core::Provenance& prov,
     io::refuse_outputs_onto_inputs(files);
   }
   if (!(opt.layer_width_d > 0)) throw core::UsageError("the layer width must be positive");
-  std::optional<io::Header> meta;
-  if (!opt.meta.empty()) meta = io::read_metadata(opt.meta);
 
   BinSettings s;
   s.weighting = opt.weighting;

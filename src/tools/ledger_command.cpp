@@ -76,6 +76,10 @@ std::string run_study_cost(const CostOptions& opt) {
 
 std::string run_study_steps(const StepsOptions& opt) {
   if (opt.per_tau) return std::to_string(core::steps_per_tau(opt.kappa)) + "\n";
+  if (opt.travel_d > 0 || opt.speed_V0 > 0) {
+    if (!(opt.travel_d > 0 && opt.speed_V0 > 0)) throw core::UsageError("give a wall's travel and its speed together");
+    return std::to_string(core::steps_for_travel(opt.travel_d, opt.speed_V0, opt.kappa)) + "\n";
+  }
   if (opt.scale.empty()) throw core::UsageError("give the steps per tau, or a scale file and the variables to scale");
   std::string out;
   for (const auto& [name, value] : io::read_index_variables(opt.scale))

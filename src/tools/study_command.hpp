@@ -124,6 +124,7 @@ namespace ngf::tools {
 struct StepsOptions {
   double kappa = 0;
   bool per_tau = false;
+  double travel_d = 0, speed_V0 = 0;  // a wall's travel (grain diameters) at its speed (V0): the steps it takes
   std::string scale;               // a lammps-inputs/scale-*.lmp file
   std::vector<std::string> names;  // the variables to scale
 };

@@ -586,4 +586,33 @@ TEST(Cli, CylindricalShellsOfARigidRotation) {
   const RunResult o = run("-q --cylinder 0.5,0.02 --wall-types 2,3 " + in + " -o " + (d / "x.tsv").string());
   EXPECT_EQ(o.code, 2) << o.err;
   EXPECT_NE(o.err.find("the cylinder's axis (0.5, 0.02) lies outside the box"), std::string::npos) << o.err;
+  // the axis from the metadata (in.annulus writes it): the same shells as asked; an axis asked elsewhere, a
+  // planar scene's metadata with an axis asked, and cylindrical metadata without an axis are refused
+  struct MetaCase {
+    std::string meta, args, error;
+    int code;
+  };
+  const std::vector<MetaCase> cases{
+      {"geometry = cylindrical shells\naxis_x_m = 0.02\naxis_y_m = 0.02\n", "", "", 0},
+      {"geometry = cylindrical shells\naxis_x_m = 0.02\naxis_y_m = 0.02\n", "--cylinder 0.02,0.02 ", "", 0},
+      {"geometry = cylindrical shells\naxis_x_m = 0.02\naxis_y_m = 0.02\n", "--cylinder 0.021,0.02 ",
+       "the metadata put the axis at (0.02, 0.02) m, not at the (0.021, 0.02) asked", 2},
+      {"geometry = planar layers\n", "--cylinder 0.02,0.02 ", "the metadata say the scene is planar layers, not cylindrical shells", 2},
+      {"geometry = cylindrical shells\naxis_x_m = 0.02\n", "", "geometry cylindrical shells without axis_x_m and axis_y_m", 1},
+  };
+  for (const MetaCase& c : cases) {
+    write(d / "meta.txt", "flow = annulus\n" + c.meta);
+    fs::remove(d / "m.tsv");
+    const RunResult m = run("-q " + c.args + "--meta " + (d / "meta.txt").string() + " --wall-types 2,3 --layer-width 1 " + in + " -o " +
+                            (d / "m.tsv").string());
+    EXPECT_EQ(m.code, c.code) << c.meta << c.args << m.err;
+    if (c.code == 0) {
+      std::ifstream mf(d / "m.tsv");
+      const std::string mtext((std::istreambuf_iterator<char>(mf)), std::istreambuf_iterator<char>());
+      EXPECT_EQ(parse_tsv(mtext).column("angular_velocity"), t.column("angular_velocity")) << c.args;
+    } else {
+      EXPECT_NE(m.err.find(c.error), std::string::npos) << m.err;
+      EXPECT_FALSE(fs::exists(d / "m.tsv"));
+    }
+  }
 }

@@ -66,6 +66,10 @@ TEST(CliStudy, Table) {
       {"cell: a comparison with one side", "cell " + (d / "oneside.tsv").string() + " --out-dir " + (d / "o").string(), 1,
        "comparison 'r' needs its baseline's base and run first"},
       {"cell: no out-dir", "cell " + (d / "badrow.tsv").string(), 2, "--out-dir is required"},
+      // a wall's travel: 10 d at 0.1 V0 at kappa 2e4 (d/V0 = 1000 steps)
+      {"steps: a travel", "steps --kappa 2e4 --travel 10 --speed 0.1", 0, "100000\n"},
+      {"steps: a travel without its speed", "steps --kappa 2e4 --travel 10", 2, "give a wall's travel and its speed together"},
+      {"steps: a speed of 0", "steps --kappa 2e4 --travel 10 --speed 0", 2, "--speed: expected a positive number, found '0'"},
   };
   for (const auto& c : cases) {
     const RunResult r = study(c.args);

@@ -431,3 +431,14 @@ TEST(Material, StepsOfAStiffness) {
   EXPECT_EQ(core::steps_at_stiffness(4000000, 1e4), 4000000);
   EXPECT_EQ(core::steps_at_stiffness(20000, 4e4), 40000);
 }
+
+// A wall's travel in steps: d/V0 = sqrt(50 kappa) steps (1000 at kappa 2e4, exactly), the same as material.lmp's
+// dt = sqrt(m/(50 kn)) and V0 = sqrt(6 P0/(pi rho_s)) give from SI numbers; 10 d at 0.1 V0 take 100 d/V0.
+TEST(Material, StepsOfAWallsTravel) {
+  EXPECT_DOUBLE_EQ(core::steps_per_d_over_V0(2e4), 1000);
+  const double d = 8e-4, P0 = 62.5, rho = 2500, kappa = 3e4;
+  const double m = rho * std::numbers::pi * d * d * d / 6, kn = kappa * P0 * d;
+  EXPECT_NEAR(core::steps_per_d_over_V0(kappa), d / core::reference_velocity(P0, rho) / std::sqrt(m / (50 * kn)), 1e-9);
+  EXPECT_EQ(core::steps_for_travel(10, 0.1, 2e4), 100000);
+  EXPECT_EQ(core::steps_for_travel(1, 0.003, 3e4), 408248);  // 1224.7449 / 0.003 = 408248.3
+}
