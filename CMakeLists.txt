@@ -90,6 +90,8 @@ add_library(ngf
   src/tools/hstop_command.cpp
   src/tools/hstop_render.cpp
   src/tools/hstop_steady.cpp
+  src/tools/annulus_command.cpp
+  src/tools/annulus_render.cpp
   src/tools/systematics.cpp
   src/stats/jackknife.cpp
   src/stats/paired.cpp
@@ -128,7 +130,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_G
 endif()
 target_compile_options(ngf PRIVATE ${NGF_WARNINGS})
 
-set(NGF_TOOLS ngf-bin ngf-average ngf-fit ngf-pde-solve ngf-compare ngf-accuracy ngf-systematics ngf-hstop ngf-study)
+set(NGF_TOOLS ngf-bin ngf-average ngf-fit ngf-pde-solve ngf-compare ngf-accuracy ngf-systematics ngf-hstop ngf-annulus ngf-study)
 foreach(tool ${NGF_TOOLS})
   add_executable(${tool} apps/${tool}.cpp)
   target_link_libraries(${tool} PRIVATE ngf CLI11::CLI11)
@@ -148,6 +150,7 @@ set(NGF_NAME_ngf-compare "the three fluidities per flow and family, report and f
 set(NGF_NAME_ngf-accuracy "a profile's noise and its difference from a reference run")
 set(NGF_NAME_ngf-systematics "the spread of the headline numbers over analysis variants")
 set(NGF_NAME_ngf-hstop "NGF's stopping height on a rough incline from a fitted mu(I) and A")
+set(NGF_NAME_ngf-annulus "annular shear profiles against NGF and the local rheology in r")
 set(NGF_NAME_ngf-study "a study's tables (means, errors, shifts, verdicts) from its plan")
 find_program(HELP2MAN help2man)
 if(HELP2MAN)

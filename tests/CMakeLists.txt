@@ -10,6 +10,7 @@ add_executable(ngf_unit_tests
   unit/test_f_diagnostics.cpp
   unit/test_systematics.cpp
   unit/test_pde_profiles.cpp
+  unit/test_annulus.cpp
   unit/test_pde.cpp
   unit/test_incline.cpp
   unit/test_accuracy.cpp
@@ -37,6 +38,7 @@ function(ngf_cli_test name source)
     NGF_ACCURACY="$<TARGET_FILE:ngf-accuracy>"
     NGF_SYSTEMATICS="$<TARGET_FILE:ngf-systematics>"
     NGF_HSTOP="$<TARGET_FILE:ngf-hstop>"
+    NGF_ANNULUS="$<TARGET_FILE:ngf-annulus>"
     NGF_STUDY="$<TARGET_FILE:ngf-study>"
     NGF_SAMPLES="${PROJECT_SOURCE_DIR}/data-samples"
     NGF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -51,6 +51,8 @@ inline constexpr const char* grid_r_min_m = "grid_r_min_m";  // cylindrical shel
 // unit length on each cylinder from the balance r^2 sigma_rt = C, 2 pi C (N m/m)
 inline constexpr const char* inner_wall_r_m = "inner_wall_r_m";
 inline constexpr const char* torque_per_length_N = "torque_per_length_N";
+// in.annulus: the inner cylinder's face speed in V0 (core/material.hpp)
+inline constexpr const char* inner_surface_speed_V0 = "inner_surface_speed_V0";
 inline constexpr const char* layer_width_m = "layer_width_m";
 inline constexpr const char* layer_width_d = "layer_width_d";
 inline constexpr const char* n_layers = "n_layers";
