@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 DEMO    := results/demo
 SAMPLES := planar-V1 gravity-P1-V1 chute-fv-60
 
-.PHONY: bench-gate cell-study bundle-cell-study systematics bundle-systematics bundle-figures long-status ledger all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study bundle-accuracy
+.PHONY: bench-gate cell-study bundle-cell-study systematics bundle-systematics bundle-figures long-status ledger all deps build demo test test-asan fuzz bench bench-tools bench-memory bench-lammps install clean samples reproduce profiles bundle-profiles accuracy-study bundle-accuracy annulus-study
 # the chain's intermediate files (LAMMPS stamps, layer data) are results, not temporaries: keep them
 .SECONDARY:
 
@@ -56,6 +56,11 @@ demo: build
 	    $$(v=$$(grep -l '^#h_stop' studies/incline/data/variants/*.tsv 2> /dev/null); [ -z "$$v" ] || echo --variant $$v) \
 	    -o $(DEMO)/hstop.tsv --report $(DEMO)/hstop-report.md --figures $(DEMO)/hstop && \
 	  echo "demo: $(DEMO)/hstop-report.md, $(DEMO)/hstop/hstop.png (h_stop: DEM against NGF and the local rheology)"; fi
+	@# the annulus (issue 45): the bundled annular flows' profiles against NGF in r (this fit and A) and the local rheology
+	@a=$$(ls data-samples/annulus/*.profile.tsv 2> /dev/null); if [ -n "$$a" ]; then \
+	  $(BUILD)/ngf-annulus --params $(DEMO)/parameters.tsv --headline $(DEMO)/headline.tsv $$a --report $(DEMO)/annulus.md \
+	    --figures $(DEMO)/annulus -o $(DEMO)/annulus.tsv && \
+	  echo "demo: $(DEMO)/annulus.md, $(DEMO)/annulus/annulus_omega.png (annular shear: DEM against NGF and the local rheology)"; fi
 	@if [ -f data-samples/systematics/cost.tsv ]; then \
 	  gnuplot -e "data='data-samples/systematics/cost.tsv'; out='$(DEMO)/figures/cost.png'" studies/systematics/cost.gp && \
 	  echo "demo: $(DEMO)/figures/cost.png (the headline numbers against CPU hours, data-samples/systematics/cost.tsv)"; fi
@@ -115,6 +120,10 @@ accuracy-study: build
 # variant, ~3.5 min here, no LAMMPS); bundle-systematics keeps its tables in data-samples/systematics
 systematics: build
 	studies/systematics/run.sh $(BUILD) results/systematics
+# the annulus study (issue 45; studies/annulus/README.md): each chain's committed parts as a profile, bundled in
+# data-samples/annulus, and their comparison with NGF and the local rheology under the demo's fit and A (no LAMMPS)
+annulus-study: demo
+	studies/annulus/analyse.sh $(BUILD) $(DEMO)/parameters.tsv $(DEMO)/headline.tsv results/annulus
 # the cell study's tables from its committed chains (studies/cell/README.md; no LAMMPS; ~25 min of one core
 # the first time, for the spread over the analysis variants, then a few minutes per new part)
 cell-study: build

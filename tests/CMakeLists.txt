@@ -170,8 +170,9 @@ if(LMP)
                    ${CMAKE_CURRENT_BINARY_DIR}/tmp/planar-2d)
   set_tests_properties(lammps.planar-2d PROPERTIES SKIP_RETURN_CODE 77)
   # ngf-bin on dumps of decks that are not ours: flat planes with the gradient along y, and grain walls
-  # with the top wall below the box's mid-plane; profiles checked against the decks' own wall forces
-  foreach(case couette-y tall-box pour-flatwall pour-2d)
+  # with the top wall below the box's mid-plane; profiles checked against the decks' own wall forces; LAMMPS's
+  # rotating drum refused as not axisymmetric
+  foreach(case couette-y tall-box pour-flatwall pour-2d pour-drum)
     add_test(NAME lammps.foreign.${case}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/foreign.sh ${CMAKE_CURRENT_SOURCE_DIR}/lammps/foreign
                      ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/lammps ${case})

@@ -248,4 +248,30 @@ LayerFrame CylinderBinner::bin(const dump::Frame& f) const {
   return out;
 }
 
+std::optional<SectorImbalance> theta_imbalance(const dump::Frame& f, const CellGrid& grid, const GrainClasses& c) {
+  constexpr int sectors = 8;
+  std::vector<std::array<int, sectors>> count(static_cast<std::size_t>(grid.n_r), std::array<int, sectors>{});
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (!is_flow(c, f.type[i])) continue;
+    const double dx = f.x[i] - grid.axis.x0, dy = f.y[i] - grid.axis.y0;
+    const int ir = static_cast<int>(std::floor((std::hypot(dx, dy) - grid.r_min) / grid.dr));
+    if (ir < 0 || ir >= grid.n_r) continue;
+    const double t = std::atan2(dy, dx) + std::numbers::pi;  // 0 .. 2 pi
+    const int k = std::min(sectors - 1, static_cast<int>(t / (2 * std::numbers::pi) * sectors));
+    ++count[static_cast<std::size_t>(ir)][static_cast<std::size_t>(k)];
+  }
+  std::optional<SectorImbalance> worst;
+  double worst_ratio = 1.0 / 3;
+  for (int ir = 0; ir < grid.n_r; ++ir) {
+    const auto& n = count[static_cast<std::size_t>(ir)];
+    int total = 0;
+    for (int v : n) total += v;
+    const double mean = static_cast<double>(total) / sectors;
+    const int fewest = *std::min_element(n.begin(), n.end());
+    const double ratio = fewest / std::max(mean, 1e-300);
+    if (ratio < worst_ratio && fewest < mean - 5 * std::sqrt(mean)) worst_ratio = ratio, worst = SectorImbalance{grid.r_mid(ir), fewest, total, mean};
+  }
+  return worst;
+}
+
 }  // namespace ngf::binning

@@ -12,6 +12,7 @@
 //                                           v_r and v_z interpolated in r, and omega(r_i) r_i in theta
 // and the frame's walls: wall_bottom_* the inner cylinder's radii, wall_top_* the outer's.
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "binning/cylindrical.hpp"
@@ -49,6 +50,20 @@ GrainClasses resolve_cylinder_walls(const GrainClasses& c, const CylinderAxis& a
 // axis and the box is thinner than two of its largest grains there, or when asked (2 or 3, 0: from the data);
 // throws InputError naming the frame when the data contradict what is asked.
 Plane cylinder_plane(const dump::Frame& f, int asked);
+
+// Shells average over theta, which a scene that is not axisymmetric about the axis makes meaningless (a
+// drum's heap under gravity across the axis, an axis given off the cell's centre). In one frame, per shell of
+// the grid (over its whole height), the flowing grains' centres in eight equal sectors of theta: a shell is
+// uneven when its emptiest sector holds under a third of the sectors' mean n and under n - 5 sqrt(n), five
+// Poisson deviations (a uniform shell of 89 grains held 5 in one sector and 17 in another, seen in our
+// annulus: chance, not a heap; a shell needs a mean above 25 grains per sector before it can be uneven).
+// Returns the shell with the emptiest sector relative to its mean among the uneven, nullopt when none is.
+struct SectorImbalance {
+  double r = 0;  // the shell's centre
+  int fewest = 0, grains = 0;
+  double mean = 0;  // grains per sector
+};
+std::optional<SectorImbalance> theta_imbalance(const dump::Frame& f, const CellGrid& grid, const GrainClasses& c);
 
 class CylinderBinner {
  public:

@@ -17,9 +17,7 @@ bool contains(const std::vector<int>& v, int t) { return std::find(v.begin(), v.
 bool is_wall(const GrainClasses& c, int t) {
   return contains(c.bottom_wall_types, t) || contains(c.top_wall_types, t) || contains(c.wall_types, t);
 }
-bool is_flow(const GrainClasses& c, int t) {
-  return !is_wall(c, t) && (c.flow_types.empty() || contains(c.flow_types, t));
-}
+
 
 unsigned char classify_type(const GrainClasses& c, int t, unsigned char flow_role, unsigned char bottom_role,
                             unsigned char top_role, unsigned char ignore_role) {
@@ -29,6 +27,10 @@ unsigned char classify_type(const GrainClasses& c, int t, unsigned char flow_rol
   return ignore_role;
 }
 }  // namespace
+
+bool is_flow(const GrainClasses& c, int t) {
+  return !is_wall(c, t) && (c.flow_types.empty() || contains(c.flow_types, t));
+}
 
 bool has_flowing_grains(const GrainClasses& c, const dump::Frame& f) {
   for (std::size_t i = 0; i < f.size(); ++i)

@@ -39,6 +39,8 @@ struct GrainClasses {
 // the flowing packing: give each wall its own type), or a frame without flowing grains.
 GrainClasses resolve_wall_types(const GrainClasses& c, const dump::Frame& first);
 
+// Whether grains of type t flow (not a wall type, and among flow_types when those are given).
+bool is_flow(const GrainClasses& c, int t);
 // Whether the frame has a grain of a flowing type (a pour's first frames have none).
 bool has_flowing_grains(const GrainClasses& c, const dump::Frame& f);
 

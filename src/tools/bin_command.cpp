@@ -104,6 +104,11 @@ class BinAnalysis final : public analysis::FrameAnalysis<LayerFrame> {
       throw core::InputError(first.header.where() + ": the inner cylinder's face (r = " + num(cs.grid.r_min) + ") is at or beyond " +
                              num(r_max) + ", the outer edge");
     if (cs.grid.n_r > 1'000'000) throw core::UsageError("more than 10^6 shells: check the shell width");
+    if (const auto bad = binning::theta_imbalance(first, cs.grid, cs.classes))
+      throw core::InputError(first.header.where() + ": not axisymmetric about the axis (" + num(cs.grid.axis.x0) + ", " + num(cs.grid.axis.y0) +
+                             "): the shell at r = " + num(bad->r / d) + " d holds " + std::to_string(bad->fewest) + " of its " +
+                             std::to_string(bad->grains) + " grains in its emptiest eighth of theta, against " + core::format("%.1f", bad->mean) +
+                             " in the mean eighth (a heap, or the axis off the centre): cylindrical shells would average over theta");
     bin_ = [b = binning::CylinderBinner(cs)](const dump::Frame& f) { return b.bin(f); };
     n_layers_ = cs.grid.n_r;
     io::LayerFileHeader h;

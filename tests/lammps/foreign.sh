@@ -19,7 +19,10 @@
 #              disks' chords on its mid-line summed from the dump here; in the settled bulk, sigma_zz
 #              equal to minus the weight per length of the disks above (their masses and g = 1 from the
 #              dump and the deck); the same dump as 3-D (--dimension 3) refused with one line.
-# Usage: foreign.sh FOREIGN_DECK_DIR BUILD_DIR WORKDIR [couette-y|tall-box|pour-flatwall|pour-2d ...]
+#   pour-drum  LAMMPS's examples/granular/in.pour.drum (lj units, a rotating drum half full, gravity across
+#              its axis): ngf-bin --cylinder about the drum's axis refuses it in one line (not axisymmetric:
+#              the heap leaves whole sectors of theta empty), and writes nothing.
+# Usage: foreign.sh FOREIGN_DECK_DIR BUILD_DIR WORKDIR [couette-y|tall-box|pour-flatwall|pour-2d|pour-drum ...]
 # (NGF_FOREIGN_REUSE=1 reuses a finished LAMMPS run in WORKDIR instead of running the deck again)
 set -euo pipefail
 fail() { echo "foreign $name: $*"; exit 1; }
@@ -137,6 +140,15 @@ main() {
         fail "--timesteps 2000: gave timesteps $(h5col sel.h5 /frames/timestep | tr '\n' ' ')"
       [ "$(h5attr sel.h5 frame_selection)" = "timesteps 2000:" ] || fail "frame_selection '$(h5attr sel.h5 frame_selection)'"
       echo "foreign $name: $empty empty frame skipped and said, grains per frame as the deck's ($(head -1 frames.txt | cut -f2) ... $(tail -1 frames.txt | cut -f2)), volume $vol sigma^3 (deck $want), rho_s 1, every label lj"
+      ;;
+    pour-drum)
+      rc=0
+      "$build/ngf-bin" -q --units lj --cylinder 15,15 dump.drum.txt -o shells.h5 2> bin.err || rc=$?
+      [ $rc -eq 1 ] || fail "ngf-bin exit $rc on a drum's heap, not 1: $(cat bin.err)"
+      [ "$(wc -l < bin.err)" -eq 1 ] && grep -q "dump.drum.txt:1: not axisymmetric about the axis (15, 15): the shell at r = .* grains in its emptiest eighth" bin.err ||
+        fail "not the one-line refusal: $(cat bin.err)"
+      [ ! -e shells.h5 ] || fail "a refused run left shells.h5"
+      echo "foreign $name: refused: $(cat bin.err)"
       ;;
     pour-2d)
       # the settled pile: the last 6 frames (timesteps 35000-40000, kinetic energy < 1e-3 of its peak)

@@ -266,3 +266,32 @@ TEST(CylinderCells, WallsByRadius) {
   c.wall_types = {2, 3, 4};
   EXPECT_THROW(resolve_cylinder_walls(c, {0, 0}, f), ngf::core::InputError);
 }
+
+// The axisymmetry guard: a uniform lattice annulus is even about its axis; the same with every grain below
+// y = 0 removed (a drum's heap, upside down) leaves four sectors empty; about an axis off the centre by a third of
+// the annulus' radius the shells near it are uneven too
+TEST(CylinderCells, ThetaImbalanceOfAHeap) {
+  auto f = lattice_frame(0, 0, 5, 20, 0.5, 0.45, 3, 3, [](double, double) { return std::array<double, 3>{}; }, no_stress);
+  GrainClasses c;
+  const CellGrid g = shells(0, 0, 5, 1, 15, 3).grid;
+  EXPECT_FALSE(theta_imbalance(f, g, c).has_value());
+  CellGrid off = g;
+  off.axis = {6, 0};
+  off.r_min = 0;
+  const auto o = theta_imbalance(f, off, c);
+  ASSERT_TRUE(o.has_value());
+  EXPECT_LT(o->fewest, o->mean - 5 * std::sqrt(o->mean));
+  ngf::dump::Frame half = f;
+  half.id.clear(), half.type.clear(), half.diameter.clear(), half.x.clear(), half.y.clear(), half.z.clear(), half.vx.clear(), half.vy.clear(),
+      half.vz.clear(), half.mass.clear();
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (f.y[i] > 0) {
+      half.id.push_back(f.id[i]), half.type.push_back(f.type[i]), half.diameter.push_back(f.diameter[i]), half.x.push_back(f.x[i]);
+      half.y.push_back(f.y[i]), half.z.push_back(f.z[i]), half.vx.push_back(0), half.vy.push_back(0), half.vz.push_back(0);
+      if (!f.mass.empty()) half.mass.push_back(f.mass[i]);
+    }
+  const auto h = theta_imbalance(half, g, c);
+  ASSERT_TRUE(h.has_value());
+  EXPECT_EQ(h->fewest, 0);
+  EXPECT_GT(h->grains, 200);
+}
