@@ -101,6 +101,7 @@ add_library(ngf
   src/io/accuracy_format.cpp
   src/io/accuracy_plan.cpp
   src/io/chain_ledger.cpp
+  src/io/ave_time_format.cpp
   src/study/cell_study.cpp
   src/study/sampling_goal.cpp
   src/study/long_status.cpp

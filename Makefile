@@ -57,8 +57,9 @@ demo: build
 	    -o $(DEMO)/hstop.tsv --report $(DEMO)/hstop-report.md --figures $(DEMO)/hstop && \
 	  echo "demo: $(DEMO)/hstop-report.md, $(DEMO)/hstop/hstop.png (h_stop: DEM against NGF and the local rheology)"; fi
 	@# the annulus (issue 45): the bundled annular flows' profiles against NGF in r (this fit and A) and the local rheology
-	@a=$$(ls data-samples/annulus/*.profile.tsv 2> /dev/null); if [ -n "$$a" ]; then \
-	  $(BUILD)/ngf-annulus --params $(DEMO)/parameters.tsv --headline $(DEMO)/headline.tsv $$a --report $(DEMO)/annulus.md \
+	@a=$$(ls data-samples/annulus/*.profile.tsv 2> /dev/null); set -f; if [ -n "$$a" ]; then \
+	  $(BUILD)/ngf-annulus --params $(DEMO)/parameters.tsv --headline $(DEMO)/headline.tsv $$a \
+	    $$(for p in $$a; do printf -- "--wall-torques %s/parts/torque.part-*.txt " $${p%.profile.tsv}; done) --report $(DEMO)/annulus.md \
 	    --figures $(DEMO)/annulus -o $(DEMO)/annulus.tsv && \
 	  echo "demo: $(DEMO)/annulus.md, $(DEMO)/annulus/annulus_omega.png (annular shear: DEM against NGF and the local rheology)"; fi
 	@if [ -f data-samples/systematics/cost.tsv ]; then \

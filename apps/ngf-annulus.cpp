@@ -22,6 +22,10 @@ int main(int argc, char** argv) {
       ->needs(headline);
   ngf::apps::add_output(app, o.output, "summary TSV (a row per flow)");
   app.add_option("--shells", o.shells, "every shell's values (TSV)");
+  app.add_option("--wall-torques", o.wall_torques,
+                 "per profile, in their order: its run's torque files (in.annulus's parts/torque.part-*.txt, a quoted pattern): "
+                 "LAMMPS's torque on each cylinder against the stress's")
+      ->allow_extra_args(false);  // one pattern per occurrence
   app.add_option("--report", o.report, "the comparison as Markdown");
   app.add_option("--figures", o.figures, "a directory for annulus_omega.png (omega and g against r/d) and its data");
   return ngf::apps::run_tool(app, "ngf-annulus", argc, argv, [&](const ngf::core::Provenance& prov) {

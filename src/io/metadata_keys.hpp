@@ -53,6 +53,7 @@ inline constexpr const char* inner_wall_r_m = "inner_wall_r_m";
 inline constexpr const char* torque_per_length_N = "torque_per_length_N";
 // in.annulus: the inner cylinder's face speed in V0 (core/material.hpp)
 inline constexpr const char* inner_surface_speed_V0 = "inner_surface_speed_V0";
+inline constexpr const char* length_z_m = "length_z_m";  // in.annulus: the periodic length along the axis
 inline constexpr const char* layer_width_m = "layer_width_m";
 inline constexpr const char* layer_width_d = "layer_width_d";
 inline constexpr const char* n_layers = "n_layers";

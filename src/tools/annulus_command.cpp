@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/interpolate.hpp"
+#include "dump/series.hpp"
 #include "io/atomic_file.hpp"
 #include "io/file_identity.hpp"
 #include "io/headline_format.hpp"
@@ -40,6 +41,32 @@ TailDecay fit_tail_decay(const std::vector<double>& r_d, const std::vector<doubl
   t.lambda_d = -1 / f.slope;
   t.lambda_se_d = f.slope_se / (f.slope * f.slope);
   return t;
+}
+
+WallTorques wall_torques(const std::vector<io::AveTimeFile>& parts, double length_z_m) {
+  if (parts.empty()) throw core::UsageError("no torque files");
+  if (!(length_z_m > 0)) throw core::InputError(parts.front().source + ": the run's length along the axis is not known (length_z_m)");
+  std::vector<double> in, out;
+  for (const auto& p : parts) {
+    const auto &a = p.column(io::ave_torque_inner), &b = p.column(io::ave_torque_outer);
+    double sa = 0, sb = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) sa += a[k], sb += b[k];
+    in.push_back(sa / static_cast<double>(a.size()) / length_z_m);
+    out.push_back(sb / static_cast<double>(b.size()) / length_z_m);
+  }
+  auto mean_se = [](const std::vector<double>& v, double& m, double& se) {
+    const double n = static_cast<double>(v.size());
+    m = 0;
+    for (double x : v) m += x / n;
+    double s2 = 0;
+    for (double x : v) s2 += (x - m) * (x - m);
+    se = v.size() > 1 ? std::sqrt(s2 / (n - 1) / n) : 0;
+  };
+  WallTorques w;
+  w.parts = parts.size();
+  mean_se(in, w.inner, w.inner_se);
+  mean_se(out, w.outer, w.outer_se);
+  return w;
 }
 
 namespace {
@@ -159,15 +186,25 @@ AnnulusFlow compare_annulus(const io::ProfileFile& prof, const rheology::MuI& mu
 
 }  // namespace
 
-AnnulusComparison compare_annuli(const std::vector<io::ProfileFile>& profiles, const rheology::MuI& mu, const rheology::Hyperbola& F, double A) {
+AnnulusComparison compare_annuli(const std::vector<io::ProfileFile>& profiles, const rheology::MuI& mu, const rheology::Hyperbola& F, double A,
+                                 const std::vector<std::vector<io::AveTimeFile>>& wall_torque_parts) {
   if (profiles.empty()) throw core::UsageError("no profiles given");
+  if (!wall_torque_parts.empty() && wall_torque_parts.size() != profiles.size())
+    throw core::UsageError("give the torque files of every profile's run, or of none (" + std::to_string(wall_torque_parts.size()) +
+                           " for " + std::to_string(profiles.size()) + " profiles)");
   io::require_one_dimension(profiles);
   AnnulusComparison c;
   c.A = A;
   c.mu = mu;
   c.F = F;
-  for (const auto& p : profiles) {
-    c.flows.push_back(compare_annulus(p, c.mu, c.F, A));
+  for (std::size_t i = 0; i < profiles.size(); ++i) {
+    c.flows.push_back(compare_annulus(profiles[i], c.mu, c.F, A));
+    if (!wall_torque_parts.empty()) {
+      const io::Table& t = profiles[i].table;
+      if (!t.meta.find(io::key::length_z_m))
+        throw core::InputError(profiles[i].source() + ": no length_z_m (the run's length along the axis, for the torque per length)");
+      c.flows.back().walls = wall_torques(wall_torque_parts[i], t.meta.number(io::key::length_z_m));
+    }
     c.all.merge(c.flows.back().pairs);
   }
   return c;
@@ -180,6 +217,8 @@ void run_annulus(const AnnulusOptions& opt, const core::Provenance& prov) {
   {
     io::RunFiles files{opt.profiles, {opt.output, opt.shells, opt.report}, {}};
     files.inputs.push_back(opt.parameters);
+    for (const auto& pattern : opt.wall_torques)
+      for (const auto& f : dump::expand_inputs({pattern})) files.inputs.push_back(f);
     if (!opt.headline.empty()) files.inputs.push_back(opt.headline);
     if (!opt.figures.empty()) files.output_dirs.push_back({opt.figures, {".dat", ".gp", ".png", ".log"}});
     io::refuse_outputs_onto_inputs(files);
@@ -199,7 +238,12 @@ void run_annulus(const AnnulusOptions& opt, const core::Provenance& prov) {
   }
   std::vector<io::ProfileFile> profiles;
   for (const auto& p : opt.profiles) profiles.push_back(io::read_profile(p));
-  AnnulusComparison c = compare_annuli(profiles, rheology::mu_i_from(pf), rheology::hyperbola_from(pf), A);
+  std::vector<std::vector<io::AveTimeFile>> torques;
+  for (const auto& pattern : opt.wall_torques) {
+    torques.emplace_back();
+    for (const auto& f : dump::expand_inputs({pattern})) torques.back().push_back(io::read_ave_time(f));
+  }
+  AnnulusComparison c = compare_annuli(profiles, rheology::mu_i_from(pf), rheology::hyperbola_from(pf), A, torques);
   c.parameters_source = pf.source;
   c.A_source = A_source;
   io::OutputSet outputs;  // the tables, report and figures together or none

@@ -9,10 +9,12 @@
 // compare_annuli fills the result from values; the renderers know no physics.
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/provenance.hpp"
+#include "io/ave_time_format.hpp"
 #include "io/parameters.hpp"
 #include "io/profile_format.hpp"
 #include "io/table.hpp"
@@ -40,6 +42,16 @@ struct TailDecay {
 // omega has no decay length: NaN, said in note)
 TailDecay fit_tail_decay(const std::vector<double>& r_d, const std::vector<double>& omega, const std::vector<double>& omega_se);
 
+// The torque per unit length LAMMPS sums on each cylinder (r x F of its grains, in.annulus's fix ave/time per
+// sampled part): the mean over the parts of each part's mean, over the run's length along the axis, and its
+// standard error from the parts' scatter (a part is 5 d of the inner face's travel: taken as independent).
+// Throws InputError naming the file for a run without the torque columns.
+struct WallTorques {
+  double inner = 0, inner_se = 0, outer = 0, outer_se = 0;  // N (per unit length: N m / m)
+  std::size_t parts = 0;
+};
+WallTorques wall_torques(const std::vector<io::AveTimeFile>& parts, double length_z_m);
+
 struct AnnulusFlow {
   std::string name, source, pde_log;
   double inner_speed_V0 = std::numeric_limits<double>::quiet_NaN();  // the metadata's, if any
@@ -52,6 +64,7 @@ struct AnnulusFlow {
   Pairs pairs;                   // over the compared shells
   LogStats omega_pde, omega_local;  // ln(omega_model/omega_dem) over the shells where omega is resolved
   TailDecay tail_dem, tail_ngf;
+  std::optional<WallTorques> walls;  // when the run's torque files are given
   bool tests_nonlocal() const { return tools::tests_nonlocal(pairs); }
 };
 
@@ -66,7 +79,9 @@ struct AnnulusComparison {
 
 // Throws InputError naming the file for a profile that is not of cylindrical shells, or whose interval holds
 // fewer than 3 shells.
-AnnulusComparison compare_annuli(const std::vector<io::ProfileFile>& profiles, const rheology::MuI& mu, const rheology::Hyperbola& F, double A);
+// wall_torque_parts: per profile, its run's torque files (empty: none given; else one entry per profile).
+AnnulusComparison compare_annuli(const std::vector<io::ProfileFile>& profiles, const rheology::MuI& mu, const rheology::Hyperbola& F, double A,
+                                 const std::vector<std::vector<io::AveTimeFile>>& wall_torque_parts = {});
 
 // renderers (tools/annulus_render.cpp): the per-flow summary, the shells of every flow, the Markdown report, and
 // the figures (omega(r) on a log scale with DEM, NGF and local, as Koval et al.'s; g(r) with the three fluidities);
@@ -81,6 +96,7 @@ struct AnnulusOptions {
   std::string parameters, headline, A_family = "all";
   double A = -1;  // < 0: from the headline
   std::string output = "-", shells, report, figures;
+  std::vector<std::string> wall_torques;  // per profile, in its order: a file pattern of its run's torque files
 };
 void run_annulus(const AnnulusOptions& opt, const core::Provenance& prov);
 

@@ -38,13 +38,16 @@ io::Table annulus_summary_table(const AnnulusComparison& c) {
                        "F(Phi) dv/d), RMS ln(omega_x/omega_dem) where omega is resolved, the tail's decay length of omega beyond the "
                        "yield radius (DEM, weighted by its errors; NGF at the same shells) and whether the PDE beats both baselines; "
                        "r_yield_d, lambda_* and inner_speed_V0 are 0 where there is none (yield_in_interval, tail_fitted 0; no speed in "
-                       "the metadata)");
+                       "the metadata); torque_*_lammps: r x F on each cylinder per unit length from the run's torque files (torque_parts "
+                       "of them; 0 when none were given), beside torque_per_length, the stress's 2 pi r^2 sigma_rt");
   t.columns = {{"flow_index", "1"},        {"inner_speed_V0", "1"},    {"I_inner", "1"},           {"mu_inner", "1"},
                {"mu_outer", "1"},          {"r0_d", "1"},              {"r1_d", "1"},              {"r_yield_d", "1"},
                {"torque_per_length", "N"}, {"shells_compared", "1"},   {"rms_ln_op_pde", "1"},     {"rms_ln_op_local", "1"},
                {"rms_ln_op_line", "1"},    {"rms_ln_op_micro", "1"},   {"rms_ln_omega_pde", "1"},  {"rms_ln_omega_local", "1"},
                {"tail_shells", "1"},       {"tail_fitted", "1"},       {"lambda_dem_d", "1"},      {"lambda_dem_se_d", "1"},
-               {"lambda_ngf_d", "1"},      {"yield_in_interval", "1"}, {"tests_nonlocal", "1"}};
+               {"lambda_ngf_d", "1"},      {"yield_in_interval", "1"}, {"tests_nonlocal", "1"},
+               {"torque_inner_lammps", "N"}, {"torque_inner_lammps_se", "N"}, {"torque_outer_lammps", "N"},
+               {"torque_outer_lammps_se", "N"}, {"torque_parts", "1"}};
   t.data.assign(t.columns.size(), {});
   for (std::size_t i = 0; i < c.flows.size(); ++i) {
     const AnnulusFlow& f = c.flows[i];
@@ -57,7 +60,9 @@ io::Table annulus_summary_table(const AnnulusComparison& c) {
                         f.pairs.op_line.rms(), f.pairs.op_micro.rms(), f.omega_pde.rms(), f.omega_local.rms(),
                         static_cast<double>(f.tail_dem.shells), fitted ? 1.0 : 0.0, fitted ? f.tail_dem.lambda_d : 0.0,
                         fitted ? f.tail_dem.lambda_se_d : 0.0, fitted ? f.tail_ngf.lambda_d : 0.0, std::isfinite(f.r_yield_d) ? 1.0 : 0.0,
-                        f.tests_nonlocal() ? 1.0 : 0.0};
+                        f.tests_nonlocal() ? 1.0 : 0.0,
+                        f.walls ? f.walls->inner : 0.0, f.walls ? f.walls->inner_se : 0.0, f.walls ? f.walls->outer : 0.0,
+                        f.walls ? f.walls->outer_se : 0.0, f.walls ? static_cast<double>(f.walls->parts) : 0.0};
     for (std::size_t k = 0; k < t.columns.size(); ++k) t.data[k].push_back(v[k]);
     t.row_line.push_back(0);
   }
@@ -103,6 +108,18 @@ std::string annulus_report(const AnnulusComparison& c) {
          " | " + f3(f.pairs.op_local.rms()) + " (" + std::to_string(f.pairs.local_zero) + " zero) | " + f3(f.pairs.op_line.rms()) + " | " +
          f3(f.pairs.op_micro.rms()) + " | " + f3(f.omega_pde.rms()) + " | " + f3(f.omega_local.rms()) + " | " + lambda_text(f.tail_dem) +
          " | " + lambda_text(f.tail_ngf) + " | " + (f.tests_nonlocal() ? "yes" : "no") + " |\n";
+  bool any_walls = false;
+  for (const AnnulusFlow& f : c.flows) any_walls = any_walls || f.walls.has_value();
+  if (any_walls) {
+    r += "\nThe torque per unit length (N): from the stress, 2 pi r^2 sigma_rt fitted over the shells (ngf-average's balance "
+         "check), and LAMMPS's r x F on each cylinder's grains (the mean over the sampled parts, its error from their scatter); "
+         "in steady flow the three agree, the outer's with the opposite sign.\n\n| flow | stress | inner cylinder | outer cylinder | parts |\n|---|---|---|---|---|\n";
+    for (const AnnulusFlow& f : c.flows) {
+      if (!f.walls) continue;
+      r += "| " + f.name + " | " + g3(f.torque_per_length) + " | " + g3(f.walls->inner) + " +- " + g3(f.walls->inner_se) + " | " +
+           g3(f.walls->outer) + " +- " + g3(f.walls->outer_se) + " | " + std::to_string(f.walls->parts) + " |\n";
+    }
+  }
   r += "\nAll flows: RMS ln(g_op/g_pde) " + f3(c.all.op_pde.rms()) + ", local " + f3(c.all.op_local.rms()) + ", line " +
        f3(c.all.op_line.rms()) + ", F(Phi) dv/d " + f3(c.all.op_micro.rms()) + " over " + std::to_string(c.all.op_pde.n) +
        " shells. **Verdict**: the PDE " + (tests_nonlocal(c.all) ? "beats" : "does not beat") +

@@ -7,7 +7,8 @@
 # so far, no strain rule: the creeping tail never reaches a strain of 25, and it is what is measured; the wall
 # exclusion 2 d, and 4 d, the planar families', as the analysis choice's spread in OUT/exclusion-4d); a run
 # still sampling is marked interim in its profile's name in the report (its metadata say how many parts).
-# Then ngf-annulus on the bundled profiles: OUT/annulus.tsv, shells.tsv, README.md, figures in OUT/figures.
+# Then ngf-annulus on the bundled profiles, with each run's torque files (LAMMPS's torque on each cylinder against
+# the stress's): OUT/annulus.tsv, shells.tsv, README.md, figures in OUT/figures.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -15,7 +16,7 @@ usage="usage: analyse.sh BUILD PARAMS HEADLINE OUT"
 build=$(cd "${1:?$usage}" && pwd) params=${2:?$usage} headline=${3:?$usage} out=${4:?$usage}
 data=${ANNULUS_DATA:-$root/data-samples/annulus}
 mkdir -p "$out/exclusion-4d"
-profiles=() wide=()
+profiles=() wide=() torques=()
 while IFS=$'\t' read -r id _ _; do
   case $id in ''|'#'*) continue ;; esac
   ls "$data/$id"/parts/part-*.bins.h5 > /dev/null 2>&1 || { echo "analyse.sh: $id: no sampled parts yet" >&2; continue; }
@@ -24,9 +25,10 @@ while IFS=$'\t' read -r id _ _; do
   "$build/ngf-average" -q --min-strain 0 --wall-exclusion 4 --check-equilibrium "$data/$id"/parts/part-*.bins.h5 -o "$out/exclusion-4d/$id.profile.tsv"
   echo "analyse.sh: $id ($state): $data/$id.profile.tsv"
   profiles+=("$data/$id.profile.tsv") wide+=("$out/exclusion-4d/$id.profile.tsv")
+  torques+=(--wall-torques "$data/$id/parts/torque.part-*.txt")
 done < "$here/runs.tsv"
 [ ${#profiles[@]} -gt 0 ] || { echo "analyse.sh: no run has sampled parts" >&2; exit 1; }
-"$build/ngf-annulus" --params "$params" --headline "$headline" "${profiles[@]}" --shells "$out/shells.tsv" --report "$out/README.md" \
+"$build/ngf-annulus" --params "$params" --headline "$headline" "${profiles[@]}" "${torques[@]}" --shells "$out/shells.tsv" --report "$out/README.md" \
   --figures "$out/figures" -o "$out/annulus.tsv"
 "$build/ngf-annulus" --params "$params" --headline "$headline" "${wide[@]}" --report "$out/exclusion-4d/README.md" -o "$out/exclusion-4d/annulus.tsv"
 echo "analyse.sh: $out/README.md, $out/figures/annulus_omega.png (and the 4 d exclusion in $out/exclusion-4d)"

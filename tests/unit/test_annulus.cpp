@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+
+#include "core/error.hpp"
+#include "io/ave_time_format.hpp"
 
 #include "io/profile_format.hpp"
 #include "rheology/laws.hpp"
@@ -95,4 +99,35 @@ TEST(AnnulusComparison, ASyntheticAnnulus) {
   planar.source = "planar";
   planar.meta = {{"profile_format", io::profile_format_tag}, {"d_m", "0.001"}};
   EXPECT_THROW(tools::compare_annuli({io::read_profile(std::move(planar))}, mu_law, rheology::paper_hyperbola, 0.44), core::InputError);
+}
+
+// LAMMPS's fix ave/time file read by its names; the torques per length as the mean of the parts' means over L,
+// their error from the parts' scatter: parts with means (-2, -4) and (3, 5) N m over L = 0.5 m give -6 +- 2 and
+// 8 +- 2 N; a file with a row of another width, without its header, or without the torques is refused
+TEST(AnnulusTorques, ThePartsMeansOverTheLength) {
+  const std::string dir = ::testing::TempDir();
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::FILE* f = std::fopen((dir + "/" + name).c_str(), "w");
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+    return dir + "/" + name;
+  };
+  const std::string head = "# Time-averaged data for fix torques\n# TimeStep v_P_outer c_r_outer c_torque_inner c_torque_outer\n";
+  const auto a = io::read_ave_time(write("t1.txt", head + "100 60 0.016 -1 2\n200 61 0.016 -3 4\n"));
+  const auto b = io::read_ave_time(write("t2.txt", head + "300 62 0.016 -4 5\n400 63 0.016 -4 5\n"));
+  EXPECT_EQ(a.rows(), 2u);
+  EXPECT_EQ(a.column("v_P_outer"), (std::vector<double>{60, 61}));
+  const tools::WallTorques w = tools::wall_torques({a, b}, 0.5);
+  EXPECT_DOUBLE_EQ(w.inner, -6);
+  EXPECT_DOUBLE_EQ(w.outer, 8);
+  // the parts' means per length: -4 and -8, 6 and 10: standard deviation 2 sqrt 2, over sqrt 2
+  EXPECT_DOUBLE_EQ(w.inner_se, 2);
+  EXPECT_DOUBLE_EQ(w.outer_se, 2);
+  EXPECT_EQ(w.parts, 2u);
+  EXPECT_THROW(io::read_ave_time(write("t3.txt", head + "100 60 0.016 -1\n")), core::InputError);
+  EXPECT_THROW(io::read_ave_time(write("t4.txt", "100 60 0.016 -1 2\n")), core::InputError);
+  EXPECT_THROW(io::read_ave_time(write("t5.txt", head)), core::InputError);
+  const auto c = io::read_ave_time(write("t6.txt", "# TimeStep v_x\n1 2\n"));
+  EXPECT_THROW(tools::wall_torques({c}, 1), core::InputError);
+  EXPECT_THROW(tools::wall_torques({a}, 0), core::InputError);
 }
