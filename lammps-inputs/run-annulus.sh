@@ -20,7 +20,7 @@
 # leg's CPU time is a line of OUTDIR/ledger.tsv (run-flow.sh's format: stage 3 the packing and press, 4 the
 # approach, 5 sampling, 6 done).
 # Exit 0 when done (OUTDIR/.done), 75 when stopped (SIGTERM, SIGINT, SIGHUP: call again to resume), 2 for a
-# usage error, 1 for a failure.
+# usage error, 1 for a failure. The flow's name (its metadata's, meta.NAME.txt) is OUTDIR's last component.
 set -euo pipefail
 main() {
   vi=${1:-} out=${2:-}
@@ -32,7 +32,6 @@ main() {
   here=$(cd "$(dirname "$0")" && pwd)
   # shellcheck source=chain-lib.sh
   . "$here/chain-lib.sh"
-  flow=annulus
   die() { echo "run-annulus.sh: $out: $1" >&2; exit "${2:-2}"; }
   [ -n "${NGF_BIN:-}" ] && [ -x "$NGF_BIN" ] || die "NGF_BIN must name ngf-bin (each sampled part becomes layer data at once)"
   stop_asked=0 child=
@@ -40,6 +39,8 @@ main() {
   trap stop TERM INT HUP
   mkdir -p "$out/chain" "$out/parts"
   out=$(cd "$out" && pwd)
+  # the flow's name, in its metadata and every file made from it: the run directory's
+  flow=$(basename "$out")
   chain_lock "$out" || die "another run-annulus.sh is running in $out (chain/lock)"
   plan() { awk -v k="$1" '$1 == k {print $2}' "$out/chain/plan"; }
   [ ! -f "$out/.done" ] || { echo "run-annulus.sh: $out: done ($out/.done)"; exit 0; }

@@ -77,6 +77,9 @@ add_test(NAME hstop-bisection COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/hstop.
 # the cell study's verdicts (studies/cell/analyse.sh) on made-up runs of the long chute-fv-90's parts whose
 # shifts are known: its own parts (every shift 0), its later half against its earlier, core.md's bins and
 # their jackknife errors (~6 min: 30 jackknife headlines of ~8 s)
+# the annulus study over its committed chains: physics of steady annular flow and the bundled numbers
+add_test(NAME annulus-study COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/annulus-study.sh ${PROJECT_SOURCE_DIR}
+         $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/annulus-study)
 add_test(NAME cell-study COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/cell-study.sh ${PROJECT_SOURCE_DIR}
          $<TARGET_FILE_DIR:ngf-average> ${CMAKE_CURRENT_BINARY_DIR}/tmp/cell-study)
 set_tests_properties(cell-study PROPERTIES TIMEOUT 1800)

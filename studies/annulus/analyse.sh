@@ -14,19 +14,20 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 usage="usage: analyse.sh BUILD PARAMS HEADLINE OUT"
 build=$(cd "${1:?$usage}" && pwd) params=${2:?$usage} headline=${3:?$usage} out=${4:?$usage}
-data=${ANNULUS_DATA:-$root/data-samples/annulus}
-mkdir -p "$out/exclusion-4d"
+# (ANNULUS_RUNS, ANNULUS_DATA, ANNULUS_BUNDLE name other runs, chains and a directory for the profiles; its test does)
+runs=${ANNULUS_RUNS:-$here/runs.tsv} data=${ANNULUS_DATA:-$root/data-samples/annulus} bundle=${ANNULUS_BUNDLE:-$root/data-samples/annulus}
+mkdir -p "$out/exclusion-4d" "$bundle"
 profiles=() wide=() torques=()
 while IFS=$'\t' read -r id _ _; do
   case $id in ''|'#'*) continue ;; esac
   ls "$data/$id"/parts/part-*.bins.h5 > /dev/null 2>&1 || { echo "analyse.sh: $id: no sampled parts yet" >&2; continue; }
   state=done; [ -f "$data/$id/.done" ] || state=interim
-  "$build/ngf-average" -q --min-strain 0 --wall-exclusion 2 --check-equilibrium "$data/$id"/parts/part-*.bins.h5 -o "$data/$id.profile.tsv"
+  "$build/ngf-average" -q --min-strain 0 --wall-exclusion 2 --check-equilibrium "$data/$id"/parts/part-*.bins.h5 -o "$bundle/$id.profile.tsv"
   "$build/ngf-average" -q --min-strain 0 --wall-exclusion 4 --check-equilibrium "$data/$id"/parts/part-*.bins.h5 -o "$out/exclusion-4d/$id.profile.tsv"
-  echo "analyse.sh: $id ($state): $data/$id.profile.tsv"
-  profiles+=("$data/$id.profile.tsv") wide+=("$out/exclusion-4d/$id.profile.tsv")
+  echo "analyse.sh: $id ($state): $bundle/$id.profile.tsv"
+  profiles+=("$bundle/$id.profile.tsv") wide+=("$out/exclusion-4d/$id.profile.tsv")
   torques+=(--wall-torques "$data/$id/parts/torque.part-*.txt")
-done < "$here/runs.tsv"
+done < "$runs"
 [ ${#profiles[@]} -gt 0 ] || { echo "analyse.sh: no run has sampled parts" >&2; exit 1; }
 "$build/ngf-annulus" --params "$params" --headline "$headline" "${profiles[@]}" "${torques[@]}" --shells "$out/shells.tsv" --report "$out/README.md" \
   --figures "$out/figures" -o "$out/annulus.tsv"

@@ -18,19 +18,19 @@ rm -rf "$work" && mkdir -p "$work" && cd "$work"
 # sampled parts, each a process resumed from the one before's checkpoint (whose torques in.annulus checks)
 rc=0
 STEPS_PACK=40000 STEPS_PRESS=30000 APPROACH_TRAVEL_D=6 PART_TRAVEL_D=2 GOAL_TRAVEL_D=4 PART_FRAMES=5 NGF_BIN="$build/ngf-bin" \
-  "$src/lammps-inputs/run-annulus.sh" 0.3 run -var Ri_d 6 -var Ro_d 14 > chain.out 2>&1 || rc=$?
+  "$src/lammps-inputs/run-annulus.sh" 0.3 annulus -var Ri_d 6 -var Ro_d 14 > chain.out 2>&1 || rc=$?
 [ $rc -eq 0 ] || fail "the chain failed (exit $rc): $(tail -2 chain.out)"
-legs=$(awk '!/^#/' run/ledger.tsv | wc -l)
-[ "$legs" -eq 6 ] || fail "$legs legs in the ledger, not 6 (press, 3 approach, 2 sampled): $(cat run/ledger.tsv)"
-[ "$(for f in run/log.leg-*.lammps.zst; do zstd -dcq "$f"; done | grep -c '^CONTINUITY')" -eq 5 ] || fail "not 5 checkpoints read back as written"
-[ ! -e run/parts/dump.part-0001.txt.zst ] && [ -s run/parts/part-0002.bins.h5 ] || fail "the parts are not layer data"
+legs=$(awk '!/^#/' annulus/ledger.tsv | wc -l)
+[ "$legs" -eq 6 ] || fail "$legs legs in the ledger, not 6 (press, 3 approach, 2 sampled): $(cat annulus/ledger.tsv)"
+[ "$(for f in annulus/log.leg-*.lammps.zst; do zstd -dcq "$f"; done | grep -c '^CONTINUITY')" -eq 5 ] || fail "not 5 checkpoints read back as written"
+[ ! -e annulus/parts/dump.part-0001.txt.zst ] && [ -s annulus/parts/part-0002.bins.h5 ] || fail "the parts are not layer data"
 # a resumed process whose pair style lost the contact history is refused (the torques across the checkpoint)
-ck=$(ls run/chain/ckpt_*.state.lmp | tail -1) && ck=${ck%.state.lmp}
-(cd run && lmp -in deck/in.annulus -log ../drop.log -screen none -var deckdir deck -var outdir /tmp -var Vi_V0 0.3 -var Ri_d 6 -var Ro_d 14 \
+ck=$(ls annulus/chain/ckpt_*.state.lmp | tail -1) && ck=${ck%.state.lmp}
+(cd annulus && lmp -in deck/in.annulus -log ../drop.log -screen none -var deckdir deck -var outdir /tmp -var Vi_V0 0.3 -var Ri_d 6 -var Ro_d 14 \
    -var resume "chain/$(basename "$ck")" -var steps_flow 10 -var steps_sample 0 -var test_drop_history 1 > /dev/null) &&
   fail "a resume without the contact history ran on"
 grep -q "^ERROR: the state read from .* is not the one written" drop.log || fail "the lost history was not the error: $(grep -m1 ERROR drop.log)"
-cd run
+cd annulus
 "$build/ngf-average" -q --min-strain 0 --check-equilibrium parts/part-*.bins.h5 -o profile.tsv 2> average.err || rc=$?
 [ $rc -eq 0 ] || fail "the balance check failed (exit $rc): $(cat average.err)"
 meta() { awk -v k="$1" '$1 == k && $2 == "=" {print $3}' meta.annulus.txt; }
