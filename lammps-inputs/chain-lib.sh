@@ -100,3 +100,30 @@ chain_next_leg() {
 chain_ledger_header() {
   [ -s "$1/ledger.tsv" ] || printf '#leg\tstarted_utc\thost\tnp\tstart_stage\tstart_part\tend_stage\tend_part\twall_s\tcpu_s\texit\n' > "$1/ledger.tsv"
 }
+
+# The drivers that run one segment per lmp process, each ending with a checkpoint (run-incline.sh, run-annulus.sh):
+
+# N: every sampled part up to N has its layer data (a leg cut after its checkpoint but before the conversion
+# leaves the part's dump: converted here by deck/part-done.sh); prints why and returns 1 when one cannot be
+chain_convert_parts() {
+  local k
+  for ((k = 1; k <= $1; k++)); do
+    [ -s "$(printf 'parts/part-%04d.bins.h5' "$k")" ] || deck/part-done.sh "$k" 0 > /dev/null 2>&1 ||
+      { echo "part $k: $(cat chain/hook_failed 2> /dev/null || echo 'part-done.sh failed')"; return 1; }
+  done
+}
+
+# LEGNAME RC CKPT SERIAL: a leg that was to end with checkpoint CKPT (chain/ckpt_NNNNNN, number SERIAL + 1) and whose
+# lmp exited RC; prints why and returns 1 when lmp failed (the log's first ERROR line, else its last) or the
+# checkpoint is not the newest intact one; else removes the checkpoint before the one before (the one before is
+# kept: a damaged newest one falls back on it)
+chain_check_segment_leg() {
+  local name=$1 rc=$2 ckpt=$3 serial=$4 text
+  if [ "$rc" -ne 0 ]; then
+    text=$(zstd -dcq "log.$name.lammps.zst" 2> /dev/null || cat "log.$name.lammps" 2> /dev/null || true)
+    echo "$name: lmp exited $rc: $(grep -m1 '^ERROR' <<<"$text" || tail -1 <<<"$text")"
+    return 1
+  fi
+  [ "$(chain_latest_checkpoint .)" = "${ckpt#chain/}" ] || { echo "$name ended without its checkpoint $ckpt"; return 1; }
+  rm -f "$(printf 'chain/ckpt_%06d' $((serial - 1))).restart.bin" "$(printf 'chain/ckpt_%06d' $((serial - 1))).state.lmp"
+}

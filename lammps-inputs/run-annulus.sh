@@ -87,7 +87,6 @@ main() {
     printf '# checkpoint %s damaged (restart missing, cut short or not its checksum): set aside as chain/*.damaged\n' "$damaged" >> "$out/ledger.tsv"
     echo "run-annulus.sh: $out: checkpoint $damaged damaged: set aside, resuming from $resume" >&2; }
   cd "$out"
-  log() { zstd -dcq "log.$legname.lammps.zst" 2> /dev/null || cat "log.$legname.lammps"; }  # the current leg's log
 
   while :; do
     [ "$stop_asked" -eq 0 ] || { echo "run-annulus.sh: $out: stopped; run again to resume" >&2; exit 75; }
@@ -97,12 +96,8 @@ main() {
       done_steps=$(chain_state_value "chain/$resume.state.lmp" chain_approach_steps)
       done_part=$(chain_state_value "chain/$resume.state.lmp" chain_part)
     fi
-    # the sampled parts done so far must all have their layer data (a leg cut after its checkpoint but
-    # before the conversion leaves the part's dump: converted here)
-    for ((k = 1; k <= done_part; k++)); do
-      [ -s "$(printf 'parts/part-%04d.bins.h5' "$k")" ] || deck/part-done.sh "$k" 0 > /dev/null 2>&1 ||
-        die "part $k: $(cat chain/hook_failed 2> /dev/null || echo 'part-done.sh failed')" 1
-    done
+    # the sampled parts done so far must all have their layer data (chain-lib.sh)
+    why=$(chain_convert_parts "$done_part") || die "$why" 1
     if [ "$done_part" -ge "$n_parts" ]; then
       touch .done
       echo "run-annulus.sh: $out: done: $n_parts parts of $(plan part_travel_d) d sampled after $(plan approach_travel_d) d of approach"
@@ -135,17 +130,8 @@ main() {
       "$end_stage" "$end_part" "$leg_wall" "$leg_cpu" "$rc" >> ledger.tsv
     zstd -q -19 --rm -f "log.$legname.lammps" -o "log.$legname.lammps.zst" 2> /dev/null || true
     [ "$stop_asked" -eq 0 ] || { echo "run-annulus.sh: $out: $legname stopped (exit $rc); run again to resume" >&2; exit 75; }
-    if [ "$rc" -ne 0 ]; then
-      die "$legname: lmp exited $rc: $(log | grep -m1 '^ERROR' || log | tail -1)" 1
-    fi
-    [ "$cur" = "${ckpt#chain/}" ] || die "$legname ended without its checkpoint $ckpt" 1
-    # the checkpoint before this one is kept (a damaged newest one falls back on it), older ones removed
-    old=$(printf 'chain/ckpt_%06d' $((serial - 1)))
-    rm -f "$old.restart.bin" "$old.state.lmp"
-    # a sampled part: its layer data now (the dump removed)
-    if [ "$end_part" -gt "$done_part" ]; then
-      deck/part-done.sh "$end_part" 0 > /dev/null 2>&1 || die "part $end_part: $(cat chain/hook_failed 2> /dev/null || echo 'part-done.sh failed')" 1
-    fi
+    why=$(chain_check_segment_leg "$legname" "$rc" "$ckpt" "$serial") || die "$why" 1
+    # (a sampled part becomes layer data at the top of the loop)
   done
 }
 

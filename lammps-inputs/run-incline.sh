@@ -105,12 +105,8 @@ main() {
       done_steps=$(chain_state_value "chain/$resume.state.lmp" chain_approach_steps)
       done_part=$(chain_state_value "chain/$resume.state.lmp" chain_part)
     fi
-    # the sampled parts done so far must all have their layer data (a leg cut after its checkpoint but
-    # before the conversion leaves the part's dump: converted here)
-    for ((k = 1; k <= done_part; k++)); do
-      [ -s "$(printf 'parts/part-%04d.bins.h5' "$k")" ] || deck/part-done.sh "$k" 0 > /dev/null 2>&1 ||
-        die "part $k: $(cat chain/hook_failed 2> /dev/null || echo 'part-done.sh failed')" 1
-    done
+    # the sampled parts done so far must all have their layer data (chain-lib.sh)
+    why=$(chain_convert_parts "$done_part") || die "$why" 1
     if [ "$done_part" -ge "$n_parts" ]; then
       touch .done
       echo "run-incline.sh: $flow: done: $n_parts parts of $(plan part_tau) tau sampled after $(plan approach_tau) tau of approach"
@@ -140,13 +136,7 @@ main() {
     # an approach leg's log is long (a run of check_every steps at a time, each with its statistics): packed
     zstd -q -19 --rm -f "log.$legname.lammps" -o "log.$legname.lammps.zst" 2> /dev/null || true
     [ "$stop_asked" -eq 0 ] || { echo "run-incline.sh: $flow: $legname stopped (exit $rc); run again to resume" >&2; exit 75; }
-    if [ "$rc" -ne 0 ]; then
-      die "$legname: lmp exited $rc: $(log | grep -m1 '^ERROR' || log | tail -1)" 1
-    fi
-    [ "$cur" = "${ckpt#chain/}" ] || die "$legname ended without its checkpoint $ckpt" 1
-    # the checkpoint before this one is kept (a damaged newest one falls back on it), older ones removed
-    old=$(printf 'chain/ckpt_%06d' $((serial - 1)))
-    rm -f "$old.restart.bin" "$old.state.lmp"
+    why=$(chain_check_segment_leg "$legname" "$rc" "$ckpt" "$serial") || die "$why" 1
     if log | grep -qE '^(STOPPED|UNDECIDED)'; then
       die "not a steady flow: $(log | grep -m1 -E '^(STOPPED|UNDECIDED)')" 3
     fi

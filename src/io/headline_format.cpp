@@ -28,4 +28,11 @@ void write_headline(const std::string& path, ParameterFile table, const std::str
   write_parameters(path, table, prov);
 }
 
+Parameter headline_A_of(const HeadlineFile& h, const std::string& family) {
+  const std::string name = headline_A(family);
+  for (const auto& p : h.table.parameters)
+    if (p.name == name) return p;
+  throw core::InputError(h.table.source + ": no " + name + " (the families with an A: planar, gravity, chute, all)");
+}
+
 }  // namespace ngf::io

@@ -35,5 +35,8 @@ struct HeadlineFile {
 // Throws InputError naming the file when it is not a headline file.
 HeadlineFile read_headline(const std::string& path);
 void write_headline(const std::string& path, ParameterFile table, const std::string& label, const core::Provenance& prov);
+// A headline's best-fit A of a family (planar, gravity, chute, all) and its standard error, by its name A_<family>.
+// Throws InputError naming the file when it has none.
+Parameter headline_A_of(const HeadlineFile& h, const std::string& family);
 
 }  // namespace ngf::io

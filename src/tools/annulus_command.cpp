@@ -227,14 +227,9 @@ void run_annulus(const AnnulusOptions& opt, const core::Provenance& prov) {
   double A = opt.A;
   std::string A_source = "given";
   if (!opt.headline.empty()) {
-    const io::HeadlineFile h = io::read_headline(opt.headline);
-    const std::string name = io::headline_A(opt.A_family);
-    const io::Parameter* a = nullptr;
-    for (const auto& p : h.table.parameters)
-      if (p.name == name) a = &p;
-    if (!a) throw core::InputError(opt.headline + ": no " + name + " (the families with an A: planar, gravity, chute, all)");
-    A = a->value;
-    A_source = name + " = " + core::format("%.4f", a->value) + " +- " + core::format("%.4f", a->standard_error) + " of " + opt.headline;
+    const io::Parameter a = io::headline_A_of(io::read_headline(opt.headline), opt.A_family);
+    A = a.value;
+    A_source = a.name + " = " + core::format("%.4f", a.value) + " +- " + core::format("%.4f", a.standard_error) + " of " + opt.headline;
   }
   std::vector<io::ProfileFile> profiles;
   for (const auto& p : opt.profiles) profiles.push_back(io::read_profile(p));

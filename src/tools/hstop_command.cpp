@@ -293,12 +293,9 @@ void run_hstop(const HstopOptions& opt, const core::Provenance& prov) {
     if (!st.A.empty()) throw core::UsageError("A given twice: by value and by a headline");
     const io::HeadlineFile h = io::read_headline(opt.headline);
     const std::string name = io::headline_A(opt.A_family);
-    const io::Parameter* a = nullptr;
-    for (const auto& p : h.table.parameters)
-      if (p.name == name) a = &p;
-    if (!a) throw core::InputError(opt.headline + ": no " + name + " (the families with an A: planar, gravity, chute, all)");
-    st.A = {a->value};
-    st.A_se = a->standard_error;
+    const io::Parameter a = io::headline_A_of(h, opt.A_family);
+    st.A = {a.value};
+    st.A_se = a.standard_error;
     A_source = name + " of " + opt.headline;
     for (const char* fam : {"planar", "gravity", "chute", "all"}) {
       const std::string other = io::headline_A(fam);
