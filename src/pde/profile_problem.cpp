@@ -128,7 +128,7 @@ ProfileSolution solve_profile(const io::ProfileFile& pf, const Material& m, cons
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   // the velocity the model predicts: dv/dz = sign(sigma_xz) g mu from the bottom of the interval; across
-  // shells the angular velocity, d omega/dr = sign(sigma_rt) g mu / r from the innermost node
+  // shells the angular velocity, d omega/dr = sign(sigma_rt) g mu / r from the outermost node
   const std::size_t n = pr.z.size();
   std::vector<double> v(n), vdem(n), gdem(n), sx(n), rate(n);
   const auto vl = sub(vx), gl = sub(g), sl = sub(sxz);
@@ -150,11 +150,15 @@ ProfileSolution solve_profile(const io::ProfileFile& pf, const Material& m, cons
     sx[i] = core::interpolate(zl, sl, pr.z[i]);
     rate[i] = s.g[i] * pr.mu[i];
   }
-  v[0] = vdem[0];
   auto slope = [&](std::size_t i) { return std::copysign(rate[i], sx[i]) / (shells ? pr.z[i] : 1.0); };
-  for (std::size_t i = 1; i < n; ++i) {
-    const double r0 = slope(i - 1), r1 = slope(i);
-    v[i] = v[i - 1] + 0.5 * (r0 + r1) * (pr.z[i] - pr.z[i - 1]);
+  if (shells) {
+    // across shells from the outermost node inwards (issue 45): the creeping tail's omega is then the model's
+    // own decay from the DEM's omega at the outer end, not what is left of the inner wall's after the whole gap
+    v[n - 1] = vdem[n - 1];
+    for (std::size_t i = n - 1; i-- > 0;) v[i] = v[i + 1] - 0.5 * (slope(i) + slope(i + 1)) * (pr.z[i + 1] - pr.z[i]);
+  } else {
+    v[0] = vdem[0];
+    for (std::size_t i = 1; i < n; ++i) v[i] = v[i - 1] + 0.5 * (slope(i - 1) + slope(i)) * (pr.z[i] - pr.z[i - 1]);
   }
 
   ProfileSolution ps;

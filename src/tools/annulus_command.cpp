@@ -104,13 +104,12 @@ AnnulusFlow compare_annulus(const io::ProfileFile& prof, const rheology::MuI& mu
   std::vector<double> nloc = ps.solution.g_local;
   f.r0_d = nr.front() / d;
   f.r1_d = nr.back() / d;
-  // omega from the outer end inwards: NGF's from the DEM's omega there, the local one from 0 (it is 0 beyond
-  // the yield radius); the sign of the DEM's rotation
+  // omega from the outer end inwards: NGF's from the DEM's omega there (the PDE's own, pde/profile_problem), the
+  // local one from 0 (it is 0 beyond the yield radius), in the sense of the DEM's rotation
   const double s = core::interpolate(r, omega, nr.front()) < 0 ? -1 : 1;
   const double omega_end = std::abs(core::interpolate(r, omega, nr.back()));
-  std::vector<double> w_pde = pde::angular_velocity(nr, ng, ps.problem.mu, omega_end);
+  const std::vector<double>& w_pde = ps.velocity_pde;
   std::vector<double> w_loc = pde::angular_velocity(nr, nloc, ps.problem.mu, 0);
-  for (auto& x : w_pde) x *= s;
   for (auto& x : w_loc) x *= s;
 
   std::vector<double> r_d_all;

@@ -173,7 +173,7 @@ TEST(AScan, AProfileMadeAtAKnownAGivesItBack) {
 }
 
 // a profile of cylindrical shells (issue 45): solve_profile takes the radial Laplacian and integrates the
-// angular velocity, d omega/dr = sign(sigma_rt) g mu / r from the innermost node. mu(r) = mu_i (R_i/r)^2 at a
+// angular velocity, d omega/dr = sign(sigma_rt) g mu / r from the outermost node inwards. mu(r) = mu_i (R_i/r)^2 at a
 // constant P, as the torque balance gives, flowing near the inner wall and creeping beyond the local yield
 // radius R_i sqrt(mu_i/mu_s)
 TEST(PdeProfiles, ShellsAreSolvedInR) {
@@ -214,8 +214,8 @@ TEST(PdeProfiles, ShellsAreSolvedInR) {
   double most = 0;
   for (std::size_t i = 0; i < sp.g.size(); ++i) most = std::max(most, std::abs(std::log(sp.g[i] / s.solution.g[i])));
   EXPECT_GT(most, 1e-3);
-  // omega: the DEM's at the innermost node, then the trapezoid of g mu / r (sigma_rt > 0 everywhere)
-  EXPECT_DOUBLE_EQ(s.velocity_pde[0], s.velocity_dem[0]);
+  // omega: the DEM's at the outermost node, then the trapezoid of g mu / r inwards (sigma_rt > 0 everywhere)
+  EXPECT_DOUBLE_EQ(s.velocity_pde.back(), s.velocity_dem.back());
   for (std::size_t i = 1; i < s.problem.z.size(); ++i) {
     const double r0 = s.problem.z[i - 1], r1 = s.problem.z[i];
     const double f0 = s.solution.g[i - 1] * s.problem.mu[i - 1] / r0, f1 = s.solution.g[i] * s.problem.mu[i] / r1;
