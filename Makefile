@@ -250,6 +250,8 @@ ledger: build
 	@if [ -d data-samples/cell-study ]; then scripts/ledger.sh data-samples/cell-study > data-samples/.ledger.md && \
 	  scripts/splice.sh cell-ledger data-samples/README.md < data-samples/.ledger.md; fi
 	@studies/incline/ledger.sh > data-samples/.ledger.md && scripts/splice.sh incline-ledger studies/incline/README.md < data-samples/.ledger.md
+	@if [ -d data-samples/annulus ]; then scripts/ledger.sh data-samples/annulus > data-samples/.ledger.md && \
+	  scripts/splice.sh annulus-ledger studies/annulus/README.md < data-samples/.ledger.md; fi
 	@rm -f data-samples/.ledger.md
 
 clean:

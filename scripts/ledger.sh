@@ -29,9 +29,13 @@ for k in "${!ledgers[@]}"; do
   d=$(dirname "$l") flow=${names[$k]}
   st=$(ls -r "$d"/chain/ckpt_*.state.lmp 2> /dev/null | head -1 || true)
   stage=$( [ -n "$st" ] && awk '$2 == "chain_stage" {print $4}' "$st" || echo 0)
+  # a segment driver's state has no stage (run-incline.sh, run-annulus.sh): its last leg's end_stage in the ledger
+  [ -n "$stage" ] && [ "$stage" != 0 ] || [ -z "$st" ] || stage=$(awk -F'\t' '!/^#/ && NF >= 8 {s = $7} END {print s}' "$l")
   case $stage in 1) s="packing" ;; 2) s="pressurise" ;; 3) s="set volume" ;; 4) s="pre-shear" ;; 5) s="sampling" ;; 6) s="done" ;; *) s="before its first checkpoint" ;; esac
+  [ "$(basename "$(dirname "$d")")" != annulus ] || [ "$stage" != 3 ] || s="packed and pressed"
   parts=$(find "$d/parts" -name "part-*.bins.h5" 2> /dev/null | wc -l)
   n_parts=$( [ -n "$st" ] && awk '$2 == "n_parts" {print $4}' "$st" || echo 0)
+  [ -n "$n_parts" ] || n_parts="?"
   # a finished chain (its .done stamp) may have dropped its checkpoints: done, every part it sampled
   if [ -f "$d/.done" ]; then s="done" n_parts=$parts; fi
   printf "| %s | %d | %.2f | %.2f | %s | %d of %s |\n" "$flow" "$legs" "$cpu" "$wall" "$s" "$parts" "$n_parts"
