@@ -120,6 +120,10 @@ AnnulusFlow compare_annulus(const io::ProfileFile& prof, const rheology::MuI& mu
     if (r[k] >= nr.front() - 1e-12 && r[k] <= nr.back() + 1e-12) ri.push_back(r_d_all[k]), mi.push_back(mu[k]);
   f.r_yield_d = yield_radius_d(ri, mi, mu_fit.mu_s);
   if (!mi.empty()) f.mu_inner = mi.front(), f.mu_outer = mi.back();
+  // the yield radius inside the wall exclusion (or the inner wall itself): every shell of the interval lies beyond it
+  f.creeps_from_inner_end = !mi.empty() && mi.front() <= mu_fit.mu_s;
+  const bool has_tail = std::isfinite(f.r_yield_d) || f.creeps_from_inner_end;
+  const double tail_from_d = std::isfinite(f.r_yield_d) ? f.r_yield_d : -std::numeric_limits<double>::infinity();
 
   // the straight line in ln g between the PDE's ends, and the local solution's floor (tools/comparison.hpp)
   const double lg0 = std::log(ng.front()), lg1 = std::log(ng.back());
@@ -150,7 +154,7 @@ AnnulusFlow compare_annulus(const io::ProfileFile& prof, const rheology::MuI& mu
     const bool interior = r[k] > nr.front() + 1e-12 && r[k] < nr.back() - 1e-12;
     sh.compared = sh.flags == 0 && interior;
     const bool resolved = std::abs(sh.omega) > 3 * sh.omega_se;
-    sh.in_tail = std::isfinite(f.r_yield_d) && sh.r_d > f.r_yield_d && resolved && (sh.flags & io::flag_wall) == 0;
+    sh.in_tail = has_tail && sh.r_d > tail_from_d && resolved && (sh.flags & io::flag_wall) == 0;
     if (sh.compared) {
       if (first) f.I_inner = sh.I, first = false;
       f.pairs.op_pde.add(sh.g_op, sh.g_pde);
@@ -173,12 +177,11 @@ AnnulusFlow compare_annulus(const io::ProfileFile& prof, const rheology::MuI& mu
     }
     f.shells.push_back(sh);
   }
-  if (std::isfinite(f.r_yield_d)) {
+  if (has_tail) {
     f.tail_dem = fit_tail_decay(tail_r, tail_w, tail_se);
     f.tail_ngf = fit_tail_decay(tail_r, tail_w_ngf, {});
   } else {
-    f.tail_dem.note = f.tail_ngf.note = "no yield radius in the interval (mu stays " +
-                                        std::string(f.mu_outer > mu_fit.mu_s ? "above" : "below") + " mu_s)";
+    f.tail_dem.note = f.tail_ngf.note = "no yield radius in the interval (mu stays above mu_s)";
   }
   return f;
 }

@@ -29,7 +29,8 @@ struct AnnulusShell {
   double g_op = 0, g_micro = 0, g_pde = 0, g_local = 0, omega_pde = 0, omega_local = 0;
   int flags = 0;
   bool compared = false;  // unflagged and inside the interval (not at its ends, which carry the boundary values)
-  bool in_tail = false;   // beyond the yield radius, omega resolved (|omega| > 3 standard errors), not at a wall
+  bool in_tail = false;   // beyond the yield radius (or anywhere, when mu <= mu_s from the interval's inner end), omega
+                          // resolved (|omega| > 3 standard errors), not at a wall
 };
 
 // ln|omega| = a - (r/d) / lambda over the tail's shells: lambda in d and its standard error (NaN without 3 shells)
@@ -58,6 +59,7 @@ struct AnnulusFlow {
   double I_inner = 0;            // the first compared shell's inertial number
   double mu_inner = 0, mu_outer = 0;
   double r_yield_d = std::numeric_limits<double>::quiet_NaN();  // where the DEM's mu falls through mu_s (NaN: not in the interval)
+  bool creeps_from_inner_end = false;  // mu <= mu_s already at the interval's inner end: the whole interval is the tail
   double torque_per_length = std::numeric_limits<double>::quiet_NaN();  // N (the profile's, from the stress)
   double r0_d = 0, r1_d = 0;     // the PDE interval
   std::vector<AnnulusShell> shells;

@@ -47,7 +47,7 @@ io::Table annulus_summary_table(const AnnulusComparison& c) {
                {"tail_shells", "1"},       {"tail_fitted", "1"},       {"lambda_dem_d", "1"},      {"lambda_dem_se_d", "1"},
                {"lambda_ngf_d", "1"},      {"yield_in_interval", "1"}, {"tests_nonlocal", "1"},
                {"torque_inner_lammps", "N"}, {"torque_inner_lammps_se", "N"}, {"torque_outer_lammps", "N"},
-               {"torque_outer_lammps_se", "N"}, {"torque_parts", "1"}};
+               {"torque_outer_lammps_se", "N"}, {"torque_parts", "1"}, {"creeps_from_inner_end", "1"}};
   t.data.assign(t.columns.size(), {});
   for (std::size_t i = 0; i < c.flows.size(); ++i) {
     const AnnulusFlow& f = c.flows[i];
@@ -62,7 +62,8 @@ io::Table annulus_summary_table(const AnnulusComparison& c) {
                         fitted ? f.tail_dem.lambda_se_d : 0.0, fitted ? f.tail_ngf.lambda_d : 0.0, std::isfinite(f.r_yield_d) ? 1.0 : 0.0,
                         f.tests_nonlocal() ? 1.0 : 0.0,
                         f.walls ? f.walls->inner : 0.0, f.walls ? f.walls->inner_se : 0.0, f.walls ? f.walls->outer : 0.0,
-                        f.walls ? f.walls->outer_se : 0.0, f.walls ? static_cast<double>(f.walls->parts) : 0.0};
+                        f.walls ? f.walls->outer_se : 0.0, f.walls ? static_cast<double>(f.walls->parts) : 0.0,
+                        f.creeps_from_inner_end ? 1.0 : 0.0};
     for (std::size_t k = 0; k < t.columns.size(); ++k) t.data[k].push_back(v[k]);
     t.row_line.push_back(0);
   }
@@ -104,7 +105,7 @@ std::string annulus_report(const AnnulusComparison& c) {
        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const AnnulusFlow& f : c.flows)
     r += "| " + f.name + " | " + g3(f.inner_speed_V0) + " | " + g3(f.I_inner) + " | " + f3(f.mu_inner) + " - " + f3(f.mu_outer) + " | " +
-         f3(f.r_yield_d) + " | " + core::format("%.2f", f.r0_d) + "-" + core::format("%.2f", f.r1_d) + " | " + f3(f.pairs.op_pde.rms()) +
+         (f.creeps_from_inner_end ? "< " + core::format("%.2f", f.r0_d) + " (mu <= mu_s from the interval's inner end)" : f3(f.r_yield_d)) + " | " + core::format("%.2f", f.r0_d) + "-" + core::format("%.2f", f.r1_d) + " | " + f3(f.pairs.op_pde.rms()) +
          " | " + f3(f.pairs.op_local.rms()) + " (" + std::to_string(f.pairs.local_zero) + " zero) | " + f3(f.pairs.op_line.rms()) + " | " +
          f3(f.pairs.op_micro.rms()) + " | " + f3(f.omega_pde.rms()) + " | " + f3(f.omega_local.rms()) + " | " + lambda_text(f.tail_dem) +
          " | " + lambda_text(f.tail_ngf) + " | " + (f.tests_nonlocal() ? "yes" : "no") + " |\n";
@@ -124,8 +125,8 @@ std::string annulus_report(const AnnulusComparison& c) {
        f3(c.all.op_line.rms()) + ", F(Phi) dv/d " + f3(c.all.op_micro.rms()) + " over " + std::to_string(c.all.op_pde.n) +
        " shells. **Verdict**: the PDE " + (tests_nonlocal(c.all) ? "beats" : "does not beat") +
        " both baselines by the factor " + core::shortest(kBeats) + ".\n\n"
-       "The tail's decay length is a straight line in ln|omega| against r/d over the shells beyond the yield radius where omega "
-       "is resolved (|omega| > 3 standard errors) and outside the wall exclusion, the DEM's weighted by its errors (the error "
+       "The tail's decay length is a straight line in ln|omega| against r/d over the shells beyond the yield radius (every shell, "
+       "where mu <= mu_s from the interval's inner end: the yield radius lies in the wall exclusion) where omega is resolved (|omega| > 3 standard errors) and outside the wall exclusion, the DEM's weighted by its errors (the error "
        "quoted is the fit's, statistical only); NGF's is the same fit to its omega at the same shells. The profiles' standard "
        "errors are from block averaging over the window (ngf-average).\n";
   return r;

@@ -5,7 +5,9 @@
 # This script runs the tools and names files; it computes nothing. Per run of runs.tsv with sampled parts:
 # its profile, bundled as data-samples/annulus/ID.profile.tsv (ngf-average --check-equilibrium over the parts
 # so far, no strain rule: the creeping tail never reaches a strain of 25, and it is what is measured; the wall
-# exclusion 2 d, and 4 d, the planar families', as the analysis choice's spread in OUT/exclusion-4d); a run
+# exclusion 3 d, the smallest that passes the radial balance in every run: at 2 d the 0.03 V0 run's
+# d sigma_rr/dr = -(sigma_rr - sigma_tt)/r failed by 17.9 % in the shells 2-3 d from a wall, where the grains
+# layer; and 4 d, the planar families', as the analysis choice's spread in OUT/exclusion-4d); a run
 # still sampling is marked interim in its profile's name in the report (its metadata say how many parts).
 # Then ngf-annulus on the bundled profiles, with each run's torque files (LAMMPS's torque on each cylinder against
 # the stress's): OUT/annulus.tsv, shells.tsv, README.md, figures in OUT/figures.
@@ -22,7 +24,7 @@ while IFS=$'\t' read -r id _ _; do
   case $id in ''|'#'*) continue ;; esac
   ls "$data/$id"/parts/part-*.bins.h5 > /dev/null 2>&1 || { echo "analyse.sh: $id: no sampled parts yet" >&2; continue; }
   state=done; [ -f "$data/$id/.done" ] || state=interim
-  "$build/ngf-average" -q --min-strain 0 --wall-exclusion 2 --check-equilibrium "$data/$id"/parts/part-*.bins.h5 -o "$bundle/$id.profile.tsv"
+  "$build/ngf-average" -q --min-strain 0 --wall-exclusion 3 --check-equilibrium "$data/$id"/parts/part-*.bins.h5 -o "$bundle/$id.profile.tsv"
   "$build/ngf-average" -q --min-strain 0 --wall-exclusion 4 --check-equilibrium "$data/$id"/parts/part-*.bins.h5 -o "$out/exclusion-4d/$id.profile.tsv"
   echo "analyse.sh: $id ($state): $bundle/$id.profile.tsv"
   profiles+=("$bundle/$id.profile.tsv") wide+=("$out/exclusion-4d/$id.profile.tsv")

@@ -41,8 +41,12 @@ TEST(AnnulusTail, DecayLengthOfAnExponential) {
 // mu(r) = mu_w (R_i/r)^2 at a constant P (the torque balance), g_op the local solution plus a creeping tail, omega
 // = 5 exp(-(r - R_i)/(2 d)) with 1 % errors: the yield radius R_i sqrt(mu_w/mu_s), the local omega 0 beyond it and
 // positive inside, NGF's omega the DEM's at the outer end, the DEM's decay length 2 d
-TEST(AnnulusComparison, ASyntheticAnnulus) {
-  const double d = 1e-3, Ri = 10 * d, P = 100, mu_w = 0.6, rho = 2500;
+namespace {
+constexpr double kD = 1e-3, kRi = 10 * kD;
+// mu(r) = mu_w (R_i/r)^2 at a constant P, g_op the local solution plus a creeping tail, omega = 5 exp(-(r - R_i)/(2 d))
+// with 1 % errors, 30 shells of d/2 from R_i
+io::ProfileFile synthetic_annulus(double mu_w) {
+  const double d = kD, Ri = kRi, P = 100, rho = 2500;
   const rheology::MuI mu_law = rheology::paper_mu_i;
   io::Table t;
   t.source = "synthetic";
@@ -73,7 +77,16 @@ TEST(AnnulusComparison, ASyntheticAnnulus) {
   }
   io::set_profile_columns(t, std::move(c));
   t.row_line.resize(n);
-  const io::ProfileFile pf = io::read_profile(std::move(t));
+  io::ProfileFile pf = io::read_profile(std::move(t));
+  return pf;
+}
+}  // namespace
+
+TEST(AnnulusComparison, ASyntheticAnnulus) {
+  const double mu_w = 0.6;
+  const rheology::MuI mu_law = rheology::paper_mu_i;
+  const int n = 30;
+  const io::ProfileFile pf = synthetic_annulus(mu_w);
   const tools::AnnulusComparison cmp = tools::compare_annuli({pf}, mu_law, rheology::paper_hyperbola, 0.44);
   ASSERT_EQ(cmp.flows.size(), 1u);
   const tools::AnnulusFlow& f = cmp.flows[0];
@@ -94,6 +107,14 @@ TEST(AnnulusComparison, ASyntheticAnnulus) {
   EXPECT_DOUBLE_EQ(f.shells.back().omega_pde, f.shells.back().omega);
   EXPECT_NEAR(f.tail_dem.lambda_d, 2, 1e-9);
   EXPECT_TRUE(std::isfinite(f.tail_ngf.lambda_d));
+  // mu below mu_s from the inner wall on (the yield radius inside the wall exclusion): no yield radius in the
+  // interval, the whole interval creeps, and its decay length is still the DEM's 2 d
+  const tools::AnnulusFlow g = tools::compare_annuli({synthetic_annulus(0.3)}, mu_law, rheology::paper_hyperbola, 0.44).flows[0];
+  EXPECT_TRUE(std::isnan(g.r_yield_d));
+  EXPECT_TRUE(g.creeps_from_inner_end);
+  EXPECT_NEAR(g.tail_dem.lambda_d, 2, 1e-9);
+  EXPECT_EQ(g.tail_dem.shells, static_cast<std::size_t>(n));
+  EXPECT_FALSE(f.creeps_from_inner_end);
   // a planar profile is refused
   io::Table planar;
   planar.source = "planar";
