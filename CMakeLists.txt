@@ -109,6 +109,7 @@ add_library(ngf
   src/study/incline_friction.cpp
   src/study/accuracy_study.cpp
   src/study/surface_condition.cpp
+  src/study/travel_plan.cpp
   src/tools/ledger_command.cpp
   src/tools/long_status_command.cpp
   src/tools/study_command.cpp

@@ -12,7 +12,6 @@ int main(int argc, char** argv) {
       "local mu(I) rheology, with ngf-fit's mu(I) and F(Phi) and an amplitude A from the planar calibration, nothing "
       "refitted: the three fluidities, omega(r), the yield radius, the creeping tail's decay length (DEM and NGF) and the "
       "verdict (does the PDE beat the local solution and a straight line by the factor 2?).");
-  o.profiles.clear();
   app.add_option("profiles", o.profiles, "ngf-average profiles of cylindrical shells (one per flow)")->required();
   ngf::apps::add_params(app, o.parameters, "ngf-fit's parameter file (mu(I) and F(Phi))")->required();
   auto amp = ngf::apps::add_number(app, "-A,--amplitude", o.A, "the nonlocal amplitude", ngf::apps::Sign::nonnegative);

@@ -88,6 +88,10 @@ int main(int argc, char** argv) {
   ngf::apps::add_number(*steps_cmd, "--travel", steps.travel_d, "with --speed: print the steps a wall takes to travel this many d",
                         ngf::apps::Sign::positive);
   ngf::apps::add_number(*steps_cmd, "--speed", steps.speed_V0, "the wall's speed, in V0 = sqrt(6 P0/(pi rho_s))", ngf::apps::Sign::positive);
+  ngf::apps::add_number_list(*steps_cmd, "--plan", steps.plan,
+                             "APPROACH,PART,GOAL: with --speed and --frames, a chain planned by the wall's travel in d (approach_steps, "
+                             "n_segments, segment_steps, part_steps, n_parts, frames_per_part, frames_total, a line each)");
+  steps_cmd->add_option("--frames", steps.part_frames, "with --plan: dump frames per sampled part")->check(CLI::PositiveNumber);
   steps_cmd->add_option("--scale", steps.scale, "a scale file (lammps-inputs/scale-*.lmp)");
   steps_cmd->add_option("names", steps.names, "the variables of the scale file to scale");
   int status = 0;

@@ -13,11 +13,11 @@
 #   GOAL_TRAVEL_D [40]       the sampled window (its goal: sampling stops when the face has travelled it)
 #   PART_FRAMES [25]         dump frames per sampled part
 # A travel is the same strain at the inner wall for every speed: a slow cylinder's run is as much longer as
-# its speed is lower (ngf-study steps --travel --speed: core/material.hpp). Each leg is one lmp process that
+# its speed is lower (ngf-study steps --plan: study/travel_plan.hpp). Each leg is one lmp process that
 # runs one segment and ends with a checkpoint (the torques across it checked by in.annulus). A sampled part
 # becomes layer data at once (OUTDIR/parts/part-K.bins.h5, with NGF_BIN=path/to/ngf-bin, required; the
 # axis from the run's metadata) and its dump is removed; its torques stay (parts/torque.part-K.txt). Each
-# leg's CPU time is a line of OUTDIR/ledger.tsv (run-flow.sh's format: stage 3 the packing and press, 4 the
+# leg's CPU time is a line of OUTDIR/ledger.tsv (run-flow.sh's format: stage 1 the packing and press, 4 the
 # approach, 5 sampling, 6 done).
 # Exit 0 when done (OUTDIR/.done), 75 when stopped (SIGTERM, SIGINT, SIGHUP: call again to resume), 2 for a
 # usage error, 1 for a failure. The flow's name (its metadata's, meta.NAME.txt) is OUTDIR's last component.
@@ -70,16 +70,13 @@ main() {
   done
   mapfile -t extra < "$out/chain/args"
   kappa=$(plan kappa)
+  # the legs' steps and the window's parts from the plan's travels (study/travel_plan.hpp)
   study=$(dirname "$NGF_BIN")/ngf-study
-  travel_steps() { "$study" steps --kappa "$kappa" --travel "$1" --speed "$vi" || die "no ngf-study beside $NGF_BIN"; }
-  approach_steps=$(travel_steps "$(plan approach_travel_d)") part_steps=$(travel_steps "$(plan part_travel_d)")
-  # an approach leg's steps: the approach in as many equal legs as it holds part travels, rounded up (a
-  # sampled part's are rounded to whole frames below)
-  n_segments=$(awk -v a="$(plan approach_travel_d)" -v p="$(plan part_travel_d)" 'BEGIN {n = a / p; printf "%d", (n == int(n) ? n : int(n) + 1)}')
-  segment_steps=$(( (approach_steps + n_segments - 1) / n_segments ))
-  part_frames=$(plan part_frames)
-  part_steps=$(( part_steps / part_frames * part_frames ))  # whole frames: dump every part_steps/part_frames
-  n_parts=$(awk -v g="$(plan goal_travel_d)" -v p="$(plan part_travel_d)" 'BEGIN {n = g / p; printf "%d", (n == int(n) ? n : int(n) + 1)}')
+  plan_text=$("$study" steps --kappa "$kappa" --speed "$vi" --plan "$(plan approach_travel_d),$(plan part_travel_d),$(plan goal_travel_d)" \
+              --frames "$(plan part_frames)") || die "no travel plan from $study"
+  planned() { awk -v k="$1" '$1 == k {print $2}' <<<"$plan_text"; }
+  approach_steps=$(planned approach_steps) segment_steps=$(planned segment_steps) part_steps=$(planned part_steps)
+  part_frames=$(planned frames_per_part) n_parts=$(planned n_parts) frames_total=$(planned frames_total)
   chain_copy_tools "$out" "$NGF_BIN" || die "the leg's ngf-bin is not there"
   rm -f "$out/chain/hook_failed"
   chain_ledger_header "$out"
@@ -106,13 +103,13 @@ main() {
     serial=$([ "$resume" = none ] && echo 0 || echo $((10#${resume#ckpt_})))
     ckpt=$(printf 'chain/ckpt_%06d' $((serial + 1)))
     if [ "$done_steps" -lt 0 ]; then
-      stage0=3 vars=(-var steps_flow 0 -var steps_sample 0 -var part 0) done_steps=0
+      stage0=1 vars=(-var steps_flow 0 -var steps_sample 0 -var part 0) done_steps=0
     elif [ "$done_steps" -lt "$approach_steps" ]; then
       seg=$(( approach_steps - done_steps < segment_steps ? approach_steps - done_steps : segment_steps ))
       stage0=4 vars=(-var steps_flow "$seg" -var steps_sample 0 -var part 0)
     else
       stage0=5 vars=(-var steps_flow 0 -var steps_sample "$part_steps" -var frames "$part_frames" -var part $((done_part + 1))
-                     -var frames_total $((n_parts * part_frames)))
+                     -var frames_total "$frames_total")
     fi
     [ "$resume" = none ] || vars+=(-var resume "chain/$resume")
     leg=$(chain_next_leg .) && legname=$(printf 'leg-%03d' "$leg")
@@ -123,8 +120,9 @@ main() {
     rc=$leg_rc
     cur=$(chain_latest_checkpoint .)
     end_part=$([ "$cur" = none ] && echo 0 || chain_state_value "chain/$cur.state.lmp" chain_part)
-    end_steps=$([ "$cur" = none ] && echo 0 || chain_state_value "chain/$cur.state.lmp" chain_approach_steps)
-    end_stage=$([ "$cur" = none ] && echo 0 || { [ "$end_part" -gt 0 ] && echo 5 || { [ "$end_steps" -gt 0 ] && echo 4 || echo 3; }; })
+    # the ledger's stages as in.flow's (1 packing, 4 the approach, 5 sampling, 6 done): a checkpoint after the press
+    # stands at the approach
+    end_stage=$([ "$cur" = none ] && echo 0 || { [ "$end_part" -gt 0 ] && echo 5 || echo 4; })
     [ "$end_part" -lt "$n_parts" ] || end_stage=6
     printf '%s\t%s\t%s\t1\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$legname" "$started" "$(hostname)" "$stage0" "$done_part" \
       "$end_stage" "$end_part" "$leg_wall" "$leg_cpu" "$rc" >> ledger.tsv

@@ -32,7 +32,6 @@ for k in "${!ledgers[@]}"; do
   # a segment driver's state has no stage (run-incline.sh, run-annulus.sh): its last leg's end_stage in the ledger
   [ -n "$stage" ] && [ "$stage" != 0 ] || [ -z "$st" ] || stage=$(awk -F'\t' '!/^#/ && NF >= 8 {s = $7} END {print s}' "$l")
   case $stage in 1) s="packing" ;; 2) s="pressurise" ;; 3) s="set volume" ;; 4) s="pre-shear" ;; 5) s="sampling" ;; 6) s="done" ;; *) s="before its first checkpoint" ;; esac
-  [ "$(basename "$(dirname "$d")")" != annulus ] || [ "$stage" != 3 ] || s="packed and pressed"
   parts=$(find "$d/parts" -name "part-*.bins.h5" 2> /dev/null | wc -l)
   n_parts=$( [ -n "$st" ] && awk '$2 == "n_parts" {print $4}' "$st" || echo 0)
   [ -n "$n_parts" ] || n_parts="?"

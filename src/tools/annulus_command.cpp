@@ -216,11 +216,13 @@ void run_annulus(const AnnulusOptions& opt, const core::Provenance& prov) {
   namespace fs = std::filesystem;
   if (opt.profiles.empty()) throw core::UsageError("no profiles given");
   if ((opt.A >= 0) == !opt.headline.empty()) throw core::UsageError("give A or a headline (where A comes from), not both");
+  // each profile's torque files, their patterns expanded once
+  std::vector<std::vector<std::string>> torque_files;
+  for (const auto& pattern : opt.wall_torques) torque_files.push_back(dump::expand_inputs({pattern}));
   {
     io::RunFiles files{opt.profiles, {opt.output, opt.shells, opt.report}, {}};
     files.inputs.push_back(opt.parameters);
-    for (const auto& pattern : opt.wall_torques)
-      for (const auto& f : dump::expand_inputs({pattern})) files.inputs.push_back(f);
+    for (const auto& run : torque_files) files.inputs.insert(files.inputs.end(), run.begin(), run.end());
     if (!opt.headline.empty()) files.inputs.push_back(opt.headline);
     if (!opt.figures.empty()) files.output_dirs.push_back({opt.figures, {".dat", ".gp", ".png", ".log"}});
     io::refuse_outputs_onto_inputs(files);
@@ -236,9 +238,9 @@ void run_annulus(const AnnulusOptions& opt, const core::Provenance& prov) {
   std::vector<io::ProfileFile> profiles;
   for (const auto& p : opt.profiles) profiles.push_back(io::read_profile(p));
   std::vector<std::vector<io::AveTimeFile>> torques;
-  for (const auto& pattern : opt.wall_torques) {
+  for (const auto& run : torque_files) {
     torques.emplace_back();
-    for (const auto& f : dump::expand_inputs({pattern})) torques.back().push_back(io::read_ave_time(f));
+    for (const auto& f : run) torques.back().push_back(io::read_ave_time(f));
   }
   AnnulusComparison c = compare_annuli(profiles, rheology::mu_i_from(pf), rheology::hyperbola_from(pf), A, torques);
   c.parameters_source = pf.source;

@@ -1,4 +1,5 @@
 // ngf-annulus's renderers: the per-flow summary, the shells, the Markdown report and the figures. No physics.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -101,13 +102,18 @@ std::string annulus_report(const AnnulusComparison& c) {
        "where its RMS ln(g_op/g_pde) is below both the local solution's and a straight line's in ln g by the factor " +
        core::shortest(kBeats) + ".\n\n";
   r += "| flow | V_i/V0 | I at the inner wall | mu inner - outer | yield radius (d) | interval (d) | RMS ln g: PDE | local | line | "
-       "F(Phi) dv/d | RMS ln omega: NGF | local | tail decay length (d): DEM | NGF | PDE beats both |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "local/PDE, line/PDE | F(Phi) dv/d | RMS ln omega: NGF | local | tail decay length (d): DEM | NGF | PDE beats both |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  // the verdict's margins: each baseline's RMS over the PDE's (the rule asks both above the factor)
+  auto margins = [](const Pairs& p) {
+    const double m = std::max(p.op_pde.rms(), 1e-300);
+    return core::format("%.2f", p.op_local.rms() / m) + ", " + core::format("%.2f", p.op_line.rms() / m);
+  };
   for (const AnnulusFlow& f : c.flows)
     r += "| " + f.name + " | " + g3(f.inner_speed_V0) + " | " + g3(f.I_inner) + " | " + f3(f.mu_inner) + " - " + f3(f.mu_outer) + " | " +
          (f.creeps_from_inner_end ? "< " + core::format("%.2f", f.r0_d) + " (mu <= mu_s from the interval's inner end)" : f3(f.r_yield_d)) + " | " + core::format("%.2f", f.r0_d) + "-" + core::format("%.2f", f.r1_d) + " | " + f3(f.pairs.op_pde.rms()) +
          " | " + f3(f.pairs.op_local.rms()) + " (" + std::to_string(f.pairs.local_zero) + " zero) | " + f3(f.pairs.op_line.rms()) + " | " +
-         f3(f.pairs.op_micro.rms()) + " | " + f3(f.omega_pde.rms()) + " | " + f3(f.omega_local.rms()) + " | " + lambda_text(f.tail_dem) +
+         margins(f.pairs) + " | " + f3(f.pairs.op_micro.rms()) + " | " + f3(f.omega_pde.rms()) + " | " + f3(f.omega_local.rms()) + " | " + lambda_text(f.tail_dem) +
          " | " + lambda_text(f.tail_ngf) + " | " + (f.tests_nonlocal() ? "yes" : "no") + " |\n";
   bool any_walls = false;
   for (const AnnulusFlow& f : c.flows) any_walls = any_walls || f.walls.has_value();
@@ -122,8 +128,9 @@ std::string annulus_report(const AnnulusComparison& c) {
     }
   }
   r += "\nAll flows: RMS ln(g_op/g_pde) " + f3(c.all.op_pde.rms()) + ", local " + f3(c.all.op_local.rms()) + ", line " +
-       f3(c.all.op_line.rms()) + ", F(Phi) dv/d " + f3(c.all.op_micro.rms()) + " over " + std::to_string(c.all.op_pde.n) +
-       " shells. **Verdict**: the PDE " + (tests_nonlocal(c.all) ? "beats" : "does not beat") +
+       f3(c.all.op_line.rms()) + " (local/PDE, line/PDE: " + margins(c.all) + "), F(Phi) dv/d " + f3(c.all.op_micro.rms()) + " over " +
+       std::to_string(c.all.op_pde.n) + " shells. The RMS values carry no error of their own: a margin near the factor is not "
+       "decisive. **Verdict**: the PDE " + (tests_nonlocal(c.all) ? "beats" : "does not beat") +
        " both baselines by the factor " + core::shortest(kBeats) + ".\n\n"
        "The tail's decay length is a straight line in ln|omega| against r/d over the shells beyond the yield radius (every shell, "
        "where mu <= mu_s from the interval's inner end: the yield radius lies in the wall exclusion) where omega is resolved (|omega| > 3 standard errors) and outside the wall exclusion, the DEM's weighted by its errors (the error "

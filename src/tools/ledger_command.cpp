@@ -14,6 +14,7 @@
 #include "io/table.hpp"
 #include "study/cost.hpp"
 #include "tools/study_command.hpp"
+#include "study/travel_plan.hpp"
 
 namespace ngf::tools {
 
@@ -76,6 +77,14 @@ std::string run_study_cost(const CostOptions& opt) {
 
 std::string run_study_steps(const StepsOptions& opt) {
   if (opt.per_tau) return std::to_string(core::steps_per_tau(opt.kappa)) + "\n";
+  if (!opt.plan.empty()) {
+    if (opt.plan.size() != 3 || !(opt.speed_V0 > 0) || opt.travel_d > 0)
+      throw core::UsageError("a travel plan takes APPROACH,PART,GOAL in d, a speed and the frames per part (and no single travel)");
+    const study::TravelPlan p = study::travel_plan(opt.plan[0], opt.plan[1], opt.plan[2], opt.part_frames, opt.speed_V0, opt.kappa);
+    return "approach_steps " + std::to_string(p.approach_steps) + "\nn_segments " + std::to_string(p.n_segments) + "\nsegment_steps " +
+           std::to_string(p.segment_steps) + "\npart_steps " + std::to_string(p.part_steps) + "\nn_parts " + std::to_string(p.n_parts) +
+           "\nframes_per_part " + std::to_string(p.frames_per_part) + "\nframes_total " + std::to_string(p.frames_total) + "\n";
+  }
   if (opt.travel_d > 0 || opt.speed_V0 > 0) {
     if (!(opt.travel_d > 0 && opt.speed_V0 > 0)) throw core::UsageError("give a wall's travel and its speed together");
     return std::to_string(core::steps_for_travel(opt.travel_d, opt.speed_V0, opt.kappa)) + "\n";

@@ -125,6 +125,9 @@ struct StepsOptions {
   double kappa = 0;
   bool per_tau = false;
   double travel_d = 0, speed_V0 = 0;  // a wall's travel (grain diameters) at its speed (V0): the steps it takes
+  // a chain's plan by the wall's travel (study/travel_plan.hpp): approach, part and goal travels in d, frames per part
+  std::vector<double> plan;
+  int part_frames = 0;
   std::string scale;               // a lammps-inputs/scale-*.lmp file
   std::vector<std::string> names;  // the variables to scale
 };

@@ -6,7 +6,7 @@
 # its profile, bundled as data-samples/annulus/ID.profile.tsv (ngf-average --check-equilibrium over the parts
 # so far, no strain rule: the creeping tail never reaches a strain of 25, and it is what is measured; the wall
 # exclusion 3 d, the smallest that passes the radial balance in every run: at 2 d the 0.03 V0 run's
-# d sigma_rr/dr = -(sigma_rr - sigma_tt)/r failed by 17.9 % in the shells 2-3 d from a wall, where the grains
+# d sigma_rr/dr = -(sigma_rr - sigma_tt)/r misses by up to 19.2 % (its 5 parts) in the shells 2-3 d from a wall, where the grains
 # layer; and 4 d, the planar families', as the analysis choice's spread in OUT/exclusion-4d); a run
 # still sampling is marked interim in its profile's name in the report (its metadata say how many parts).
 # Then ngf-annulus on the bundled profiles, with each run's torque files (LAMMPS's torque on each cylinder against

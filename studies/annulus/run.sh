@@ -3,9 +3,8 @@
 # data-samples/annulus/ID with lammps-inputs/run-annulus.sh under the plan below, each sampled part turned
 # into layer data at once; exit status as run-annulus.sh's (0 done, 75 stopped: call again to resume).
 # The plan, the same for every speed: 15 d of the inner face's travel to approach steady flow, 25 d sampled
-# in parts of 5 d (20 frames each). Its cost: the 5297-atom annulus runs 1051 steps per CPU s (the 0.006 V0
-# run's first approach leg), and d/V0 is 1225 steps at kappa 3e4, so 40 d cost 40 x 1225 / (1051 x 3600 x VI_V0)
-# CPU h: 2.2 at 0.006 V0, 0.43 at 0.03, 0.04 at 0.3 (0.003 V0, I ~ 1e-3 at the wall, would cost 4.3).
+# in parts of 5 d (20 frames each); the steps from ngf-study steps --plan (run-annulus.sh), the cost in
+# studies/annulus/README.md.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)

@@ -996,3 +996,42 @@ TEST(CliHstop, PredictionFromTheFitAndRefusals) {
     EXPECT_EQ(std::count(q.err.begin(), q.err.end(), '\n'), 1) << q.err;
   }
 }
+
+// ngf-annulus as a table: the bundled 0.3 V0 annulus against the long flows' fit (one row, its LAMMPS torques
+// per part read), and what it refuses in one line: no A, A twice, a planar profile, torque files for some profiles
+// and not all
+TEST(CliAnnulus, Table) {
+  const std::string annulus = NGF_ANNULUS, dir = samples + "/profiles-long";
+  const auto params = (tmp() / "annulus-parameters.tsv").string();
+  ASSERT_EQ(sh(fit + " -q " + dir + "/*.profile.tsv -o " + params).code, 0);
+  const std::string shells = samples + "/annulus/annulus-V0.3.profile.tsv", planar = dir + "/planar-V1.profile.tsv";
+  const std::string torques = " --wall-torques '" + samples + "/annulus/annulus-V0.3/parts/torque.part-*.txt'";
+  const auto out = (tmp() / "annulus.tsv").string();
+  struct Case {
+    std::string name, args;
+    int code;
+    std::string expect;
+  };
+  const std::vector<Case> cases = {
+      {"a run", "--params " + params + " -A 0.425 " + shells + torques + " -o -", 0, "annulus-V0.3"},
+      {"no A", "--params " + params + " " + shells + " -o " + out, 2, "give -A or --headline"},
+      {"A twice", "--params " + params + " -A 0.4 --headline " + params + " " + shells + " -o " + out, 2, "excludes"},
+      {"a planar profile", "--params " + params + " -A 0.4 " + planar + " -o " + out, 1, "not a profile of cylindrical shells"},
+      {"torques of one of two", "--params " + params + " -A 0.4 " + shells + " " + shells + torques + " -o " + out, 2,
+       "give the torque files of every profile's run, or of none (1 for 2 profiles)"},
+  };
+  for (const auto& c : cases) {
+    const RunResult r = sh(annulus + " " + c.args);
+    EXPECT_EQ(r.code, c.code) << c.name << "\nstderr: " << r.err;
+    EXPECT_NE((c.code == 0 ? r.out : r.err).find(c.expect), std::string::npos) << c.name << ": " << (c.code == 0 ? r.out : r.err).substr(0, 400);
+    if (c.code != 0) {
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.name << ": " << r.err;
+      EXPECT_FALSE(fs::exists(out)) << c.name;
+    }
+  }
+  // the run's LAMMPS torques: five parts, the inner one the stress's within 3 standard errors
+  const Tsv t = parse_tsv(sh(annulus + " --params " + params + " -A 0.425 " + shells + torques + " -o -").out);
+  ASSERT_EQ(t.column("torque_parts").size(), 1u);
+  EXPECT_EQ(t.column("torque_parts")[0], 5);
+  EXPECT_LT(std::abs(t.column("torque_inner_lammps")[0] - t.column("torque_per_length")[0]), 3 * t.column("torque_inner_lammps_se")[0]);
+}

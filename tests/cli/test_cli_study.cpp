@@ -70,6 +70,10 @@ TEST(CliStudy, Table) {
       {"steps: a travel", "steps --kappa 2e4 --travel 10 --speed 0.1", 0, "100000\n"},
       {"steps: a travel without its speed", "steps --kappa 2e4 --travel 10", 2, "give a wall's travel and its speed together"},
       {"steps: a speed of 0", "steps --kappa 2e4 --travel 10 --speed 0", 2, "--speed: expected a positive number, found '0'"},
+      {"steps: a travel plan", "steps --kappa 2e4 --speed 0.1 --plan 15,5,25 --frames 20", 0,
+       "approach_steps 150000\nn_segments 3\nsegment_steps 50000\npart_steps 50000\nn_parts 5\nframes_per_part 20\nframes_total 100\n"},
+      {"steps: a plan of two travels", "steps --kappa 2e4 --speed 0.1 --plan 15,5 --frames 20", 2, "a travel plan takes APPROACH,PART,GOAL"},
+      {"steps: a plan without frames", "steps --kappa 2e4 --speed 0.1 --plan 15,5,25", 2, "a sampled part needs at least one frame"},
   };
   for (const auto& c : cases) {
     const RunResult r = study(c.args);

@@ -394,6 +394,8 @@ TEST(Bracket, RerunsAndEndsThatContradict) {
 #include <sstream>
 
 #include "core/material.hpp"
+#include "study/travel_plan.hpp"
+#include "core/error.hpp"
 #include "stats/beats.hpp"
 
 TEST(Beats, TheRuleFixedBeforeTheData) {
@@ -441,4 +443,26 @@ TEST(Material, StepsOfAWallsTravel) {
   EXPECT_NEAR(core::steps_per_d_over_V0(kappa), d / core::reference_velocity(P0, rho) / std::sqrt(m / (50 * kn)), 1e-9);
   EXPECT_EQ(core::steps_for_travel(10, 0.1, 2e4), 100000);
   EXPECT_EQ(core::steps_for_travel(1, 0.003, 3e4), 408248);  // 1224.7449 / 0.003 = 408248.3
+}
+
+// A chain planned by the wall's travel (study/travel_plan.hpp): at kappa 2e4 and 0.1 V0 one d of travel is 10000
+// steps: 15 d of approach in 3 legs of 50000, 25 d sampled in 5 parts of 5 d of 20 frames; 12 d in parts of 5 d
+// rounds up to 3 legs of 40000; 30 frames make a part of 49980 steps (whole frames); a goal below one part and a
+// part too short for its frames refused
+TEST(Material, ATravelPlan) {
+  const study::TravelPlan p = study::travel_plan(15, 5, 25, 20, 0.1, 2e4);
+  EXPECT_EQ(p.approach_steps, 150000);
+  EXPECT_EQ(p.n_segments, 3);
+  EXPECT_EQ(p.segment_steps, 50000);
+  EXPECT_EQ(p.part_steps, 50000);
+  EXPECT_EQ(p.n_parts, 5);
+  EXPECT_EQ(p.frames_total, 100);
+  const study::TravelPlan q = study::travel_plan(12, 5, 24, 30, 0.1, 2e4);
+  EXPECT_EQ(q.n_segments, 3);
+  EXPECT_EQ(q.segment_steps, 40000);
+  EXPECT_EQ(q.part_steps, 49980);
+  EXPECT_EQ(q.n_parts, 5);
+  EXPECT_EQ(study::travel_plan(0, 5, 5, 1, 0.1, 2e4).n_segments, 0);
+  EXPECT_THROW(study::travel_plan(15, 5, 4, 20, 0.1, 2e4), core::UsageError);
+  EXPECT_THROW(study::travel_plan(15, 1e-4, 1, 20, 0.1, 2e4), core::UsageError);
 }
